@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.16)
+project(ShapeTF VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Coin3D nodes for statistical transfer-function design in medical volume rendering")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
+option(SHAPETF_BUILD_TESTS "Build the test suite" ON)
+option(SHAPETF_BUILD_VIEWERS "Build the shapetf command and the shapetf-view application" ON)
+option(SHAPETF_BUILD_BENCH "Build the benchmarks in bench/" ON)
+set(SHAPETF_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with the real CT volumes used by the data tests and benchmarks (tests skip when absent)")
+
+include(GNUInstallDirs)
+include(GenerateExportHeader)
+include(CMakePackageConfigHelpers)
+
+find_package(Coin REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Headers are included as <ShapeTF/core/...>, <ShapeTF/nodes/...> both in the tree and installed:
+# in the build tree a link ShapeTF -> source root makes the installed layout available.
+set(SHAPETF_BUILD_INCLUDE "${CMAKE_BINARY_DIR}/include")
+set(SHAPETF_GENERATED_INCLUDE "${CMAKE_BINARY_DIR}/generated")
+file(MAKE_DIRECTORY "${SHAPETF_BUILD_INCLUDE}" "${SHAPETF_GENERATED_INCLUDE}/ShapeTF")
+if(NOT EXISTS "${SHAPETF_BUILD_INCLUDE}/ShapeTF")
+  file(CREATE_LINK "${CMAKE_SOURCE_DIR}" "${SHAPETF_BUILD_INCLUDE}/ShapeTF" SYMBOLIC)
+endif()
+
+# The public parts of the library, one folder each; every folder is installed with its headers.
+set(SHAPETF_PUBLIC_DIRS core io nodes engines draggers)
+set(SHAPETF_SOURCES "")
+foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
+  file(GLOB dir_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.cpp")
+  list(APPEND SHAPETF_SOURCES ${dir_sources})
+endforeach()
+# Internal modules: compiled in, headers not installed.
+file(GLOB internal_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/internal/*.cpp")
+list(APPEND SHAPETF_SOURCES ${internal_sources} "${CMAKE_SOURCE_DIR}/ShapeTF.cpp")
+
+add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
+add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
+generate_export_header(ShapeTF BASE_NAME SHAPETF
+  EXPORT_FILE_NAME "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h")
+set_target_properties(ShapeTF PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(ShapeTF PUBLIC
+  "$<BUILD_INTERFACE:${SHAPETF_BUILD_INCLUDE}>"
+  "$<BUILD_INTERFACE:${SHAPETF_GENERATED_INCLUDE}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+target_compile_options(ShapeTF PRIVATE -Wall -Wextra)
+target_compile_definitions(ShapeTF PRIVATE
+  SHAPETF_IV_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ShapeTF/iv")
+
+if(SHAPETF_BUILD_VIEWERS)
+  add_subdirectory(viewers)
+endif()
+if(SHAPETF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SHAPETF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installation and the exported CMake package.
+install(TARGETS ShapeTF EXPORT ShapeTFTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
+  install(DIRECTORY "${dir}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ShapeTF/${dir}"
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(FILES ShapeTF.h "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h"
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ShapeTF")
+install(DIRECTORY iv/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/iv")
+install(EXPORT ShapeTFTargets NAMESPACE ShapeTF:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF")
+configure_package_config_file(cmake/ShapeTFConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/ShapeTFConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF"
+  PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/ShapeTFConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/ShapeTFConfig.cmake" "${CMAKE_BINARY_DIR}/ShapeTFConfigVersion.cmake"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF")

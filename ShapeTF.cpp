@@ -1,0 +1,30 @@
+#include <ShapeTF/ShapeTF.h>
+
+#include <ShapeTF/engines/SoLUT1D.h>
+#include <ShapeTF/nodes/SoGlobalLUT.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTrapezoid.h>
+
+#include <Inventor/SoDB.h>
+#include <Inventor/SoInteraction.h>
+#include <Inventor/nodekits/SoNodeKit.h>
+
+namespace ShapeTF {
+
+void init() {
+  SoDB::init();
+  SoNodeKit::init();
+  SoInteraction::init();
+  // Each initClass() returns at once when its type is already registered, which makes init()
+  // idempotent without a flag of its own.
+  SoTrapezoid::initClass();
+  SoGlobalLUT::initClass();
+  SoTFParams1D::initClass();
+  SoLUT1D::initClass();
+}
+
+bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
+
+} // namespace ShapeTF
+
+extern "C" void shapetf_init(void) { ShapeTF::init(); }

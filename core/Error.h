@@ -1,0 +1,19 @@
+#pragma once
+/// \file
+/// The one exception type of the plain C++ core. Every message names what is wrong (the file,
+/// field or value) so that a user can act on it; the Coin wrappers catch it and report it
+/// through SoDebugError without losing the state they had.
+
+#include <ShapeTF/ShapeTFExport.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace shapetf {
+
+class SHAPETF_EXPORT Error : public std::runtime_error {
+public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+} // namespace shapetf

@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// Sampling a TransferFunction into a lookup table: the one documented call every renderer,
+/// engine and test uses.
+///
+/// Semantics, for N = entries:
+///   - entry i stands for normalized position p = i / N (for the 12-bit CT defaults, entry i is the
+///     data value -1024 + i HU); N must be in [1, 65536];
+///   - alpha(i) = max over active trapezoids t of trapezoidAlpha(t', p), where t' is t repaired to
+///     the nearest valid trapezoid (repairTrapezoid) if t breaks a restriction;
+///   - colour(i) = the alpha-weighted mean, over active trapezoids with alpha > 0 at p, of each
+///     trapezoid's colour at p (its own six anchors, or colorAt(globalColors, p) when
+///     useGlobalColors);
+///   - where no active trapezoid has alpha > 0 at p: alpha 0 and colorAt(globalColors, p), which is
+///     black when the colourbar is empty.
+/// Inactive trapezoids contribute nothing. The cost is O(N + covered entries): each trapezoid only
+/// visits the entries inside [lowerLeft, lowerRight].
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/TransferFunction.h>
+
+#include <vector>
+
+namespace shapetf {
+
+struct Lut {
+  std::vector<Rgb> colors;
+  std::vector<float> alpha;
+  int size() const { return static_cast<int>(alpha.size()); }
+};
+
+/// Largest supported table: 16-bit data.
+constexpr int kMaxLutEntries = 1 << 16;
+
+/// Fills `out` (resized to `entries`) as documented above. Throws shapetf::Error when entries is
+/// outside [1, kMaxLutEntries]. Reuses out's storage, so repeated calls do not allocate.
+SHAPETF_EXPORT void sampleLut(const TransferFunction& tf, int entries, Lut& out);
+
+/// Convenience form of sampleLut() with 2^tf.bitsUsed entries.
+SHAPETF_EXPORT Lut sampleLut(const TransferFunction& tf);
+
+} // namespace shapetf

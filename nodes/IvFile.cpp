@@ -1,0 +1,170 @@
+#include <ShapeTF/nodes/IvFile.h>
+
+#include <ShapeTF/core/AtomicFile.h>
+#include <ShapeTF/core/Error.h>
+
+#include <Inventor/SoDB.h>
+#include <Inventor/SoInput.h>
+#include <Inventor/SoOutput.h>
+#include <Inventor/actions/SoWriteAction.h>
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/errors/SoReadError.h>
+#include <Inventor/fields/SoField.h>
+#include <Inventor/fields/SoMFNode.h>
+#include <Inventor/fields/SoSFNode.h>
+#include <Inventor/lists/SoFieldList.h>
+#include <Inventor/nodes/SoGroup.h>
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ShapeTF {
+namespace {
+
+struct Messages {
+  std::vector<std::string> errors;
+  std::vector<std::string>* warnings = nullptr;
+};
+
+void collectReadError(const SoError* error, void* data) {
+  static_cast<Messages*>(data)->errors.emplace_back(error->getDebugString().getString());
+}
+
+void collectDebugMessage(const SoError* error, void* data) {
+  auto* messages = static_cast<Messages*>(data);
+  if (messages->warnings) messages->warnings->emplace_back(error->getDebugString().getString());
+}
+
+// Installs the collecting handlers for one read and restores the previous ones afterwards.
+class HandlerScope {
+public:
+  explicit HandlerScope(Messages* messages)
+      : readCb_(SoReadError::getHandlerCallback()), readData_(SoReadError::getHandlerData()),
+        debugCb_(SoDebugError::getHandlerCallback()), debugData_(SoDebugError::getHandlerData()) {
+    SoReadError::setHandlerCallback(collectReadError, messages);
+    SoDebugError::setHandlerCallback(collectDebugMessage, messages);
+  }
+  ~HandlerScope() {
+    SoReadError::setHandlerCallback(readCb_, readData_);
+    SoDebugError::setHandlerCallback(debugCb_, debugData_);
+  }
+  HandlerScope(const HandlerScope&) = delete;
+  HandlerScope& operator=(const HandlerScope&) = delete;
+
+private:
+  SoErrorCB* readCb_;
+  void* readData_;
+  SoErrorCB* debugCb_;
+  void* debugData_;
+};
+
+std::string joinErrors(const std::string& name, const std::vector<std::string>& errors) {
+  std::string text = name + ": cannot read the .iv file";
+  for (const auto& e : errors) text += "\n  " + e;
+  return text;
+}
+
+SoSeparator* readFrom(SoInput& in, const std::string& name, std::string* error,
+                      std::vector<std::string>* warnings) {
+  Messages messages;
+  messages.warnings = warnings;
+  SoSeparator* root = nullptr;
+  {
+    HandlerScope scope(&messages);
+    root = SoDB::readAll(&in);
+  }
+  if (!root || !messages.errors.empty()) {
+    if (root) {
+      root->ref();
+      root->unref();
+    }
+    if (error) *error = joinErrors(name, messages.errors.empty() ? std::vector<std::string>{"no scene"} : messages.errors);
+    return nullptr;
+  }
+  return root;
+}
+
+SoNode* findIn(SoNode* node, const SoType& type, std::set<SoNode*>& visited) {
+  if (!node || !visited.insert(node).second) return nullptr;
+  if (node->isOfType(type)) return node;
+  if (node->isOfType(SoGroup::getClassTypeId())) {
+    auto* group = static_cast<SoGroup*>(node);
+    for (int i = 0; i < group->getNumChildren(); ++i)
+      if (SoNode* hit = findIn(group->getChild(i), type, visited)) return hit;
+  }
+  SoFieldList fields;
+  node->getFields(fields);
+  for (int i = 0; i < fields.getLength(); ++i) {
+    SoField* f = fields[i];
+    if (f->isOfType(SoSFNode::getClassTypeId())) {
+      if (SoNode* hit = findIn(static_cast<SoSFNode*>(f)->getValue(), type, visited)) return hit;
+    } else if (f->isOfType(SoMFNode::getClassTypeId())) {
+      auto* mf = static_cast<SoMFNode*>(f);
+      for (int k = 0; k < mf->getNum(); ++k)
+        if (SoNode* hit = findIn((*mf)[k], type, visited)) return hit;
+    }
+  }
+  return nullptr;
+}
+
+} // namespace
+
+SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector<std::string>* warnings) {
+  std::FILE* probe = std::fopen(path.c_str(), "rb");
+  if (!probe) {
+    if (error) *error = path + ": cannot open: " + std::strerror(errno);
+    return nullptr;
+  }
+  std::fclose(probe);
+  SoInput in;
+  if (!in.openFile(path.c_str(), TRUE)) {
+    if (error) *error = path + ": cannot open as an .iv file";
+    return nullptr;
+  }
+  return readFrom(in, path, error, warnings);
+}
+
+SoSeparator* readIvString(const std::string& text, const std::string& name, std::string* error,
+                          std::vector<std::string>* warnings) {
+  SoInput in;
+  in.setBuffer(text.data(), text.size());
+  return readFrom(in, name, error, warnings);
+}
+
+SoNode* findFirstNode(SoNode* root, const SoType& type) {
+  std::set<SoNode*> visited;
+  return findIn(root, type, visited);
+}
+
+std::string writeIvString(SoNode* root) {
+  if (!root) return "#Inventor V2.1 ascii\n\n";
+  SoOutput out;
+  size_t initial = 4096;
+  out.setBuffer(std::malloc(initial), initial, std::realloc);
+  SoWriteAction writer(&out);
+  writer.apply(root);
+  void* buffer = nullptr;
+  size_t size = 0;
+  out.getBuffer(buffer, size);
+  std::string text(static_cast<const char*>(buffer), size);
+  std::free(buffer);
+  return text;
+}
+
+bool writeIvFile(const std::string& path, SoNode* root, std::string* error) {
+  try {
+    shapetf::writeFileAtomically(path, writeIvString(root));
+  } catch (const shapetf::Error& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+} // namespace ShapeTF

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(ShapeTFConsumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(ShapeTF CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE ShapeTF::ShapeTF)

@@ -1,0 +1,71 @@
+#include "support/TestSupport.h"
+
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/errors/SoReadError.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace shapetf::test {
+
+std::string sourcePath(const std::string& relative) { return std::string(SHAPETF_SOURCE_DIR) + "/" + relative; }
+
+std::string dataPath(const std::string& relative) {
+  const char* env = std::getenv("SHAPETF_DATA_DIR");
+  const std::string root = env && *env ? env : SHAPETF_DATA_DIR;
+  return root + "/" + relative;
+}
+
+void requireDataOrSkip(const std::string& path) {
+  if (std::filesystem::exists(path)) return;
+  std::printf("SKIPPED: real data \"%s\" is not there (set SHAPETF_DATA_DIR or the CMake option "
+              "SHAPETF_DATA_DIR to the shared data folder)\n", path.c_str());
+  std::fflush(stdout);
+  std::_Exit(kSkipExitCode);
+}
+
+std::string makeTempDir(const std::string& name) {
+  const auto dir = std::filesystem::path(SHAPETF_BINARY_DIR) / "test-tmp" /
+                   (name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CoinMessages::CoinMessages()
+    : oldDebug_(SoDebugError::getHandlerCallback()), oldDebugData_(SoDebugError::getHandlerData()),
+      oldRead_(SoReadError::getHandlerCallback()), oldReadData_(SoReadError::getHandlerData()) {
+  SoDebugError::setHandlerCallback(collect, this);
+  SoReadError::setHandlerCallback(collect, this);
+}
+
+CoinMessages::~CoinMessages() {
+  SoDebugError::setHandlerCallback(oldDebug_, oldDebugData_);
+  SoReadError::setHandlerCallback(oldRead_, oldReadData_);
+}
+
+void CoinMessages::collect(const SoError* error, void* data) {
+  static_cast<CoinMessages*>(data)->messages_.emplace_back(error->getDebugString().getString());
+}
+
+bool CoinMessages::contains(const std::string& text) const { return count(text) > 0; }
+
+int CoinMessages::count(const std::string& text) const {
+  int n = 0;
+  for (const auto& m : messages_)
+    if (m.find(text) != std::string::npos) ++n;
+  return n;
+}
+
+} // namespace shapetf::test

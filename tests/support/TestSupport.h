@@ -1,0 +1,53 @@
+#pragma once
+// Shared helpers of the test layers: paths, real-data skipping, capturing Coin's messages.
+
+#include <Inventor/errors/SoError.h>
+
+#include <string>
+#include <vector>
+
+namespace shapetf::test {
+
+/// Exit code that ctest reports as "skipped" (SKIP_RETURN_CODE of every test layer).
+constexpr int kSkipExitCode = 77;
+
+/// A path inside the source tree.
+std::string sourcePath(const std::string& relative);
+
+/// The real-data folder (CMake option SHAPETF_DATA_DIR, overridden by the SHAPETF_DATA_DIR
+/// environment variable), joined with `relative`.
+std::string dataPath(const std::string& relative);
+
+/// Ends this test process with kSkipExitCode and a message naming the missing path when `path`
+/// does not exist. Call it first in every test that reads ../shared/data.
+void requireDataOrSkip(const std::string& path);
+
+/// A fresh empty folder under the build tree, unique to this process and `name`.
+std::string makeTempDir(const std::string& name);
+
+std::string readTextFile(const std::string& path);
+
+/// Collects SoDebugError and SoReadError messages while alive (restores the old handlers after).
+class CoinMessages {
+public:
+  CoinMessages();
+  ~CoinMessages();
+  CoinMessages(const CoinMessages&) = delete;
+  CoinMessages& operator=(const CoinMessages&) = delete;
+
+  const std::vector<std::string>& all() const { return messages_; }
+  /// True when some message contains `text`.
+  bool contains(const std::string& text) const;
+  int count(const std::string& text) const;
+  void clear() { messages_.clear(); }
+
+private:
+  static void collect(const SoError* error, void* data);
+  std::vector<std::string> messages_;
+  SoErrorCB* oldDebug_;
+  void* oldDebugData_;
+  SoErrorCB* oldRead_;
+  void* oldReadData_;
+};
+
+} // namespace shapetf::test

@@ -1,0 +1,49 @@
+// shapetf: the command-line face of the library. `shapetf --help` lists the subcommands.
+#include "Command.h"
+
+#include <ShapeTF/ShapeTF.h>
+
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+using shapetf::cli::Command;
+
+const Command kCommands[] = {
+    {"lut", "print the lookup table of a TF file", shapetf::cli::runLut},
+    {"check", "list the broken restrictions of a TF file", shapetf::cli::runCheck},
+};
+
+void printUsage(std::FILE* out) {
+  std::fprintf(out, "usage: shapetf COMMAND [ARGS...]\n\ncommands:\n");
+  for (const auto& c : kCommands) std::fprintf(out, "  %-8s %s\n", c.name, c.summary);
+  std::fprintf(out, "\n`shapetf COMMAND --help` describes one command.\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printUsage(stderr);
+    return shapetf::cli::kExitBadInput;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    printUsage(stdout);
+    return shapetf::cli::kExitOk;
+  }
+  for (const auto& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) != 0) continue;
+    ShapeTF::init();
+    std::vector<std::string> args(argv + 2, argv + argc);
+    try {
+      return c.run(args);
+    } catch (const shapetf::cli::UsageError& e) {
+      std::fprintf(stderr, "shapetf %s: %s\n", c.name, e.message.c_str());
+      return shapetf::cli::kExitBadInput;
+    }
+  }
+  std::fprintf(stderr, "shapetf: unknown command \"%s\"\n\n", argv[1]);
+  printUsage(stderr);
+  return shapetf::cli::kExitBadInput;
+}
