@@ -1,5 +1,6 @@
 #include <ShapeTF/ShapeTF.h>
 
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
@@ -17,6 +18,7 @@ void init() {
   SoInteraction::init();
   // Each initClass() returns at once when its type is already registered, which makes init()
   // idempotent without a flag of its own.
+  SoLoadedVolumeElement::initClass();
   SoTrapezoid::initClass();
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();

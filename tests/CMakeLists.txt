@@ -8,7 +8,8 @@ target_include_directories(shapetf_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(shapetf_test_main PUBLIC
   SHAPETF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SHAPETF_DATA_DIR="${SHAPETF_DATA_DIR}"
-  SHAPETF_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  SHAPETF_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  SHAPETF_CLI="$<TARGET_FILE:shapetf>")
 
 # A test layer is a folder of tests/ built into one executable, each test case its own ctest test.
 # Tests that need ../shared/data exit with 77 when it is missing, which ctest reports as skipped.
@@ -21,6 +22,9 @@ function(shapetf_test_layer layer)
   add_executable(${target} ${sources} $<TARGET_OBJECTS:shapetf_test_main>)
   target_link_libraries(${target} PRIVATE shapetf_test_main ${ARGN})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(TARGET shapetf)
+    add_dependencies(${target} shapetf)
+  endif()
   catch_discover_tests(${target} TEST_PREFIX "${layer}: "
     PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "SHAPETF_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endfunction()
