@@ -19,13 +19,13 @@ void SoLoadedVolumeElement::initClass() {
 SoLoadedVolumeElement::~SoLoadedVolumeElement() = default;
 
 void SoLoadedVolumeElement::init(SoState* state) {
-  inherited::init(state);
+  SoReplacedElement::init(state);
   volume_.reset();
   revision_ = 0;
 }
 
 void SoLoadedVolumeElement::push(SoState* state) {
-  inherited::push(state);
+  SoReplacedElement::push(state);
   const auto* below = static_cast<const SoLoadedVolumeElement*>(getNextInStack());
   volume_ = below->volume_;
   revision_ = below->revision_;
