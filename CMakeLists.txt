@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.25)
 project(ShapeTF VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Coin3D nodes for statistical transfer-function design in medical volume rendering")
 
@@ -47,6 +47,8 @@ file(GLOB internal_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/internal/*.cpp
 list(APPEND SHAPETF_SOURCES ${internal_sources} "${CMAKE_SOURCE_DIR}/ShapeTF.cpp")
 
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
+# The LUT sampler runs on every TF edit; its inner loops are written to vectorize.
+set_source_files_properties(core/LutSampler.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
 generate_export_header(ShapeTF BASE_NAME SHAPETF
   EXPORT_FILE_NAME "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h")

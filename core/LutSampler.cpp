@@ -10,29 +10,113 @@
 namespace shapetf {
 namespace {
 
-// Walks the anchors of a trapezoid's colours with ascending p, so that each entry costs O(1).
-class AnchorWalker {
-public:
-  explicit AnchorWalker(const Trapezoid& t) : anchors_(t.colorAnchors()), colors_(t.colors) {}
+// Smallest i with i / n >= a (resp. > a), exact with respect to the float comparisons of
+// trapezoidAlpha(): the estimate from a * n is corrected by a step or two.
+int firstAtLeast(float a, float n, int entries) {
+  int i = std::clamp(static_cast<int>(std::ceil(a * n)), 0, entries);
+  while (i > 0 && static_cast<float>(i - 1) / n >= a) --i;
+  while (i < entries && static_cast<float>(i) / n < a) ++i;
+  return i;
+}
 
-  Rgb colorAt(float p) {
-    if (p <= anchors_[0]) return colors_[0];
-    while (segment_ < Trapezoid::kColorCount && p > anchors_[segment_]) ++segment_;
-    if (segment_ >= Trapezoid::kColorCount) return colors_.back();
-    const float width = anchors_[segment_] - anchors_[segment_ - 1];
-    if (width <= 0.0f) return colors_[segment_];
-    return lerp(colors_[segment_ - 1], colors_[segment_], (p - anchors_[segment_ - 1]) / width);
-  }
+int firstAbove(float a, float n, int entries) {
+  int i = std::clamp(static_cast<int>(std::floor(a * n)), 0, entries);
+  while (i > 0 && static_cast<float>(i - 1) / n > a) --i;
+  while (i < entries && static_cast<float>(i) / n <= a) ++i;
+  return i;
+}
 
-private:
-  std::array<float, Trapezoid::kColorCount> anchors_;
-  std::array<Rgb, Trapezoid::kColorCount> colors_;
-  int segment_ = 1;
+// Per-entry sums in separate arrays, so that the inner loops vectorize.
+struct Sums {
+  std::vector<float> r, g, b, weight;
+  explicit Sums(int n) : r(n, 0.0f), g(n, 0.0f), b(n, 0.0f), weight(n, 0.0f) {}
 };
 
+// An affine function of p: value = at0 + slope * (p - p0).
+struct Affine {
+  float p0 = 0.0f, at0 = 0.0f, slope = 0.0f;
+  float operator()(float p) const { return at0 + slope * (p - p0); }
+};
+
+Affine through(float pa, float va, float pb, float vb) {
+  const float width = pb - pa;
+  return {pa, va, width > 0.0f ? (vb - va) / width : 0.0f};
+}
+
+// Adds entries [begin, end) of one piece, where opacity and own colour are both affine; `global`
+// (the colourbar per entry) replaces the own colour when given.
+void addPiece(int begin, int end, float invN, const Affine& alpha, const Affine* rgb, const Rgb* global, Sums& sums,
+              std::vector<float>& maxAlpha) {
+  float* __restrict sr = sums.r.data();
+  float* __restrict sg = sums.g.data();
+  float* __restrict sb = sums.b.data();
+  float* __restrict sw = sums.weight.data();
+  float* __restrict ma = maxAlpha.data();
+  if (global) {
+    for (int i = begin; i < end; ++i) {
+      const float a = std::max(alpha(static_cast<float>(i) * invN), 0.0f);
+      sr[i] += a * global[i].r;
+      sg[i] += a * global[i].g;
+      sb[i] += a * global[i].b;
+      sw[i] += a;
+      ma[i] = std::max(ma[i], a);
+    }
+    return;
+  }
+  for (int i = begin; i < end; ++i) {
+    const float p = static_cast<float>(i) * invN;
+    const float a = std::max(alpha(p), 0.0f);
+    sr[i] += a * rgb[0](p);
+    sg[i] += a * rgb[1](p);
+    sb[i] += a * rgb[2](p);
+    sw[i] += a;
+    ma[i] = std::max(ma[i], a);
+  }
+}
+
+void addTrapezoid(const Trapezoid& t, int entries, const Rgb* global, Sums& sums, std::vector<float>& maxAlpha) {
+  const float n = static_cast<float>(entries);
+  const auto x = t.colorAnchors();
+  const auto& c = t.colors;
+  // Piece boundaries in entry indices: rising [LL, UL) split at the slope's middle, plateau
+  // [UL, UR], falling (UR, LR] split at its middle (the comparisons of trapezoidAlpha()).
+  const int bounds[6] = {firstAtLeast(t.lowerLeft, n, entries), firstAtLeast(x[1], n, entries),
+                         firstAtLeast(t.upperLeft, n, entries), firstAbove(t.upperRight, n, entries),
+                         firstAbove(x[4], n, entries),          firstAbove(t.lowerRight, n, entries)};
+  const Affine alphas[5] = {through(t.lowerLeft, 0.0f, t.upperLeft, t.height),
+                            through(t.lowerLeft, 0.0f, t.upperLeft, t.height),
+                            {t.upperLeft, t.height, 0.0f},
+                            through(t.upperRight, t.height, t.lowerRight, 0.0f),
+                            through(t.upperRight, t.height, t.lowerRight, 0.0f)};
+  for (int k = 0; k < 5; ++k) {
+    const int begin = std::max(bounds[k], k > 0 ? bounds[k - 1] : 0);
+    const int end = std::max(begin, bounds[k + 1]);
+    if (begin >= end) continue;
+    const Affine rgb[3] = {through(x[k], c[k].r, x[k + 1], c[k + 1].r), through(x[k], c[k].g, x[k + 1], c[k + 1].g),
+                           through(x[k], c[k].b, x[k + 1], c[k + 1].b)};
+    addPiece(begin, end, 1.0f / n, alphas[k], rgb, t.useGlobalColors ? global : nullptr, sums, maxAlpha);
+  }
+}
+
+// The colourbar at every entry, one affine segment at a time.
 void fillColorBarTable(const ColorBar& bar, int entries, std::vector<Rgb>& table) {
-  table.resize(entries);
-  for (int i = 0; i < entries; ++i) table[i] = colorAt(bar, static_cast<float>(i) / entries);
+  table.assign(entries, Rgb{});
+  const size_t count = std::min(bar.positions.size(), bar.colors.size());
+  if (count == 0) return;
+  const float n = static_cast<float>(entries);
+  int i = 0;
+  for (; i < entries && static_cast<float>(i) / n < bar.positions[0]; ++i) table[i] = bar.colors[0];
+  for (size_t k = 1; k < count; ++k) {
+    const Affine r = through(bar.positions[k - 1], bar.colors[k - 1].r, bar.positions[k], bar.colors[k].r);
+    const Affine g = through(bar.positions[k - 1], bar.colors[k - 1].g, bar.positions[k], bar.colors[k].g);
+    const Affine b = through(bar.positions[k - 1], bar.colors[k - 1].b, bar.positions[k], bar.colors[k].b);
+    for (; i < entries; ++i) {
+      const float p = static_cast<float>(i) / n;
+      if (p >= bar.positions[k]) break;
+      table[i] = {r(p), g(p), b(p)};
+    }
+  }
+  for (; i < entries; ++i) table[i] = bar.colors[count - 1];
 }
 
 } // namespace
@@ -41,44 +125,22 @@ void sampleLut(const TransferFunction& tf, int entries, Lut& out) {
   if (entries < 1 || entries > kMaxLutEntries) {
     throw Error("LUT size " + std::to_string(entries) + " is outside [1, " + std::to_string(kMaxLutEntries) + "]");
   }
-  const float n = static_cast<float>(entries);
   out.alpha.assign(entries, 0.0f);
-  out.colors.assign(entries, Rgb{});
-  std::vector<float> weight(entries, 0.0f);
-
+  out.colors.resize(entries);
+  Sums sums(entries);
   std::vector<Rgb> globalTable;
-  const bool haveGlobal = !tf.globalColors.empty();
-  if (haveGlobal) fillColorBarTable(tf.globalColors, entries, globalTable);
+  fillColorBarTable(tf.globalColors, entries, globalTable);
 
   for (const Trapezoid& raw : tf.trapezoids) {
     if (!raw.active) continue;
     const Trapezoid t = isValid(raw) ? raw : repairTrapezoid(raw);
-    if (t.height <= 0.0f) continue;
-    // One entry of margin each side: trapezoidAlpha() decides at the borders.
-    const int first = std::max(0, static_cast<int>(std::floor(t.lowerLeft * n)) - 1);
-    const int last = std::min(entries - 1, static_cast<int>(std::ceil(t.lowerRight * n)) + 1);
-    AnchorWalker walker(t);
-    for (int i = first; i <= last; ++i) {
-      const float p = static_cast<float>(i) / n;
-      const float a = trapezoidAlpha(t, p);
-      if (a <= 0.0f) continue;
-      const Rgb c = t.useGlobalColors ? (haveGlobal ? globalTable[i] : Rgb{}) : walker.colorAt(p);
-      Rgb& sum = out.colors[i];
-      sum.r += a * c.r;
-      sum.g += a * c.g;
-      sum.b += a * c.b;
-      weight[i] += a;
-      out.alpha[i] = std::max(out.alpha[i], a);
-    }
+    if (t.height > 0.0f) addTrapezoid(t, entries, globalTable.data(), sums, out.alpha);
   }
 
   for (int i = 0; i < entries; ++i) {
-    if (weight[i] > 0.0f) {
-      const float inv = 1.0f / weight[i];
-      out.colors[i] = {out.colors[i].r * inv, out.colors[i].g * inv, out.colors[i].b * inv};
-    } else {
-      out.colors[i] = haveGlobal ? globalTable[i] : Rgb{};
-    }
+    const float w = sums.weight[i];
+    const float inv = w > 0.0f ? 1.0f / w : 0.0f;
+    out.colors[i] = w > 0.0f ? Rgb{sums.r[i] * inv, sums.g[i] * inv, sums.b[i] * inv} : globalTable[i];
   }
 }
 

@@ -10,17 +10,20 @@ float trapezoidAlpha(const Trapezoid& t, float p) {
 }
 
 Rgb trapezoidColor(const Trapezoid& t, float p) {
-  const auto anchors = t.colorAnchors();
-  if (p <= anchors.front()) return t.colors.front();
-  for (int i = 1; i < Trapezoid::kColorCount; ++i) {
-    if (p <= anchors[i]) {
-      const float width = anchors[i] - anchors[i - 1];
-      // A zero-width segment is a colour step: p equal to both anchors takes the right one.
-      if (width <= 0.0f) return t.colors[i];
-      return lerp(t.colors[i - 1], t.colors[i], (p - anchors[i - 1]) / width);
-    }
-  }
-  return t.colors.back();
+  const auto a = t.colorAnchors();
+  const auto& c = t.colors;
+  auto between = [&](int k, float q) {
+    const float width = a[k + 1] - a[k];
+    return width > 0.0f ? lerp(c[k], c[k + 1], (q - a[k]) / width) : c[k];
+  };
+  // The pieces follow trapezoidAlpha(): a point on a zero-width slope belongs to the plateau.
+  if (p < t.lowerLeft) return c[0];
+  if (p > t.lowerRight) return c[5];
+  if (p < a[1]) return between(0, p);
+  if (p < t.upperLeft) return between(1, p);
+  if (p <= t.upperRight) return between(2, p);
+  if (p <= a[4]) return between(3, p);
+  return between(4, p);
 }
 
 } // namespace shapetf

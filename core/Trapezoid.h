@@ -14,7 +14,8 @@
 ///
 /// Colours sit at six anchors: lowerLeft, the middle of the left slope, upperLeft, upperRight, the
 /// middle of the right slope and lowerRight; between anchors the colour is linear, left of the first
-/// anchor it is the first colour, right of the last the last colour.
+/// anchor it is the first colour, right of the last the last colour. At a zero-width slope (a step)
+/// the point belongs to the plateau and takes the plateau's colour, as it takes its opacity.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Rgb.h>

@@ -16,6 +16,7 @@
 #include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -64,9 +65,27 @@ private:
   void* debugData_;
 };
 
+// Coin says "Coin read error: WHAT\n\tOccurred at line N in FILE"; users read "FILE line N: WHAT".
+std::string formatReadError(const std::string& name, const std::string& coinText) {
+  std::string what = coinText;
+  const std::string prefix = "Coin read error: ";
+  if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
+  std::string line;
+  const size_t at = what.find("Occurred at line");
+  if (at != std::string::npos) {
+    std::istringstream rest(what.substr(at + 16));
+    int number = 0;
+    if (rest >> number) line = " line " + std::to_string(number);
+    what.erase(at);
+  }
+  while (!what.empty() && std::isspace(static_cast<unsigned char>(what.back()))) what.pop_back();
+  return name + line + ": " + what;
+}
+
 std::string joinErrors(const std::string& name, const std::vector<std::string>& errors) {
-  std::string text = name + ": cannot read the .iv file";
-  for (const auto& e : errors) text += "\n  " + e;
+  if (errors.empty()) return name + ": holds no readable scene";
+  std::string text;
+  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + formatReadError(name, e);
   return text;
 }
 
@@ -84,7 +103,7 @@ SoSeparator* readFrom(SoInput& in, const std::string& name, std::string* error,
       root->ref();
       root->unref();
     }
-    if (error) *error = joinErrors(name, messages.errors.empty() ? std::vector<std::string>{"no scene"} : messages.errors);
+    if (error) *error = joinErrors(name, messages.errors);
     return nullptr;
   }
   return root;

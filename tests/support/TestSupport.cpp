@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace shapetf::test {
@@ -41,6 +42,29 @@ std::string readTextFile(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+namespace {
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+} // namespace
+
+CommandResult runShapetf(const std::vector<std::string>& args) {
+  static int counter = 0;
+  const std::string dir = makeTempDir("cli-" + std::to_string(counter++));
+  std::string command = shellQuote(SHAPETF_CLI);
+  for (const auto& a : args) command += " " + shellQuote(a);
+  command += " < /dev/null > " + shellQuote(dir + "/out") + " 2> " + shellQuote(dir + "/err");
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readTextFile(dir + "/out");
+  r.err = readTextFile(dir + "/err");
+  std::filesystem::remove_all(dir);
+  return r;
 }
 
 CoinMessages::CoinMessages()

@@ -27,6 +27,17 @@ std::string makeTempDir(const std::string& name);
 
 std::string readTextFile(const std::string& path);
 
+/// Result of running a program: exit code, standard output, standard error.
+struct CommandResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs the built `shapetf` command with `args` (each quoted for the shell) and returns what it
+/// printed. Standard input is /dev/null.
+CommandResult runShapetf(const std::vector<std::string>& args);
+
 /// Collects SoDebugError and SoReadError messages while alive (restores the old handlers after).
 class CoinMessages {
 public:
