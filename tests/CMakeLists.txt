@@ -9,7 +9,8 @@ target_compile_definitions(shapetf_test_main PUBLIC
   SHAPETF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SHAPETF_DATA_DIR="${SHAPETF_DATA_DIR}"
   SHAPETF_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  SHAPETF_CLI="$<TARGET_FILE:shapetf>")
+  SHAPETF_CLI="$<TARGET_FILE:shapetf>"
+  SHAPETF_LIBRARY="$<TARGET_FILE:ShapeTF>")
 
 # A test layer is a folder of tests/ built into one executable, each test case its own ctest test.
 # Tests that need ../shared/data exit with 77 when it is missing, which ctest reports as skipped.
@@ -20,7 +21,7 @@ function(shapetf_test_layer layer)
   endif()
   set(target shapetf_${layer}_tests)
   add_executable(${target} ${sources} $<TARGET_OBJECTS:shapetf_test_main>)
-  target_link_libraries(${target} PRIVATE shapetf_test_main ${ARGN})
+  target_link_libraries(${target} PRIVATE shapetf_test_main ${CMAKE_DL_LIBS} ${ARGN})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   if(TARGET shapetf)
     add_dependencies(${target} shapetf)
