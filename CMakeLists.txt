@@ -14,6 +14,17 @@ set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 option(SHAPETF_BUILD_TESTS "Build the test suite" ON)
 option(SHAPETF_BUILD_VIEWERS "Build the shapetf command and the shapetf-view application" ON)
 option(SHAPETF_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SHAPETF_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+set(SHAPETF_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(SHAPETF_SANITIZE)
+  add_compile_options(-fsanitize=${SHAPETF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SHAPETF_SANITIZE})
+endif()
+if(SHAPETF_BUILD_FUZZERS)
+  # The library and the harnesses share coverage instrumentation; libFuzzer's main is linked
+  # into the harness executables only.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 set(SHAPETF_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with the real CT volumes used by the data tests and benchmarks (tests skip when absent)")
 

@@ -35,3 +35,4 @@ shapetf_test_layer(coin)
 shapetf_test_layer(cli)
 
 add_subdirectory(consumer)
+add_subdirectory(fuzz)
