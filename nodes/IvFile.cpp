@@ -3,6 +3,8 @@
 #include <ShapeTF/core/AtomicFile.h>
 #include <ShapeTF/core/Error.h>
 
+#include <ShapeTF/internal/IvPreflight.h>
+
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
 #include <Inventor/SoOutput.h>
@@ -135,12 +137,23 @@ SoNode* findIn(SoNode* node, const SoType& type, std::set<SoNode*>& visited) {
 } // namespace
 
 SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector<std::string>* warnings) {
-  std::FILE* probe = std::fopen(path.c_str(), "rb");
-  if (!probe) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
     if (error) *error = path + ": cannot open: " + std::strerror(errno);
     return nullptr;
   }
-  std::fclose(probe);
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  if (file.bad()) {
+    if (error) *error = path + ": cannot read: " + std::strerror(errno);
+    return nullptr;
+  }
+  const std::string unsafe = internal::findUnsafeIvConstruct(contents.str());
+  if (!unsafe.empty()) {
+    if (error) *error = path + " " + unsafe;
+    return nullptr;
+  }
+  // Coin reads the file itself, so that File nodes and textures resolve relative to its folder.
   SoInput in;
   if (!in.openFile(path.c_str(), TRUE)) {
     if (error) *error = path + ": cannot open as an .iv file";
@@ -151,6 +164,11 @@ SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector
 
 SoSeparator* readIvString(const std::string& text, const std::string& name, std::string* error,
                           std::vector<std::string>* warnings) {
+  const std::string unsafe = internal::findUnsafeIvConstruct(text);
+  if (!unsafe.empty()) {
+    if (error) *error = name + " " + unsafe;
+    return nullptr;
+  }
   SoInput in;
   in.setBuffer(text.data(), text.size());
   return readFrom(in, name, error, warnings);
