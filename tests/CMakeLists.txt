@@ -30,7 +30,11 @@ function(shapetf_test_layer layer)
 endfunction()
 
 shapetf_test_layer(core)
+# The reader tests write gzip files and synthesize DICOM series with GDCM's writer.
+target_link_libraries(shapetf_core_tests PRIVATE gdcmMSFF ZLIB::ZLIB)
+target_include_directories(shapetf_core_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
+shapetf_test_layer(data)
 
 add_subdirectory(consumer)
