@@ -8,6 +8,7 @@
 #include <gdcmReader.h>
 #include <gdcmStringFilter.h>
 #include <gdcmTag.h>
+#include <gdcmUIDs.h>
 
 #include <algorithm>
 #include <array>
@@ -72,7 +73,12 @@ bool readInfo(const std::string& file, SliceInfo& info) {
   const auto thick = numbers(get(0x0018, 0x0050));
   info.thickness = thick.empty() ? 0.0 : thick[0];
   const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
-  info.syntax = ts.IsValid() ? ts.GetString() : "unknown";
+  const gdcm::DataElement& tsElement = reader.GetFile().GetHeader().GetDataElement(gdcm::Tag(0x0002, 0x0010));
+  const gdcm::ByteValue* tsValue = tsElement.GetByteValue();
+  const std::string uid = tsValue ? trim(std::string(tsValue->GetPointer(), tsValue->GetLength()).c_str())
+                                  : std::string(ts.IsValid() ? ts.GetString() : "unknown");
+  gdcm::UIDs names;
+  info.syntax = names.SetFromUID(uid.c_str()) && names.GetName() ? uid + " " + names.GetName() : uid;
   return true;
 }
 
