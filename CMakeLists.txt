@@ -46,6 +46,20 @@ endforeach()
 file(GLOB internal_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/internal/*.cpp")
 list(APPEND SHAPETF_SOURCES ${internal_sources} "${CMAKE_SOURCE_DIR}/ShapeTF.cpp")
 
+# Dragger geometry: each draggers/geometry/<Class>.iv becomes <Class>.ivh, a C++ raw string that the
+# dragger's source includes as its compiled-in default (replaceable at run time, docs/editor.md).
+set(SHAPETF_GEOMETRY_DIR "${CMAKE_BINARY_DIR}/generated/draggerGeometry")
+file(GLOB dragger_geometry CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/draggers/geometry/*.iv")
+foreach(iv IN LISTS dragger_geometry)
+  get_filename_component(iv_name "${iv}" NAME_WE)
+  set(ivh "${SHAPETF_GEOMETRY_DIR}/${iv_name}.ivh")
+  add_custom_command(OUTPUT "${ivh}"
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${iv} -DOUTPUT=${ivh} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedIv.cmake"
+    DEPENDS "${iv}" "${CMAKE_SOURCE_DIR}/cmake/EmbedIv.cmake"
+    COMMENT "Embedding dragger geometry ${iv_name}.iv" VERBATIM)
+  list(APPEND SHAPETF_SOURCES "${ivh}")
+endforeach()
+
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
 generate_export_header(ShapeTF BASE_NAME SHAPETF
@@ -55,6 +69,7 @@ target_include_directories(ShapeTF PUBLIC
   "$<BUILD_INTERFACE:${SHAPETF_BUILD_INCLUDE}>"
   "$<BUILD_INTERFACE:${SHAPETF_GENERATED_INCLUDE}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_include_directories(ShapeTF PRIVATE "${SHAPETF_GEOMETRY_DIR}")
 target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
 target_compile_options(ShapeTF PRIVATE -Wall -Wextra)
 target_compile_definitions(ShapeTF PRIVATE
@@ -83,6 +98,7 @@ endforeach()
 install(FILES ShapeTF.h "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h"
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ShapeTF")
 install(DIRECTORY iv/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/iv")
+install(DIRECTORY draggers/geometry/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/draggers")
 install(EXPORT ShapeTFTargets NAMESPACE ShapeTF:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF")
 configure_package_config_file(cmake/ShapeTFConfig.cmake.in
   "${CMAKE_BINARY_DIR}/ShapeTFConfig.cmake"

@@ -1,9 +1,15 @@
 #include <ShapeTF/ShapeTF.h>
 
+#include <ShapeTF/draggers/SoTFDragger.h>
+#include <ShapeTF/draggers/SoTFLineDragger.h>
+#include <ShapeTF/draggers/SoTFPointDragger.h>
+#include <ShapeTF/draggers/SoTFScrollBarDragger.h>
+#include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 
 #include <Inventor/SoDB.h>
@@ -23,6 +29,12 @@ void init() {
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
+  SoTFDragger::initClass();
+  SoTFPointDragger::initClass();
+  SoTFLineDragger::initClass();
+  SoTFTriangleDragger::initClass();
+  SoTFScrollBarDragger::initClass();
+  SoTransferEditor::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

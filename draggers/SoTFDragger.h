@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// SoTFDragger: the abstract base of ShapeTF's editor draggers (points, lines, colour triangles,
+/// scroll bar). It owns the motion: a press on the dragger's geometry starts a drag, each mouse
+/// move is projected through an SbProjector onto the dragger's plane (z = constant in its parent's
+/// space) and `translation` becomes the start translation plus the projected offset, restricted
+/// to the directions `motion` allows.
+///
+/// Clients that restrict the motion (the SoTransferEditor) read getDragDelta() in a motion
+/// callback, decide, and write `translation` back: the dragger never accumulates its own position,
+/// every motion event is computed from the drag's start, so an overwritten translation does not
+/// disturb the drag (this is how "the last valid position is restored").
+///
+/// Fields:
+///   - translation (SoSFVec3f): position of the dragger in its parent's space. Default 0 0 0.
+///   - motion (SoSFEnum Motion): HORIZONTAL (x only, an SbLineProjector), VERTICAL (y only, an
+///     SbLineProjector) or PLANE (x and y, an SbPlaneProjector). Default PLANE.
+///   - isActive (from SoDragger): TRUE while dragged.
+///
+/// Geometry: each concrete class reads its parts once per class (the first instance) from
+/// "<ClassName>.iv", searched in the SoInput directory list (SoInput::addDirectoryFirst()), and
+/// falls back to the copy compiled into the library from draggers/geometry/<ClassName>.iv.
+///
+/// File format / defaults (for a concrete subclass):
+/// \code
+/// SoTFPointDragger {
+///   translation 0 0 0
+///   motion PLANE
+/// }
+/// \endcode
+#include <ShapeTF/ShapeTFExport.h>
+
+#include <Inventor/SbLinear.h>
+#include <Inventor/draggers/SoDragger.h>
+#include <Inventor/fields/SoSFEnum.h>
+#include <Inventor/fields/SoSFVec3f.h>
+#include <Inventor/projectors/SbLineProjector.h>
+#include <Inventor/projectors/SbPlaneProjector.h>
+
+class SoFieldSensor;
+class SoSensor;
+
+class SHAPETF_EXPORT SoTFDragger : public SoDragger {
+  typedef SoDragger inherited;
+  SO_KIT_ABSTRACT_HEADER(SoTFDragger);
+
+public:
+  enum Motion { HORIZONTAL, VERTICAL, PLANE };
+
+  static void initClass();
+
+  SoSFVec3f translation;
+  SoSFEnum motion;
+
+  /// Offset of the pointer from the press point, in the parent's units, masked by `motion`;
+  /// zero when not dragging.
+  SbVec3f getDragDelta() const { return dragDelta_; }
+  /// `translation` when the current drag started.
+  SbVec3f getStartTranslation() const { return startTranslation_; }
+
+  SoTFDragger(const SoTFDragger&) = delete;
+  SoTFDragger& operator=(const SoTFDragger&) = delete;
+
+protected:
+  SoTFDragger();
+  ~SoTFDragger() override;
+
+  SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
+
+  /// Called by subclasses' constructors after SO_KIT_INIT_INSTANCE: shows the inactive part.
+  void showActivePart(bool active);
+  /// Name of the switch part holding "handle" and "handleActive".
+  virtual const char* switchPartName() const { return "handleSwitch"; }
+
+private:
+  static void startCB(void* data, SoDragger* dragger);
+  static void motionCB(void* data, SoDragger* dragger);
+  static void finishCB(void* data, SoDragger* dragger);
+  static void translationChangedCB(void* data, SoSensor* sensor);
+  void dragStart();
+  void drag();
+  void dragFinish();
+
+  SoFieldSensor* translationSensor_ = nullptr;
+  SbLineProjector lineProjector_;
+  SbPlaneProjector planeProjector_;
+  SbMatrix startLocalToWorld_;
+  SbVec3f startLocal_;
+  SbVec3f startTranslation_;
+  SbVec3f dragDelta_;
+};

@@ -1,0 +1,251 @@
+#include "EditorScene.h"
+
+#include <ShapeTF/core/EditorLayout.h>
+
+#include <Inventor/nodes/SoBaseColor.h>
+#include <Inventor/nodes/SoCoordinate3.h>
+#include <Inventor/nodes/SoDrawStyle.h>
+#include <Inventor/nodes/SoFaceSet.h>
+#include <Inventor/nodes/SoFont.h>
+#include <Inventor/nodes/SoLineSet.h>
+#include <Inventor/nodes/SoMaterialBinding.h>
+#include <Inventor/nodes/SoPickStyle.h>
+#include <Inventor/nodes/SoQuadMesh.h>
+#include <Inventor/nodes/SoSeparator.h>
+#include <Inventor/nodes/SoText2.h>
+#include <Inventor/nodes/SoTranslation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace shapetf::internal {
+namespace {
+
+constexpr int kBarColumns = 512;
+const SbColor kTextColor(0.88f, 0.9f, 0.93f);
+const SbColor kAxisColor(0.6f, 0.63f, 0.68f);
+const SbColor kFrameColor(0.35f, 0.37f, 0.42f);
+
+void addLines(SoSeparator* root, const std::vector<SbVec3f>& points, const SbColor& color, float width) {
+  if (points.empty()) return;
+  auto* sep = new SoSeparator;
+  auto* c = new SoBaseColor;
+  c->rgb = color;
+  auto* style = new SoDrawStyle;
+  style->lineWidth = width;
+  auto* coords = new SoCoordinate3;
+  coords->point.setValues(0, static_cast<int>(points.size()), points.data());
+  auto* lines = new SoLineSet;
+  const int segments = static_cast<int>(points.size()) / 2;
+  lines->numVertices.setNum(segments);
+  for (int i = 0; i < segments; ++i) lines->numVertices.set1Value(i, 2);
+  sep->addChild(c);
+  sep->addChild(style);
+  sep->addChild(coords);
+  sep->addChild(lines);
+  root->addChild(sep);
+}
+
+void addText(SoSeparator* root, float x, float y, const std::string& text, SoText2::Justification j,
+             const SbColor& color, float size = 13.0f) {
+  auto* sep = new SoSeparator;
+  auto* c = new SoBaseColor;
+  c->rgb = color;
+  auto* font = new SoFont;
+  font->name = "DejaVu Sans";
+  font->size = size;
+  auto* at = new SoTranslation;
+  at->translation.setValue(x, y, 0.0f);
+  auto* t = new SoText2;
+  t->string = text.c_str();
+  t->justification = j;
+  sep->addChild(c);
+  sep->addChild(font);
+  sep->addChild(at);
+  sep->addChild(t);
+  root->addChild(sep);
+}
+
+/// A horizontal strip [x0,x1] x [y0,y1] with per-vertex colours at `columns`+1 x positions.
+void addStrip(SoSeparator* root, const std::vector<float>& xs, const std::vector<SbColor>& colors, float y0,
+              float y1) {
+  if (xs.size() < 2) return;
+  auto* sep = new SoSeparator;
+  auto* binding = new SoMaterialBinding;
+  binding->value = SoMaterialBinding::PER_VERTEX;
+  auto* c = new SoBaseColor;
+  auto* coords = new SoCoordinate3;
+  const int n = static_cast<int>(xs.size());
+  std::vector<SbVec3f> pts;
+  std::vector<SbColor> cols;
+  pts.reserve(2 * n);
+  for (int row = 0; row < 2; ++row) {
+    for (int i = 0; i < n; ++i) {
+      pts.emplace_back(xs[i], row == 0 ? y0 : y1, 0.0f);
+      cols.push_back(colors[i]);
+    }
+  }
+  coords->point.setValues(0, 2 * n, pts.data());
+  c->rgb.setValues(0, 2 * n, cols.data());
+  auto* mesh = new SoQuadMesh;
+  mesh->verticesPerRow = n;
+  mesh->verticesPerColumn = 2;
+  sep->addChild(binding);
+  sep->addChild(c);
+  sep->addChild(coords);
+  sep->addChild(mesh);
+  root->addChild(sep);
+}
+
+void addFrame(SoSeparator* root, float x0, float x1, float y0, float y1) {
+  addLines(root, {{x0, y0, 0}, {x1, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x1, y1, 0}, {x0, y1, 0}, {x0, y1, 0}, {x0, y0, 0}},
+           kFrameColor, 1.0f);
+}
+
+SbColor toSb(const Rgb& c) { return SbColor(c.r, c.g, c.b); }
+
+} // namespace
+
+Rgb lutBarColor(const Lut& lut, float p, bool modulateByAlpha) {
+  const int n = lut.size();
+  if (n == 0) return {};
+  const int i = std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1);
+  Rgb c = lut.colors[i];
+  if (modulateByAlpha) c = {c.r * lut.alpha[i], c.g * lut.alpha[i], c.b * lut.alpha[i]};
+  return c;
+}
+
+void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, const EditorView& view) {
+  root->removeAllChildren();
+  auto* pick = new SoPickStyle;
+  pick->style = SoPickStyle::UNPICKABLE;
+  root->addChild(pick);
+  std::vector<SbVec3f> frame = {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, layout::kCurveHeight, 0}};
+  std::vector<SbVec3f> grid;
+  for (float h : {0.25f, 0.5f, 0.75f, 1.0f}) {
+    grid.emplace_back(0.0f, h * layout::kCurveHeight, 0.0f);
+    grid.emplace_back(1.0f, h * layout::kCurveHeight, 0.0f);
+  }
+  std::vector<SbVec3f> ticks;
+  for (const AxisTick& tick : axisTicks(tf, units, view)) {
+    const float x = view.toView(tick.position);
+    if (x < -1e-4f || x > 1.0f + 1e-4f) continue;
+    ticks.emplace_back(x, 0.0f, 0.0f);
+    ticks.emplace_back(x, -layout::kTickLength, 0.0f);
+    grid.emplace_back(x, 0.0f, 0.0f);
+    grid.emplace_back(x, layout::kCurveHeight, 0.0f);
+    addText(root, x, layout::kTickLabelY, tick.label, SoText2::CENTER, kTextColor);
+  }
+  addLines(root, grid, SbColor(0.2f, 0.22f, 0.26f), 1.0f);
+  addLines(root, frame, kAxisColor, 1.5f);
+  addLines(root, ticks, kAxisColor, 1.5f);
+  for (float h : {0.0f, 0.5f, 1.0f}) {
+    char label[16];
+    std::snprintf(label, sizeof label, h == 0.5f ? "%.1f" : "%.0f", h);
+    addText(root, -0.012f, h * layout::kCurveHeight - 0.008f, label, SoText2::RIGHT, kTextColor);
+  }
+  addText(root, -0.012f, layout::kCurveHeight + 0.02f, "opacity", SoText2::LEFT, kTextColor, 12.0f);
+  addText(root, -0.012f, layout::kTickLabelY, unitsName(units), SoText2::RIGHT, SbColor(0.6f, 0.8f, 1.0f));
+  const float labelY = 0.5f * (layout::kBarABottom + layout::kBarATop) - 0.008f;
+  addText(root, -0.012f, labelY, "sel.", SoText2::RIGHT, kTextColor, 11.0f);
+  addText(root, -0.012f, 0.5f * (layout::kBarBBottom + layout::kBarBTop) - 0.008f, "LUT", SoText2::RIGHT,
+          kTextColor, 11.0f);
+  addText(root, -0.012f, 0.5f * (layout::kBarCBottom + layout::kBarCTop) - 0.008f, "global", SoText2::RIGHT,
+          kTextColor, 11.0f);
+  char zoom[32];
+  std::snprintf(zoom, sizeof zoom, "zoom %.1fx", view.zoom);
+  addText(root, layout::kZoomTrackLeft - 0.01f, layout::kSliderBottom + 0.006f, zoom, SoText2::RIGHT, kTextColor,
+          11.0f);
+  // Slider tracks.
+  const float yMid = 0.5f * (layout::kSliderBottom + layout::kSliderTop);
+  addFrame(root, layout::kScrollTrackLeft, layout::kScrollTrackRight, layout::kSliderBottom, layout::kSliderTop);
+  addLines(root, {{layout::kZoomTrackLeft, yMid, 0}, {layout::kZoomTrackRight, yMid, 0}}, kAxisColor, 3.0f);
+}
+
+void buildHistogram(SoSeparator* root, const HistogramInput& h, const TransferFunction& tf, const EditorView& view) {
+  root->removeAllChildren();
+  if (!h.counts || h.bins <= 0 || !(h.rangeMax > h.rangeMin)) return;
+  float peak = 0.0f;
+  for (int i = 0; i < h.bins; ++i) {
+    const float c = std::isfinite(h.counts[i]) ? std::max(0.0f, h.counts[i]) : 0.0f;
+    peak = std::max(peak, h.logScale ? std::log1p(c) : c);
+  }
+  if (peak <= 0.0f) return;
+  auto* pick = new SoPickStyle;
+  pick->style = SoPickStyle::UNPICKABLE;
+  auto* color = new SoBaseColor;
+  color->rgb.setValue(0.26f, 0.29f, 0.36f);
+  auto* coords = new SoCoordinate3;
+  auto* faces = new SoFaceSet;
+  std::vector<SbVec3f> pts;
+  const float binWidth = (h.rangeMax - h.rangeMin) / h.bins;
+  for (int i = 0; i < h.bins; ++i) {
+    float c = std::isfinite(h.counts[i]) ? std::max(0.0f, h.counts[i]) : 0.0f;
+    if (h.logScale) c = std::log1p(c);
+    if (c <= 0.0f) continue;
+    float x0 = view.toView(tf.toPosition(h.rangeMin + i * binWidth));
+    float x1 = view.toView(tf.toPosition(h.rangeMin + (i + 1) * binWidth));
+    if (x1 < 0.0f || x0 > 1.0f) continue;
+    x0 = std::max(x0, 0.0f);
+    x1 = std::min(x1, 1.0f);
+    const float y = c / peak * layout::kCurveHeight;
+    for (const SbVec3f& p : {SbVec3f(x0, 0, -0.001f), SbVec3f(x1, 0, -0.001f), SbVec3f(x1, y, -0.001f), SbVec3f(x0, y, -0.001f)})
+      pts.push_back(p);
+  }
+  if (pts.empty()) return;
+  coords->point.setValues(0, static_cast<int>(pts.size()), pts.data());
+  const int quads = static_cast<int>(pts.size()) / 4;
+  faces->numVertices.setNum(quads);
+  for (int i = 0; i < quads; ++i) faces->numVertices.set1Value(i, 4);
+  root->addChild(pick);
+  root->addChild(color);
+  root->addChild(coords);
+  root->addChild(faces);
+}
+
+void buildColorBars(SoSeparator* root, const ColorBarInput& in, const EditorView& view) {
+  root->removeAllChildren();
+  auto* pick = new SoPickStyle;
+  pick->style = SoPickStyle::UNPICKABLE;
+  root->addChild(pick);
+  const TransferFunction& tf = *in.tf;
+  std::vector<float> xs(kBarColumns + 1);
+  std::vector<float> ps(kBarColumns + 1);
+  for (int i = 0; i <= kBarColumns; ++i) {
+    xs[i] = static_cast<float>(i) / kBarColumns;
+    ps[i] = view.toPosition(xs[i]);
+  }
+  std::vector<SbColor> colors(kBarColumns + 1);
+  // (B) the LUT.
+  if (in.lut) {
+    for (int i = 0; i <= kBarColumns; ++i) colors[i] = toSb(lutBarColor(*in.lut, ps[i], in.modulateByAlpha));
+    addStrip(root, xs, colors, layout::kBarBBottom, layout::kBarBTop);
+  }
+  addFrame(root, 0.0f, 1.0f, layout::kBarBBottom, layout::kBarBTop);
+  // (A) the selected primitive, over its base only.
+  if (in.selected >= 0 && in.selected < static_cast<int>(tf.trapezoids.size())) {
+    const Trapezoid& t = tf.trapezoids[in.selected];
+    const float x0 = std::max(0.0f, view.toView(t.lowerLeft));
+    const float x1 = std::min(1.0f, view.toView(t.lowerRight));
+    if (x1 > x0) {
+      std::vector<float> axs, aps;
+      for (int i = 0; i <= kBarColumns; ++i) {
+        axs.push_back(x0 + (x1 - x0) * i / kBarColumns);
+        aps.push_back(view.toPosition(axs.back()));
+      }
+      std::vector<SbColor> acols;
+      for (float p : aps) acols.push_back(toSb(t.useGlobalColors ? colorAt(tf.globalColors, p) : trapezoidColor(t, p)));
+      addStrip(root, axs, acols, layout::kBarABottom, layout::kBarATop);
+      addFrame(root, x0, x1, layout::kBarABottom, layout::kBarATop);
+    }
+  }
+  // (C) the global colourbar.
+  if (in.showGlobalBar) {
+    for (int i = 0; i <= kBarColumns; ++i) colors[i] = toSb(colorAt(tf.globalColors, ps[i]));
+    addStrip(root, xs, colors, layout::kBarCBottom, layout::kBarCTop);
+    addFrame(root, 0.0f, 1.0f, layout::kBarCBottom, layout::kBarCTop);
+  }
+}
+
+} // namespace shapetf::internal

@@ -1,0 +1,82 @@
+#pragma once
+// The behaviour of SoTransferEditor: reacting to its command fields and draggers, editing the
+// description in place, keeping the drawing up to date. The kit itself only declares fields and
+// parts and forwards to this class. Internal, not installed.
+
+#include "EditorHandles.h"
+
+#include <ShapeTF/core/EditHistory.h>
+#include <ShapeTF/core/EditorView.h>
+#include <ShapeTF/core/LutSampler.h>
+#include <ShapeTF/core/TransferFunction.h>
+
+#include <memory>
+#include <string>
+
+class SoField;
+class SoKeyboardEvent;
+class SoTFParams1D;
+class SoTransferEditor;
+
+namespace shapetf::internal {
+
+class TransferEditorController final : public EditorHandleListener {
+public:
+  explicit TransferEditorController(SoTransferEditor* editor);
+  TransferEditorController(const TransferEditorController&) = delete;
+  TransferEditorController& operator=(const TransferEditorController&) = delete;
+  ~TransferEditorController();
+
+  /// A field of the kit changed (called synchronously by its sensors).
+  void fieldChanged(SoField* field);
+  void refreshIfStale() {
+    if (stale_) refresh();
+  }
+  void refresh();
+  /// Keyboard shortcuts; true when the key was used.
+  bool handleKey(const SoKeyboardEvent* event);
+
+  EditorHandles& handles() { return *handles_; }
+  const EditHistory& history() const { return history_; }
+
+  void handleDragStarted(const HandleId& id) override;
+  void handleDragged(const HandleId& id, const SbVec3f& delta) override;
+  void handleDragFinished(const HandleId& id) override;
+
+private:
+  /// params as an SoTFParams1D, or NULL (reporting another type once per node).
+  SoTFParams1D* description();
+  /// The description as stored (raw) and with invalid trapezoids repaired (drawn, dragged).
+  bool readModel(TransferFunction& raw, TransferFunction& repaired);
+  EditorView view() const;
+  void writeModel(const TransferFunction& tf);
+  void writeTrapezoid(int index, const Trapezoid& t);
+  void recordIfChanged(const TransferFunction& before);
+  void select(int index);
+  void syncSelectionFields();
+
+  void addTrapezoid();
+  void removeSelected();
+  void stepHistory(bool forward);
+  void selectionWritten();
+  void propertyWritten(SoField* field);
+  void viewWritten(SoField* field);
+
+  SoTransferEditor* editor_;
+  std::unique_ptr<EditorHandles> handles_;
+  EditHistory history_;
+  Lut lut_;
+  bool stale_ = true;
+  bool decorStale_ = true;
+  bool syncing_ = false;
+  bool editing_ = false;
+  bool dragging_ = false;
+  int lastSelected_ = -1;
+  TransferFunction dragStartRaw_;
+  Trapezoid dragStartTrapezoid_;
+  float dragStartValue_ = 0.0f;
+  std::string lastWarnings_;
+  const void* reportedBadParams_ = nullptr;
+};
+
+} // namespace shapetf::internal

@@ -1,0 +1,182 @@
+#pragma once
+/// \file
+/// SoTransferEditor: the 1D transfer-function editor of thesis chapter 4 (SoRadTransferEditor),
+/// a nodekit that draws a description and edits it in place with draggers.
+///
+/// It edits the SoTFParams1D in `params` directly (no copy): everything that holds the same node,
+/// an SoLUT1D, an SoPCA, a renderer, follows every edit through Coin notification, also during a
+/// drag (each motion event writes the trapezoid's fields).
+///
+/// View: the kit contains its own SoOrthographicCamera (part "camera") looking at the rectangle
+/// shapetf::layout::kView{Left,Right,Bottom,Top} (about [-0.1, 1.04] x [-0.32, 0.55]) of its own
+/// world: x in [0,1] is the visible data window (zoom/scroll), opacity h is at y = 0.5 h, the
+/// colourbars, the scroll bar and the zoom slider lie below y = 0 (core/EditorLayout.h). Put the
+/// kit under its own viewport (a viewport-group node, or a separate render area) beside a 3D view;
+/// a viewport of aspect >= 1.32 shows everything. Drawn with a base-colour light model.
+///
+/// Contents, bottom to top: the histogram backdrop; the data axis with round ticks labelled in the
+/// description's `units` (HU, 0..1, or scalars 0..2^bitsUsed-1, see core/EditorView.h); every
+/// trapezoid or ramp as three line draggers and four point draggers (thesis Figure 4.7; a ramp
+/// has no right slope or lower-right point), the selected one highlighted in amber, inactive ones
+/// grey and dashed; colourbars (A) the selected primitive's colours under its base, (B) the LUT
+/// of the description, (C) the global colourbar with one triangle dragger per colour position; the
+/// scroll-bar thumb and the zoom knob. Each motion rule and restriction is in
+/// core/TrapezoidEditing.h: a motion that would break a restriction keeps the last valid position.
+/// Pressing any dragger of a primitive selects it. Keys: Delete removes the selected primitive,
+/// Ctrl+Z undoes, Ctrl+Y redoes, +/- zoom by 1.5x, Left/Right scroll by a tenth of the view.
+///
+/// Fields:
+///   - params (SoSFNode): the SoTFParams1D to edit. Anything else is reported (SoDebugError) and
+///     nothing is drawn or edited. Default NULL.
+///   - histogram (SoMFFloat): bin counts drawn behind the curves (e.g. connected from SoLoadRaw's
+///     output of the same name). Non-finite or negative counts count as 0. Default empty (none).
+///   - histogramRange (SoSFVec2f): data values of the first bin's left edge and the last bin's
+///     right edge (data units, as SoLoadRaw's output). 0 0 means the description's dataRange.
+///     Default 0 0.
+///   - logHistogram (SoSFBool): bars of height log(1 + count) instead of count. Default FALSE.
+///   - selected (SoSFInt32): index of the selected trapezoid in params' trapezoids (counting
+///     SoTrapezoid entries only), -1 for none. A value out of range is refused with an error
+///     message and the previous selection stays. Default -1.
+///   - isSimple, active, useGlobalColors (SoSFBool): the selected primitive's flags; they follow
+///     the selection, and writing one edits the selected primitive (isSimple TRUE keeps the two
+///     left points and moves the right ones to 1; FALSE mirrors the left slope, see
+///     shapetf::fromRamp). Written with nothing selected: refused with a warning. Defaults FALSE,
+///     FALSE, FALSE (the values with nothing selected).
+///   - currentTrapezoidColors (SoMFColor): the selected primitive's six anchor colours (thesis
+///     4.2.2); writing six colours edits them, another count is refused with a warning. Default
+///     empty (nothing selected).
+///   - addTrapezoid (SoSFTrigger): appends a trapezoid centred in the visible window, its base 40%
+///     of the visible width, height 0.75, and selects it.
+///   - removeSelected (SoSFTrigger): removes the selected primitive (a warning when none).
+///   - undo, redo (SoSFTrigger): step through the edit history (a whole drag is one edit; every
+///     command and field edit above is one edit). Up to 200 steps.
+///   - zoom (SoSFFloat): magnification in [1, 21]; values outside are clamped with a warning.
+///     Default 1.
+///   - scroll (SoSFFloat): window position in [0, 1] (0 left end, 1 right end); clamped with a
+///     warning. Default 0.
+///   - modulateLutByAlpha (SoSFBool): colourbar B shows colour times alpha. Default TRUE.
+///   - showGlobalBar (SoSFBool): show colourbar C and its triangle draggers. Default TRUE.
+/// The global colourbar itself is edited in params' SoGlobalLUT (its colors and positions);
+/// the triangle draggers move its positions, which must stay ascending in [0,1].
+///
+/// File format / defaults:
+/// \code
+/// SoTransferEditor {
+///   params NULL
+///   histogram [ ]
+///   histogramRange 0 0
+///   logHistogram FALSE
+///   selected -1
+///   isSimple FALSE
+///   active FALSE
+///   useGlobalColors FALSE
+///   currentTrapezoidColors [ ]
+///   zoom 1
+///   scroll 0
+///   modulateLutByAlpha TRUE
+///   showGlobalBar TRUE
+/// }
+/// \endcode
+/// (The triggers addTrapezoid, removeSelected, undo, redo are not written.)
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/EditHistory.h>
+#include <ShapeTF/core/EditorView.h>
+#include <ShapeTF/core/TrapezoidEditing.h>
+
+#include <Inventor/SbLinear.h>
+#include <Inventor/fields/SoMFColor.h>
+#include <Inventor/fields/SoMFFloat.h>
+#include <Inventor/fields/SoSFBool.h>
+#include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/fields/SoSFInt32.h>
+#include <Inventor/fields/SoSFNode.h>
+#include <Inventor/fields/SoSFTrigger.h>
+#include <Inventor/fields/SoSFVec2f.h>
+#include <Inventor/nodekits/SoBaseKit.h>
+#include <Inventor/nodekits/SoSubKit.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class SoFieldSensor;
+class SoOrthographicCamera;
+class SoSensor;
+class SoTFParams1D;
+namespace shapetf::internal {
+class EditorHandles;
+class TransferEditorController;
+} // namespace shapetf::internal
+
+class SHAPETF_EXPORT SoTransferEditor : public SoBaseKit {
+  typedef SoBaseKit inherited;
+  SO_KIT_HEADER(SoTransferEditor);
+  SO_KIT_CATALOG_ENTRY_HEADER(topSeparator);
+  SO_KIT_CATALOG_ENTRY_HEADER(camera);
+  SO_KIT_CATALOG_ENTRY_HEADER(lightModel);
+  SO_KIT_CATALOG_ENTRY_HEADER(histogramGroup);
+  SO_KIT_CATALOG_ENTRY_HEADER(axisGroup);
+  SO_KIT_CATALOG_ENTRY_HEADER(colorBarGroup);
+  SO_KIT_CATALOG_ENTRY_HEADER(handleGroup);
+
+public:
+  static void initClass();
+  SoTransferEditor();
+
+  SoSFNode params;
+  SoMFFloat histogram;
+  SoSFVec2f histogramRange;
+  SoSFBool logHistogram;
+  SoSFInt32 selected;
+  SoSFBool isSimple;
+  SoSFBool active;
+  SoSFBool useGlobalColors;
+  SoMFColor currentTrapezoidColors;
+  SoSFTrigger addTrapezoid;
+  SoSFTrigger removeSelected;
+  SoSFTrigger undo;
+  SoSFTrigger redo;
+  SoSFFloat zoom;
+  SoSFFloat scroll;
+  SoSFBool modulateLutByAlpha;
+  SoSFBool showGlobalBar;
+
+  /// Brings the drawing and the draggers up to date now (also done before each render, pick or
+  /// event, so callers rarely need it).
+  void update();
+
+  /// The kit's camera (for projecting positions to pixels, e.g. in tests and scripts).
+  SoOrthographicCamera* getCamera();
+
+  /// World points (the kit's own 2D units) where a press grabs a dragger: a part of trapezoid
+  /// `index`, the triangle of global colour position `index`, the scroll thumb, the zoom knob.
+  /// (0,0,0) when there is no such dragger.
+  SbVec3f getPartGrabPoint(int index, shapetf::TrapezoidPart part);
+  SbVec3f getColorPositionGrabPoint(int index);
+  SbVec3f getScrollGrabPoint();
+  SbVec3f getZoomGrabPoint();
+
+  std::size_t getUndoCount() const;
+  std::size_t getRedoCount() const;
+
+  /// Internal: the behaviour behind the fields (internal/TransferEditorController.h).
+  shapetf::internal::TransferEditorController* controller() { return controller_.get(); }
+
+  SoTransferEditor(const SoTransferEditor&) = delete;
+  SoTransferEditor& operator=(const SoTransferEditor&) = delete;
+
+  void GLRender(SoGLRenderAction* action) override;
+  void handleEvent(SoHandleEventAction* action) override;
+  void rayPick(SoRayPickAction* action) override;
+  void getBoundingBox(SoGetBoundingBoxAction* action) override;
+  void callback(SoCallbackAction* action) override;
+
+protected:
+  ~SoTransferEditor() override;
+  void setDefaultOnNonWritingFields() override;
+
+private:
+  friend class shapetf::internal::TransferEditorController;
+  std::unique_ptr<shapetf::internal::TransferEditorController> controller_;
+  std::vector<SoFieldSensor*> sensors_;
+};
