@@ -72,12 +72,20 @@ void SoTFDragger::dragStart() {
   startTranslation_ = translation.getValue();
   dragDelta_ = SbVec3f(0, 0, 0);
   const int mode = motion.getValue();
+  SbProjector* projector = nullptr;
   if (mode == PLANE) {
     planeProjector_.setPlane(SbPlane(SbVec3f(0, 0, 1), startLocal_));
+    projector = &planeProjector_;
   } else {
     const SbVec3f dir = mode == VERTICAL ? SbVec3f(0, 1, 0) : SbVec3f(1, 0, 0);
     lineProjector_.setLine(SbLine(startLocal_, startLocal_ + dir));
+    projector = &lineProjector_;
   }
+  // The picked point of a line lies anywhere within the pick radius of the pointer; starting from
+  // the pointer's own projection makes the motion follow the pointer exactly.
+  projector->setViewVolume(getViewVolume());
+  projector->setWorkingSpace(startLocalToWorld_);
+  startLocal_ = projector->project(getNormalizedLocaterPosition());
 }
 
 void SoTFDragger::drag() {

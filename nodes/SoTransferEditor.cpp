@@ -79,6 +79,7 @@ SoTransferEditor::SoTransferEditor() {
   static_cast<SoLightModel*>(getAnyPart("lightModel", TRUE))->model = SoLightModel::BASE_COLOR;
 
   controller_ = std::make_unique<shapetf::internal::TransferEditorController>(this);
+  setDefaultOnNonWritingFields();
   SoField* watched[] = {&params, &histogram, &histogramRange, &logHistogram, &selected, &isSimple,
                         &active, &useGlobalColors, &currentTrapezoidColors, &addTrapezoid, &removeSelected,
                         &undo, &redo, &zoom, &scroll, &modulateLutByAlpha, &showGlobalBar};

@@ -32,5 +32,6 @@ endfunction()
 shapetf_test_layer(core)
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
+shapetf_test_layer(editor)
 
 add_subdirectory(consumer)
