@@ -25,6 +25,8 @@ find_package(Coin REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# Desktop GL for the volume renderer, EGL for offscreen contexts without an X display.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 # Headers are included as <ShapeTF/core/...>, <ShapeTF/nodes/...> both in the tree and installed:
 # in the build tree a link ShapeTF -> source root makes the installed layout available.
@@ -55,7 +57,8 @@ target_include_directories(ShapeTF PUBLIC
   "$<BUILD_INTERFACE:${SHAPETF_BUILD_INCLUDE}>"
   "$<BUILD_INTERFACE:${SHAPETF_GENERATED_INCLUDE}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads
+                      OpenGL::GL OpenGL::EGL)
 target_compile_options(ShapeTF PRIVATE -Wall -Wextra)
 target_compile_definitions(ShapeTF PRIVATE
   SHAPETF_IV_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ShapeTF/iv")

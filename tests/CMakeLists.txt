@@ -32,5 +32,7 @@ endfunction()
 shapetf_test_layer(core)
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
+# Offscreen GL renders (EGL, no X display) compared with CPU references.
+shapetf_test_layer(image)
 
 add_subdirectory(consumer)
