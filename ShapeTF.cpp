@@ -3,8 +3,10 @@
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
+#include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInteraction.h>
@@ -23,6 +25,8 @@ void init() {
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
+  SoLut::initClass();
+  SoVolumeSlicer::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

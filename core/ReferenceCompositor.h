@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// A CPU reference of the texture-slicing renderer: for every pixel it follows the pixel's ray,
+/// samples the volume exactly where the ray crosses each slice plane inside the volume box
+/// (trilinear, with the texture conventions of GL: voxel centres at (i + 0.5) / dims, clamped at
+/// the faces), classifies through the same table with the same opacity correction and composites
+/// as core/Compositing.h defines. The image tests compare the GL image with it (PSNR).
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/Classification.h>
+#include <ShapeTF/core/Compositing.h>
+#include <ShapeTF/core/Rgb.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/core/Vec3.h>
+#include <ShapeTF/core/Volume.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace shapetf {
+
+struct Ray {
+  Vec3 origin;
+  Vec3 direction; ///< need not be unit length
+};
+
+struct ReferenceView {
+  int width = 0;
+  int height = 0;
+  /// The ray through the centre of pixel (x, y), y counted from the bottom row, in the volume's
+  /// object space (the space of volumeBox()).
+  std::function<Ray(int x, int y)> rayThroughPixel;
+};
+
+/// The image as RGB bytes, rows bottom to top (the layout of SoOffscreenRenderer::getBuffer()).
+/// The opacity reference thickness is the smallest voxel spacing. Sample positions are the
+/// planes' crossings; their thickness along a ray is planes.spacing / |cos(ray, normal)|.
+SHAPETF_EXPORT std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classification& table,
+                                                            const SlicePlanes& planes, CompositingMode mode,
+                                                            const ShadingParameters& shading, const ReferenceView& view,
+                                                            Rgb background);
+
+/// Trilinear sample, in stored-value units, at texture coordinate t of the volume (GL conventions).
+SHAPETF_EXPORT float sampleTrilinear(const Volume& volume, Vec3 t);
+
+/// Peak signal-to-noise ratio of two equally long byte images, in dB (peak 255); +infinity when
+/// they are identical. Throws shapetf::Error when the sizes differ or are zero.
+SHAPETF_EXPORT double psnr(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
+
+} // namespace shapetf

@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Counters a volume renderer keeps about its GPU work, for tests and benchmarks (plain values).
+
+#include <cstddef>
+#include <cstdint>
+
+namespace shapetf {
+
+struct RenderStatistics {
+  /// Times a volume was uploaded (a whole volume counts once, however many bricks it took).
+  std::uint64_t volumeUploads = 0;
+  /// Times a lookup table was uploaded.
+  std::uint64_t lutUploads = 0;
+  /// Wall time of the last volume upload, in seconds (texture creation and transfer).
+  double lastUploadSeconds = 0.0;
+  /// Bytes of the volume textures now held (all bricks, borders included).
+  std::size_t textureBytes = 0;
+  /// Bytes of the voxels in memory (2 per voxel).
+  std::size_t voxelBytes = 0;
+  /// 3D texture bricks the volume was uploaded as (0 on the 2D path).
+  int textureBricks = 0;
+  /// Empty-space bricks drawn and skipped in the last frame.
+  int bricksDrawn = 0;
+  int bricksSkipped = 0;
+  /// Slice planes of the last frame.
+  int slices = 0;
+  /// Frames drawn.
+  std::uint64_t frames = 0;
+};
+
+} // namespace shapetf

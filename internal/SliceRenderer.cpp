@@ -1,0 +1,281 @@
+#include <ShapeTF/internal/SliceRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace shapetf::internal {
+namespace {
+
+float minSpacing(const Volume& v) { return std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2])); }
+
+// The part of the volume box covering voxels [lo, hi), with the far faces taken from the box
+// itself, as BrickGrid computes its boxes (so the values agree bit for bit).
+Box regionBox(const Volume& v, const Box& box, const std::array<int, 3>& lo, const std::array<int, 3>& hi) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    const auto ua = static_cast<std::size_t>(a);
+    b.min[a] = box.min[a] + static_cast<float>(lo[ua]) * v.spacing[ua];
+    b.max[a] = hi[ua] == v.dims[ua] ? box.max[a] : box.min[a] + static_cast<float>(hi[ua]) * v.spacing[ua];
+  }
+  return b;
+}
+
+bool inside(const std::array<int, 3>& p, const std::array<int, 3>& lo, const std::array<int, 3>& hi) {
+  return p[0] >= lo[0] && p[0] < hi[0] && p[1] >= lo[1] && p[1] < hi[1] && p[2] >= lo[2] && p[2] < hi[2];
+}
+
+} // namespace
+
+void SliceRenderer::updateDrawBoxes(const SliceRequest& request) {
+  const std::size_t brickCount = request.path == TexturePath::Texture3D ? textures_.bricks().size() : 1;
+  if (drawBoxesValid_ && drawBoxesGrid_ == request.bricks && drawBoxesRevision_ == request.volumeRevision &&
+      drawBoxesBricks_ == brickCount && drawBoxes_.size() == brickCount)
+    return;
+  const Volume& v = *request.volume;
+  const Box box = volumeBox(v);
+  drawBoxes_.assign(brickCount, {});
+  for (std::size_t t = 0; t < brickCount; ++t) {
+    std::array<int, 3> lo{{0, 0, 0}};
+    std::array<int, 3> hi = v.dims;
+    if (request.path == TexturePath::Texture3D) {
+      lo = textures_.bricks()[t].layout.lo;
+      hi = textures_.bricks()[t].layout.hi;
+    }
+    if (!request.bricks) {
+      drawBoxes_[t].push_back({regionBox(v, box, lo, hi), -1});
+      continue;
+    }
+    const auto& bricks = request.bricks->bricks();
+    for (std::size_t b = 0; b < bricks.size(); ++b) {
+      if (inside(bricks[b].lo, lo, hi)) drawBoxes_[t].push_back({bricks[b].box, static_cast<int>(b)});
+    }
+  }
+  drawBoxesGrid_ = request.bricks;
+  drawBoxesRevision_ = request.volumeRevision;
+  drawBoxesBricks_ = brickCount;
+  drawBoxesValid_ = true;
+}
+
+void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d) {
+  std::array<Vec3, 6> poly;
+  for (const DrawBox& b : boxes) {
+    if (b.brick >= 0 && request.visible && !(*request.visible)[static_cast<std::size_t>(b.brick)]) continue;
+    // Most planes miss most bricks: reject by the box's extent along n before cutting.
+    const Vec3 h = b.box.size() * 0.5f;
+    const float reach = std::fabs(n.x) * h.x + std::fabs(n.y) * h.y + std::fabs(n.z) * h.z;
+    if (std::fabs(dot(n, b.box.center()) - d) > reach) continue;
+    const int count = slicePolygon(b.box, n, d, poly);
+    for (int i = 1; i + 1 < count; ++i) {
+      for (const Vec3& p : {poly[0], poly[static_cast<std::size_t>(i)], poly[static_cast<std::size_t>(i) + 1]}) {
+        vertices_.push_back(p.x);
+        vertices_.push_back(p.y);
+        vertices_.push_back(p.z);
+      }
+    }
+  }
+}
+
+void SliceRenderer::countBricks(const SliceRequest& request) {
+  if (!request.statistics) return;
+  int drawn = 0, skipped = 0;
+  for (const auto& list : drawBoxes_) {
+    for (const DrawBox& b : list) {
+      const bool visible = b.brick < 0 || !request.visible || (*request.visible)[static_cast<std::size_t>(b.brick)];
+      (visible ? drawn : skipped) += 1;
+    }
+  }
+  request.statistics->bricksDrawn = drawn;
+  request.statistics->bricksSkipped = skipped;
+}
+
+void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest& request, const SlicePlanes& planes) {
+  const Volume& v = *request.volume;
+  const Vec3 dir = normalize(request.viewDirection);
+  const LutIndexMap map = lutIndexMap(*request.table, v);
+  glUniform1i(p.lut, 1);
+  glUniform1i(p.lutSize, lut_.size());
+  glUniform1i(p.lutWidth, LutTexture::kWidth);
+  glUniform1f(p.valueScale, static_cast<float>(map.scale * textures_.texelRange()));
+  glUniform1f(p.valueOffset, static_cast<float>(map.offset));
+  glUniform1i(p.mode, request.mode == CompositingMode::Alpha ? 0 : (request.mode == CompositingMode::Mip ? 1 : 2));
+  const float cosine = std::fabs(dot(planes.normal, dir));
+  glUniform1f(p.alphaRatio, planes.spacing / std::max(cosine, 1e-6f) / minSpacing(v));
+  glUniform1f(p.aipWeight, 1.0f / static_cast<float>(planes.distances.size()));
+  const bool shading = request.shading.enabled && request.path == TexturePath::Texture3D;
+  glUniform1i(p.shading, shading ? 1 : 0);
+  const float g = textures_.texelRange() / 65535.0f;
+  glUniform3f(p.gradientScale, g / (2 * v.spacing[0]), g / (2 * v.spacing[1]), g / (2 * v.spacing[2]));
+  glUniform3f(p.toEye, -dir.x, -dir.y, -dir.z);
+  glUniform4f(p.lighting, request.shading.ambient, request.shading.diffuse, request.shading.specular,
+              request.shading.shininess);
+  glUniform1f(p.gradientThreshold, request.shading.gradientThreshold);
+}
+
+void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& planes) {
+  const SliceProgram& p = shaders_.slices3D;
+  const Volume& v = *request.volume;
+  const Box box = volumeBox(v);
+  glUseProgram(p.program);
+  setCommonUniforms(p, request, planes);
+  glUniform1i(p.volume, 0);
+  // Several texture bricks are drawn one after the other, so for "over" they must go back to
+  // front; for a grid of equal boxes the order of their centres along the view is a valid one.
+  const auto& bricks = textures_.bricks();
+  std::vector<std::size_t> order(bricks.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<float> depth(bricks.size());
+  for (std::size_t t = 0; t < bricks.size(); ++t) depth[t] = dot(planes.normal, regionBox(v, box, bricks[t].layout.lo, bricks[t].layout.hi).center());
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] > depth[b]; });
+  for (std::size_t t : order) {
+    const TextureBrick& layout = bricks[t].layout;
+    Vec3 scale, offset, step;
+    for (int a = 0; a < 3; ++a) {
+      const auto ua = static_cast<std::size_t>(a);
+      const float stored = static_cast<float>(layout.storedHi[ua] - layout.storedLo[ua]);
+      scale[a] = 1.0f / (v.spacing[ua] * stored);
+      offset[a] = (-box.min[a] / v.spacing[ua] - static_cast<float>(layout.storedLo[ua])) / stored;
+      step[a] = 1.0f / stored;
+    }
+    glUniform3f(p.tcScale, scale.x, scale.y, scale.z);
+    glUniform3f(p.tcOffset, offset.x, offset.y, offset.z);
+    glUniform3f(p.voxelStep, step.x, step.y, step.z);
+    vertices_.clear();
+    for (float d : planes.distances) appendPlane(drawBoxes_[t], request, planes.normal, d);
+    if (vertices_.empty()) continue;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_3D, bricks[t].texture);
+    glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_3D, 0);
+}
+
+void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& planes) {
+  const SliceProgram& p = shaders_.slices2D;
+  const Volume& v = *request.volume;
+  const Box box = volumeBox(v);
+  glUseProgram(p.program);
+  setCommonUniforms(p, request, planes);
+  glUniform1i(p.slice0, 0);
+  glUniform1i(p.slice1, 2);
+  const int axis = dominantAxis(planes.normal);
+  const int u = axis == 0 ? 1 : 0;
+  const int w = axis == 2 ? 1 : 2;
+  Vec3 planeU, planeV, scale, offset;
+  planeU[u] = 1.0f;
+  planeV[w] = 1.0f;
+  for (int a = 0; a < 3; ++a) {
+    const auto ua = static_cast<std::size_t>(a);
+    scale[a] = 1.0f / (v.spacing[ua] * static_cast<float>(v.dims[ua]));
+    offset[a] = -box.min[a] * scale[a];
+  }
+  glUniform3f(p.planeU, planeU.x, planeU.y, planeU.z);
+  glUniform3f(p.planeV, planeV.x, planeV.y, planeV.z);
+  glUniform3f(p.tcScale, scale.x, scale.y, scale.z);
+  glUniform3f(p.tcOffset, offset.x, offset.y, offset.z);
+  const int layers = v.dims[static_cast<std::size_t>(axis)];
+  const auto& stack = textures_.stack(axis);
+  for (float d : planes.distances) {
+    vertices_.clear();
+    appendPlane(drawBoxes_[0], request, planes.normal, d);
+    if (vertices_.empty()) continue;
+    // Position along the axis in voxel units, then the two neighbouring layers and the blend.
+    const float coordinate = d / planes.normal[axis];
+    const float k = (coordinate - box.min[axis]) / v.spacing[static_cast<std::size_t>(axis)] - 0.5f;
+    const float k0f = std::floor(k);
+    int k0 = static_cast<int>(k0f), k1 = k0 + 1;
+    float weight = k - k0f;
+    if (k0 < 0) { k0 = k1 = 0; weight = 0.0f; }
+    if (k1 > layers - 1) { k0 = k1 = layers - 1; weight = 0.0f; }
+    glUniform1f(p.sliceWeight, weight);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(k0)]);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(k1)]);
+    glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
+  }
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
+  if (!request.volume || request.volume->empty() || !request.table || request.table->empty() || request.slices < 1)
+    return true;
+  if (!shaders_.build(error)) return false;
+  const Volume& v = *request.volume;
+  GLint previousProgram = 0, previousUnit = GL_TEXTURE0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &previousProgram);
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+  if (!textures_.holds(&v, request.volumeRevision, request.path, request.maxBrickBytes, request.brickAlign)) {
+    textures_.upload(v, request.volumeRevision, request.path, request.maxBrickBytes, request.brickAlign,
+                     request.statistics);
+    drawBoxesValid_ = false;
+  }
+  glActiveTexture(GL_TEXTURE0);
+  lut_.update(*request.table, request.tableRevision, request.statistics);
+  updateDrawBoxes(request);
+  countBricks(request);
+  const SlicePlanes planes = request.path == TexturePath::Texture3D
+                                 ? viewAlignedPlanes(volumeBox(v), request.viewDirection, request.slices)
+                                 : objectAlignedPlanes(volumeBox(v), request.viewDirection, request.slices);
+  bool ok = !planes.distances.empty();
+  if (ok && !accumulation_.begin()) {
+    error = "the float accumulation frame buffer is not complete on this GL";
+    ok = false;
+  }
+  if (ok) {
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_TEXTURE_3D);
+    glEnable(GL_BLEND);
+    if (request.mode == CompositingMode::Mip) {
+      glBlendEquation(GL_MAX);
+      glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+      glBlendEquation(GL_FUNC_ADD);
+      glBlendFunc(GL_ONE, request.mode == CompositingMode::Alpha ? GL_ONE_MINUS_SRC_ALPHA : GL_ONE);
+    }
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, lut_.texture());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    if (request.path == TexturePath::Texture3D) {
+      draw3D(request, planes);
+    } else {
+      draw2D(request, planes);
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    accumulation_.compositeOver(shaders_.composite, shaders_.compositeTexture);
+    if (request.statistics) {
+      request.statistics->slices = static_cast<int>(planes.distances.size());
+      ++request.statistics->frames;
+    }
+  }
+  glPopClientAttrib();
+  glPopAttrib();
+  glUseProgram(static_cast<GLuint>(previousProgram));
+  glActiveTexture(static_cast<GLenum>(previousUnit));
+  return ok;
+}
+
+void SliceRenderer::release() {
+  shaders_.release();
+  textures_.release();
+  lut_.release();
+  accumulation_.release();
+  drawBoxesValid_ = false;
+}
+
+} // namespace shapetf::internal

@@ -1,0 +1,63 @@
+#pragma once
+// Texture slicing in one GL context: owns that context's programs, volume and LUT textures and
+// accumulation buffer, and draws one frame of an SliceRequest. Every GL call of the volume
+// renderer is in internal/; nothing here knows the node.
+
+#include <ShapeTF/internal/AccumulationBuffer.h>
+#include <ShapeTF/internal/GLHeaders.h>
+#include <ShapeTF/internal/LutTexture.h>
+#include <ShapeTF/internal/SliceRequest.h>
+#include <ShapeTF/internal/SliceShaders.h>
+#include <ShapeTF/internal/VolumeTextures.h>
+
+#include <ShapeTF/core/SliceGeometry.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shapetf::internal {
+
+class SliceRenderer {
+public:
+  SliceRenderer() = default;
+  SliceRenderer(const SliceRenderer&) = delete;
+  SliceRenderer& operator=(const SliceRenderer&) = delete;
+  ~SliceRenderer() = default;
+
+  /// Draws the request into the current frame buffer (the context must be current). Draws
+  /// nothing for a request without volume, table or slices. Returns false with a message when the
+  /// GL cannot do it (shader or frame buffer failure); the GL state is restored either way.
+  bool render(const SliceRequest& request, std::string& error);
+  /// Deletes every GL object (the context must be current).
+  void release();
+
+private:
+  // A box drawn with one texture brick: an empty-space brick, or the whole brick region.
+  struct DrawBox {
+    Box box;
+    int brick = -1; // index into the request's BrickGrid, -1: always drawn
+  };
+
+  void updateDrawBoxes(const SliceRequest& request);
+  void setCommonUniforms(const SliceProgram& p, const SliceRequest& request, const SlicePlanes& planes);
+  void draw3D(const SliceRequest& request, const SlicePlanes& planes);
+  void draw2D(const SliceRequest& request, const SlicePlanes& planes);
+  // Appends the triangles of plane d through the visible boxes of `boxes`.
+  void appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d);
+  void countBricks(const SliceRequest& request);
+
+  SliceShaders shaders_;
+  VolumeTextures textures_;
+  LutTexture lut_;
+  AccumulationBuffer accumulation_;
+  // drawBoxes_[t]: the boxes drawn with texture brick t (a single list on the 2D path).
+  std::vector<std::vector<DrawBox>> drawBoxes_;
+  const BrickGrid* drawBoxesGrid_ = nullptr;
+  std::uint64_t drawBoxesRevision_ = 0;
+  std::size_t drawBoxesBricks_ = 0;
+  bool drawBoxesValid_ = false;
+  std::vector<float> vertices_;
+};
+
+} // namespace shapetf::internal

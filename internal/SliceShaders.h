@@ -1,0 +1,39 @@
+#pragma once
+// The GLSL programs of texture slicing: one for 3D-texture slices, one for 2D multi-texture
+// slices, one that composites the accumulation buffer over the frame. Built per GL context.
+
+#include <ShapeTF/internal/GLHeaders.h>
+
+#include <string>
+
+namespace shapetf::internal {
+
+struct SliceProgram {
+  GLuint program = 0;
+  GLint tcScale = -1, tcOffset = -1;
+  GLint volume = -1, slice0 = -1, slice1 = -1, sliceWeight = -1, planeU = -1, planeV = -1;
+  GLint lut = -1, lutSize = -1, lutWidth = -1, valueScale = -1, valueOffset = -1;
+  GLint mode = -1, alphaRatio = -1, aipWeight = -1;
+  GLint shading = -1, voxelStep = -1, gradientScale = -1, toEye = -1, lighting = -1, gradientThreshold = -1;
+};
+
+class SliceShaders {
+public:
+  SliceShaders() = default;
+  SliceShaders(const SliceShaders&) = delete;
+  SliceShaders& operator=(const SliceShaders&) = delete;
+  ~SliceShaders() = default;
+
+  /// Compiles and links the programs in the current context; false with the GLSL log in `error`.
+  bool build(std::string& error);
+  /// Deletes the programs (the owning context must be current).
+  void release();
+  bool built() const { return slices3D.program != 0; }
+
+  SliceProgram slices3D;
+  SliceProgram slices2D;
+  GLuint composite = 0;
+  GLint compositeTexture = -1;
+};
+
+} // namespace shapetf::internal

@@ -1,0 +1,96 @@
+#pragma once
+/// \file
+/// SoLut: the volume renderer's lookup table (thesis 4.3, SoRadLut), connected from SoLUT1D as
+/// in thesis Figure 4.4:
+/// \code
+/// DEF LUT1D SoLUT1D { params USE TF bitsUsed 12 }
+/// SoLut {
+///   arrayColor = USE LUT1D.arrayColor
+///   arrayAlpha = USE LUT1D.arrayAlpha
+///   bitsUsed = USE TF.bitsUsed
+///   dataRange = USE TF.dataRange
+/// }
+/// \endcode
+/// It sets SoLutElement for the renderers that follow it (SoVolumeSlicer), as a plain table; the
+/// table is rebuilt only when a field changes, and its revision then changes (so a renderer
+/// re-uploads only its LUT texture, never the volume).
+///
+/// Fields:
+///   - inputMode (SoSFEnum InputMode): where the table comes from. ARRAY (the only mode, as the
+///     thesis uses it): from arrayColor and arrayAlpha. Default ARRAY.
+///   - arrayColor (SoMFColor): entry colours, components in [0,1] (values outside are clamped).
+///     Default empty.
+///   - arrayAlpha (SoMFFloat): entry opacities in [0,1] for a layer one voxel thick (the
+///     renderer corrects them for its slice distance); values outside are clamped, NaN counts as 0,
+///     both with a warning. Default empty.
+///   - bitsUsed (SoSFInt32): the data's bits; the arrays are expected to hold 2^bitsUsed entries.
+///     Other lengths are used as they are, with a warning naming both numbers. In [1, 16].
+///     Default 12.
+///   - dataRange (SoSFVec2f): data values (HU for CT) of entry 0 and of the end of the last entry,
+///     as SoTFParams1D::dataRange: entry i stands for min + i / N * (max - min). Must be finite with
+///     min < max, otherwise the table is not used (warning). Default -1024 3072.
+/// With empty arrays, or colour and alpha arrays of different lengths (the shorter length is used,
+/// with a warning), see above; no table at all means the renderer draws nothing.
+///
+/// File format / defaults:
+/// \code
+/// SoLut {
+///   inputMode ARRAY
+///   arrayColor [ ]
+///   arrayAlpha [ ]
+///   bitsUsed 12
+///   dataRange -1024 3072
+/// }
+/// \endcode
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/Classification.h>
+
+#include <Inventor/fields/SoMFColor.h>
+#include <Inventor/fields/SoMFFloat.h>
+#include <Inventor/fields/SoSFEnum.h>
+#include <Inventor/fields/SoSFInt32.h>
+#include <Inventor/fields/SoSFVec2f.h>
+#include <Inventor/nodes/SoNode.h>
+#include <Inventor/nodes/SoSubNode.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+class SHAPETF_EXPORT SoLut : public SoNode {
+  SO_NODE_HEADER(SoLut);
+
+public:
+  enum InputMode { ARRAY };
+
+  static void initClass();
+  SoLut();
+
+  SoSFEnum inputMode;
+  SoMFColor arrayColor;
+  SoMFFloat arrayAlpha;
+  SoSFInt32 bitsUsed;
+  SoSFVec2f dataRange;
+
+  /// The table the fields describe now (NULL when they describe none); rebuilt only after a change.
+  std::shared_ptr<const shapetf::Classification> getTable();
+  /// Changes whenever the table's contents may have changed.
+  std::uint64_t getRevision();
+
+  void doAction(SoAction* action) override;
+  void GLRender(SoGLRenderAction* action) override;
+  void callback(SoCallbackAction* action) override;
+  void notify(SoNotList* list) override;
+
+protected:
+  ~SoLut() override;
+
+private:
+  void rebuild();
+
+  std::shared_ptr<const shapetf::Classification> table_;
+  std::uint64_t revision_ = 0;
+  bool stale_ = true;
+  std::string lastWarnings_;
+};

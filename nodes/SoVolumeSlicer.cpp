@@ -1,0 +1,144 @@
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+
+#include <ShapeTF/internal/SlicerContexts.h>
+
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/elements/SoLutElement.h>
+
+#include <Inventor/SbViewVolume.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/elements/SoCacheElement.h>
+#include <Inventor/elements/SoComplexityElement.h>
+#include <Inventor/elements/SoGLCacheContextElement.h>
+#include <Inventor/elements/SoModelMatrixElement.h>
+#include <Inventor/elements/SoViewVolumeElement.h>
+#include <Inventor/errors/SoDebugError.h>
+
+#include <algorithm>
+#include <cmath>
+
+SO_NODE_SOURCE(SoVolumeSlicer);
+
+void SoVolumeSlicer::initClass() {
+  if (getClassTypeId() != SoType::badType()) return;
+  SoLoadedVolumeElement::initClass();
+  SoLutElement::initClass();
+  SO_NODE_INIT_CLASS(SoVolumeSlicer, SoNode, "Node");
+  SO_ENABLE(SoGLRenderAction, SoLoadedVolumeElement);
+  SO_ENABLE(SoGLRenderAction, SoLutElement);
+  SO_ENABLE(SoGetBoundingBoxAction, SoLoadedVolumeElement);
+}
+
+SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal::SlicerContexts>()) {
+  SO_NODE_CONSTRUCTOR(SoVolumeSlicer);
+  SO_NODE_ADD_FIELD(compositing, (ALPHA));
+  SO_NODE_ADD_FIELD(textureMode, (TEXTURE_3D));
+  SO_NODE_ADD_FIELD(numSlices, (0));
+  SO_NODE_ADD_FIELD(interacting, (FALSE));
+  SO_NODE_ADD_FIELD(interactiveSlices, (64));
+  SO_NODE_ADD_FIELD(shading, (FALSE));
+  SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
+  SO_NODE_ADD_FIELD(brickSize, (16));
+  SO_NODE_ADD_FIELD(maxBrickMegabytes, (512.0f));
+  SO_NODE_DEFINE_ENUM_VALUE(Compositing, ALPHA);
+  SO_NODE_DEFINE_ENUM_VALUE(Compositing, MIP);
+  SO_NODE_DEFINE_ENUM_VALUE(Compositing, AIP);
+  SO_NODE_SET_SF_ENUM_TYPE(compositing, Compositing);
+  SO_NODE_DEFINE_ENUM_VALUE(TextureMode, TEXTURE_3D);
+  SO_NODE_DEFINE_ENUM_VALUE(TextureMode, TEXTURE_2D);
+  SO_NODE_SET_SF_ENUM_TYPE(textureMode, TextureMode);
+}
+
+SoVolumeSlicer::~SoVolumeSlicer() = default;
+
+void SoVolumeSlicer::warnOnce(const std::string& message) {
+  if (message == lastWarning_) return;
+  lastWarning_ = message;
+  SoDebugError::postWarning("SoVolumeSlicer", "%s", message.c_str());
+}
+
+void SoVolumeSlicer::updateBricks(const std::shared_ptr<const shapetf::Volume>& volume, std::uint64_t volumeRevision,
+                                  const std::shared_ptr<const shapetf::Classification>& table,
+                                  std::uint64_t tableRevision) {
+  const int size = std::clamp(brickSize.getValue(), 4, 256);
+  if (size != brickSize.getValue()) warnOnce("brickSize " + std::to_string(brickSize.getValue()) + " is outside [4, 256]; using " + std::to_string(size));
+  bool gridChanged = false;
+  if (gridVolume_ != volume.get() || gridRevision_ != volumeRevision || gridBrickSize_ != size) {
+    grid_ = shapetf::BrickGrid(*volume, size);
+    gridVolume_ = volume.get();
+    gridRevision_ = volumeRevision;
+    gridBrickSize_ = size;
+    gridChanged = true;
+  }
+  // Only the LUT pass and one range query per brick: cheap on every TF change.
+  if (gridChanged || visibleTable_ != table.get() || visibleTableRevision_ != tableRevision) {
+    grid_.visibility(*table, *volume, visible_);
+    visibleTable_ = table.get();
+    visibleTableRevision_ = tableRevision;
+  }
+}
+
+void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
+  SoState* state = action->getState();
+  // View-dependent every frame: never let a separator cache this.
+  SoCacheElement::invalidate(state);
+  const auto volume = SoLoadedVolumeElement::getVolume(state);
+  const auto table = SoLutElement::getTable(state);
+  if (!volume || volume->empty() || !table || table->empty()) return;
+
+  shapetf::internal::SliceRequest request;
+  request.volume = volume;
+  request.volumeRevision = SoLoadedVolumeElement::getRevision(state);
+  request.table = table;
+  request.tableRevision = SoLutElement::getRevision(state);
+  const int mode = compositing.getValue();
+  request.mode = mode == MIP ? shapetf::CompositingMode::Mip
+                             : (mode == AIP ? shapetf::CompositingMode::Aip : shapetf::CompositingMode::Alpha);
+  request.path = textureMode.getValue() == TEXTURE_2D ? shapetf::internal::TexturePath::Texture2D
+                                                       : shapetf::internal::TexturePath::Texture3D;
+  request.shading.enabled = shading.getValue() != FALSE;
+
+  // Viewing direction in the volume's object space.
+  const SbViewVolume& vv = SoViewVolumeElement::get(state);
+  SbVec3f worldDir = vv.getProjectionDirection();
+  SbVec3f objectDir;
+  SoModelMatrixElement::get(state).inverse().multDirMatrix(worldDir, objectDir);
+  request.viewDirection = {objectDir[0], objectDir[1], objectDir[2]};
+  if (shapetf::length(request.viewDirection) == 0.0f) return;
+
+  int slices = std::min(numSlices.getValue(), 8192);
+  if (slices <= 0) {
+    const shapetf::Vec3 n = shapetf::normalize(request.viewDirection);
+    const shapetf::Box box = shapetf::volumeBox(*volume);
+    const shapetf::Vec3 s = box.size();
+    const float extent = std::fabs(n.x) * s.x + std::fabs(n.y) * s.y + std::fabs(n.z) * s.z;
+    const float voxel = std::min(volume->spacing[0], std::min(volume->spacing[1], volume->spacing[2]));
+    const float complexity = std::clamp(SoComplexityElement::get(state), 0.0f, 1.0f);
+    slices = std::clamp(static_cast<int>(std::lround(2.0f * complexity * extent / voxel)), 1, 8192);
+  }
+  if (interacting.getValue()) slices = std::min(slices, std::max(1, interactiveSlices.getValue()));
+  request.slices = slices;
+
+  const float megabytes = std::max(0.01f, maxBrickMegabytes.getValue());
+  request.maxBrickBytes = static_cast<std::size_t>(static_cast<double>(megabytes) * 1048576.0);
+  updateBricks(volume, request.volumeRevision, table, request.tableRevision);
+  request.brickAlign = grid_.brickSize();
+  if (skipEmptySpace.getValue()) {
+    request.bricks = &grid_;
+    request.visible = &visible_;
+  }
+  request.statistics = &statistics_;
+
+  std::string error;
+  if (!contexts_->render(SoGLCacheContextElement::get(state), request, error)) warnOnce(error);
+}
+
+void SoVolumeSlicer::getBoundingBox(SoGetBoundingBoxAction* action) {
+  const auto volume = SoLoadedVolumeElement::getVolume(action->getState());
+  if (!volume || volume->empty()) return;
+  const shapetf::Box box = shapetf::volumeBox(*volume);
+  action->extendBy(SbBox3f(box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z));
+  action->setCenter(SbVec3f(0, 0, 0), TRUE);
+}
