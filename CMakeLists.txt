@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.25)
 project(ShapeTF VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Coin3D nodes for statistical transfer-function design in medical volume rendering")
 
@@ -25,6 +25,12 @@ find_package(Coin REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# Desktop GL for the volume renderer, EGL for offscreen contexts without an X display.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+# DICOM series (io/DicomReader.cpp), incl. JPEG 2000 and JPEG-LS decoding. Linked privately: no GDCM
+# type appears in an installed header, so consumers need no GDCM.
+set(GDCM_SKIP_USE_VTK ON)
+find_package(GDCM REQUIRED)
 
 # Headers are included as <ShapeTF/core/...>, <ShapeTF/nodes/...> both in the tree and installed:
 # in the build tree a link ShapeTF -> source root makes the installed layout available.
@@ -61,6 +67,8 @@ foreach(iv IN LISTS dragger_geometry)
 endforeach()
 
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
+# The LUT sampler runs on every TF edit; its inner loops are written to vectorize.
+set_source_files_properties(core/LutSampler.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
 generate_export_header(ShapeTF BASE_NAME SHAPETF
   EXPORT_FILE_NAME "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h")
@@ -69,8 +77,14 @@ target_include_directories(ShapeTF PUBLIC
   "$<BUILD_INTERFACE:${SHAPETF_BUILD_INCLUDE}>"
   "$<BUILD_INTERFACE:${SHAPETF_GENERATED_INCLUDE}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+<<<<<<< HEAD
 target_include_directories(ShapeTF PRIVATE "${SHAPETF_GEOMETRY_DIR}")
 target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+=======
+target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads gdcmMSFF
+                      OpenGL::GL OpenGL::EGL)
+target_include_directories(ShapeTF SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+>>>>>>> render
 target_compile_options(ShapeTF PRIVATE -Wall -Wextra)
 target_compile_definitions(ShapeTF PRIVATE
   SHAPETF_IV_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ShapeTF/iv")

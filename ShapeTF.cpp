@@ -8,9 +8,11 @@
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
+#include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInteraction.h>
@@ -29,12 +31,17 @@ void init() {
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
+<<<<<<< HEAD
   SoTFDragger::initClass();
   SoTFPointDragger::initClass();
   SoTFLineDragger::initClass();
   SoTFTriangleDragger::initClass();
   SoTFScrollBarDragger::initClass();
   SoTransferEditor::initClass();
+=======
+  SoLut::initClass();
+  SoVolumeSlicer::initClass();
+>>>>>>> render
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
