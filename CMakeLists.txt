@@ -77,14 +77,10 @@ target_include_directories(ShapeTF PUBLIC
   "$<BUILD_INTERFACE:${SHAPETF_BUILD_INCLUDE}>"
   "$<BUILD_INTERFACE:${SHAPETF_GENERATED_INCLUDE}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-<<<<<<< HEAD
 target_include_directories(ShapeTF PRIVATE "${SHAPETF_GEOMETRY_DIR}")
-target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
-=======
 target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads gdcmMSFF
                       OpenGL::GL OpenGL::EGL)
 target_include_directories(ShapeTF SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
->>>>>>> render
 target_compile_options(ShapeTF PRIVATE -Wall -Wextra)
 target_compile_definitions(ShapeTF PRIVATE
   SHAPETF_IV_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ShapeTF/iv")
