@@ -31,17 +31,14 @@ void init() {
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
-<<<<<<< HEAD
   SoTFDragger::initClass();
   SoTFPointDragger::initClass();
   SoTFLineDragger::initClass();
   SoTFTriangleDragger::initClass();
   SoTFScrollBarDragger::initClass();
   SoTransferEditor::initClass();
-=======
   SoLut::initClass();
   SoVolumeSlicer::initClass();
->>>>>>> render
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
