@@ -1,6 +1,13 @@
 #include <ShapeTF/draggers/SoTFDragger.h>
 
+#include <Inventor/SoDB.h>
+#include <Inventor/SoInput.h>
+#include <Inventor/actions/SoSearchAction.h>
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSwitch.h>
+
+#include <cstring>
 #include <Inventor/sensors/SoFieldSensor.h>
 
 SO_KIT_ABSTRACT_SOURCE(SoTFDragger);
@@ -43,6 +50,40 @@ SbBool SoTFDragger::setUpConnections(SbBool onoff, SbBool doitalways) {
     inherited::setUpConnections(onoff, doitalways);
   }
   return !(connectionsSetUp = onoff);
+}
+
+SoNode* SoTFDragger::findGeometry(SoNode* root, const char* name) {
+  if (!root) return nullptr;
+  SoSearchAction search;
+  search.setName(name);
+  search.setInterest(SoSearchAction::FIRST);
+  search.setSearchingAll(TRUE);
+  search.apply(root);
+  return search.getPath() ? search.getPath()->getTail() : nullptr;
+}
+
+SoNode* SoTFDragger::readGeometry(const char* fileName, const char* compiledIn, const char* const* partNames,
+                                  int partCount) {
+  auto complete = [&](SoNode* root) {
+    for (int i = 0; i < partCount; ++i)
+      if (!findGeometry(root, partNames[i])) return false;
+    return true;
+  };
+  SoInput file;
+  if (file.openFile(fileName, TRUE)) {
+    SoSeparator* root = SoDB::readAll(&file);
+    if (root) root->ref();
+    if (root && complete(root)) return root;
+    SoDebugError::postWarning("SoTFDragger::readGeometry",
+                              "%s: %s, using the compiled-in geometry", file.getCurFileName(),
+                              root ? "does not DEF every part the dragger needs" : "could not be read");
+    if (root) root->unref();
+  }
+  SoInput buffer;
+  buffer.setBuffer(compiledIn, std::strlen(compiledIn));
+  SoSeparator* root = SoDB::readAll(&buffer);
+  if (root) root->ref();
+  return root;
 }
 
 void SoTFDragger::showActivePart(bool active) {

@@ -67,6 +67,15 @@ protected:
 
   SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
 
+  /// Reads a class's geometry: `fileName` from the SoInput search path (SoInput::addDirectoryFirst)
+  /// when it is there and defines every name in `partNames`, otherwise `compiledIn` (a warning
+  /// names a file that could not be used). The root stays referenced for the process, as Coin's
+  /// own dragger defaults do; subclasses call this once, for their first instance.
+  static SoNode* readGeometry(const char* fileName, const char* compiledIn, const char* const* partNames,
+                              int partCount);
+  /// The node DEF'd as `name` inside `root`.
+  static SoNode* findGeometry(SoNode* root, const char* name);
+
   /// Called by subclasses' constructors after SO_KIT_INIT_INSTANCE: shows the inactive part.
   void showActivePart(bool active);
   /// Name of the switch part holding "handle" and "handleActive".

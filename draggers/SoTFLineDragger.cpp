@@ -5,7 +5,6 @@
 #include <Inventor/nodes/SoSwitch.h>
 #include <Inventor/sensors/SoFieldSensor.h>
 
-#include <cstring>
 
 namespace {
 // draggers/geometry/SoTFLineDragger.iv, embedded at build time (cmake/EmbedIv.cmake).
@@ -30,12 +29,14 @@ SoTFLineDragger::SoTFLineDragger() {
   SO_KIT_ADD_CATALOG_ENTRY(handleActive, SoSeparator, TRUE, handleSwitch, "", TRUE);
   SO_KIT_ADD_FIELD(point0, (0.0f, 0.0f, 0.0f));
   SO_KIT_ADD_FIELD(point1, (1.0f, 0.0f, 0.0f));
-  if (SO_KIT_IS_FIRST_INSTANCE()) {
-    readDefaultParts("SoTFLineDragger.iv", kGeometry, static_cast<int>(std::strlen(kGeometry)));
-  }
+  // Read once per class; kept for the process like Coin's own dragger geometry.
+  static SoNode* const geometry = [] {
+    const char* const names[] = {"SoTFLineDraggerHandle", "SoTFLineDraggerHandleActive"};
+    return readGeometry("SoTFLineDragger.iv", kGeometry, names, 2);
+  }();
   SO_KIT_INIT_INSTANCE();
-  setPartAsDefault("handle", "SoTFLineDraggerHandle");
-  setPartAsDefault("handleActive", "SoTFLineDraggerHandleActive");
+  setPartAsDefault("handle", findGeometry(geometry, "SoTFLineDraggerHandle"));
+  setPartAsDefault("handleActive", findGeometry(geometry, "SoTFLineDraggerHandleActive"));
   showActivePart(false);
   point0Sensor_ = new SoFieldSensor(&SoTFLineDragger::pointsChangedCB, this);
   point1Sensor_ = new SoFieldSensor(&SoTFLineDragger::pointsChangedCB, this);

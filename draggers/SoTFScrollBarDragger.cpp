@@ -5,7 +5,6 @@
 #include <Inventor/nodes/SoSwitch.h>
 #include <Inventor/sensors/SoFieldSensor.h>
 
-#include <cstring>
 
 namespace {
 // draggers/geometry/SoTFScrollBarDragger.iv, embedded at build time (cmake/EmbedIv.cmake).
@@ -29,14 +28,16 @@ SoTFScrollBarDragger::SoTFScrollBarDragger() {
   SO_KIT_ADD_CATALOG_ENTRY(handle, SoSeparator, TRUE, handleSwitch, handleActive, TRUE);
   SO_KIT_ADD_CATALOG_ENTRY(handleActive, SoSeparator, TRUE, handleSwitch, "", TRUE);
   SO_KIT_ADD_FIELD(thumbSize, (1.0f, 0.03f));
-  if (SO_KIT_IS_FIRST_INSTANCE()) {
-    readDefaultParts("SoTFScrollBarDragger.iv", kGeometry, static_cast<int>(std::strlen(kGeometry)));
-  }
+  // Read once per class; kept for the process like Coin's own dragger geometry.
+  static SoNode* const geometry = [] {
+    const char* const names[] = {"SoTFScrollBarDraggerHandle", "SoTFScrollBarDraggerHandleActive"};
+    return readGeometry("SoTFScrollBarDragger.iv", kGeometry, names, 2);
+  }();
   SO_KIT_INIT_INSTANCE();
   motion.setValue(HORIZONTAL);
   motion.setDefault(TRUE);
-  setPartAsDefault("handle", "SoTFScrollBarDraggerHandle");
-  setPartAsDefault("handleActive", "SoTFScrollBarDraggerHandleActive");
+  setPartAsDefault("handle", findGeometry(geometry, "SoTFScrollBarDraggerHandle"));
+  setPartAsDefault("handleActive", findGeometry(geometry, "SoTFScrollBarDraggerHandleActive"));
   showActivePart(false);
   sizeSensor_ = new SoFieldSensor(&SoTFScrollBarDragger::sizeChangedCB, this);
   sizeSensor_->setPriority(0);

@@ -3,7 +3,6 @@
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSwitch.h>
 
-#include <cstring>
 
 namespace {
 // draggers/geometry/SoTFTriangleDragger.iv, embedded at build time (cmake/EmbedIv.cmake).
@@ -25,14 +24,16 @@ SoTFTriangleDragger::SoTFTriangleDragger() {
   SO_KIT_ADD_CATALOG_ENTRY(handleSwitch, SoSwitch, TRUE, geomSeparator, "", TRUE);
   SO_KIT_ADD_CATALOG_ENTRY(handle, SoSeparator, TRUE, handleSwitch, handleActive, TRUE);
   SO_KIT_ADD_CATALOG_ENTRY(handleActive, SoSeparator, TRUE, handleSwitch, "", TRUE);
-  if (SO_KIT_IS_FIRST_INSTANCE()) {
-    readDefaultParts("SoTFTriangleDragger.iv", kGeometry, static_cast<int>(std::strlen(kGeometry)));
-  }
+  // Read once per class; kept for the process like Coin's own dragger geometry.
+  static SoNode* const geometry = [] {
+    const char* const names[] = {"SoTFTriangleDraggerHandle", "SoTFTriangleDraggerHandleActive"};
+    return readGeometry("SoTFTriangleDragger.iv", kGeometry, names, 2);
+  }();
   SO_KIT_INIT_INSTANCE();
   motion.setValue(HORIZONTAL);
   motion.setDefault(TRUE);
-  setPartAsDefault("handle", "SoTFTriangleDraggerHandle");
-  setPartAsDefault("handleActive", "SoTFTriangleDraggerHandleActive");
+  setPartAsDefault("handle", findGeometry(geometry, "SoTFTriangleDraggerHandle"));
+  setPartAsDefault("handleActive", findGeometry(geometry, "SoTFTriangleDraggerHandleActive"));
   showActivePart(false);
 }
 

@@ -8,12 +8,14 @@
 #include <Inventor/nodes/SoFaceSet.h>
 #include <Inventor/nodes/SoFont.h>
 #include <Inventor/nodes/SoLineSet.h>
+#include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoMaterialBinding.h>
 #include <Inventor/nodes/SoPickStyle.h>
 #include <Inventor/nodes/SoQuadMesh.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoText2.h>
 #include <Inventor/nodes/SoTranslation.h>
+#include <Inventor/nodes/SoTransparencyType.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,16 +148,16 @@ void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, c
     addText(root, -0.012f, h * layout::kCurveHeight - 0.008f, label, SoText2::RIGHT, kTextColor);
   }
   addText(root, -0.012f, layout::kCurveHeight + 0.02f, "opacity", SoText2::LEFT, kTextColor, 12.0f);
-  addText(root, -0.012f, layout::kTickLabelY, unitsName(units), SoText2::RIGHT, SbColor(0.6f, 0.8f, 1.0f));
+  addText(root, -0.04f, layout::kTickLabelY, unitsName(units), SoText2::RIGHT, SbColor(0.6f, 0.8f, 1.0f));
   const float labelY = 0.5f * (layout::kBarABottom + layout::kBarATop) - 0.008f;
-  addText(root, -0.012f, labelY, "sel.", SoText2::RIGHT, kTextColor, 11.0f);
+  addText(root, -0.012f, labelY, "selected", SoText2::RIGHT, kTextColor, 11.0f);
   addText(root, -0.012f, 0.5f * (layout::kBarBBottom + layout::kBarBTop) - 0.008f, "LUT", SoText2::RIGHT,
           kTextColor, 11.0f);
   addText(root, -0.012f, 0.5f * (layout::kBarCBottom + layout::kBarCTop) - 0.008f, "global", SoText2::RIGHT,
           kTextColor, 11.0f);
   char zoom[32];
   std::snprintf(zoom, sizeof zoom, "zoom %.1fx", view.zoom);
-  addText(root, layout::kZoomTrackLeft - 0.01f, layout::kSliderBottom + 0.006f, zoom, SoText2::RIGHT, kTextColor,
+  addText(root, layout::kZoomTrackLeft - 0.025f, layout::kSliderBottom + 0.006f, zoom, SoText2::RIGHT, kTextColor,
           11.0f);
   // Slider tracks.
   const float yMid = 0.5f * (layout::kSliderBottom + layout::kSliderTop);
@@ -217,6 +219,38 @@ void buildColorBars(SoSeparator* root, const ColorBarInput& in, const EditorView
     ps[i] = view.toPosition(xs[i]);
   }
   std::vector<SbColor> colors(kBarColumns + 1);
+  // The resulting opacity curve, filled with the LUT's colours, translucent over the histogram.
+  if (in.lut && in.lut->size() > 0) {
+    auto* fill = new SoSeparator;
+    auto* blend = new SoTransparencyType;
+    blend->value = SoTransparencyType::BLEND;
+    auto* material = new SoMaterial;
+    auto* binding = new SoMaterialBinding;
+    binding->value = SoMaterialBinding::PER_VERTEX;
+    auto* coords = new SoCoordinate3;
+    std::vector<SbVec3f> pts;
+    std::vector<SbColor> cols;
+    for (int row = 0; row < 2; ++row) {
+      for (int i = 0; i <= kBarColumns; ++i) {
+        const int e = std::clamp(static_cast<int>(std::floor(ps[i] * in.lut->size())), 0, in.lut->size() - 1);
+        pts.emplace_back(xs[i], row == 0 ? 0.0f : in.lut->alpha[e] * layout::kCurveHeight, -0.0005f);
+        cols.push_back(toSb(in.lut->colors[e]));
+      }
+    }
+    coords->point.setValues(0, static_cast<int>(pts.size()), pts.data());
+    material->diffuseColor.setValues(0, static_cast<int>(cols.size()), cols.data());
+    std::vector<float> transparency(cols.size(), 0.55f);
+    material->transparency.setValues(0, static_cast<int>(transparency.size()), transparency.data());
+    auto* mesh = new SoQuadMesh;
+    mesh->verticesPerRow = kBarColumns + 1;
+    mesh->verticesPerColumn = 2;
+    fill->addChild(blend);
+    fill->addChild(binding);
+    fill->addChild(material);
+    fill->addChild(coords);
+    fill->addChild(mesh);
+    root->addChild(fill);
+  }
   // (B) the LUT.
   if (in.lut) {
     for (int i = 0; i <= kBarColumns; ++i) colors[i] = toSb(lutBarColor(*in.lut, ps[i], in.modulateByAlpha));

@@ -11,7 +11,6 @@
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/events/SoKeyboardEvent.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <algorithm>
@@ -391,29 +390,6 @@ void TransferEditorController::handleDragFinished(const HandleId& id) {
   dragging_ = false;
   if (id.kind == HandleId::Part || id.kind == HandleId::ColorPosition) recordIfChanged(dragStartRaw_);
   refresh();
-}
-
-bool TransferEditorController::handleKey(const SoKeyboardEvent* event) {
-  if (event->getState() != SoButtonEvent::DOWN) return false;
-  const EditorView v = view();
-  switch (event->getKey()) {
-    case SoKeyboardEvent::DELETE: removeSelected(); return true;
-    case SoKeyboardEvent::Z:
-      if (!event->wasCtrlDown()) return false;
-      stepHistory(false);
-      return true;
-    case SoKeyboardEvent::Y:
-      if (!event->wasCtrlDown()) return false;
-      stepHistory(true);
-      return true;
-    case SoKeyboardEvent::PAD_ADD:
-    case SoKeyboardEvent::EQUAL: editor_->zoom = std::min(kMaxZoom, v.zoom * 1.5f); return true;
-    case SoKeyboardEvent::PAD_SUBTRACT:
-    case SoKeyboardEvent::MINUS: editor_->zoom = std::max(kMinZoom, v.zoom / 1.5f); return true;
-    case SoKeyboardEvent::LEFT_ARROW: editor_->scroll = std::max(0.0f, v.scroll - 0.1f); return true;
-    case SoKeyboardEvent::RIGHT_ARROW: editor_->scroll = std::min(1.0f, v.scroll + 0.1f); return true;
-    default: return false;
-  }
 }
 
 } // namespace shapetf::internal

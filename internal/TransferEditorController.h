@@ -14,7 +14,6 @@
 #include <string>
 
 class SoField;
-class SoKeyboardEvent;
 class SoTFParams1D;
 class SoTransferEditor;
 
@@ -33,8 +32,6 @@ public:
     if (stale_) refresh();
   }
   void refresh();
-  /// Keyboard shortcuts; true when the key was used.
-  bool handleKey(const SoKeyboardEvent* event);
 
   EditorHandles& handles() { return *handles_; }
   const EditHistory& history() const { return history_; }

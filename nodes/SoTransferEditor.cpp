@@ -16,6 +16,8 @@
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/sensors/SoFieldSensor.h>
 
+#include <algorithm>
+
 SO_KIT_SOURCE(SoTransferEditor);
 
 namespace {
@@ -147,7 +149,7 @@ void SoTransferEditor::handleEvent(SoHandleEventAction* action) {
   controller_->refreshIfStale();
   const SoEvent* event = action->getEvent();
   if (event && event->isOfType(SoKeyboardEvent::getClassTypeId()) &&
-      controller_->handleKey(static_cast<const SoKeyboardEvent*>(event))) {
+      handleKey(static_cast<const SoKeyboardEvent*>(event))) {
     action->setHandled();
     return;
   }
@@ -167,4 +169,27 @@ void SoTransferEditor::getBoundingBox(SoGetBoundingBoxAction* action) {
 void SoTransferEditor::callback(SoCallbackAction* action) {
   controller_->refreshIfStale();
   inherited::callback(action);
+}
+
+bool SoTransferEditor::handleKey(const SoKeyboardEvent* event) {
+  if (event->getState() != SoButtonEvent::DOWN) return false;
+  const float z = zoom.getValue(), s = scroll.getValue();
+  switch (event->getKey()) {
+    case SoKeyboardEvent::DELETE: removeSelected.touch(); return true;
+    case SoKeyboardEvent::Z:
+      if (!event->wasCtrlDown()) return false;
+      undo.touch();
+      return true;
+    case SoKeyboardEvent::Y:
+      if (!event->wasCtrlDown()) return false;
+      redo.touch();
+      return true;
+    case SoKeyboardEvent::PAD_ADD:
+    case SoKeyboardEvent::EQUAL: zoom = std::min(shapetf::kMaxZoom, z * 1.5f); return true;
+    case SoKeyboardEvent::PAD_SUBTRACT:
+    case SoKeyboardEvent::MINUS: zoom = std::max(shapetf::kMinZoom, z / 1.5f); return true;
+    case SoKeyboardEvent::LEFT_ARROW: scroll = std::max(0.0f, s - 0.1f); return true;
+    case SoKeyboardEvent::RIGHT_ARROW: scroll = std::min(1.0f, s + 0.1f); return true;
+    default: return false;
+  }
 }

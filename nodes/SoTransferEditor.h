@@ -100,6 +100,7 @@
 #include <vector>
 
 class SoFieldSensor;
+class SoKeyboardEvent;
 class SoOrthographicCamera;
 class SoSensor;
 class SoTFParams1D;
@@ -177,6 +178,8 @@ protected:
 
 private:
   friend class shapetf::internal::TransferEditorController;
+  /// Keyboard shortcuts (see above), as writes to the command fields; true when the key was used.
+  bool handleKey(const SoKeyboardEvent* event);
   std::unique_ptr<shapetf::internal::TransferEditorController> controller_;
   std::vector<SoFieldSensor*> sensors_;
 };
