@@ -14,7 +14,6 @@
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace shapetf::internal {
 namespace {
@@ -185,12 +184,18 @@ void TransferEditorController::refresh() {
   syncSelectionFields();
 }
 
+void TransferEditorController::setReading(bool reading) {
+  reading_ = reading;
+  stale_ = decorStale_ = true;
+  if (!reading) selectionWritten();
+}
+
 void TransferEditorController::fieldChanged(SoField* f) {
   SoTransferEditor& e = *editor_;
+  if (reading_) return;
   if (f == &e.params) {
     stale_ = true;
     if (!editing_) decorStale_ = true;
-    if (!editing_ && !dragging_ && e.params.getValue() != reportedBadParams_) reportedBadParams_ = nullptr;
     return;
   }
   if (syncing_) return;

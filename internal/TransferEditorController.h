@@ -32,6 +32,9 @@ public:
     if (stale_) refresh();
   }
   void refresh();
+  /// While a file is read, field changes only mark the drawing stale; afterwards the selection is
+  /// checked like a written one.
+  void setReading(bool reading);
 
   EditorHandles& handles() { return *handles_; }
   const EditHistory& history() const { return history_; }
@@ -68,6 +71,7 @@ private:
   bool syncing_ = false;
   bool editing_ = false;
   bool dragging_ = false;
+  bool reading_ = false;
   int lastSelected_ = -1;
   TransferFunction dragStartRaw_;
   Trapezoid dragStartTrapezoid_;

@@ -111,6 +111,13 @@ void SoTransferEditor::setDefaultOnNonWritingFields() {
   inherited::setDefaultOnNonWritingFields();
 }
 
+SbBool SoTransferEditor::readInstance(SoInput* in, unsigned short flags) {
+  controller_->setReading(true);
+  const SbBool ok = inherited::readInstance(in, flags);
+  controller_->setReading(false);
+  return ok;
+}
+
 void SoTransferEditor::update() { controller_->refresh(); }
 
 SoOrthographicCamera* SoTransferEditor::getCamera() {

@@ -175,6 +175,8 @@ public:
 protected:
   ~SoTransferEditor() override;
   void setDefaultOnNonWritingFields() override;
+  /// Fields read from a file do not run commands; the state is checked once after reading.
+  SbBool readInstance(SoInput* in, unsigned short flags) override;
 
 private:
   friend class shapetf::internal::TransferEditorController;
