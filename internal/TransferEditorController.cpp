@@ -107,12 +107,6 @@ void TransferEditorController::writeTrapezoid(int index, const Trapezoid& t) {
   stale_ = true;
 }
 
-void TransferEditorController::recordIfChanged(const TransferFunction& before) {
-  TransferFunction raw, repaired;
-  readModel(raw, repaired);
-  if (!sameTransferFunction(before, raw)) history_.record(before);
-}
-
 void TransferEditorController::select(int index) {
   lastSelected_ = index;
   syncing_ = true;
@@ -196,6 +190,9 @@ void TransferEditorController::fieldChanged(SoField* f) {
   if (f == &e.params) {
     stale_ = true;
     if (!editing_) decorStale_ = true;
+    // The history belongs to one description: undoing into another would overwrite it.
+    if (e.params.getValue() != historyOwner_) history_.clear();
+    historyOwner_ = e.params.getValue();
     return;
   }
   if (syncing_) return;
@@ -390,10 +387,12 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
   refresh();
 }
 
-void TransferEditorController::handleDragFinished(const HandleId& id) {
+void TransferEditorController::handleDragFinished(const HandleId&) {
   if (!dragging_) return;
   dragging_ = false;
-  if (id.kind == HandleId::Part || id.kind == HandleId::ColorPosition) recordIfChanged(dragStartRaw_);
+  TransferFunction raw, repaired;
+  readModel(raw, repaired);
+  if (!sameTransferFunction(dragStartRaw_, raw)) history_.record(dragStartRaw_); // a whole drag: one step
   refresh();
 }
 

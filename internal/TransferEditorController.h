@@ -51,7 +51,6 @@ private:
   EditorView view() const;
   void writeModel(const TransferFunction& tf);
   void writeTrapezoid(int index, const Trapezoid& t);
-  void recordIfChanged(const TransferFunction& before);
   void select(int index);
   void syncSelectionFields();
 
@@ -78,6 +77,7 @@ private:
   float dragStartValue_ = 0.0f;
   std::string lastWarnings_;
   const void* reportedBadParams_ = nullptr;
+  const void* historyOwner_ = nullptr;
 };
 
 } // namespace shapetf::internal

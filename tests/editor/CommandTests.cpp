@@ -183,3 +183,17 @@ TEST_CASE("the editor writes only its fields and reads back", "[editor][file]") 
         test::sampleTransferFunction().trapezoids);
   back->unref();
 }
+
+TEST_CASE("a new description starts a new history", "[editor][undo]") {
+  EditorRig rig(test::sampleTransferFunction());
+  rig.editor->addTrapezoid.touch();
+  REQUIRE(rig.editor->getUndoCount() == 1);
+  SoTFParams1D* other = new SoTFParams1D;
+  other->ref();
+  rig.editor->params = other;
+  CHECK(rig.editor->getUndoCount() == 0);
+  rig.editor->undo.touch();
+  CHECK(other->getNumTrapezoids() == 0);
+  rig.editor->params = rig.params;
+  other->unref();
+}

@@ -42,7 +42,15 @@ TransferFunction ctTransferFunction() {
   bone = toRamp(bone);
   bone.height = 0.85f;
   bone.colors.fill(kBone);
-  tf.trapezoids = {tissue, bone};
+  Trapezoid lung; // switched off: drawn dashed and grey, not in the LUT
+  lung.lowerLeft = p(-950);
+  lung.upperLeft = p(-850);
+  lung.upperRight = p(-650);
+  lung.lowerRight = p(-500);
+  lung.height = 0.2f;
+  lung.active = false;
+  lung.colors.fill({0.4f, 0.7f, 1.0f});
+  tf.trapezoids = {tissue, bone, lung};
   tf.globalColors.positions = {0.0f, 0.3f, 0.6f, 1.0f};
   tf.globalColors.colors = {{0, 0, 0}, {0.6f, 0.1f, 0.05f}, {1.0f, 0.6f, 0.1f}, {1, 1, 1}};
   return tf;
