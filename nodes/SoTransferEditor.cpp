@@ -111,6 +111,14 @@ void SoTransferEditor::setDefaultOnNonWritingFields() {
   inherited::setDefaultOnNonWritingFields();
 }
 
+void SoTransferEditor::copyContents(const SoFieldContainer* from, SbBool copyConnections) {
+  controller_->setReading(true); // copied fields are state, not commands
+  inherited::copyContents(from, copyConnections);
+  setAnyPart("handleGroup", new SoSeparator);
+  controller_ = std::make_unique<shapetf::internal::TransferEditorController>(this);
+  controller_->setReading(false);
+}
+
 SbBool SoTransferEditor::readInstance(SoInput* in, unsigned short flags) {
   controller_->setReading(true);
   const SbBool ok = inherited::readInstance(in, flags);

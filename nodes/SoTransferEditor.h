@@ -175,6 +175,9 @@ public:
 protected:
   ~SoTransferEditor() override;
   void setDefaultOnNonWritingFields() override;
+  /// A copy gets draggers of its own, bound to its own behaviour (Coin's kit copy would share
+  /// the original's drag callbacks).
+  void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
   /// Fields read from a file do not run commands; the state is checked once after reading.
   SbBool readInstance(SoInput* in, unsigned short flags) override;
 

@@ -197,3 +197,23 @@ TEST_CASE("a new description starts a new history", "[editor][undo]") {
   rig.editor->params = rig.params;
   other->unref();
 }
+
+TEST_CASE("a copied editor edits its own copy of the description", "[editor][copy]") {
+  EditorRig rig(test::sampleTransferFunction());
+  auto* copy = static_cast<SoTransferEditor*>(rig.editor->copy());
+  copy->ref();
+  auto* copiedParams = static_cast<SoTFParams1D*>(copy->params.getValue());
+  REQUIRE(copiedParams != nullptr);
+  CHECK(copiedParams != rig.params);
+  CHECK(copiedParams->toModel().trapezoids == rig.params->toModel().trapezoids);
+  SoTransferEditor* original = rig.editor;
+  original->ref();
+  rig.root->replaceChild(original, copy);
+  const float before = rig.model().trapezoids[0].lowerLeft;
+  rig.drag(rig.toPixel(copy->getPartGrabPoint(0, TrapezoidPart::LowerLeft)), SbVec2s(-10, 0));
+  CHECK(copiedParams->toModel().trapezoids[0].lowerLeft < before);
+  CHECK(rig.model().trapezoids[0].lowerLeft == before);
+  rig.root->replaceChild(copy, original);
+  original->unref();
+  copy->unref();
+}
