@@ -18,7 +18,7 @@
 namespace shapetf::internal {
 namespace {
 
-constexpr float kClipMargin = 0.02f;
+constexpr float kClipMargin = 0.012f; // a handle at the window edge stays whole
 
 void addClipPlanes(SoSeparator* sep) {
   auto* left = new SoClipPlane;

@@ -181,7 +181,9 @@ void TransferEditorController::refresh() {
 void TransferEditorController::setReading(bool reading) {
   reading_ = reading;
   stale_ = decorStale_ = true;
-  if (!reading) selectionWritten();
+  if (reading) return;
+  historyOwner_ = editor_->params.getValue();
+  selectionWritten();
 }
 
 void TransferEditorController::fieldChanged(SoField* f) {
@@ -365,9 +367,8 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
       if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) break;
       ColorBar bar = repaired.globalColors;
       if (dragColorPosition(bar, id.index, dragStartValue_, delta[0] / v.zoom) && !(bar == raw.globalColors)) {
-        editing_ = true;
-        static_cast<SoGlobalLUT*>(g)->positions.setValues(0, static_cast<int>(bar.positions.size()),
-                                                        bar.positions.data());
+        editing_ = true; // the whole (repaired) bar, so colours stay paired with their positions
+        static_cast<SoGlobalLUT*>(g)->setFromModel(bar);
         editing_ = false;
       }
       break;

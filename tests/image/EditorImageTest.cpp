@@ -5,6 +5,7 @@
 
 #include <ShapeTF/core/AtomicFile.h>
 #include <ShapeTF/core/EditorLayout.h>
+#include <ShapeTF/core/EditorView.h>
 #include <ShapeTF/core/TrapezoidEditing.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
@@ -136,11 +137,34 @@ TEST_CASE("the editor's colourbars show the description's colours", "[image][edi
   }
   editor->modulateLutByAlpha = TRUE;
 
+  // Zoomed 4x, scrolled: the same data value is under another pixel, with the same colour.
+  editor->zoom = 4.0f;
+  editor->scroll = 0.3f;
+  editor->selected = 1;
+  const std::vector<std::uint8_t> zoomed = renderer.render(root);
+  EditorView view;
+  view.zoom = 4.0f;
+  view.scroll = 0.3f;
+  {
+    SbVec3f screen;
+    vv.projectToScreen(SbVec3f(view.toView(tf.toPosition(50)), barB, 0), screen);
+    const std::uint8_t* px = &zoomed[3 * (std::size_t(std::lround(screen[1] * height)) * width +
+                                          std::lround(screen[0] * width))];
+    CHECK(near(Pixel{px[0], px[1], px[2]}, scaled(kTissue, 0.35f)));
+    vv.projectToScreen(SbVec3f(view.toView(tf.toPosition(800)), barA, 0), screen);
+    px = &zoomed[3 * (std::size_t(std::lround(screen[1] * height)) * width + std::lround(screen[0] * width))];
+    CHECK(near(Pixel{px[0], px[1], px[2]}, kBone)); // bar A now under the selected bone ramp
+  }
+
   if (const char* out = std::getenv("SHAPETF_EDITOR_IMAGE")) {
-    std::string ppm = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
-    for (int row = height - 1; row >= 0; --row)
-      ppm.append(reinterpret_cast<const char*>(&image[3 * std::size_t(row) * width]), 3 * std::size_t(width));
-    writeFileAtomically(out, ppm);
+    const std::vector<std::uint8_t>* frames[2] = {&image, &zoomed};
+    const std::string names[2] = {std::string(out), std::string(out) + ".zoom.ppm"};
+    for (int f = 0; f < 2; ++f) {
+      std::string ppm = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
+      for (int row = height - 1; row >= 0; --row)
+        ppm.append(reinterpret_cast<const char*>(&(*frames[f])[3 * std::size_t(row) * width]), 3 * std::size_t(width));
+      writeFileAtomically(names[f], ppm);
+    }
   }
   root->unref();
 }
