@@ -37,6 +37,9 @@ target_include_directories(shapetf_core_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
 shapetf_test_layer(data)
+shapetf_test_layer(editor)
+# Offscreen GL renders (EGL, no X display) compared with CPU references.
+shapetf_test_layer(image)
 
 add_subdirectory(consumer)
 add_subdirectory(fuzz)
