@@ -13,6 +13,7 @@ using shapetf::cli::Command;
 const Command kCommands[] = {
     {"lut", "print the lookup table of a TF file", shapetf::cli::runLut},
     {"check", "list the broken restrictions of a TF file", shapetf::cli::runCheck},
+    {"pca", "train, apply and validate the statistical TF model (SoPCA)", shapetf::cli::runPca},
 };
 
 void printUsage(std::FILE* out) {

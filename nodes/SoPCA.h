@@ -1,0 +1,186 @@
+#pragma once
+/// \file
+/// SoPCA: the statistical TF model learned from expert TFs (thesis 5.3, 6.2-6.4, SoRadPCA). It
+/// stores parameter vectors read from a connected SoTFParams1D, fits a PCA model to them
+/// (shapetf::fitPcaModel(), core/PcaModel.h) and turns a few sliders back into a whole TF, which
+/// it writes into the same SoTFParams1D in place, so that editors and an SoLUT1D holding that
+/// description follow at once.
+///
+/// A data node: it is never traversed for rendering; put it anywhere (or nowhere) in the graph.
+/// Every action is a field change: the node overrides notify() and reacts to the field that
+/// changed. Writes it makes itself (into `params` or its own output fields) do not re-trigger it.
+///
+/// Notation: n = numTFs, p = numParamsPerTF, k = numEigenvectors, r = min(n, p) (0 without a
+/// model). Parameter vectors have five entries per trapezoid, [lowerLeft, lowerRight, upperLeft,
+/// upperRight, height], positions normalized to SoTFParams1D::dataRange, heights in opacity.
+///
+/// Input fields (the stored set; the model is refitted whenever one changes):
+///   - params (SoSFNode): the SoTFParams1D read by `save` and written by `applySaved`, `perform`
+///     and slider changes. Default NULL.
+///   - numTFs (SoSFInt32): n, the number of stored TFs (columns of the matrix of observations).
+///     Default 0.
+///   - numParamsPerTF (SoSFInt32): p, parameters per stored TF, a multiple of 5. Default 0.
+///   - data (SoMFFloat): the stored parameter vectors, n * p values, TF after TF. Default [ ].
+///   - tfNames (SoMFString): n unique names, one per stored TF. Default [ ].
+///   - informationPercentage (SoSFFloat): fraction of the variance to keep, in (0, 1]; decides k.
+///     Outside that range no components are kept (status says why). Default 0.95.
+/// Output fields (derived; recomputed by the node, edits by others are overwritten):
+///   - percentages (SoMFFloat): r values, each eigenvalue's share of the total variance in percent,
+///     descending.
+///   - numEigenvectors (SoSFInt32): k, the smallest count whose cumulated percentage reaches
+///     informationPercentage * 100. 0 with fewer than two TFs or zero variance.
+///   - minHeight, maxHeight (SoSFFloat): smallest and largest stored height; output heights are
+///     limited to them. 0 and 1 without TFs.
+///   - mean (SoMFFloat): M, p values.
+///   - dataAdjust (SoMFFloat): D = data - M, n * p values, TF after TF.
+///   - eigenvalues (SoMFFloat): r eigenvalues of C = D D^T / (n - 1), descending, >= 0, in squared
+///     parameter units.
+///   - eigenvectors (SoMFFloat): r * p values, unit eigenvectors one after the other, each signed
+///     so that its largest-magnitude component is positive (sliders mean the same after a reload).
+///   - featureVector (SoMFFloat): P, the first k eigenvectors, k * p values.
+///   - finalDataMins, finalDataMaxs (SoMFFloat): k values, row minima and maxima of Y = P^T D.
+///   - finalDataAdjust (SoMFFloat): v, k values, v_j = min_j + s_j * (max_j - min_j).
+///   - status (SoSFString): the last message: the model summary, what an output adjusted (limited
+///     heights, repaired trapezoids), or why an action was refused. Refusals and unreadable stored
+///     sets are also posted with SoDebugError::postWarning.
+/// Slider and action fields:
+///   - sliders (SoMFFloat): k values in [0, 1], one per kept eigenvector. Set to the projection of
+///     the mean (v = 0) whenever the model is refitted; a change writes the output TF
+///     t = M + P v (heights limited, trapezoids repaired) into `params`. A value outside [0, 1] or
+///     a count other than k writes nothing and says so in `status`.
+///   - save (SoSFTrigger): stores the parameter vector of `params` as "TF 1", "TF 2", ... (the
+///     first unused). Refused, changing nothing, when `params` is not an SoTFParams1D with valid
+///     trapezoids, when its parameter count differs from p, or when an identical TF is stored.
+///   - clearAll (SoSFTrigger): removes every stored TF.
+///   - remove (SoSFTrigger): removes stored TF `selected`.
+///   - rename (SoSFTrigger): renames stored TF `selected` to `newName` (non-empty, unused).
+///   - applySaved (SoSFTrigger): writes stored TF `selected` into `params`.
+///   - perform (SoSFTrigger): writes the output TF for the current sliders into `params`.
+///   - selected (SoSFInt32): index (0-based) of the stored TF for remove/rename/applySaved.
+///     Default 0.
+///   - newName (SoSFString): the name `rename` gives. Default "".
+///
+/// Reading a file refits the model from the stored set and keeps the file's sliders when they fit
+/// it, so the same file gives the same output TF. A stored set that does not fit together (data
+/// size not n * p, names not n, NaN) is kept as read, fits no model and is named in `status` and a
+/// warning.
+///
+/// File format / defaults:
+/// \code
+/// SoPCA {
+///   params NULL
+///   numTFs 0
+///   numParamsPerTF 0
+///   informationPercentage 0.95
+///   percentages [ ]
+///   numEigenvectors 0
+///   data [ ]
+///   minHeight 0
+///   maxHeight 1
+///   mean [ ]
+///   dataAdjust [ ]
+///   eigenvalues [ ]
+///   eigenvectors [ ]
+///   featureVector [ ]
+///   finalDataMins [ ]
+///   finalDataMaxs [ ]
+///   finalDataAdjust [ ]
+///   tfNames [ ]
+///   sliders [ ]
+///   selected 0
+///   newName ""
+///   status ""
+/// }
+/// \endcode
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/PcaModel.h>
+
+#include <Inventor/fields/SoMFFloat.h>
+#include <Inventor/fields/SoMFString.h>
+#include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/fields/SoSFInt32.h>
+#include <Inventor/fields/SoSFNode.h>
+#include <Inventor/fields/SoSFString.h>
+#include <Inventor/fields/SoSFTrigger.h>
+#include <Inventor/nodes/SoNode.h>
+#include <Inventor/nodes/SoSubNode.h>
+
+#include <string>
+#include <vector>
+
+class SoTFParams1D;
+
+class SHAPETF_EXPORT SoPCA : public SoNode {
+  SO_NODE_HEADER(SoPCA);
+
+public:
+  static void initClass();
+  SoPCA();
+  SoPCA(const SoPCA&) = delete;
+  SoPCA& operator=(const SoPCA&) = delete;
+
+  SoSFNode params;
+  SoSFInt32 numTFs;
+  SoSFInt32 numParamsPerTF;
+  SoSFFloat informationPercentage;
+  SoMFFloat percentages;
+  SoSFInt32 numEigenvectors;
+  SoMFFloat data;
+  SoSFFloat minHeight;
+  SoSFFloat maxHeight;
+  SoMFFloat mean;
+  SoMFFloat dataAdjust;
+  SoMFFloat eigenvalues;
+  SoMFFloat eigenvectors;
+  SoMFFloat featureVector;
+  SoMFFloat finalDataMins;
+  SoMFFloat finalDataMaxs;
+  SoMFFloat finalDataAdjust;
+  SoMFString tfNames;
+  SoMFFloat sliders;
+  SoSFTrigger save;
+  SoSFTrigger clearAll;
+  SoSFTrigger remove;
+  SoSFTrigger rename;
+  SoSFTrigger applySaved;
+  SoSFTrigger perform;
+  SoSFInt32 selected;
+  SoSFString newName;
+  SoSFString status;
+
+  /// The fitted model in double precision (what the output fields hold as floats).
+  const shapetf::PcaModel& getModel() const { return model_; }
+
+  /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
+  std::vector<float> getStoredTF(int index) const;
+
+  void notify(SoNotList* list) override;
+
+protected:
+  ~SoPCA() override;
+  SbBool readInstance(SoInput* in, unsigned short flags) override;
+  void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
+
+private:
+  class Busy;
+
+  SoTFParams1D* connectedParams() const;
+  void refuse(const std::string& message);
+  void doSave();
+  void doClearAll();
+  void doRemove();
+  void doRename();
+  void doApplySaved();
+  void writeOutput();
+  /// Refits the model from the stored set and rewrites every output field. Keeps the sliders when
+  /// `keepSliders` and they fit the new model, else puts them at the mean's projection.
+  void refit(bool keepSliders, bool warnOnProblem);
+  void reselect();
+  void writeModelFields();
+  void writeCoefficients();
+  std::string storedSetProblem() const;
+
+  shapetf::PcaModel model_;
+  bool busy_ = false;
+};

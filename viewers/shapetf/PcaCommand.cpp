@@ -1,0 +1,306 @@
+#include "Command.h"
+
+#include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/LeaveOneOut.h>
+#include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoPCA.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTrapezoid.h>
+
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace shapetf::cli {
+namespace {
+
+const char* kPcaHelp =
+    "usage: shapetf pca train TF.iv... [--keep F] -o MODEL.iv [--json]\n"
+    "       shapetf pca apply MODEL.iv --slider S [--slider S ...] -o TF.iv\n"
+    "       shapetf pca loo TF.iv...\n"
+    "\n"
+    "The statistical TF model (SoPCA): `train` learns it from expert TFs, `apply` turns slider\n"
+    "positions into a TF, `loo` validates it leave-one-out. `shapetf pca SUBCOMMAND --help` for each.\n";
+
+const char* kTrainHelp =
+    "usage: shapetf pca train TF.iv... [--keep F] -o MODEL.iv [--json]\n"
+    "\n"
+    "Stores the parameter vector of the first SoTFParams1D of each file in an SoPCA node (at least\n"
+    "two files, all with the same number of trapezoids, valid, no two identical), fits the PCA model\n"
+    "and writes the node to MODEL.iv, with the first file's description as the output template set\n"
+    "to the mean's projection. Prints each component's eigenvalue, percentage of the variance and\n"
+    "cumulated percentage, and how many are kept.\n"
+    "  --keep F   informationPercentage, the fraction of the variance to keep, in (0, 1] (default 0.95)\n"
+    "  -o FILE    the model file to write (required)\n"
+    "  --json     print the figures as JSON instead of a table\n";
+
+const char* kApplyHelp =
+    "usage: shapetf pca apply MODEL.iv --slider S [--slider S ...] -o TF.iv\n"
+    "\n"
+    "Reads the SoPCA in MODEL.iv, sets its sliders (one --slider per kept component, each in [0, 1],\n"
+    "in order) and writes the output TF t = M + P v (heights limited to the stored range, trapezoids\n"
+    "repaired to valid ones; each such change is printed) to TF.iv as an SoTFParams1D.\n";
+
+const char* kLooHelp =
+    "usage: shapetf pca loo TF.iv...\n"
+    "\n"
+    "Leave-one-out validation (at least three files): for each TF, a model is trained on the others\n"
+    "and the TF is reconstructed from its projection onto k = 0 (the mean) .. K components. Prints,\n"
+    "per held-out TF and k, the largest edge-point error in data units (the first file's dataRange,\n"
+    "HU for CT) and the largest height error (opacity), then a summary per k (mean and max).\n";
+
+// Swallows SoDebugError messages (the node's refusals) while alive; the command reports them itself.
+class QuietCoin {
+public:
+  QuietCoin() : cb_(SoDebugError::getHandlerCallback()), data_(SoDebugError::getHandlerData()) {
+    SoDebugError::setHandlerCallback([](const SoError*, void*) {}, nullptr);
+  }
+  ~QuietCoin() { SoDebugError::setHandlerCallback(cb_, data_); }
+  QuietCoin(const QuietCoin&) = delete;
+  QuietCoin& operator=(const QuietCoin&) = delete;
+
+private:
+  SoErrorCB* cb_;
+  void* data_;
+};
+
+double parseNumber(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw UsageError{option + " \"" + text + "\" is not a number"};
+  }
+  return v;
+}
+
+const std::string& optionValue(const std::vector<std::string>& args, size_t& i) {
+  if (i + 1 >= args.size()) throw UsageError{args[i] + " needs a value"};
+  return args[++i];
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::vector<bool> rampsOf(SoTFParams1D* p) {
+  std::vector<bool> ramps;
+  for (int i = 0; i < p->getNumTrapezoids(); ++i) ramps.push_back(p->getTrapezoid(i)->isSimple.getValue() != FALSE);
+  return ramps;
+}
+
+// Loads every file, checking that each holds a description with the first file's parameter count.
+std::vector<SoTFParams1D*> loadAll(const std::vector<std::string>& files) {
+  std::vector<SoTFParams1D*> out;
+  try {
+    for (const auto& f : files) {
+      out.push_back(loadTransferFunction(f));
+      const size_t count = out.back()->getParameterVector().size();
+      const size_t first = out.front()->getParameterVector().size();
+      if (count != first) {
+        throw UsageError{f + ": has " + std::to_string(count) + " parameters (" + std::to_string(count / 5) +
+                         " trapezoids), " + files.front() + " has " + std::to_string(first)};
+      }
+    }
+  } catch (...) {
+    for (auto* p : out) p->unref();
+    throw;
+  }
+  return out;
+}
+
+void printList(const char* name, const std::vector<double>& values, bool last = false) {
+  std::printf("  \"%s\": [", name);
+  for (size_t i = 0; i < values.size(); ++i) std::printf("%s%.9g", i ? ", " : "", values[i]);
+  std::printf("]%s\n", last ? "" : ",");
+}
+
+int runTrain(const std::vector<std::string>& args) {
+  if (wantsHelp(args)) return std::fputs(kTrainHelp, stdout), kExitOk;
+  std::vector<std::string> files;
+  std::string output;
+  double keep = 0.95;
+  bool json = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--keep") keep = parseNumber("--keep", optionValue(args, i));
+    else if (a == "-o") output = optionValue(args, i);
+    else if (a == "--json") json = true;
+    else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option \"" + a + "\" (see shapetf pca train --help)"};
+    else files.push_back(a);
+  }
+  if (!(keep > 0.0 && keep <= 1.0)) throw UsageError{"--keep " + std::to_string(keep) + " is outside (0, 1]"};
+  if (output.empty()) throw UsageError{"no model file given (-o MODEL.iv)"};
+  if (files.size() < 2) {
+    throw UsageError{"needs at least two TF files, got " + std::to_string(files.size()) + " (see shapetf pca train --help)"};
+  }
+  std::vector<SoTFParams1D*> tfs = loadAll(files);
+  SoPCA* pca = new SoPCA;
+  pca->ref();
+  auto release = [&] {
+    pca->unref();
+    for (auto* p : tfs) p->unref();
+  };
+  std::string failure;
+  {
+    QuietCoin quiet;
+    pca->informationPercentage.setValue(static_cast<float>(keep));
+    for (size_t i = 0; i < tfs.size() && failure.empty(); ++i) {
+      pca->params.setValue(tfs[i]);
+      const int before = pca->numTFs.getValue();
+      pca->save.touch();
+      if (pca->numTFs.getValue() != before + 1) failure = files[i] + ": " + pca->status.getValue().getString();
+    }
+    if (failure.empty()) {
+      pca->params.setValue(tfs.front());
+      pca->perform.touch();
+    }
+  }
+  std::string error;
+  if (failure.empty() && !ShapeTF::writeIvFile(output, pca, &error)) failure = error;
+  if (!failure.empty()) {
+    release();
+    throw UsageError{failure};
+  }
+  const shapetf::PcaModel& m = pca->getModel();
+  std::vector<double> cumulated;
+  double sum = 0.0;
+  for (double p : m.percentages) cumulated.push_back(sum += p);
+  if (json) {
+    std::printf("{\n  \"files\": [");
+    for (size_t i = 0; i < files.size(); ++i) std::printf("%s%s", i ? ", " : "", jsonString(files[i]).c_str());
+    std::printf("],\n  \"model\": %s,\n  \"numTFs\": %d,\n  \"numParamsPerTF\": %d,\n  \"informationPercentage\": %.9g,\n",
+                jsonString(output).c_str(), m.numTFs, m.numParams, keep);
+    printList("eigenvalues", m.eigenvalues);
+    printList("percentages", m.percentages);
+    printList("cumulatedPercentages", cumulated);
+    std::printf("  \"numEigenvectors\": %d\n}\n", m.numEigenvectors);
+  } else {
+    std::printf("trained on %d TFs of %d parameters\n%-10s %14s %10s %10s\n", m.numTFs, m.numParams, "component",
+                "eigenvalue", "percent", "cumulated");
+    for (size_t c = 0; c < m.eigenvalues.size(); ++c) {
+      std::printf("%-10zu %14.6e %10.4f %10.4f%s\n", c + 1, m.eigenvalues[c], m.percentages[c], cumulated[c],
+                  static_cast<int>(c) < m.numEigenvectors ? "  kept" : "");
+    }
+    std::printf("%s\nwrote %s\n", m.status.c_str(), output.c_str());
+  }
+  release();
+  return kExitOk;
+}
+
+int runApply(const std::vector<std::string>& args) {
+  if (wantsHelp(args)) return std::fputs(kApplyHelp, stdout), kExitOk;
+  std::string model;
+  std::string output;
+  std::vector<float> sliders;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--slider") {
+      const double s = parseNumber("--slider", optionValue(args, i));
+      if (!(s >= 0.0 && s <= 1.0)) throw UsageError{"--slider " + args[i] + " is outside [0, 1]"};
+      sliders.push_back(static_cast<float>(s));
+    } else if (a == "-o") {
+      output = optionValue(args, i);
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError{"unknown option \"" + a + "\" (see shapetf pca apply --help)"};
+    } else if (model.empty()) {
+      model = a;
+    } else {
+      throw UsageError{"one model file only, got \"" + model + "\" and \"" + a + "\""};
+    }
+  }
+  if (model.empty()) throw UsageError{"no model file given (see shapetf pca apply --help)"};
+  if (output.empty()) throw UsageError{"no output file given (-o TF.iv)"};
+  if (sliders.empty()) throw UsageError{"no --slider given"};
+  std::string error;
+  std::vector<std::string> warnings;
+  SoSeparator* root = ShapeTF::readIvFile(model, &error, &warnings);
+  if (!root) throw UsageError{error};
+  root->ref();
+  auto fail = [&](const std::string& message) {
+    root->unref();
+    throw UsageError{model + ": " + message};
+  };
+  auto* pca = static_cast<SoPCA*>(ShapeTF::findFirstNode(root, SoPCA::getClassTypeId()));
+  if (!pca) fail("holds no SoPCA node");
+  if (pca->numEigenvectors.getValue() <= 0) fail("holds no usable model (" + std::string(pca->status.getValue().getString()) + ")");
+  auto* params = dynamic_cast<SoTFParams1D*>(pca->params.getValue());
+  if (!params) fail("the SoPCA has no SoTFParams1D in params to write the output into");
+  if (static_cast<int>(sliders.size()) != pca->numEigenvectors.getValue()) {
+    fail("the model keeps " + std::to_string(pca->numEigenvectors.getValue()) + " components, got " +
+         std::to_string(sliders.size()) + " --slider values");
+  }
+  {
+    QuietCoin quiet;
+    pca->sliders.setValues(0, static_cast<int>(sliders.size()), sliders.data());
+    pca->perform.touch();
+  }
+  const std::string status = pca->status.getValue().getString();
+  if (status.rfind("output written", 0) != 0) fail(status);
+  params->ref();
+  root->unref();
+  const bool ok = ShapeTF::writeIvFile(output, params, &error);
+  params->unref();
+  if (!ok) throw UsageError{error};
+  std::printf("%s: %s\n", output.c_str(), status.c_str());
+  return kExitOk;
+}
+
+int runLoo(const std::vector<std::string>& args) {
+  if (wantsHelp(args)) return std::fputs(kLooHelp, stdout), kExitOk;
+  for (const auto& a : args)
+    if (!a.empty() && a[0] == '-') throw UsageError{"unknown option \"" + a + "\" (see shapetf pca loo --help)"};
+  if (args.size() < 3) throw UsageError{"needs at least three TF files, got " + std::to_string(args.size())};
+  std::vector<SoTFParams1D*> tfs = loadAll(args);
+  std::vector<std::vector<float>> vectors;
+  for (auto* p : tfs) vectors.push_back(p->getParameterVector());
+  const std::vector<bool> ramps = rampsOf(tfs.front());
+  const shapetf::TransferFunction first = tfs.front()->toModel();
+  for (auto* p : tfs) p->unref();
+  shapetf::LooReport report;
+  try {
+    report = shapetf::leaveOneOut(vectors, ramps, first.dataMin, first.dataMax);
+  } catch (const shapetf::Error& e) {
+    throw UsageError{e.what()};
+  }
+  std::printf("leave-one-out on %zu TFs of %zu parameters; edge errors in data units of [%g, %g], height errors "
+              "in opacity\n%-24s %3s %12s %12s\n", args.size(), vectors.front().size(), first.dataMin, first.dataMax,
+              "held-out TF", "k", "edge error", "height error");
+  for (const auto& fold : report.folds) {
+    for (const auto& e : fold.errors) {
+      std::printf("%-24s %3d %12.4f %12.4f\n", args[fold.heldOut].c_str(), e.components, e.edgeError, e.heightError);
+    }
+  }
+  std::printf("\nsummary over held-out TFs (k = 0 is the mean alone)\n%3s %6s %12s %12s %12s %12s\n", "k", "folds",
+              "mean edge", "max edge", "mean height", "max height");
+  for (const auto& r : report.summary) {
+    std::printf("%3d %6d %12.4f %12.4f %12.4f %12.4f\n", r.components, r.folds, r.meanEdgeError, r.maxEdgeError,
+                r.meanHeightError, r.maxHeightError);
+  }
+  return kExitOk;
+}
+
+} // namespace
+
+int runPca(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kPcaHelp, args.empty() ? stderr : stdout);
+    if (args.empty()) throw UsageError{"needs a subcommand: train, apply or loo"};
+    return kExitOk;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (args[0] == "train") return runTrain(rest);
+  if (args[0] == "apply") return runApply(rest);
+  if (args[0] == "loo") return runLoo(rest);
+  throw UsageError{"unknown subcommand \"" + args[0] + "\" (train, apply or loo)"};
+}
+
+} // namespace shapetf::cli
