@@ -16,7 +16,7 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColM
 using Vector = Eigen::VectorXd;
 
 constexpr double kZeroEigenvalue = 1e-10; // relative to the largest eigenvalue
-constexpr double kSignTie = 1e-9;         // relative to the largest component magnitude
+constexpr double kSignTie = 1e-6;         // relative to the largest component magnitude
 
 std::string formatPercent(double v) {
   char buffer[32];

@@ -10,8 +10,8 @@
 ///     (eigenvalue = sigma^2 / (n - 1), n pairs), which avoids forming the rank-deficient p x p C.
 ///     Eigenvalues below 1e-10 times the largest (solver noise, including negative ones) are 0.
 ///   - each eigenvector has unit length and the sign that makes its largest-magnitude component
-///     positive; components whose magnitude is within 1e-9 (relative) of the largest count as
-///     tied and the one with the highest index decides. This makes the slider directions
+///     positive; components whose magnitude is within 1e-6 (relative, above float noise) of the
+///     largest count as tied and the one with the highest index decides. This makes the slider directions
 ///     reproducible: refitting the same data (after a reload, on another machine) gives the same
 ///     signs.
 ///   - percentages = eigenvalue / sum * 100.
@@ -34,7 +34,7 @@
 
 namespace shapetf {
 
-struct PcaModel {
+struct SHAPETF_EXPORT PcaModel {
   int numTFs = 0;
   int numParams = 0;
   std::vector<double> data;        ///< numTFs * numParams, TF after TF

@@ -157,8 +157,20 @@ int runTrain(const std::vector<std::string>& args) {
       pca->params.setValue(tfs[i]);
       const int before = pca->numTFs.getValue();
       pca->save.touch();
-      if (pca->numTFs.getValue() != before + 1) failure = files[i] + ": " + pca->status.getValue().getString();
+      if (pca->numTFs.getValue() != before + 1) {
+        failure = files[i] + ": " + pca->status.getValue().getString();
+        break;
+      }
+      // Name the stored TF after its file; a clash (same stem twice) keeps the default name.
+      const size_t slash = files[i].find_last_of('/');
+      std::string stem = files[i].substr(slash == std::string::npos ? 0 : slash + 1);
+      if (stem.size() > 3 && stem.compare(stem.size() - 3, 3, ".iv") == 0) stem.resize(stem.size() - 3);
+      pca->selected.setValue(before);
+      pca->newName.setValue(stem.c_str());
+      pca->rename.touch();
     }
+    pca->selected.setValue(0);
+    pca->newName.setValue("");
     if (failure.empty()) {
       pca->params.setValue(tfs.front());
       pca->perform.touch();
