@@ -250,7 +250,7 @@ void SoPCA::doSave() {
     }
   }
   std::string name;
-  for (int k = n + 1;; ++k) {
+  for (int k = 1;; ++k) {
     name = "TF " + std::to_string(k);
     if (tfNames.find(SbString(name.c_str())) < 0) break;
   }
