@@ -69,6 +69,7 @@ void SoPCA::initClass() {
 
 SoPCA::SoPCA() {
   SO_NODE_CONSTRUCTOR(SoPCA);
+  Busy busy(this); // emptying the multi-value fields below notifies; that is no user action
   SO_NODE_ADD_FIELD(params, (nullptr));
   SO_NODE_ADD_FIELD(numTFs, (0));
   SO_NODE_ADD_FIELD(numParamsPerTF, (0));

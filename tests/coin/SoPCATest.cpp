@@ -246,15 +246,15 @@ TEST_CASE("SoPCA: refused saves change nothing and say why", "[pca]") {
 
 TEST_CASE("SoPCA: remove, rename, applySaved and clearAll", "[pca]") {
   SoPCA* pca = trainedOnCta();
-  CHECK(pca->tfNames[2] == "TF 3");
+  CHECK(std::string(pca->tfNames[2].getString()) == "TF 3");
   pca->selected.setValue(2);
   pca->newName.setValue("CTA_3");
   pca->rename.touch();
-  CHECK(pca->tfNames[2] == "CTA_3");
+  CHECK(std::string(pca->tfNames[2].getString()) == "CTA_3");
   pca->selected.setValue(4);
   pca->rename.touch();
   CHECK(statusOf(pca).find("already the name") != std::string::npos);
-  CHECK(pca->tfNames[4] == "TF 5");
+  CHECK(std::string(pca->tfNames[4].getString()) == "TF 5");
 
   // applySaved writes the stored TF into the description exactly.
   pca->selected.setValue(8);
@@ -272,20 +272,20 @@ TEST_CASE("SoPCA: remove, rename, applySaved and clearAll", "[pca]") {
   CHECK(pca->numTFs.getValue() == 11);
   CHECK(pca->data.getNum() == 110);
   CHECK(pca->tfNames.getNum() == 11);
-  CHECK(pca->tfNames[8] == "TF 10");
+  CHECK(std::string(pca->tfNames[8].getString()) == "TF 10");
   CHECK(pca->eigenvalues[0] < firstEigenvalue); // CTA_9 has the largest vessel height
   pca->selected.setValue(11);
   pca->remove.touch();
   CHECK(statusOf(pca).find("not a stored TF") != std::string::npos);
   CHECK(pca->numTFs.getValue() == 11);
 
-  // Saving CTA_9 again takes the first unused default name.
+  // Saving CTA_9 again takes the first unused default name ("TF 3" was renamed to "CTA_3").
   SoTFParams1D* back = loadTF(ctaPath(9));
   pca->params.setValue(back);
   pca->save.touch();
   back->unref();
   CHECK(pca->numTFs.getValue() == 12);
-  CHECK(pca->tfNames[11] == "TF 9");
+  CHECK(std::string(pca->tfNames[11].getString()) == "TF 3");
 
   pca->clearAll.touch();
   CHECK(pca->numTFs.getValue() == 0);
