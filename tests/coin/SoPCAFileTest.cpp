@@ -211,7 +211,7 @@ TEST_CASE("SoPCA file: sliders that do not fit the model are put at the mean's p
   b->unref();
 }
 
-TEST_CASE("SoPCA: own writes do not re-trigger it; outside edits of the description leave the model", "[pca]") {
+TEST_CASE("SoPCA: own writes do not re-trigger it, outside edits of the description leave the model", "[pca]") {
   SoPCA* pca = trained(0.95f);
   const std::vector<float> data = values(pca->data);
   const std::vector<float> eigen = values(pca->eigenvectors);
