@@ -78,7 +78,7 @@ def main():
         f.write("\n".join(svg))
         name = f.name
     try:
-        subprocess.run(["convert", name, out], check=True)
+        subprocess.run(["convert", name, "-strip", out], check=True)
     finally:
         os.remove(name)
 

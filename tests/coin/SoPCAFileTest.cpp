@@ -8,6 +8,7 @@
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 
+#include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <cmath>
@@ -233,4 +234,46 @@ TEST_CASE("SoPCA: own writes do not re-trigger it, outside edits of the descript
   CHECK(copy->numEigenvectors.getValue() == 1);
   copy->unref();
   pca->unref();
+}
+
+TEST_CASE("SoPCA file: the network of docs/pca.md reads and its LUT follows the slider", "[pca]") {
+  const std::string text = std::string(kHeader) +
+                           "DEF TF SoTFParams1D { trapezoids [ SoTrapezoid { isSimple TRUE lowerLeft 0.6 upperLeft 0.7 upperRight 1 "
+                           "lowerRight 1 }, SoTrapezoid { } ] }\n"
+                           "DEF PCA SoPCA { params USE TF }\n"
+                           "Material { diffuseColor = DEF LUT SoLUT1D { params USE TF } . arrayColor }\n";
+  std::string error;
+  SoSeparator* root = ShapeTF::readIvString(text, "network.iv", &error);
+  INFO(error);
+  REQUIRE(root);
+  root->ref();
+  auto* pca = static_cast<SoPCA*>(SoNode::getByName("PCA"));
+  auto* tf = static_cast<SoTFParams1D*>(SoNode::getByName("TF"));
+  REQUIRE(pca);
+  REQUIRE(tf);
+  REQUIRE(pca->params.getValue() == tf);
+  // Two expert TFs: the second trapezoid narrower and lower.
+  pca->save.touch();
+  tf->getTrapezoid(1)->lowerLeft.setValue(0.3f);
+  tf->getTrapezoid(1)->height.setValue(0.4f);
+  pca->save.touch();
+  REQUIRE(pca->numEigenvectors.getValue() == 1);
+  auto* material = static_cast<SoMaterial*>(root->getChild(2));
+  pca->sliders.setValue(0.0f);
+  const SbColor low = material->diffuseColor[900];
+  const float heightLow = tf->getTrapezoid(1)->height.getValue();
+  pca->sliders.setValue(1.0f);
+  const float heightHigh = tf->getTrapezoid(1)->height.getValue();
+  CHECK(heightLow == Approx(0.4f));
+  CHECK(heightHigh == Approx(1.0f));
+  CHECK(tf->getTrapezoid(1)->lowerLeft.getValue() == Approx(0.25f));
+  // Entry 900 (p = 0.22) lies left of the first TF's trapezoid, inside neither: same colour. The
+  // LUT follows the description: at p = 0.28 (entry 1147) the first TF covers, the second not.
+  CHECK(material->diffuseColor[900] == low);
+  CHECK(material->diffuseColor.getNum() == 4096);
+  pca->sliders.setValue(0.0f);
+  const SbColor at1147Low = material->diffuseColor[1147];
+  pca->sliders.setValue(1.0f);
+  CHECK(material->diffuseColor[1147] != at1147Low);
+  root->unref();
 }
