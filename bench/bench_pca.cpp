@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -66,15 +67,18 @@ int main(int argc, char** argv) {
   const std::vector<float> data = makeTFs(n, trapezoids);
   std::printf("bench_pca: %d TFs of %d parameters\n", n, p);
 
-  std::vector<double> fit;
+  std::vector<double> fit, fitCpu;
   shapetf::PcaModel model;
   for (int r = 0; r < 5; ++r) {
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     model = shapetf::fitPcaModel(data, n, p, 0.95);
+    fitCpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     fit.push_back(ms(Clock::now() - t0));
   }
   const Stats f = stats(fit);
-  std::printf("core fitPcaModel: median %.2f ms, max %.2f ms (5 runs); %s\n", f.median, f.max, model.status.c_str());
+  std::printf("core fitPcaModel: wall median %.2f ms, max %.2f ms, CPU median %.2f ms (5 runs); %s\n", f.median,
+              f.max, stats(fitCpu).median, model.status.c_str());
 
   // The node: a template description, the stored set put into its fields, one refit.
   SoTFParams1D* params = new SoTFParams1D;

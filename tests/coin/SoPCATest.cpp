@@ -165,6 +165,20 @@ TEST_CASE("SoPCA: slider positions A-F (Figure 7.4) give valid TFs with a monoto
   }
   for (int i = 1; i < 6; ++i) CHECK(vessel[i][4] > vessel[i - 1][4]);
   CHECK(vessel[0][4] == Approx(pca->minHeight.getValue()));
+  // A slider outside [0, 1] writes nothing and says so.
+  const auto last = out->getParameterVector();
+  pca->sliders.setValue(1.5f);
+  CHECK(statusOf(pca).find("sliders[0] = 1.5 is outside [0, 1]") != std::string::npos);
+  CHECK(out->getParameterVector() == last);
+  // Neither does a description with another number of trapezoids.
+  SoTFParams1D* other = new SoTFParams1D;
+  other->ref();
+  other->trapezoids.set1Value(0, new SoTrapezoid);
+  pca->params.setValue(other);
+  pca->sliders.setValue(0.5f);
+  CHECK(statusOf(pca).find("1 trapezoids (5 parameters), the model 10 parameters") != std::string::npos);
+  CHECK(other->getTrapezoid(0)->lowerLeft.getValue() == 0.25f);
+  other->unref();
   pca->unref();
 }
 
