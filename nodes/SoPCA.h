@@ -155,6 +155,9 @@ public:
   /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
   std::vector<float> getStoredTF(int index) const;
 
+  /// Passes the notification on (SoNode::notify), then runs the action of the field that changed
+  /// (SoNotList::getLastField()): a trigger, `sliders`, `informationPercentage` or the stored set.
+  /// Notifications caused by the node's own writes are ignored.
   void notify(SoNotList* list) override;
 
 protected:
