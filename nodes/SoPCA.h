@@ -41,8 +41,8 @@
 ///   - finalDataMins, finalDataMaxs (SoMFFloat): k values, row minima and maxima of Y = P^T D.
 ///   - finalDataAdjust (SoMFFloat): v, k values, v_j = min_j + s_j * (max_j - min_j).
 ///   - status (SoSFString): the last message: the model summary, what an output adjusted (limited
-///     heights, repaired trapezoids), or why an action was refused. Refusals and unreadable stored
-///     sets are also posted with SoDebugError::postWarning.
+///     heights, repaired trapezoids), or why an action was refused. Refusals, and unusable stored
+///     sets read from a file, are also posted with SoDebugError::postWarning.
 /// Slider and action fields:
 ///   - sliders (SoMFFloat): k values in [0, 1], one per kept eigenvector. Set to the projection of
 ///     the mean (v = 0) whenever the model is refitted; a change writes the output TF
