@@ -1,0 +1,186 @@
+// Post-classification table semantics, opacity correction, empty-space bricks, texture bricks,
+// PSNR and the PNG encoder.
+#include <catch2/catch.hpp>
+
+#include <ShapeTF/core/BrickGrid.h>
+#include <ShapeTF/core/Classification.h>
+#include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/core/TextureBrickLayout.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace shapetf;
+
+namespace {
+
+// 4 entries spanning data 0..4: entry i is data value i.
+Classification rampTable() {
+  return makeClassification({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0.0f, 0.25f, 0.5f, 1.0f}, 0.0f, 4.0f);
+}
+
+Volume cube(int n, std::uint16_t fill) {
+  Volume v;
+  v.dims = {{n, n, n}};
+  v.voxels.assign(static_cast<std::size_t>(n) * n * n, fill);
+  return v;
+}
+
+} // namespace
+
+TEST_CASE("table positions follow the data range and clamp at both ends", "[classification]") {
+  const Classification t = rampTable();
+  Volume v = cube(1, 0);
+  v.valueOffset = -1.0f;
+  v.valueScale = 0.5f;
+  const LutIndexMap map = lutIndexMap(t, v);
+  CHECK(map(2.0) == Approx(0.0)); // data 0
+  CHECK(map(6.0) == Approx(2.0)); // data 2
+  CHECK(classify(t, 1.5).a == Approx(0.375f));
+  CHECK(classify(t, 1.5).r == Approx(0.5f));
+  CHECK(classify(t, -3.0).a == 0.0f);
+  CHECK(classify(t, 10.0).a == 1.0f);
+  CHECK(classify(t, 3.5).b == 1.0f); // beyond the last entry: the last entry
+  CHECK(classify(t, std::numeric_limits<double>::quiet_NaN()).a == 0.0f);
+  CHECK(classify(Classification{}, 1.0).a == 0.0f);
+}
+
+TEST_CASE("degenerate data range maps everything to entry 0", "[classification]") {
+  Classification t = rampTable();
+  t.dataMax = t.dataMin;
+  const LutIndexMap map = lutIndexMap(t, cube(1, 0));
+  CHECK(map(1000.0) == 0.0);
+}
+
+TEST_CASE("makeClassification clamps values, zeroes NaN opacity and cuts unequal arrays", "[classification]") {
+  const Classification t = makeClassification({{2, -1, 0.5f}, {0, 0, 0}}, {std::nanf(""), 1.5f, 0.3f}, 0, 1);
+  REQUIRE(t.size() == 2);
+  CHECK(t.rgba[0] == 1.0f);
+  CHECK(t.rgba[1] == 0.0f);
+  CHECK(t.rgba[3] == 0.0f);
+  CHECK(t.rgba[7] == 1.0f);
+}
+
+TEST_CASE("opacity correction: unit ratio keeps alpha, double thickness composes twice", "[classification]") {
+  CHECK(correctOpacity(0.3f, 1.0f) == Approx(0.3f));
+  CHECK(correctOpacity(0.3f, 2.0f) == Approx(1.0f - 0.7f * 0.7f));
+  CHECK(correctOpacity(0.0f, 0.5f) == 0.0f);
+  CHECK(correctOpacity(1.0f, 0.5f) == 1.0f);
+}
+
+TEST_CASE("opacity range query answers over table entries, including the interpolation partner", "[classification]") {
+  const Classification t = makeClassification({{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {0, 0, 0.5f, 0}, 0, 4);
+  const OpacityRangeQuery q(t);
+  CHECK_FALSE(q.anyOpaque(0, 1));
+  CHECK(q.anyOpaque(1, 2));
+  CHECK(q.anyOpaque(2, 2));
+  CHECK_FALSE(q.anyOpaque(3, 3));
+  CHECK_FALSE(q.anyOpaque(3, 1));
+  const LutIndexMap identity{1.0, 0.0};
+  CHECK(q.anyOpaqueForValues(identity, 1.2, 1.4)); // interpolates towards entry 2
+  CHECK_FALSE(q.anyOpaqueForValues(identity, 0.0, 0.9));
+  CHECK_FALSE(q.anyOpaqueForValues(identity, 3.0, 99.0));
+}
+
+TEST_CASE("brick ranges include a one-voxel margin and visibility follows the table", "[bricks]") {
+  Volume v = cube(8, 0);
+  v.voxels[(static_cast<std::size_t>(3) * 8 + 3) * 8 + 3] = 3; // voxel (3,3,3), last of brick 0
+  const BrickGrid grid(v, 4);
+  REQUIRE(grid.bricks().size() == 8);
+  CHECK(grid.counts() == std::array<int, 3>{{2, 2, 2}});
+  for (const Brick& b : grid.bricks()) CHECK(b.maxValue == 3); // every brick reaches (3,3,3) with its margin
+  Volume far = cube(8, 0);
+  far.voxels[0] = 3;
+  const BrickGrid g2(far, 4);
+  CHECK(g2.bricks()[0].maxValue == 3);
+  CHECK(g2.bricks()[7].maxValue == 0);
+  const Classification t = makeClassification({{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {0, 0, 0, 1}, 0, 4);
+  std::vector<char> visible;
+  g2.visibility(t, far, visible);
+  CHECK(visible[0] == 1);
+  CHECK(visible[7] == 0);
+  g2.visibility(Classification{}, far, visible);
+  CHECK(visible[0] == 0);
+  CHECK(g2.bricks()[7].box.max == volumeBox(far).max);
+}
+
+TEST_CASE("texture brick layout: one brick when it fits, aligned bricks with borders otherwise", "[bricks]") {
+  const auto one = textureBrickLayout({{64, 64, 32}}, 2, 2048, 1u << 30, 16);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].storedLo == std::array<int, 3>{{0, 0, 0}});
+  CHECK(one[0].storedHi == std::array<int, 3>{{64, 64, 32}});
+  const auto many = textureBrickLayout({{64, 64, 32}}, 2, 40, 1u << 30, 16);
+  REQUIRE(many.size() > 1);
+  std::size_t covered = 0;
+  for (const auto& b : many) {
+    for (int a = 0; a < 3; ++a) {
+      CHECK(b.storedHi[static_cast<std::size_t>(a)] - b.storedLo[static_cast<std::size_t>(a)] <= 40);
+      CHECK(b.lo[static_cast<std::size_t>(a)] % 16 == 0);
+      CHECK(b.storedLo[static_cast<std::size_t>(a)] == std::max(0, b.lo[static_cast<std::size_t>(a)] - 1));
+    }
+    covered += static_cast<std::size_t>(b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) * (b.hi[2] - b.lo[2]);
+  }
+  CHECK(covered == 64u * 64u * 32u);
+  const auto budget = textureBrickLayout({{64, 64, 64}}, 2, 2048, 100000, 16);
+  CHECK(budget.size() > 1);
+  for (const auto& b : budget) CHECK(b.storedVoxels() * 2 <= 100000);
+  CHECK(textureBrickLayout({{0, 4, 4}}, 2, 2048, 1000, 4).empty());
+}
+
+TEST_CASE("trilinear sampling uses texel centres and clamps at the faces", "[classification]") {
+  Volume v;
+  v.dims = {{2, 1, 1}};
+  v.voxels = {100, 300};
+  CHECK(sampleTrilinear(v, {0.25f, 0.5f, 0.5f}) == Approx(100.0f));
+  CHECK(sampleTrilinear(v, {0.5f, 0.5f, 0.5f}) == Approx(200.0f));
+  CHECK(sampleTrilinear(v, {0.0f, 0.5f, 0.5f}) == Approx(100.0f));
+  CHECK(sampleTrilinear(v, {1.0f, 0.5f, 0.5f}) == Approx(300.0f));
+}
+
+TEST_CASE("reference compositor: one opaque slab in front hides the one behind", "[classification]") {
+  // 1 x 1 x 2 volume along z: value 1 at the back (z = 0 side), 2 at the front.
+  Volume v;
+  v.dims = {{1, 1, 2}};
+  v.voxels = {1, 2};
+  const Classification t =
+      makeClassification({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}}, {0.0f, 1.0f, 1.0f, 0.0f}, 0.0f, 4.0f);
+  ReferenceView view;
+  view.width = view.height = 1;
+  // Looking along -z from above: the z = +0.5 (value 2, green) half is in front.
+  view.rayThroughPixel = [](int, int) { return Ray{{0, 0, 5}, {0, 0, -1}}; };
+  const SlicePlanes planes = viewAlignedPlanes(volumeBox(v), {0, 0, -1}, 8);
+  const auto image = compositeReference(v, t, planes, CompositingMode::Alpha, {}, view, {0, 0, 1});
+  REQUIRE(image.size() == 3);
+  CHECK(static_cast<int>(image[0]) == 0);
+  CHECK(static_cast<int>(image[1]) == 255);
+  CHECK(static_cast<int>(image[2]) == 0);
+  const auto mip = compositeReference(v, t, planes, CompositingMode::Mip, {}, view, {0, 0, 0});
+  CHECK(static_cast<int>(mip[0]) == 255); // red reached 1 somewhere along the ray
+  CHECK(static_cast<int>(mip[1]) == 255);
+  // Nothing to draw without a table: the background.
+  const auto none = compositeReference(v, Classification{}, planes, CompositingMode::Alpha, {}, view, {0, 0, 1});
+  CHECK(static_cast<int>(none[2]) == 255);
+}
+
+TEST_CASE("PSNR is infinite for equal images and refuses mismatched sizes", "[psnr]") {
+  const std::vector<std::uint8_t> a(30, 100);
+  std::vector<std::uint8_t> b = a;
+  CHECK(std::isinf(psnr(a, b)));
+  b[0] = 110; // MSE = 100 / 30
+  CHECK(psnr(a, b) == Approx(10.0 * std::log10(255.0 * 255.0 / (100.0 / 30.0))));
+  CHECK_THROWS_AS(psnr(a, std::vector<std::uint8_t>(3)), Error);
+}
+
+TEST_CASE("PNG encoder writes signature, header and refuses bad sizes", "[png]") {
+  const std::vector<std::uint8_t> pixels = {255, 0, 0, 0, 255, 0};
+  const std::string png = encodePng(2, 1, 3, pixels, true);
+  CHECK(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  CHECK(png.substr(12, 4) == "IHDR");
+  CHECK(static_cast<unsigned char>(png[19]) == 2); // width 2, big-endian
+  CHECK(png.substr(png.size() - 8, 4) == "IEND");
+  CHECK_THROWS_AS(encodePng(2, 2, 3, pixels, true), Error);
+  CHECK_THROWS_AS(encodePng(0, 1, 3, {}, true), Error);
+}

@@ -1,0 +1,103 @@
+#include "SliceScene.h"
+
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/OrbitCamera.h>
+
+#include <Inventor/SbViewVolume.h>
+#include <Inventor/actions/SoCallbackAction.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/nodes/SoCallback.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <algorithm>
+
+namespace shapetf::test {
+namespace {
+
+void setVolume(void* data, SoAction* action) {
+  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()) &&
+      !action->isOfType(SoCallbackAction::getClassTypeId()))
+    return;
+  auto* scene = static_cast<SliceScene*>(data);
+  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), scene->volume, scene->revision);
+}
+
+} // namespace
+
+std::shared_ptr<const Volume> phantom(int size) { return std::make_shared<const Volume>(makeHeadPhantom(size)); }
+
+Classification phantomTable(float vesselAlpha) {
+  // 12-bit CT: entry i is HU -1024 + i.
+  std::vector<Rgb> colors(4096);
+  std::vector<float> alpha(4096, 0.0f);
+  for (int i = 0; i < 4096; ++i) {
+    const float hu = -1024.0f + static_cast<float>(i);
+    if (hu >= 150.0f && hu <= 500.0f) {
+      colors[static_cast<std::size_t>(i)] = {1.0f, 0.2f + (hu - 150.0f) / 700.0f, 0.1f};
+      alpha[static_cast<std::size_t>(i)] = vesselAlpha;
+    } else if (hu > 900.0f) {
+      colors[static_cast<std::size_t>(i)] = {0.9f, 0.9f, 0.8f};
+      alpha[static_cast<std::size_t>(i)] = std::min(0.08f, (hu - 900.0f) / 6000.0f);
+    }
+  }
+  return makeClassification(colors, alpha, -1024.0f, 3072.0f);
+}
+
+SliceScene::SliceScene(std::shared_ptr<const Volume> v, float azimuth, float elevation, int w, int h)
+    : volume(std::move(v)), width(w), height(h) {
+  root = new SoSeparator;
+  root->ref();
+  camera = ShapeTF::makeOrbitCamera(volumeBox(*volume), azimuth, elevation, w, h);
+  root->addChild(camera);
+  source = new SoCallback;
+  source->setCallback(setVolume, this);
+  root->addChild(source);
+  lut = new SoLut;
+  root->addChild(lut);
+  slicer = new SoVolumeSlicer;
+  root->addChild(slicer);
+}
+
+SliceScene::~SliceScene() { root->unref(); }
+
+void SliceScene::setTable(const Classification& table) {
+  const int n = table.size();
+  lut->arrayColor.setNum(n);
+  lut->arrayAlpha.setNum(n);
+  SbColor* c = lut->arrayColor.startEditing();
+  float* a = lut->arrayAlpha.startEditing();
+  for (int i = 0; i < n; ++i) {
+    c[i].setValue(table.rgba[4 * static_cast<std::size_t>(i)], table.rgba[4 * static_cast<std::size_t>(i) + 1],
+                  table.rgba[4 * static_cast<std::size_t>(i) + 2]);
+    a[i] = table.rgba[4 * static_cast<std::size_t>(i) + 3];
+  }
+  lut->arrayColor.finishEditing();
+  lut->arrayAlpha.finishEditing();
+  lut->dataRange.setValue(table.dataMin, table.dataMax);
+}
+
+std::vector<std::uint8_t> SliceScene::reference() const {
+  const auto table = lut->getTable();
+  const SbVec3f d = camera->getViewVolume(static_cast<float>(width) / static_cast<float>(height)).getProjectionDirection();
+  const Vec3 dir{d[0], d[1], d[2]};
+  const int slices = slicer->numSlices.getValue();
+  const SlicePlanes planes = slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_2D
+                                 ? objectAlignedPlanes(volumeBox(*volume), dir, slices)
+                                 : viewAlignedPlanes(volumeBox(*volume), dir, slices);
+  const int m = slicer->compositing.getValue();
+  const CompositingMode mode =
+      m == SoVolumeSlicer::MIP ? CompositingMode::Mip : (m == SoVolumeSlicer::AIP ? CompositingMode::Aip : CompositingMode::Alpha);
+  ShadingParameters shading;
+  shading.enabled = slicer->shading.getValue() && slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_3D;
+  return compositeReference(*volume, table ? *table : Classification{}, planes, mode, shading,
+                            ShapeTF::referenceView(*camera, width, height), {0, 0, 0});
+}
+
+} // namespace shapetf::test

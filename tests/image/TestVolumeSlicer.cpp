@@ -1,0 +1,177 @@
+// SoVolumeSlicer rendered offscreen (EGL) against the CPU reference compositor.
+#include <catch2/catch.hpp>
+
+#include "SliceScene.h"
+#include "support/TestSupport.h"
+
+#include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/OffscreenImageRenderer.h>
+
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <algorithm>
+#include <cmath>
+
+using shapetf::test::SliceScene;
+
+namespace {
+
+constexpr int kSize = 128;
+
+// Small phantom so that the whole layer stays fast on two llvmpipe threads.
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
+  static const auto volume = shapetf::test::phantom(48);
+  return volume;
+}
+
+int nonBlackPixels(const std::vector<std::uint8_t>& rgb) {
+  int n = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
+  return n;
+}
+
+// Keeps the pair for a look when a comparison fails (build/test-tmp/...).
+void saveForInspection(const std::string& name, const std::vector<std::uint8_t>& gl, const std::vector<std::uint8_t>& ref) {
+  const std::string dir = shapetf::test::makeTempDir("slicer-" + name);
+  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, gl, true);
+  shapetf::writePng(dir + "/reference.png", kSize, kSize, 3, ref, true);
+}
+
+double compareWithReference(SliceScene& scene, const std::string& name) {
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto gl = renderer.render(scene.root);
+  const auto ref = scene.reference();
+  const double p = shapetf::psnr(gl, ref);
+  if (p < 35.0) saveForInspection(name, gl, ref);
+  INFO(name << ": PSNR " << p << " dB, " << nonBlackPixels(ref) << " reference pixels lit");
+  CHECK(nonBlackPixels(ref) > kSize * kSize / 20);
+  return p;
+}
+
+void setup(SliceScene& scene, SoVolumeSlicer::Compositing mode, SoVolumeSlicer::TextureMode path) {
+  scene.setTable(shapetf::test::phantomTable());
+  scene.slicer->numSlices = 80;
+  scene.slicer->compositing = mode;
+  scene.slicer->textureMode = path;
+}
+
+} // namespace
+
+TEST_CASE("3D and 2D slicing match the CPU reference for ALPHA compositing", "[image][slicer]") {
+  for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+    setup(scene, SoVolumeSlicer::ALPHA, path);
+    CHECK(compareWithReference(scene, path == SoVolumeSlicer::TEXTURE_3D ? "alpha-3d" : "alpha-2d") >= 35.0);
+  }
+}
+
+TEST_CASE("3D and 2D slicing match the CPU reference for MIP", "[image][slicer]") {
+  for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    SliceScene scene(smallPhantom(), -50.0f, 10.0f, kSize, kSize);
+    setup(scene, SoVolumeSlicer::MIP, path);
+    CHECK(compareWithReference(scene, path == SoVolumeSlicer::TEXTURE_3D ? "mip-3d" : "mip-2d") >= 35.0);
+  }
+}
+
+TEST_CASE("3D and 2D slicing match the CPU reference for AIP", "[image][slicer]") {
+  for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    SliceScene scene(smallPhantom(), 120.0f, -25.0f, kSize, kSize);
+    setup(scene, SoVolumeSlicer::AIP, path);
+    // AIP averages over all planes: brighten the vessels so the image is not nearly black.
+    scene.setTable(shapetf::test::phantomTable(1.0f));
+    CHECK(compareWithReference(scene, path == SoVolumeSlicer::TEXTURE_3D ? "aip-3d" : "aip-2d") >= 35.0);
+  }
+}
+
+TEST_CASE("Blinn-Phong shading matches the shaded CPU reference", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+  setup(scene, SoVolumeSlicer::ALPHA, SoVolumeSlicer::TEXTURE_3D);
+  scene.slicer->shading = TRUE;
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto shaded = renderer.render(scene.root);
+  CHECK(compareWithReference(scene, "shaded") >= 35.0);
+  scene.slicer->shading = FALSE;
+  CHECK(renderer.render(scene.root) != shaded);
+}
+
+TEST_CASE("the same input renders the same bytes twice", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 10.0f, 30.0f, kSize, kSize);
+  setup(scene, SoVolumeSlicer::ALPHA, SoVolumeSlicer::TEXTURE_3D);
+  ShapeTF::OffscreenImageRenderer a(kSize, kSize);
+  const auto first = a.render(scene.root);
+  const auto second = a.render(scene.root);
+  ShapeTF::OffscreenImageRenderer b(kSize, kSize);
+  const auto third = b.render(scene.root);
+  CHECK(first == second);
+  CHECK(first == third);
+}
+
+TEST_CASE("a TF change changes the image and uploads only the LUT", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+  setup(scene, SoVolumeSlicer::ALPHA, SoVolumeSlicer::TEXTURE_3D);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto before = renderer.render(scene.root);
+  const auto& stats = scene.slicer->getStatistics();
+  REQUIRE(stats.volumeUploads == 1);
+  const auto lutUploads = stats.lutUploads;
+  scene.setTable(shapetf::test::phantomTable(0.9f));
+  const auto after = renderer.render(scene.root);
+  CHECK(after != before);
+  CHECK(stats.volumeUploads == 1);
+  CHECK(stats.lutUploads == lutUploads + 1);
+  // Rendering again without a change uploads nothing.
+  renderer.render(scene.root);
+  CHECK(stats.lutUploads == lutUploads + 1);
+  CHECK(shapetf::psnr(after, scene.reference()) >= 35.0);
+}
+
+TEST_CASE("empty-space skipping skips bricks but changes no pixel beyond 45 dB", "[image][slicer]") {
+  for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+    setup(scene, SoVolumeSlicer::ALPHA, path);
+    scene.slicer->brickSize = 8;
+    ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+    scene.slicer->skipEmptySpace = FALSE;
+    const auto full = renderer.render(scene.root);
+    CHECK(scene.slicer->getStatistics().bricksSkipped == 0);
+    scene.slicer->skipEmptySpace = TRUE;
+    const auto skipped = renderer.render(scene.root);
+    CHECK(scene.slicer->getStatistics().bricksSkipped > 0);
+    CHECK(shapetf::psnr(full, skipped) >= 45.0);
+  }
+}
+
+TEST_CASE("a volume over the brick budget is uploaded as several bricks without seams", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+  setup(scene, SoVolumeSlicer::ALPHA, SoVolumeSlicer::TEXTURE_3D);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto whole = renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().textureBricks == 1);
+  scene.slicer->maxBrickMegabytes = 0.05f; // 48^3 * 2 bytes = 0.21 MiB
+  const auto bricked = renderer.render(scene.root);
+  const auto& stats = scene.slicer->getStatistics();
+  CHECK(stats.textureBricks > 1);
+  CHECK(stats.volumeUploads == 2);
+  CHECK(stats.textureBytes > stats.voxelBytes); // the one-voxel borders
+  CHECK(shapetf::psnr(whole, bricked) >= 45.0);
+}
+
+TEST_CASE("no volume, no LUT or empty LUT arrays draw nothing and do not fail", "[image][slicer]") {
+  ShapeTF::OffscreenImageRenderer renderer(64, 64);
+  {
+    auto* root = new SoSeparator;
+    root->ref();
+    root->addChild(new SoLut);
+    root->addChild(new SoVolumeSlicer);
+    CHECK(nonBlackPixels(renderer.render(root)) == 0);
+    root->unref();
+  }
+  SliceScene scene(smallPhantom(), 0.0f, 0.0f, 64, 64);
+  CHECK(nonBlackPixels(renderer.render(scene.root)) == 0); // empty arrays
+  scene.root->removeChild(scene.lut);
+  CHECK(nonBlackPixels(renderer.render(scene.root)) == 0); // no SoLut at all
+  CHECK(scene.slicer->getStatistics().volumeUploads == 0);
+}
