@@ -1,0 +1,55 @@
+// `shapetf render`: a PNG of the phantom, repeatable bytes, and bad input refused with exit 2.
+#include <catch2/catch.hpp>
+
+#include "support/TestSupport.h"
+
+#include <filesystem>
+
+using shapetf::test::runShapetf;
+
+TEST_CASE("shapetf render writes a PNG of the phantom, the same bytes twice", "[cli][render]") {
+  const std::string dir = shapetf::test::makeTempDir("render");
+  const std::string a = dir + "/a.png", b = dir + "/b.png", mip = dir + "/mip.png";
+  const std::vector<std::string> common = {"render", "--phantom", "--phantom-size", "32", "--size", "64x48",
+                                           "--view", "30,20", "--slices", "40"};
+  auto args = common;
+  args.insert(args.end(), {"-o", a});
+  const auto r = runShapetf(args);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  args = common;
+  args.insert(args.end(), {"-o", b});
+  REQUIRE(runShapetf(args).exitCode == 0);
+  const std::string png = shapetf::test::readTextFile(a);
+  REQUIRE(png.size() > 33);
+  CHECK(png.substr(1, 3) == "PNG");
+  CHECK(static_cast<unsigned char>(png[19]) == 64); // width
+  CHECK(static_cast<unsigned char>(png[23]) == 48); // height
+  CHECK(png == shapetf::test::readTextFile(b));
+  args = common;
+  args.insert(args.end(), {"-o", mip, "--mode", "mip"});
+  REQUIRE(runShapetf(args).exitCode == 0);
+  CHECK(shapetf::test::readTextFile(mip) != png);
+}
+
+TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[cli][render]") {
+  const std::string dir = shapetf::test::makeTempDir("render-bad");
+  const std::string out = dir + "/out.png";
+  const std::vector<std::vector<std::string>> bad = {
+      {"render", "--mode", "xray", "-o", out},
+      {"render", "--size", "64", "-o", out},
+      {"render", "--view", "north", "-o", out},
+      {"render", "--phantom-size", "2", "-o", out},
+      {"render", "--volume", dir + "/missing.nrrd", "-o", out},
+      {"render", "--tf", dir + "/missing.iv", "-o", out},
+      {"render", "--phantom"},
+      {"render", "--phantom", "--volume", "x.nii", "-o", out},
+  };
+  for (const auto& args : bad) {
+    const auto r = runShapetf(args);
+    INFO(args[1] << " -> " << r.err);
+    CHECK(r.exitCode == 2);
+    CHECK(!r.err.empty());
+  }
+  CHECK_FALSE(std::filesystem::exists(out));
+}

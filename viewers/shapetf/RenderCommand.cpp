@@ -1,0 +1,259 @@
+#include "Command.h"
+
+#include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/engines/SoLUT1D.h>
+#include <ShapeTF/io/VolumeLoader.h>
+#include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/OffscreenImageRenderer.h>
+#include <ShapeTF/render/OrbitCamera.h>
+
+#include <Inventor/actions/SoCallbackAction.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoCallback.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace shapetf::cli {
+namespace {
+
+const char* kRenderHelp =
+    "usage: shapetf render [--volume FILE | --phantom] [--tf TF.iv | --network NET.iv] -o OUT.png\n"
+    "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
+    "                      [--texture 3d|2d] [--shading] [--phantom-size N]\n"
+    "\n"
+    "Renders a volume offscreen (no display needed) with SoVolumeSlicer and writes a PNG.\n"
+    "  --volume FILE     NRRD, NIfTI-1, a DICOM file or series directory (format detected); raw\n"
+    "                    files need their layout, so load them with SoLoadRaw in a --network\n"
+    "  --phantom         the procedural CTA head phantom (the default without --volume)\n"
+    "  --phantom-size N  phantom voxels per axis, 8..512 (default 128)\n"
+    "  --tf TF.iv        the first SoTFParams1D of the file, through SoLUT1D and SoLut (default:\n"
+    "                    the thesis CTA_1, bone and vessels in HU)\n"
+    "  --network NET.iv  a scene with its own SoLut and SoVolumeSlicer (and optionally a loader);\n"
+    "                    the camera and the --volume/--phantom are put in front of it\n"
+    "  -o OUT.png        the image (written atomically)\n"
+    "  --size WxH        pixels (default 512x512)\n"
+    "  --slices N        slices across the volume, 0 = from the volume resolution (default 0)\n"
+    "  --mode MODE       alpha (default), mip or aip compositing\n"
+    "  --view AZ,EL      camera direction in degrees (default 0,0: looking along +y, z up;\n"
+    "                    azimuth turns about z, elevation raises the camera)\n"
+    "  --texture 3d|2d   3D-texture (default) or 2D multi-texture slicing\n"
+    "  --shading         gradient Blinn-Phong shading (alpha mode, 3d only)\n";
+
+// The thesis's CTA_1 (iv/tf/cta_01.iv), built in so that render works without a TF file.
+const char* kDefaultTf = R"(#Inventor V2.1 ascii
+SoTFParams1D {
+  trapezoids [
+    SoTrapezoid { lowerLeft 0.4662 lowerRight 1 upperLeft 0.5451 upperRight 1 height 1 isSimple TRUE
+                  colors [ 0 0 0, 0.5 0.5 0.5, 1 1 1, 1 1 1, 1 1 1, 1 1 1 ] },
+    SoTrapezoid { lowerLeft 0.2801 lowerRight 0.3051 upperLeft 0.2894 upperRight 0.3005 height 0.2274
+                  isSimple FALSE colors [ 0 0 0, 0.5 0 0, 1 0 0, 1 0 0, 0.5 0 0, 0 0 0 ] }
+  ]
+  dataRange -1024 3072
+  bitsUsed 12
+  units HOUNSFIELD
+}
+)";
+
+struct VolumeSource {
+  std::shared_ptr<const Volume> volume;
+};
+
+void setVolume(void* data, SoAction* action) {
+  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()) &&
+      !action->isOfType(SoCallbackAction::getClassTypeId()))
+    return;
+  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<VolumeSource*>(data)->volume, 1);
+}
+
+// Coin warns on every offscreen context that it has no GLX context to ask about direct rendering;
+// under EGL that is expected, so only that message is dropped.
+void printCoinMessage(const SoError* error, void*) {
+  const SbString text = error->getDebugString();
+  if (std::string(text.getString()).find("glxglue_isdirect") != std::string::npos) return;
+  std::fprintf(stderr, "%s\n", text.getString());
+}
+
+int parseInt(const std::string& option, const std::string& text, int lo, int hi) {
+  std::size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != text.size() || v < lo || v > hi) {
+    throw UsageError{option + " \"" + text + "\" is not a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+  }
+  return v;
+}
+
+struct Options {
+  std::string volume, tf, network, output;
+  bool phantom = false;
+  int phantomSize = 128;
+  int width = 512, height = 512;
+  int slices = 0;
+  std::string mode = "alpha", texture = "3d";
+  float azimuth = 0, elevation = 0;
+  bool shading = false;
+};
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError{a + " needs a value"};
+      return args[++i];
+    };
+    if (a == "--volume") o.volume = value();
+    else if (a == "--phantom") o.phantom = true;
+    else if (a == "--phantom-size") o.phantomSize = parseInt(a, value(), kHeadPhantomMinSize, kHeadPhantomMaxSize);
+    else if (a == "--tf") o.tf = value();
+    else if (a == "--network") o.network = value();
+    else if (a == "-o" || a == "--output") o.output = value();
+    else if (a == "--slices") o.slices = parseInt(a, value(), 0, 8192);
+    else if (a == "--mode") o.mode = value();
+    else if (a == "--texture") o.texture = value();
+    else if (a == "--shading") o.shading = true;
+    else if (a == "--size") {
+      const std::string& s = value();
+      const auto x = s.find('x');
+      if (x == std::string::npos) throw UsageError{"--size \"" + s + "\" is not WxH"};
+      o.width = parseInt("--size width", s.substr(0, x), 1, 8192);
+      o.height = parseInt("--size height", s.substr(x + 1), 1, 8192);
+    } else if (a == "--view") {
+      const std::string& s = value();
+      const auto comma = s.find(',');
+      std::size_t u1 = 0, u2 = 0;
+      try {
+        if (comma == std::string::npos) throw 0;
+        o.azimuth = std::stof(s.substr(0, comma), &u1);
+        o.elevation = std::stof(s.substr(comma + 1), &u2);
+      } catch (...) {
+        u1 = 0;
+      }
+      if (comma == std::string::npos || u1 != comma || u2 != s.size() - comma - 1 || !std::isfinite(o.azimuth) ||
+          !std::isfinite(o.elevation))
+        throw UsageError{"--view \"" + s + "\" is not AZIMUTH,ELEVATION in degrees"};
+    } else {
+      throw UsageError{"unknown argument \"" + a + "\" (see shapetf render --help)"};
+    }
+  }
+  if (o.output.empty()) throw UsageError{"no output file: give -o OUT.png"};
+  if (!o.volume.empty() && o.phantom) throw UsageError{"--volume and --phantom exclude each other"};
+  if (!o.tf.empty() && !o.network.empty()) throw UsageError{"--tf and --network exclude each other (put the TF in the network)"};
+  if (o.mode != "alpha" && o.mode != "mip" && o.mode != "aip") throw UsageError{"--mode \"" + o.mode + "\" is not alpha, mip or aip"};
+  if (o.texture != "3d" && o.texture != "2d") throw UsageError{"--texture \"" + o.texture + "\" is not 3d or 2d"};
+  return o;
+}
+
+// SoTFParams1D -> SoLUT1D -> SoLut -> SoVolumeSlicer, connected as in thesis Figure 4.4.
+SoSeparator* tfNetwork(SoTFParams1D* params, const Options& o) {
+  auto* net = new SoSeparator;
+  auto* engine = new SoLUT1D;
+  engine->params.setValue(params);
+  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  auto* lut = new SoLut;
+  lut->arrayColor.connectFrom(&engine->arrayColor);
+  lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
+  lut->bitsUsed.connectFrom(&params->bitsUsed);
+  lut->dataRange.connectFrom(&params->dataRange);
+  net->addChild(lut);
+  auto* slicer = new SoVolumeSlicer;
+  slicer->numSlices = o.slices;
+  slicer->compositing = o.mode == "mip" ? SoVolumeSlicer::MIP : (o.mode == "aip" ? SoVolumeSlicer::AIP : SoVolumeSlicer::ALPHA);
+  slicer->textureMode = o.texture == "2d" ? SoVolumeSlicer::TEXTURE_2D : SoVolumeSlicer::TEXTURE_3D;
+  slicer->shading = o.shading;
+  net->addChild(slicer);
+  return net;
+}
+
+} // namespace
+
+int runRender(const std::vector<std::string>& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kRenderHelp, stdout);
+    return kExitOk;
+  }
+  const Options o = parse(args);
+  SoDebugError::setHandlerCallback(printCoinMessage, nullptr);
+
+  VolumeSource source;
+  try {
+    if (!o.volume.empty()) {
+      VolumeLoadOptions load;
+      load.fileName = o.volume;
+      source.volume = std::make_shared<const Volume>(loadVolume(load));
+    } else {
+      source.volume = std::make_shared<const Volume>(makeHeadPhantom(o.phantomSize));
+    }
+  } catch (const Error& e) {
+    throw UsageError{e.what()};
+  }
+
+  SoSeparator* network = nullptr;
+  if (!o.network.empty()) {
+    std::string error;
+    network = ShapeTF::readIvFile(o.network, &error);
+    if (!network) throw UsageError{error};
+    network->ref();
+    if (!ShapeTF::findFirstNode(network, SoVolumeSlicer::getClassTypeId())) {
+      network->unref();
+      throw UsageError{o.network + ": holds no SoVolumeSlicer node"};
+    }
+  } else {
+    SoTFParams1D* params = nullptr;
+    if (!o.tf.empty()) {
+      params = loadTransferFunction(o.tf);
+    } else {
+      std::string error;
+      SoSeparator* builtIn = ShapeTF::readIvString(kDefaultTf, "built-in CTA_1", &error);
+      if (!builtIn) throw UsageError{error};
+      builtIn->ref();
+      params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(builtIn, SoTFParams1D::getClassTypeId()));
+      params->ref();
+      builtIn->unref();
+    }
+    network = tfNetwork(params, o);
+    network->ref();
+    params->unref();
+  }
+
+  auto* root = new SoSeparator;
+  root->ref();
+  root->addChild(ShapeTF::makeOrbitCamera(volumeBox(*source.volume), o.azimuth, o.elevation, o.width, o.height));
+  auto* callback = new SoCallback;
+  callback->setCallback(setVolume, &source);
+  root->addChild(callback);
+  root->addChild(network);
+  network->unref();
+
+  int status = kExitOk;
+  try {
+    ShapeTF::OffscreenImageRenderer renderer(o.width, o.height);
+    const auto pixels = renderer.render(root);
+    writePng(o.output, o.width, o.height, 3, pixels, true);
+  } catch (const Error& e) {
+    root->unref();
+    throw UsageError{e.what()};
+  }
+  root->unref();
+  return status;
+}
+
+} // namespace shapetf::cli
