@@ -126,8 +126,13 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   updateBricks(volume, request.volumeRevision, table, request.tableRevision);
   request.brickAlign = grid_.brickSize();
   if (skipEmptySpace.getValue()) {
-    request.bricks = &grid_;
-    request.visible = &visible_;
+    // Cutting slices into many brick pieces costs triangle set-up; when the LUT leaves over 90%
+    // of the bricks visible, drawing the whole box is faster and gives the same image.
+    const auto shown = static_cast<std::size_t>(std::count(visible_.begin(), visible_.end(), 1));
+    if (shown * 10 < visible_.size() * 9) {
+      request.bricks = &grid_;
+      request.visible = &visible_;
+    }
   }
   request.statistics = &statistics_;
 

@@ -32,7 +32,8 @@
 ///   - shading (SoSFBool): gradient-based Blinn-Phong shading with a headlight (ALPHA, TEXTURE_3D
 ///     only). Default FALSE.
 ///   - skipEmptySpace (SoSFBool): do not draw bricks whose value range the LUT maps to alpha 0
-///     (updated on every LUT change from per-brick min/max). Default TRUE.
+///     (updated on every LUT change from per-brick min/max); when over 90% of the bricks are
+///     visible the whole box is drawn instead (same image, fewer triangles). Default TRUE.
 ///   - brickSize (SoSFInt32): edge of the empty-space bricks in voxels, in [4, 256]. Default 16.
 ///   - maxBrickMegabytes (SoSFFloat): largest single 3D texture in MiB (1 MiB = 2^20 bytes); larger
 ///     volumes are uploaded as bricks. At least 0.01. Default 512.
