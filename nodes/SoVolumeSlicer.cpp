@@ -53,6 +53,8 @@ SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal:
 
 SoVolumeSlicer::~SoVolumeSlicer() = default;
 
+int SoVolumeSlicer::getContextCount() const { return static_cast<int>(contexts_->contextCount()); }
+
 void SoVolumeSlicer::warnOnce(const std::string& message) {
   if (message == lastWarning_) return;
   lastWarning_ = message;

@@ -101,6 +101,9 @@ public:
 
   /// Counters of the GPU work so far (summed over GL contexts) and of the last frame.
   const shapetf::RenderStatistics& getStatistics() const { return statistics_; }
+  /// GL contexts that hold this node's textures and programs now (they are freed when Coin
+  /// destroys a context).
+  int getContextCount() const;
 
   void GLRender(SoGLRenderAction* action) override;
   void getBoundingBox(SoGetBoundingBoxAction* action) override;

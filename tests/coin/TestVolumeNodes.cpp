@@ -5,7 +5,11 @@
 
 #include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/core/LutSampler.h>
+#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 
 #include <Inventor/SoDB.h>
@@ -150,5 +154,46 @@ TEST_CASE("SoVolumeSlicer's bounding box is dims times spacing around the origin
   root->removeChild(source);
   bbox.apply(root);
   CHECK(bbox.getBoundingBox().isEmpty());
+  root->unref();
+}
+
+TEST_CASE("SoLut connected from SoLUT1D as in thesis Figure 4.4 holds the sampled LUT", "[lut]") {
+  const std::string text = "#Inventor V2.1 ascii\n"
+                           "Separator {\n"
+                           "  DEF TF SoTFParams1D {\n"
+                           "    trapezoids [ SoTrapezoid { lowerLeft 0.2 upperLeft 0.3 upperRight 0.4 lowerRight 0.5\n"
+                           "                               height 0.8 isSimple FALSE colors [ 1 0 0, 1 0 0, 1 0 0, 1 0 0, 1 0 0, 1 0 0 ] } ]\n"
+                           "    bitsUsed 8 dataRange 0 256\n"
+                           "  }\n"
+                           "  SoLut {\n"
+                           "    arrayColor = DEF ENGINE SoLUT1D { params USE TF bitsUsed = USE TF.bitsUsed } . arrayColor\n"
+                           "    arrayAlpha = USE ENGINE.arrayAlpha\n"
+                           "    bitsUsed = USE TF.bitsUsed\n"
+                           "    dataRange = USE TF.dataRange\n"
+                           "  }\n"
+                           "}\n";
+  SoInput in;
+  in.setBuffer(text.data(), text.size());
+  SoSeparator* root = SoDB::readAll(&in);
+  REQUIRE(root);
+  root->ref();
+  auto* params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()));
+  auto* lut = static_cast<SoLut*>(ShapeTF::findFirstNode(root, SoLut::getClassTypeId()));
+  REQUIRE(params);
+  REQUIRE(lut);
+  const shapetf::Lut expected = shapetf::sampleLut(params->toModel());
+  auto table = lut->getTable();
+  REQUIRE(table);
+  REQUIRE(table->size() == 256);
+  CHECK(table->dataMax == 256.0f);
+  for (int i = 0; i < 256; ++i) {
+    CHECK(table->rgba[4 * static_cast<std::size_t>(i) + 3] == Approx(expected.alpha[static_cast<std::size_t>(i)]));
+    CHECK(table->rgba[4 * static_cast<std::size_t>(i)] == Approx(expected.colors[static_cast<std::size_t>(i)].r));
+  }
+  // An edit of the description reaches the renderer's table through the connections.
+  const auto revision = lut->getRevision();
+  static_cast<SoTrapezoid*>(params->getTrapezoid(0))->height = 0.4f;
+  CHECK(lut->getRevision() != revision);
+  CHECK(lut->getTable()->rgba[4 * 89 + 3] == Approx(0.4f));
   root->unref();
 }

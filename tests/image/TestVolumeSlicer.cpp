@@ -10,6 +10,7 @@
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 
+#include <Inventor/nodes/SoComplexity.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <algorithm>
@@ -174,4 +175,39 @@ TEST_CASE("no volume, no LUT or empty LUT arrays draw nothing and do not fail", 
   scene.root->removeChild(scene.lut);
   CHECK(nonBlackPixels(renderer.render(scene.root)) == 0); // no SoLut at all
   CHECK(scene.slicer->getStatistics().volumeUploads == 0);
+}
+
+TEST_CASE("numSlices 0 follows SoComplexity, interacting caps the slices", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 0.0f, 0.0f, 64, 64);
+  scene.setTable(shapetf::test::phantomTable());
+  ShapeTF::OffscreenImageRenderer renderer(64, 64);
+  renderer.render(scene.root);
+  // Looking along +y at a 48^3 phantom: one slice per voxel at Coin's default complexity 0.5.
+  CHECK(scene.slicer->getStatistics().slices == 48);
+  auto* complexity = new SoComplexity;
+  complexity->value = 1.0f;
+  scene.root->insertChild(complexity, 1);
+  renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().slices == 96);
+  scene.slicer->interacting = TRUE;
+  scene.slicer->interactiveSlices = 12;
+  const auto coarse = renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().slices == 12);
+  scene.slicer->numSlices = 12;
+  scene.slicer->interacting = FALSE;
+  CHECK(renderer.render(scene.root) == coarse);
+}
+
+TEST_CASE("GL objects live per context and go when Coin destroys the context", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 0.0f, 0.0f, 32, 32);
+  scene.setTable(shapetf::test::phantomTable());
+  {
+    ShapeTF::OffscreenImageRenderer a(32, 32);
+    ShapeTF::OffscreenImageRenderer b(32, 32);
+    a.render(scene.root);
+    b.render(scene.root);
+    CHECK(scene.slicer->getContextCount() == 2);
+    CHECK(scene.slicer->getStatistics().volumeUploads == 2);
+  }
+  CHECK(scene.slicer->getContextCount() == 0);
 }
