@@ -22,6 +22,7 @@
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -34,10 +35,13 @@ const char* kRenderHelp =
     "usage: shapetf render [--volume FILE | --phantom] [--tf TF.iv | --network NET.iv] -o OUT.png\n"
     "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
     "                      [--texture 3d|2d] [--shading] [--phantom-size N]\n"
+    "                      [--raw-dims XxYxZ --raw-type TYPE [--raw-spacing SX,SY,SZ]]\n"
     "\n"
     "Renders a volume offscreen (no display needed) with SoVolumeSlicer and writes a PNG.\n"
-    "  --volume FILE     NRRD, NIfTI-1, a DICOM file or series directory (format detected); raw\n"
-    "                    files need their layout, so load them with SoLoadRaw in a --network\n"
+    "  --volume FILE     NRRD, NIfTI-1, a DICOM file or series directory (format detected), or a\n"
+    "                    headerless raw / raw.gz file described by --raw-dims and --raw-type\n"
+    "  --raw-dims XxYxZ  voxels of a raw file; --raw-type uint8, int8, uint16 (default), int16,\n"
+    "                    int32 or float32 (little endian); --raw-spacing in mm (default 1,1,1)\n"
     "  --phantom         the procedural CTA head phantom (the default without --volume)\n"
     "  --phantom-size N  phantom voxels per axis, 8..512 (default 128)\n"
     "  --tf TF.iv        the first SoTFParams1D of the file, through SoLUT1D and SoLut (default:\n"
@@ -110,7 +114,18 @@ struct Options {
   std::string mode = "alpha", texture = "3d";
   float azimuth = 0, elevation = 0;
   bool shading = false;
+  std::array<std::int64_t, 3> rawDims{{0, 0, 0}};
+  std::string rawType = "uint16";
+  std::array<float, 3> rawSpacing{{1.0f, 1.0f, 1.0f}};
 };
+
+std::array<std::string, 3> splitThree(const std::string& option, const std::string& s, char sep) {
+  const auto a = s.find(sep), b = a == std::string::npos ? a : s.find(sep, a + 1);
+  if (a == std::string::npos || b == std::string::npos || s.find(sep, b + 1) != std::string::npos) {
+    throw UsageError{option + " \"" + s + "\" needs three values separated by '" + std::string(1, sep) + "'"};
+  }
+  return {{s.substr(0, a), s.substr(a + 1, b - a - 1), s.substr(b + 1)}};
+}
 
 Options parse(const std::vector<std::string>& args) {
   Options o;
@@ -130,6 +145,26 @@ Options parse(const std::vector<std::string>& args) {
     else if (a == "--mode") o.mode = value();
     else if (a == "--texture") o.texture = value();
     else if (a == "--shading") o.shading = true;
+    else if (a == "--raw-type") o.rawType = value();
+    else if (a == "--raw-dims") {
+      const auto parts = splitThree(a, value(), 'x');
+      for (std::size_t k = 0; k < 3; ++k) o.rawDims[k] = parseInt(a, parts[k], 1, 65536);
+    } else if (a == "--raw-spacing") {
+      const auto parts = splitThree(a, value(), ',');
+      for (std::size_t k = 0; k < 3; ++k) {
+        std::size_t used = 0;
+        float v = 0.0f;
+        try {
+          v = std::stof(parts[k], &used);
+        } catch (...) {
+          used = 0;
+        }
+        if (used != parts[k].size() || !std::isfinite(v) || !(v > 0.0f)) {
+          throw UsageError{a + " \"" + parts[k] + "\" is not a positive spacing in mm"};
+        }
+        o.rawSpacing[k] = v;
+      }
+    }
     else if (a == "--size") {
       const std::string& s = value();
       const auto x = s.find('x');
@@ -198,6 +233,22 @@ int runRender(const std::vector<std::string>& args) {
     if (!o.volume.empty()) {
       VolumeLoadOptions load;
       load.fileName = o.volume;
+      if (o.rawDims[0] > 0) {
+        static const std::pair<const char*, VoxelType> kTypes[] = {
+            {"uint8", VoxelType::UNSIGNED_BYTE}, {"int8", VoxelType::SIGNED_BYTE}, {"uint16", VoxelType::UNSIGNED_SHORT},
+            {"int16", VoxelType::SHORT},         {"int32", VoxelType::INT},        {"float32", VoxelType::FLOAT}};
+        bool known = false;
+        for (const auto& t : kTypes) {
+          if (o.rawType == t.first) {
+            load.voxelType = t.second;
+            known = true;
+          }
+        }
+        if (!known) throw UsageError{"--raw-type \"" + o.rawType + "\" is not uint8, int8, uint16, int16, int32 or float32"};
+        load.format = VolumeFormat::RAW;
+        load.dimensions = o.rawDims;
+        load.spacing = o.rawSpacing;
+      }
       source.volume = std::make_shared<const Volume>(loadVolume(load));
     } else {
       source.volume = std::make_shared<const Volume>(makeHeadPhantom(o.phantomSize));
