@@ -3,6 +3,7 @@
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
+#include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 
@@ -23,6 +24,7 @@ void init() {
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
+  SoLoadRaw::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

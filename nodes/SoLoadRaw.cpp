@@ -1,0 +1,214 @@
+#include <ShapeTF/nodes/SoLoadRaw.h>
+
+#include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/Histogram.h>
+#include <ShapeTF/core/VolumeGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/io/VolumeLoader.h>
+
+#include <Inventor/actions/SoCallbackAction.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/actions/SoPickAction.h>
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/misc/SoNotification.h>
+
+#include <sstream>
+#include <vector>
+
+SO_NODE_SOURCE(SoLoadRaw);
+
+void SoLoadRaw::initClass() {
+  if (getClassTypeId() != SoType::badType()) return;
+  SO_NODE_INIT_CLASS(SoLoadRaw, SoNode, "Node");
+  SoLoadedVolumeElement::initClass();
+  SO_ENABLE(SoGLRenderAction, SoLoadedVolumeElement);
+  SO_ENABLE(SoCallbackAction, SoLoadedVolumeElement);
+  SO_ENABLE(SoGetBoundingBoxAction, SoLoadedVolumeElement);
+  SO_ENABLE(SoPickAction, SoLoadedVolumeElement);
+}
+
+SoLoadRaw::SoLoadRaw() {
+  SO_NODE_CONSTRUCTOR(SoLoadRaw);
+  SO_NODE_ADD_FIELD(fileName, (""));
+  SO_NODE_ADD_FIELD(format, (AUTO));
+  SO_NODE_ADD_FIELD(voxelType, (UNSIGNED_SHORT));
+  SO_NODE_ADD_FIELD(bitsUsed, (0));
+  SO_NODE_ADD_FIELD(dimensions, (0, 0, 0));
+  SO_NODE_ADD_FIELD(spacing, (1.0f, 1.0f, 1.0f));
+  SO_NODE_ADD_FIELD(byteOrder, (LITTLE));
+  SO_NODE_ADD_FIELD(headerSize, (0));
+  SO_NODE_ADD_FIELD(rescaleSlope, (1.0f));
+  SO_NODE_ADD_FIELD(rescaleIntercept, (0.0f));
+  SO_NODE_ADD_FIELD(phantomSize, (128));
+  SO_NODE_ADD_FIELD(histogramBins, (256));
+  SO_NODE_ADD_FIELD(status, ("NONE"));
+  SO_NODE_ADD_FIELD(errorMessage, (""));
+  SO_NODE_ADD_FIELD(dataRange, (0.0f, 0.0f));
+  SO_NODE_ADD_FIELD(dataUnit, (""));
+  SO_NODE_ADD_FIELD(histogram, (0.0f));
+  SO_NODE_ADD_FIELD(histogramRange, (0.0f, 0.0f));
+  SO_NODE_ADD_FIELD(modelMatrix, (SbMatrix::identity()));
+  SO_NODE_ADD_FIELD(loadedDimensions, (0, 0, 0));
+  SO_NODE_ADD_FIELD(loadedSpacing, (1.0f, 1.0f, 1.0f));
+  histogram.setNum(0);
+  histogram.setDefault(TRUE);
+
+  SO_NODE_DEFINE_ENUM_VALUE(Format, AUTO);
+  SO_NODE_DEFINE_ENUM_VALUE(Format, RAW);
+  SO_NODE_DEFINE_ENUM_VALUE(Format, NRRD);
+  SO_NODE_DEFINE_ENUM_VALUE(Format, NIFTI);
+  SO_NODE_DEFINE_ENUM_VALUE(Format, DICOM);
+  SO_NODE_SET_SF_ENUM_TYPE(format, Format);
+  SO_NODE_DEFINE_ENUM_VALUE(VoxelType, UNSIGNED_BYTE);
+  SO_NODE_DEFINE_ENUM_VALUE(VoxelType, SIGNED_BYTE);
+  SO_NODE_DEFINE_ENUM_VALUE(VoxelType, UNSIGNED_SHORT);
+  SO_NODE_DEFINE_ENUM_VALUE(VoxelType, SHORT);
+  SO_NODE_DEFINE_ENUM_VALUE(VoxelType, INT);
+  SO_NODE_DEFINE_ENUM_VALUE(VoxelType, FLOAT);
+  SO_NODE_SET_SF_ENUM_TYPE(voxelType, VoxelType);
+  SO_NODE_DEFINE_ENUM_VALUE(ByteOrder, LITTLE);
+  SO_NODE_DEFINE_ENUM_VALUE(ByteOrder, BIG);
+  SO_NODE_SET_SF_ENUM_TYPE(byteOrder, ByteOrder);
+}
+
+SoLoadRaw::~SoLoadRaw() = default;
+
+bool SoLoadRaw::isOutput(const SoField* f) const {
+  return f == &status || f == &errorMessage || f == &dataRange || f == &dataUnit || f == &histogram ||
+         f == &histogramRange || f == &modelMatrix || f == &loadedDimensions || f == &loadedSpacing;
+}
+
+void SoLoadRaw::notify(SoNotList* list) {
+  const SoField* f = list ? list->getLastField() : nullptr;
+  if (!publishing_ && f && !isOutput(f)) stale_ = true;
+  SoNode::notify(list);
+}
+
+// Everything a load depends on, as text: equal keys give equal volumes.
+std::string SoLoadRaw::inputKey() const {
+  std::ostringstream k;
+  k.precision(9);
+  const std::string name = fileName.getValue().getString();
+  if (name.empty()) {
+    k << "phantom " << phantomSize.getValue();
+    return k.str();
+  }
+  const SbVec3i32& d = dimensions.getValue();
+  const SbVec3f& s = spacing.getValue();
+  k << name << '\n' << format.getValue() << ' ' << voxelType.getValue() << ' ' << bitsUsed.getValue() << ' ' << d[0]
+    << ' ' << d[1] << ' ' << d[2] << ' ' << s[0] << ' ' << s[1] << ' ' << s[2] << ' ' << byteOrder.getValue() << ' '
+    << headerSize.getValue() << ' ' << rescaleSlope.getValue() << ' ' << rescaleIntercept.getValue();
+  return k.str();
+}
+
+bool SoLoadRaw::update() {
+  if (stale_) {
+    stale_ = false;
+    const std::string key = inputKey();
+    if (key != lastKey_) {
+      lastKey_ = key;
+      load();
+    } else if (volume_ && histogramBins.getValue() != lastBins_) {
+      publishing_ = true;
+      publishHistogram(*volume_);
+      publishing_ = false;
+    }
+  }
+  return volume_ != nullptr;
+}
+
+std::shared_ptr<const shapetf::Volume> SoLoadRaw::getVolume() {
+  update();
+  return volume_;
+}
+
+void SoLoadRaw::load() {
+  const std::string name = fileName.getValue().getString();
+  auto fresh = std::make_shared<shapetf::Volume>();
+  try {
+    if (name.empty()) {
+      *fresh = shapetf::makeHeadPhantom(phantomSize.getValue());
+    } else {
+      shapetf::VolumeLoadOptions o;
+      o.fileName = name;
+      o.format = static_cast<shapetf::VolumeFormat>(format.getValue());
+      o.voxelType = static_cast<shapetf::VoxelType>(voxelType.getValue());
+      o.byteOrder = byteOrder.getValue() == BIG ? shapetf::ByteOrder::BIG : shapetf::ByteOrder::LITTLE;
+      o.bitsUsed = bitsUsed.getValue();
+      const SbVec3i32& d = dimensions.getValue();
+      o.dimensions = {{d[0], d[1], d[2]}};
+      const SbVec3f& s = spacing.getValue();
+      o.spacing = {{s[0], s[1], s[2]}};
+      o.headerSize = headerSize.getValue();
+      o.rescaleSlope = rescaleSlope.getValue();
+      o.rescaleIntercept = rescaleIntercept.getValue();
+      *fresh = shapetf::loadVolume(o, progress_);
+    }
+    // The histogram is checked before anything changes, so a bad bin count keeps the old state too.
+    shapetf::computeHistogram(*fresh, histogramBins.getValue(), 0.0f, 1.0f);
+  } catch (const std::exception& e) {
+    // std::bad_alloc included: a failed load of any kind keeps the previous volume.
+    publishing_ = true;
+    status.setValue("FAILED");
+    errorMessage.setValue(e.what());
+    status.setDefault(TRUE);
+    errorMessage.setDefault(TRUE);
+    publishing_ = false;
+    lastKey_.clear(); // the next input change tries again, even back to the same values
+    SoDebugError::postWarning("SoLoadRaw", "cannot load %s: %s (keeping the previous volume)",
+                              name.empty() ? "the phantom" : name.c_str(), e.what());
+    return;
+  }
+  volume_ = std::move(fresh);
+  ++revision_;
+  publishing_ = true;
+  status.setValue(name.empty() ? "PHANTOM" : "LOADED");
+  errorMessage.setValue("");
+  publish(*volume_);
+  publishing_ = false;
+}
+
+void SoLoadRaw::publish(const shapetf::Volume& v) {
+  dataRange.setValue(v.minValue, v.maxValue);
+  dataUnit.setValue(v.unit.c_str());
+  const shapetf::Matrix4 m = shapetf::volumeModelMatrix(v.dims, v.spacing);
+  modelMatrix.setValue(SbMatrix(m[0][0], m[0][1], m[0][2], m[0][3], m[1][0], m[1][1], m[1][2], m[1][3], m[2][0],
+                                m[2][1], m[2][2], m[2][3], m[3][0], m[3][1], m[3][2], m[3][3]));
+  loadedDimensions.setValue(v.dims[0], v.dims[1], v.dims[2]);
+  loadedSpacing.setValue(v.spacing[0], v.spacing[1], v.spacing[2]);
+  publishHistogram(v);
+  for (SoField* f : std::vector<SoField*>{&status, &errorMessage, &dataRange, &dataUnit, &modelMatrix,
+                                          &loadedDimensions, &loadedSpacing})
+    f->setDefault(TRUE);
+}
+
+void SoLoadRaw::publishHistogram(const shapetf::Volume& v) {
+  const int bins = histogramBins.getValue();
+  shapetf::Histogram h;
+  try {
+    h = shapetf::computeHistogram(v, bins);
+  } catch (const shapetf::Error& e) {
+    errorMessage.setValue(e.what());
+    errorMessage.setDefault(TRUE);
+    SoDebugError::postWarning("SoLoadRaw", "histogramBins: %s (keeping the previous histogram)", e.what());
+    return;
+  }
+  lastBins_ = bins;
+  histogram.setNum(static_cast<int>(h.counts.size()));
+  histogram.setValues(0, static_cast<int>(h.counts.size()), h.counts.data());
+  histogramRange.setValue(h.lo, h.hi);
+  histogram.setDefault(TRUE);
+  histogramRange.setDefault(TRUE);
+}
+
+void SoLoadRaw::doAction(SoAction* action) {
+  update();
+  SoLoadedVolumeElement::set(action->getState(), this, volume_, revision_);
+}
+
+void SoLoadRaw::GLRender(SoGLRenderAction* action) { SoLoadRaw::doAction(action); }
+void SoLoadRaw::callback(SoCallbackAction* action) { SoLoadRaw::doAction(action); }
+void SoLoadRaw::getBoundingBox(SoGetBoundingBoxAction* action) { SoLoadRaw::doAction(action); }
+void SoLoadRaw::pick(SoPickAction* action) { SoLoadRaw::doAction(action); }

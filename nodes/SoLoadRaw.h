@@ -1,0 +1,172 @@
+#pragma once
+/// \file
+/// SoLoadRaw: loads a volume (thesis 6.4, SoRadLoadRaw) and hands it to the volume nodes after it.
+///
+/// With an empty fileName it provides the built-in CT-angiography head phantom
+/// (shapetf::makeHeadPhantom(phantomSize)); otherwise it reads fileName with shapetf::loadVolume():
+/// RAW/raw.gz, NRRD (.nrrd, .nhdr, multi-file), NIfTI-1 (.nii, .nii.gz) or a DICOM series (a
+/// directory or a file), see docs/volumes.md. The voxels exist once: every renderer shares the
+/// node's `std::shared_ptr<const shapetf::Volume>`.
+///
+/// Loading is lazy: a change of an input field marks the node stale, and the load happens at the
+/// next traversal (GLRender, callback, getBoundingBox, pick) or at getVolume()/update(). So fields
+/// set one after another (as when a file is read) load once, with all of them. A load whose inputs
+/// equal the last attempt's is not repeated. On failure the node keeps its previous volume and
+/// outputs, sets status FAILED and errorMessage, and posts an SoDebugError warning naming the file.
+/// In every traversal it sets SoLoadedVolumeElement to (volume, revision); revision counts the
+/// node's successful loads (renderers compare the volume pointer and the revision).
+///
+/// Input fields:
+///   - fileName (SoSFString): file or DICOM directory; empty = the phantom. Default "".
+///   - format (SoSFEnum Format): AUTO (detect, see VolumeLoader.h), RAW, NRRD, NIFTI, DICOM. Default AUTO.
+///   - voxelType (SoSFEnum VoxelType, RAW only): UNSIGNED_BYTE, SIGNED_BYTE, UNSIGNED_SHORT, SHORT,
+///     INT, FLOAT. Default UNSIGNED_SHORT.
+///   - bitsUsed (SoSFInt32): bits the data uses, 1..16; 0 = from the data (bits needed by the largest
+///     stored value, at least 8). A value that needs more bits is an error. Default 0.
+///   - dimensions (SoSFVec3i32, RAW only): voxels along x, y, z, each 1..65536, at most 2^31 in all.
+///     Default 0 0 0.
+///   - spacing (SoSFVec3f, RAW only): voxel size in mm (pixel size x, y and slice distance z), > 0.
+///     Default 1 1 1.
+///   - byteOrder (SoSFEnum ByteOrder, RAW only): LITTLE or BIG (endian). Default LITTLE.
+///   - headerSize (SoSFInt32, RAW only): bytes skipped before the voxels (of the uncompressed
+///     stream for .gz), >= 0. Default 0.
+///   - rescaleSlope, rescaleIntercept (SoSFFloat, RAW only): data value = slope * sample +
+///     intercept (to HU for CT: typically 1 and -1024). slope > 0. Defaults 1 and 0.
+///   - phantomSize (SoSFInt32): phantom voxels per axis, 8..512 (spacing 250 mm / size). Default 128.
+///   - histogramBins (SoSFInt32): bins of the histogram output, 1..65536. Default 256.
+///
+/// Output fields, set by the node (read-only: a value set by hand is overwritten by the next load;
+/// they are flagged default, so an .iv file written from the node holds only the inputs):
+///   - status (SoSFString): one word: "NONE" (nothing loaded yet), "PHANTOM", "LOADED" or "FAILED"
+///     (the last attempt failed; the previous volume, if any, is kept).
+///   - errorMessage (SoSFString): why the last attempt failed, "" after a success.
+///   - dataRange (SoSFVec2f): smallest and largest data value present (e.g. HU).
+///   - dataUnit (SoSFString): "HU" when the values are Hounsfield units (phantom, CT DICOM), else "".
+///   - histogram (SoMFFloat): voxel counts per bin (connect the TF editor's histogram to it).
+///   - histogramRange (SoSFVec2f): the data values the bins span (= dataRange, or [min, min + 1] for
+///     a constant volume); bin b covers [lo + b w, lo + (b + 1) w), w = (hi - lo) / bins.
+///   - modelMatrix (SoSFMatrix): maps texture coordinates [0,1]^3 to mm, volume centred at the
+///     origin (shapetf::volumeModelMatrix).
+///   - loadedDimensions (SoSFVec3i32), loadedSpacing (SoSFVec3f, mm): of the current volume.
+///
+/// File format / defaults:
+/// \code
+/// SoLoadRaw {
+///   fileName ""
+///   format AUTO
+///   voxelType UNSIGNED_SHORT
+///   bitsUsed 0
+///   dimensions 0 0 0
+///   spacing 1 1 1
+///   byteOrder LITTLE
+///   headerSize 0
+///   rescaleSlope 1
+///   rescaleIntercept 0
+///   phantomSize 128
+///   histogramBins 256
+///   status "NONE"
+///   errorMessage ""
+///   dataRange 0 0
+///   dataUnit ""
+///   histogram [ ]
+///   histogramRange 0 0
+///   modelMatrix 1 0 0 0  0 1 0 0  0 0 1 0  0 0 0 1
+///   loadedDimensions 0 0 0
+///   loadedSpacing 1 1 1
+/// }
+/// \endcode
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/Volume.h>
+#include <ShapeTF/io/VolumeLoadOptions.h>
+
+#include <Inventor/fields/SoMFFloat.h>
+#include <Inventor/fields/SoSFEnum.h>
+#include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/fields/SoSFInt32.h>
+#include <Inventor/fields/SoSFMatrix.h>
+#include <Inventor/fields/SoSFString.h>
+#include <Inventor/fields/SoSFVec2f.h>
+#include <Inventor/fields/SoSFVec3f.h>
+#include <Inventor/fields/SoSFVec3i32.h>
+#include <Inventor/nodes/SoNode.h>
+#include <Inventor/nodes/SoSubNode.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+class SHAPETF_EXPORT SoLoadRaw : public SoNode {
+  SO_NODE_HEADER(SoLoadRaw);
+
+public:
+  enum Format { AUTO, RAW, NRRD, NIFTI, DICOM };
+  enum VoxelType { UNSIGNED_BYTE, SIGNED_BYTE, UNSIGNED_SHORT, SHORT, INT, FLOAT };
+  enum ByteOrder { LITTLE, BIG };
+
+  static void initClass();
+  SoLoadRaw();
+  SoLoadRaw(const SoLoadRaw&) = delete;
+  SoLoadRaw& operator=(const SoLoadRaw&) = delete;
+
+  // Inputs.
+  SoSFString fileName;
+  SoSFEnum format;
+  SoSFEnum voxelType;
+  SoSFInt32 bitsUsed;
+  SoSFVec3i32 dimensions;
+  SoSFVec3f spacing;
+  SoSFEnum byteOrder;
+  SoSFInt32 headerSize;
+  SoSFFloat rescaleSlope;
+  SoSFFloat rescaleIntercept;
+  SoSFInt32 phantomSize;
+  SoSFInt32 histogramBins;
+
+  // Outputs (read-only).
+  SoSFString status;
+  SoSFString errorMessage;
+  SoSFVec2f dataRange;
+  SoSFString dataUnit;
+  SoMFFloat histogram;
+  SoSFVec2f histogramRange;
+  SoSFMatrix modelMatrix;
+  SoSFVec3i32 loadedDimensions;
+  SoSFVec3f loadedSpacing;
+
+  /// Loads now if an input changed since the last attempt; the current volume (NULL before the
+  /// first successful load).
+  std::shared_ptr<const shapetf::Volume> getVolume();
+  /// Counts successful loads; 0 before the first.
+  std::uint64_t getRevision() const { return revision_; }
+  /// Loads now if an input changed since the last attempt. True when the node has a volume.
+  bool update();
+  /// Called during file loads with the fraction done; returning false cancels (a failure that keeps
+  /// the previous volume). Empty by default.
+  void setProgressCallback(shapetf::ProgressCallback callback) { progress_ = std::move(callback); }
+
+  void doAction(SoAction* action) override;
+  void GLRender(SoGLRenderAction* action) override;
+  void callback(SoCallbackAction* action) override;
+  void getBoundingBox(SoGetBoundingBoxAction* action) override;
+  void pick(SoPickAction* action) override;
+  void notify(SoNotList* list) override;
+
+protected:
+  ~SoLoadRaw() override;
+
+private:
+  bool isOutput(const SoField* field) const;
+  std::string inputKey() const;
+  void load();
+  void publish(const shapetf::Volume& volume);
+  void publishHistogram(const shapetf::Volume& volume);
+
+  std::shared_ptr<const shapetf::Volume> volume_;
+  std::uint64_t revision_ = 0;
+  std::string lastKey_;
+  int lastBins_ = 0;
+  bool stale_ = true;
+  bool publishing_ = false;
+  shapetf::ProgressCallback progress_;
+};
