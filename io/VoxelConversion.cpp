@@ -40,32 +40,42 @@ template <typename T>
 Range scan(const std::string& file, const unsigned char* data, std::size_t count, const ProgressCallback& progress,
            float p0, float p1) {
   Range r;
+  T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
   for (std::size_t start = 0; start < count; start += kChunk) {
     const std::size_t end = std::min(count, start + kChunk);
     for (std::size_t i = start; i < end; ++i) {
-      const double v = static_cast<double>(sampleAt<T>(data, i));
+      const T v = sampleAt<T>(data, i);
       if constexpr (std::is_floating_point_v<T>) {
         if (!std::isfinite(v))
           throw Error(file + ": sample " + std::to_string(i) + " is not a finite number");
         if (r.integral && v != std::floor(v)) r.integral = false;
       }
-      r.min = std::min(r.min, v);
-      r.max = std::max(r.max, v);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
     reportProgress(file, progress, p0 + (p1 - p0) * static_cast<float>(end) / static_cast<float>(count));
   }
+  r.min = static_cast<double>(lo);
+  r.max = static_cast<double>(hi);
   return r;
 }
 
 template <typename T>
 void store(const std::string& file, const unsigned char* data, std::size_t count, bool exact, double shift,
            double min, double step, std::uint16_t* out, const ProgressCallback& progress, float p0, float p1) {
+  // The exact path adds an integer shift to values already known to land in 0..65535.
+  const auto ishift = static_cast<std::int64_t>(shift);
   for (std::size_t start = 0; start < count; start += kChunk) {
     const std::size_t end = std::min(count, start + kChunk);
-    for (std::size_t i = start; i < end; ++i) {
-      const double v = static_cast<double>(sampleAt<T>(data, i));
-      const double s = exact ? v + shift : (step > 0.0 ? std::round((v - min) / step) : 0.0);
-      out[i] = static_cast<std::uint16_t>(std::clamp(s, 0.0, 65535.0));
+    if (exact) {
+      for (std::size_t i = start; i < end; ++i)
+        out[i] = static_cast<std::uint16_t>(static_cast<std::int64_t>(sampleAt<T>(data, i)) + ishift);
+    } else {
+      for (std::size_t i = start; i < end; ++i) {
+        const double v = static_cast<double>(sampleAt<T>(data, i));
+        const double s = step > 0.0 ? std::round((v - min) / step) : 0.0;
+        out[i] = static_cast<std::uint16_t>(std::clamp(s, 0.0, 65535.0));
+      }
     }
     reportProgress(file, progress, p0 + (p1 - p0) * static_cast<float>(end) / static_cast<float>(count));
   }
