@@ -3,6 +3,8 @@
 
 #include "support/TestSupport.h"
 
+#include <ShapeTF/core/AtomicFile.h>
+
 #include <filesystem>
 
 using shapetf::test::runShapetf;
@@ -52,4 +54,20 @@ TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[c
     CHECK(!r.err.empty());
   }
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("shapetf render --network renders the network's own loader and TF", "[cli][render]") {
+  const std::string dir = shapetf::test::makeTempDir("render-network");
+  const std::string out = dir + "/net.png";
+  const auto r = runShapetf({"render", "--network", shapetf::test::sourcePath("iv/networks/phantom_slicer.iv"), "--size",
+                             "48x48", "--slices", "32", "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(shapetf::test::readTextFile(out).substr(1, 3) == "PNG");
+  // A network without a volume renderer is refused.
+  const std::string empty = dir + "/empty.iv";
+  shapetf::writeFileAtomically(empty, "#Inventor V2.1 ascii\nSeparator { }\n");
+  const auto bad = runShapetf({"render", "--network", empty, "-o", dir + "/x.png"});
+  CHECK(bad.exitCode == 2);
+  CHECK(bad.err.find("holds no SoVolumeSlicer") != std::string::npos);
 }

@@ -8,6 +8,7 @@
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/io/VolumeLoader.h>
 #include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
@@ -46,8 +47,9 @@ const char* kRenderHelp =
     "  --phantom-size N  phantom voxels per axis, 8..512 (default 128)\n"
     "  --tf TF.iv        the first SoTFParams1D of the file, through SoLUT1D and SoLut (default:\n"
     "                    the thesis CTA_1, bone and vessels in HU)\n"
-    "  --network NET.iv  a scene with its own SoLut and SoVolumeSlicer (and optionally a loader);\n"
-    "                    the camera and the --volume/--phantom are put in front of it\n"
+    "  --network NET.iv  a scene with its own SoLut and SoVolumeSlicer; the camera goes in front of\n"
+    "                    it, and the --volume/--phantom too unless the network has an SoLoadRaw\n"
+    "                    (then its volume is rendered and framed)\n"
     "  -o OUT.png        the image (written atomically)\n"
     "  --size WxH        pixels (default 512x512)\n"
     "  --slices N        slices across the volume, 0 = from the volume resolution (default 0)\n"
@@ -55,7 +57,9 @@ const char* kRenderHelp =
     "  --view AZ,EL      camera direction in degrees (default 0,0: looking along +y, z up;\n"
     "                    azimuth turns about z, elevation raises the camera)\n"
     "  --texture 3d|2d   3D-texture (default) or 2D multi-texture slicing\n"
-    "  --shading         gradient Blinn-Phong shading (alpha mode, 3d only)\n";
+    "  --shading         gradient Blinn-Phong shading (alpha mode, 3d only)\n"
+    "With --network, --slices, --mode, --texture and --shading set its SoVolumeSlicer's fields\n"
+    "only when given.\n";
 
 // The thesis's CTA_1 (iv/tf/cta_01.iv), built in so that render works without a TF file.
 const char* kDefaultTf = R"(#Inventor V2.1 ascii
@@ -114,6 +118,8 @@ struct Options {
   std::string mode = "alpha", texture = "3d";
   float azimuth = 0, elevation = 0;
   bool shading = false;
+  // Which slicer options were given (they override a --network's SoVolumeSlicer only then).
+  bool slicesGiven = false, modeGiven = false, textureGiven = false;
   std::array<std::int64_t, 3> rawDims{{0, 0, 0}};
   std::string rawType = "uint16";
   std::array<float, 3> rawSpacing{{1.0f, 1.0f, 1.0f}};
@@ -141,9 +147,16 @@ Options parse(const std::vector<std::string>& args) {
     else if (a == "--tf") o.tf = value();
     else if (a == "--network") o.network = value();
     else if (a == "-o" || a == "--output") o.output = value();
-    else if (a == "--slices") o.slices = parseInt(a, value(), 0, 8192);
-    else if (a == "--mode") o.mode = value();
-    else if (a == "--texture") o.texture = value();
+    else if (a == "--slices") {
+      o.slices = parseInt(a, value(), 0, 8192);
+      o.slicesGiven = true;
+    } else if (a == "--mode") {
+      o.mode = value();
+      o.modeGiven = true;
+    } else if (a == "--texture") {
+      o.texture = value();
+      o.textureGiven = true;
+    }
     else if (a == "--shading") o.shading = true;
     else if (a == "--raw-type") o.rawType = value();
     else if (a == "--raw-dims") {
@@ -197,6 +210,14 @@ Options parse(const std::vector<std::string>& args) {
   return o;
 }
 
+void applySlicerOptions(SoVolumeSlicer* slicer, const Options& o, bool all) {
+  if (all || o.slicesGiven) slicer->numSlices = o.slices;
+  if (all || o.modeGiven)
+    slicer->compositing = o.mode == "mip" ? SoVolumeSlicer::MIP : (o.mode == "aip" ? SoVolumeSlicer::AIP : SoVolumeSlicer::ALPHA);
+  if (all || o.textureGiven) slicer->textureMode = o.texture == "2d" ? SoVolumeSlicer::TEXTURE_2D : SoVolumeSlicer::TEXTURE_3D;
+  if (all || o.shading) slicer->shading = o.shading;
+}
+
 // SoTFParams1D -> SoLUT1D -> SoLut -> SoVolumeSlicer, connected as in thesis Figure 4.4.
 SoSeparator* tfNetwork(SoTFParams1D* params, const Options& o) {
   auto* net = new SoSeparator;
@@ -210,25 +231,13 @@ SoSeparator* tfNetwork(SoTFParams1D* params, const Options& o) {
   lut->dataRange.connectFrom(&params->dataRange);
   net->addChild(lut);
   auto* slicer = new SoVolumeSlicer;
-  slicer->numSlices = o.slices;
-  slicer->compositing = o.mode == "mip" ? SoVolumeSlicer::MIP : (o.mode == "aip" ? SoVolumeSlicer::AIP : SoVolumeSlicer::ALPHA);
-  slicer->textureMode = o.texture == "2d" ? SoVolumeSlicer::TEXTURE_2D : SoVolumeSlicer::TEXTURE_3D;
-  slicer->shading = o.shading;
+  applySlicerOptions(slicer, o, true);
   net->addChild(slicer);
   return net;
 }
 
-} // namespace
-
-int runRender(const std::vector<std::string>& args) {
-  if (wantsHelp(args)) {
-    std::fputs(kRenderHelp, stdout);
-    return kExitOk;
-  }
-  const Options o = parse(args);
-  SoDebugError::setHandlerCallback(printCoinMessage, nullptr);
-
-  VolumeSource source;
+// The --volume file or the phantom.
+std::shared_ptr<const Volume> loadCommandVolume(const Options& o) {
   try {
     if (!o.volume.empty()) {
       VolumeLoadOptions load;
@@ -249,24 +258,38 @@ int runRender(const std::vector<std::string>& args) {
         load.dimensions = o.rawDims;
         load.spacing = o.rawSpacing;
       }
-      source.volume = std::make_shared<const Volume>(loadVolume(load));
+      return std::make_shared<const Volume>(loadVolume(load));
     } else {
-      source.volume = std::make_shared<const Volume>(makeHeadPhantom(o.phantomSize));
+      return std::make_shared<const Volume>(makeHeadPhantom(o.phantomSize));
     }
   } catch (const Error& e) {
     throw UsageError{e.what()};
   }
+}
 
+} // namespace
+
+int runRender(const std::vector<std::string>& args) {
+  if (wantsHelp(args)) {
+    std::fputs(kRenderHelp, stdout);
+    return kExitOk;
+  }
+  const Options o = parse(args);
+  SoDebugError::setHandlerCallback(printCoinMessage, nullptr);
+
+  VolumeSource source;
   SoSeparator* network = nullptr;
   if (!o.network.empty()) {
     std::string error;
     network = ShapeTF::readIvFile(o.network, &error);
     if (!network) throw UsageError{error};
     network->ref();
-    if (!ShapeTF::findFirstNode(network, SoVolumeSlicer::getClassTypeId())) {
+    auto* slicer = static_cast<SoVolumeSlicer*>(ShapeTF::findFirstNode(network, SoVolumeSlicer::getClassTypeId()));
+    if (!slicer) {
       network->unref();
       throw UsageError{o.network + ": holds no SoVolumeSlicer node"};
     }
+    applySlicerOptions(slicer, o, false);
   } else {
     SoTFParams1D* params = nullptr;
     if (!o.tf.empty()) {
@@ -285,12 +308,34 @@ int runRender(const std::vector<std::string>& args) {
     params->unref();
   }
 
+  // A loader in the network wins over --volume/--phantom: frame its volume.
+  bool networkLoads = false;
+  if (auto* loader = static_cast<SoLoadRaw*>(ShapeTF::findFirstNode(network, SoLoadRaw::getClassTypeId()))) {
+    if (auto loaded = loader->getVolume()) {
+      source.volume = loaded;
+      networkLoads = true;
+    } else {
+      const std::string why = loader->errorMessage.getValue().getString();
+      network->unref();
+      throw UsageError{o.network + ": its SoLoadRaw has no volume" + (why.empty() ? std::string() : ": " + why)};
+    }
+  }
+  if (!networkLoads) {
+    try {
+      source.volume = loadCommandVolume(o);
+    } catch (const UsageError&) {
+      network->unref();
+      throw;
+    }
+  }
   auto* root = new SoSeparator;
   root->ref();
   root->addChild(ShapeTF::makeOrbitCamera(volumeBox(*source.volume), o.azimuth, o.elevation, o.width, o.height));
-  auto* callback = new SoCallback;
-  callback->setCallback(setVolume, &source);
-  root->addChild(callback);
+  if (!networkLoads) {
+    auto* callback = new SoCallback;
+    callback->setCallback(setVolume, &source);
+    root->addChild(callback);
+  }
   root->addChild(network);
   network->unref();
 
