@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Regenerates the images of docs/rendering.md with `shapetf render` (offscreen, no display needed).
+# Usage: scripts/make-render-images.sh [BUILD_DIR] [DATA_DIR]
+# Images of real data are skipped when the data folder lacks the file.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build}"
+data="${2:-../shared/data}"
+cli="$build/viewers/shapetf"
+out=docs/images
+mkdir -p "$out"
+[ -x "$cli" ] || { echo "make-render-images: $cli not built" >&2; exit 1; }
+
+# The phantom through the example network (vessels, faint skull, shading).
+"$cli" render --network iv/networks/phantom_slicer.iv --size 384x384 --view 200,20 -o "$out/render-phantom-network.png"
+# The phantom with the thesis CTA_1 (its bone ramp hides the inside); MIP of the network's TF and AIP of
+# CTA_1 from the same view.
+# 400 slices: more than one per voxel, against the wood-grain pattern of a hard bone surface.
+"$cli" render --phantom --size 256x256 --view 30,20 --slices 400 -o "$out/render-phantom-cta01.png"
+"$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 30,20 --mode mip -o "$out/render-phantom-mip.png"
+"$cli" render --phantom --size 256x256 --view 30,20 --mode aip -o "$out/render-phantom-aip.png"
+# 2D multi-texture path of the same network, no shading (the 2D path has none).
+"$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 30,20 --texture 2d -o "$out/render-phantom-2d.png"
+
+if [ -f "$data/aneurism/aneurism.raw.gz" ]; then
+  "$cli" render --volume "$data/aneurism/aneurism.raw.gz" --raw-dims 256x256x256 --raw-type uint8 \
+    --tf iv/tf/aneurism_vessels.iv --size 384x384 --view 30,20 --shading -o "$out/render-aneurism-shaded.png"
+  "$cli" render --volume "$data/aneurism/aneurism.raw.gz" --raw-dims 256x256x256 --raw-type uint8 \
+    --tf iv/tf/aneurism_vessels.iv --size 384x384 --view 30,20 --mode mip -o "$out/render-aneurism-mip.png"
+else
+  echo "make-render-images: no aneurism data in $data, skipped" >&2
+fi
+if [ -f "$data/totalseg/ct_cropped.nii.gz" ]; then
+  "$cli" render --volume "$data/totalseg/ct_cropped.nii.gz" --tf iv/tf/cta_01.iv --size 384x384 --view 20,10 \
+    --shading -o "$out/render-totalseg-cta01.png"
+else
+  echo "make-render-images: no TotalSegmentator CTA in $data, skipped" >&2
+fi
+echo "make-render-images: wrote $(ls "$out"/render-*.png | wc -l) images to $out"
