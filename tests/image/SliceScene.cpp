@@ -81,6 +81,9 @@ void SliceScene::setTable(const Classification& table) {
   lut->arrayColor.finishEditing();
   lut->arrayAlpha.finishEditing();
   lut->dataRange.setValue(table.dataMin, table.dataMax);
+  int bits = 0;
+  while ((1 << bits) < n) ++bits;
+  lut->bitsUsed = bits;
 }
 
 std::vector<std::uint8_t> SliceScene::reference() const {

@@ -211,3 +211,38 @@ TEST_CASE("GL objects live per context and go when Coin destroys the context", "
   }
   CHECK(scene.slicer->getContextCount() == 0);
 }
+
+TEST_CASE("neighbouring 16-bit values stay apart: no 8-bit squeeze, 65536-entry tables", "[image][slicer]") {
+  // Left half of the volume stores 40000, right half 40001; the 16-bit table makes 40000 red and
+  // 40001 green. Any reduction below 16 bits would give both halves the same colour.
+  auto v = std::make_shared<shapetf::Volume>();
+  v->dims = {{16, 16, 16}};
+  v->bitsUsed = 16;
+  v->voxels.resize(v->voxelCount());
+  for (int z = 0; z < 16; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) v->voxels[(static_cast<std::size_t>(z) * 16 + y) * 16 + x] = x < 8 ? 40000 : 40001;
+  std::vector<shapetf::Rgb> colors(65536, {0, 0, 0});
+  std::vector<float> alpha(65536, 0.0f);
+  colors[40000] = {1, 0, 0};
+  colors[40001] = {0, 1, 0};
+  alpha[40000] = alpha[40001] = 1.0f;
+  SliceScene scene(v, 0.0f, 90.0f, 32, 32); // looking down z: x to the right
+  scene.setTable(shapetf::makeClassification(colors, alpha, 0.0f, 65536.0f));
+  scene.slicer->compositing = SoVolumeSlicer::MIP;
+  scene.slicer->numSlices = 8;
+  ShapeTF::OffscreenImageRenderer renderer(32, 32);
+  const auto image = renderer.render(scene.root);
+  const auto reference = scene.reference();
+  CHECK(shapetf::psnr(image, reference) >= 35.0);
+  // Find a pure red and a pure green pixel on the centre row.
+  bool red = false, green = false;
+  for (int x = 0; x < 32; ++x) {
+    const std::uint8_t* p = &image[(16 * 32 + static_cast<std::size_t>(x)) * 3];
+    red = red || (p[0] == 255 && p[1] == 0);
+    green = green || (p[0] == 0 && p[1] == 255);
+  }
+  CHECK(red);
+  CHECK(green);
+  CHECK(scene.slicer->getStatistics().textureBytes == 16u * 16u * 16u * 2u); // GL_R16
+}
