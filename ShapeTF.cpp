@@ -1,6 +1,7 @@
 #include <ShapeTF/ShapeTF.h>
 
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/elements/SoLutElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoLoadRaw.h>
@@ -22,6 +23,7 @@ void init() {
   // Each initClass() returns at once when its type is already registered, which makes init()
   // idempotent without a flag of its own.
   SoLoadedVolumeElement::initClass();
+  SoLutElement::initClass();
   SoTrapezoid::initClass();
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
