@@ -30,7 +30,8 @@ bool inside(const std::array<int, 3>& p, const std::array<int, 3>& lo, const std
 void SliceRenderer::updateDrawBoxes(const SliceRequest& request) {
   const std::size_t brickCount = request.path == TexturePath::Texture3D ? textures_.bricks().size() : 1;
   if (drawBoxesValid_ && drawBoxesGrid_ == request.bricks && drawBoxesRevision_ == request.volumeRevision &&
-      drawBoxesBricks_ == brickCount && drawBoxes_.size() == brickCount)
+      drawBoxesGeneration_ == request.bricksGeneration && drawBoxesBricks_ == brickCount &&
+      drawBoxes_.size() == brickCount)
     return;
   const Volume& v = *request.volume;
   const Box box = volumeBox(v);
@@ -53,6 +54,7 @@ void SliceRenderer::updateDrawBoxes(const SliceRequest& request) {
   }
   drawBoxesGrid_ = request.bricks;
   drawBoxesRevision_ = request.volumeRevision;
+  drawBoxesGeneration_ = request.bricksGeneration;
   drawBoxesBricks_ = brickCount;
   drawBoxesValid_ = true;
 }
@@ -213,8 +215,8 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
   glGetIntegerv(GL_ACTIVE_TEXTURE, &previousUnit);
   glPushAttrib(GL_ALL_ATTRIB_BITS);
   glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
-  if (!textures_.holds(&v, request.volumeRevision, request.path, request.maxBrickBytes, request.brickAlign)) {
-    textures_.upload(v, request.volumeRevision, request.path, request.maxBrickBytes, request.brickAlign,
+  if (!textures_.holds(request.volume, request.volumeRevision, request.path, request.maxBrickBytes, request.brickAlign)) {
+    textures_.upload(request.volume, request.volumeRevision, request.path, request.maxBrickBytes, request.brickAlign,
                      request.statistics);
     drawBoxesValid_ = false;
   }

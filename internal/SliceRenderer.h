@@ -55,6 +55,7 @@ private:
   std::vector<std::vector<DrawBox>> drawBoxes_;
   const BrickGrid* drawBoxesGrid_ = nullptr;
   std::uint64_t drawBoxesRevision_ = 0;
+  std::uint64_t drawBoxesGeneration_ = 0;
   std::size_t drawBoxesBricks_ = 0;
   bool drawBoxesValid_ = false;
   std::vector<float> vertices_;

@@ -26,6 +26,8 @@ struct SliceRequest {
   /// whole box.
   const BrickGrid* bricks = nullptr;
   const std::vector<char>* visible = nullptr;
+  /// Changes whenever the node rebuilds its BrickGrid (e.g. a new brickSize).
+  std::uint64_t bricksGeneration = 0;
   CompositingMode mode = CompositingMode::Alpha;
   TexturePath path = TexturePath::Texture3D;
   ShadingParameters shading;

@@ -29,17 +29,19 @@ void gather(const Volume& v, const std::array<int, 3>& lo, const std::array<int,
 
 } // namespace
 
-bool VolumeTextures::holds(const Volume* volume, std::uint64_t revision, TexturePath path,
+bool VolumeTextures::holds(const std::shared_ptr<const Volume>& volume, std::uint64_t revision, TexturePath path,
                            std::size_t maxBrickBytes, int align) const {
-  return volume_ == volume && revision_ == revision && path_ == path &&
+  const bool same = !volume_.expired() && !volume_.owner_before(volume) && !volume.owner_before(volume_);
+  return same && revision_ == revision && path_ == path &&
          (path == TexturePath::Texture2D || (maxBrickBytes_ == maxBrickBytes && align_ == align));
 }
 
-void VolumeTextures::upload(const Volume& volume, std::uint64_t revision, TexturePath path, std::size_t maxBrickBytes,
+void VolumeTextures::upload(const std::shared_ptr<const Volume>& volumePtr, std::uint64_t revision, TexturePath path, std::size_t maxBrickBytes,
                             int align, RenderStatistics* statistics) {
   const auto start = std::chrono::steady_clock::now();
+  const Volume& volume = *volumePtr;
   release();
-  volume_ = &volume;
+  volume_ = volumePtr;
   revision_ = revision;
   path_ = path;
   maxBrickBytes_ = maxBrickBytes;
@@ -137,7 +139,7 @@ void VolumeTextures::release() {
     s.clear();
   }
   bytes_ = 0;
-  volume_ = nullptr;
+  volume_.reset();
   revision_ = 0;
 }
 

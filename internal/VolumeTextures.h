@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace shapetf::internal {
@@ -28,11 +29,11 @@ public:
   ~VolumeTextures() = default;
 
   /// True when the textures hold this volume revision in this form.
-  bool holds(const Volume* volume, std::uint64_t revision, TexturePath path, std::size_t maxBrickBytes,
+  bool holds(const std::shared_ptr<const Volume>& volume, std::uint64_t revision, TexturePath path, std::size_t maxBrickBytes,
              int align) const;
   /// Replaces what is held (the context must be current). `align` is the empty-space brick size,
   /// so that texture bricks are unions of empty-space bricks.
-  void upload(const Volume& volume, std::uint64_t revision, TexturePath path, std::size_t maxBrickBytes, int align,
+  void upload(const std::shared_ptr<const Volume>& volume, std::uint64_t revision, TexturePath path, std::size_t maxBrickBytes, int align,
               RenderStatistics* statistics);
   void release();
 
@@ -47,7 +48,9 @@ private:
   void upload3D(const Volume& volume, std::size_t maxBrickBytes, int align);
   void upload2D(const Volume& volume);
 
-  const Volume* volume_ = nullptr;
+  // Identity of the uploaded volume without keeping its voxels alive: an expired weak pointer's
+  // control block is never reused, so a new volume at the same address cannot match.
+  std::weak_ptr<const Volume> volume_;
   std::uint64_t revision_ = 0;
   TexturePath path_ = TexturePath::Texture3D;
   std::size_t maxBrickBytes_ = 0;

@@ -67,9 +67,11 @@ void SoVolumeSlicer::updateBricks(const std::shared_ptr<const shapetf::Volume>& 
   const int size = std::clamp(brickSize.getValue(), 4, 256);
   if (size != brickSize.getValue()) warnOnce("brickSize " + std::to_string(brickSize.getValue()) + " is outside [4, 256]; using " + std::to_string(size));
   bool gridChanged = false;
-  if (gridVolume_ != volume.get() || gridRevision_ != volumeRevision || gridBrickSize_ != size) {
+  const bool sameVolume = !gridVolume_.expired() && !gridVolume_.owner_before(volume) && !volume.owner_before(gridVolume_);
+  if (!sameVolume || gridRevision_ != volumeRevision || gridBrickSize_ != size) {
     grid_ = shapetf::BrickGrid(*volume, size);
-    gridVolume_ = volume.get();
+    gridVolume_ = volume;
+    ++gridGeneration_;
     gridRevision_ = volumeRevision;
     gridBrickSize_ = size;
     gridChanged = true;
@@ -127,6 +129,7 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   request.maxBrickBytes = static_cast<std::size_t>(static_cast<double>(megabytes) * 1048576.0);
   updateBricks(volume, request.volumeRevision, table, request.tableRevision);
   request.brickAlign = grid_.brickSize();
+  request.bricksGeneration = gridGeneration_;
   if (skipEmptySpace.getValue()) {
     // Cutting slices into many brick pieces costs triangle set-up; when the LUT leaves over 90%
     // of the bricks visible, drawing the whole box is faster and gives the same image.

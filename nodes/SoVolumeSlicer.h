@@ -119,7 +119,8 @@ private:
   std::unique_ptr<shapetf::internal::SlicerContexts> contexts_;
   shapetf::RenderStatistics statistics_;
   shapetf::BrickGrid grid_;
-  const shapetf::Volume* gridVolume_ = nullptr;
+  std::weak_ptr<const shapetf::Volume> gridVolume_;
+  std::uint64_t gridGeneration_ = 0;
   std::uint64_t gridRevision_ = 0;
   int gridBrickSize_ = 0;
   std::uint64_t visibleTableRevision_ = 0;

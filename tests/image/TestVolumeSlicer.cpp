@@ -246,3 +246,22 @@ TEST_CASE("neighbouring 16-bit values stay apart: no 8-bit squeeze, 65536-entry 
   CHECK(green);
   CHECK(scene.slicer->getStatistics().textureBytes == 16u * 16u * 16u * 2u); // GL_R16
 }
+
+TEST_CASE("a new volume with the same revision, or a new brick size, is noticed", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, 64, 64);
+  setup(scene, SoVolumeSlicer::ALPHA, SoVolumeSlicer::TEXTURE_2D);
+  scene.slicer->numSlices = 40;
+  ShapeTF::OffscreenImageRenderer renderer(64, 64);
+  renderer.render(scene.root);
+  const int skippedAt16 = scene.slicer->getStatistics().bricksSkipped;
+  scene.slicer->brickSize = 4;
+  renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().bricksSkipped > skippedAt16); // finer bricks skip more
+  CHECK(shapetf::psnr(renderer.render(scene.root), scene.reference()) >= 35.0);
+  // Another volume object under the same revision number: uploaded, not mistaken for the old one.
+  const auto uploads = scene.slicer->getStatistics().volumeUploads;
+  scene.volume = shapetf::test::phantom(40);
+  const auto image = renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().volumeUploads == uploads + 1);
+  CHECK(shapetf::psnr(image, scene.reference()) >= 35.0);
+}
