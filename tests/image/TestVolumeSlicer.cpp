@@ -6,10 +6,12 @@
 
 #include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 
+#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoComplexity.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -264,4 +266,25 @@ TEST_CASE("a new volume with the same revision, or a new brick size, is noticed"
   const auto image = renderer.render(scene.root);
   CHECK(scene.slicer->getStatistics().volumeUploads == uploads + 1);
   CHECK(shapetf::psnr(image, scene.reference()) >= 35.0);
+}
+
+TEST_CASE("SoLoadRaw feeds the slicer: its phantom renders like the reference, a reload re-uploads", "[image][slicer]") {
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+  setup(scene, SoVolumeSlicer::ALPHA, SoVolumeSlicer::TEXTURE_3D);
+  auto* loader = new SoLoadRaw;
+  loader->phantomSize = 40;
+  scene.root->replaceChild(scene.source, loader);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto first = renderer.render(scene.root);
+  scene.volume = loader->getVolume();
+  REQUIRE(scene.volume);
+  CHECK(scene.volume->dims[0] == 40);
+  CHECK(shapetf::psnr(first, scene.reference()) >= 35.0);
+  CHECK(scene.slicer->getStatistics().volumeUploads == 1);
+  loader->phantomSize = 32;
+  const auto second = renderer.render(scene.root);
+  scene.volume = loader->getVolume();
+  CHECK(scene.volume->dims[0] == 32);
+  CHECK(scene.slicer->getStatistics().volumeUploads == 2);
+  CHECK(shapetf::psnr(second, scene.reference()) >= 35.0);
 }
