@@ -55,17 +55,24 @@ SoVolumeSlicer::~SoVolumeSlicer() = default;
 
 int SoVolumeSlicer::getContextCount() const { return static_cast<int>(contexts_->contextCount()); }
 
-void SoVolumeSlicer::warnOnce(const std::string& message) {
-  if (message == lastWarning_) return;
-  lastWarning_ = message;
-  SoDebugError::postWarning("SoVolumeSlicer", "%s", message.c_str());
+void SoVolumeSlicer::warn(const std::string& message) {
+  if (!message.empty()) frameWarnings_ += message + ". ";
+}
+
+void SoVolumeSlicer::postFrameWarnings() {
+  // The frame's problems as one message, posted when they differ from the last frame's: a field
+  // that stays out of range does not warn on every frame.
+  if (frameWarnings_ != lastWarning_ && !frameWarnings_.empty())
+    SoDebugError::postWarning("SoVolumeSlicer", "%s", frameWarnings_.c_str());
+  lastWarning_ = frameWarnings_;
+  frameWarnings_.clear();
 }
 
 void SoVolumeSlicer::updateBricks(const std::shared_ptr<const shapetf::Volume>& volume, std::uint64_t volumeRevision,
                                   const std::shared_ptr<const shapetf::Classification>& table,
                                   std::uint64_t tableRevision) {
   const int size = std::clamp(brickSize.getValue(), 4, 256);
-  if (size != brickSize.getValue()) warnOnce("brickSize " + std::to_string(brickSize.getValue()) + " is outside [4, 256]; using " + std::to_string(size));
+  if (size != brickSize.getValue()) warn("brickSize " + std::to_string(brickSize.getValue()) + " is outside [4, 256]; using " + std::to_string(size));
   bool gridChanged = false;
   const bool sameVolume = !gridVolume_.expired() && !gridVolume_.owner_before(volume) && !volume.owner_before(gridVolume_);
   if (!sameVolume || gridRevision_ != volumeRevision || gridBrickSize_ != size) {
@@ -112,6 +119,9 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   request.viewDirection = {objectDir[0], objectDir[1], objectDir[2]};
   if (shapetf::length(request.viewDirection) == 0.0f) return;
 
+  if (numSlices.getValue() < 0 || numSlices.getValue() > 8192)
+    warn("numSlices " + std::to_string(numSlices.getValue()) + " is outside [0, 8192]; using " +
+             (numSlices.getValue() < 0 ? std::string("0 (automatic)") : std::string("8192")));
   int slices = std::min(numSlices.getValue(), 8192);
   if (slices <= 0) {
     const shapetf::Vec3 n = shapetf::normalize(request.viewDirection);
@@ -125,7 +135,10 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   if (interacting.getValue()) slices = std::min(slices, std::max(1, interactiveSlices.getValue()));
   request.slices = slices;
 
-  const float megabytes = std::max(0.01f, maxBrickMegabytes.getValue());
+  const float requested = maxBrickMegabytes.getValue();
+  const float megabytes = std::isfinite(requested) ? std::clamp(requested, 0.01f, 1048576.0f) : 512.0f;
+  if (megabytes != requested)
+    warn("maxBrickMegabytes " + std::to_string(requested) + " is outside [0.01, 1048576]; using " + std::to_string(megabytes));
   request.maxBrickBytes = static_cast<std::size_t>(static_cast<double>(megabytes) * 1048576.0);
   updateBricks(volume, request.volumeRevision, table, request.tableRevision);
   request.brickAlign = grid_.brickSize();
@@ -142,7 +155,8 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   request.statistics = &statistics_;
 
   std::string error;
-  if (!contexts_->render(SoGLCacheContextElement::get(state), request, error)) warnOnce(error);
+  if (!contexts_->render(SoGLCacheContextElement::get(state), request, error)) warn(error);
+  postFrameWarnings();
 }
 
 void SoVolumeSlicer::getBoundingBox(SoGetBoundingBoxAction* action) {

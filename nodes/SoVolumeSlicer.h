@@ -25,10 +25,11 @@
 ///   - textureMode (SoSFEnum TextureMode): TEXTURE_3D or TEXTURE_2D, see above. Default TEXTURE_3D.
 ///   - numSlices (SoSFInt32): slices across the volume; 0 = from SoComplexity::value c: about
 ///     2 c slices per voxel along the view (c = 0.5, Coin's default, gives one per voxel). Values
-///     below 0 are taken as 0, at most 8192. Default 0.
+///     below 0 are taken as 0, above 8192 as 8192, with a warning. Default 0.
 ///   - interacting (SoSFBool): TRUE while the user drags (set by viewers and editors): then at most
 ///     interactiveSlices slices are drawn. Default FALSE.
-///   - interactiveSlices (SoSFInt32): slices while interacting, at least 1. Default 64.
+///   - interactiveSlices (SoSFInt32): slices while interacting; values below 1 are taken as 1.
+///     Default 64.
 ///   - shading (SoSFBool): gradient-based Blinn-Phong shading with a headlight (ALPHA, TEXTURE_3D
 ///     only). Default FALSE.
 ///   - skipEmptySpace (SoSFBool): do not draw bricks whose value range the LUT maps to alpha 0
@@ -36,7 +37,8 @@
 ///     visible the whole box is drawn instead (same image, fewer triangles). Default TRUE.
 ///   - brickSize (SoSFInt32): edge of the empty-space bricks in voxels, in [4, 256]. Default 16.
 ///   - maxBrickMegabytes (SoSFFloat): largest single 3D texture in MiB (1 MiB = 2^20 bytes); larger
-///     volumes are uploaded as bricks. At least 0.01. Default 512.
+///     volumes are uploaded as bricks. In [0.01, 1048576] (outside: clamped with a warning; NaN
+///     gives 512). Default 512.
 ///
 /// Without a volume, without a LUT or with an empty LUT it draws nothing. Statistics of its GPU
 /// work (uploads, bricks, bytes) are available through getStatistics().
@@ -114,7 +116,8 @@ protected:
 private:
   void updateBricks(const std::shared_ptr<const shapetf::Volume>& volume, std::uint64_t volumeRevision,
                     const std::shared_ptr<const shapetf::Classification>& table, std::uint64_t tableRevision);
-  void warnOnce(const std::string& message);
+  void warn(const std::string& message);
+  void postFrameWarnings();
 
   std::unique_ptr<shapetf::internal::SlicerContexts> contexts_;
   shapetf::RenderStatistics statistics_;
@@ -126,5 +129,6 @@ private:
   std::uint64_t visibleTableRevision_ = 0;
   const shapetf::Classification* visibleTable_ = nullptr;
   std::vector<char> visible_;
+  std::string frameWarnings_;
   std::string lastWarning_;
 };

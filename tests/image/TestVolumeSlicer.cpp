@@ -288,3 +288,22 @@ TEST_CASE("SoLoadRaw feeds the slicer: its phantom renders like the reference, a
   CHECK(scene.slicer->getStatistics().volumeUploads == 2);
   CHECK(shapetf::psnr(second, scene.reference()) >= 35.0);
 }
+
+TEST_CASE("out-of-range slicer fields are clamped with a warning naming the value", "[image][slicer]") {
+  shapetf::test::CoinMessages messages;
+  SliceScene scene(smallPhantom(), 0.0f, 0.0f, 32, 32);
+  scene.setTable(shapetf::test::phantomTable());
+  scene.slicer->numSlices = -5;
+  scene.slicer->brickSize = 1;
+  scene.slicer->maxBrickMegabytes = NAN;
+  ShapeTF::OffscreenImageRenderer renderer(32, 32);
+  renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().slices == 48); // automatic
+  CHECK(messages.contains("numSlices -5"));
+  scene.slicer->numSlices = 48;
+  renderer.render(scene.root);
+  CHECK(messages.contains("brickSize 1"));
+  scene.slicer->brickSize = 16;
+  renderer.render(scene.root);
+  CHECK(messages.contains("maxBrickMegabytes nan"));
+}
