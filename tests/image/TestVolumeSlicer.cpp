@@ -300,6 +300,8 @@ TEST_CASE("out-of-range slicer fields are clamped with a warning naming the valu
   renderer.render(scene.root);
   CHECK(scene.slicer->getStatistics().slices == 48); // automatic
   CHECK(messages.contains("numSlices -5"));
+  renderer.render(scene.root);
+  CHECK(messages.count("numSlices -5") == 1); // not again for the same problem
   scene.slicer->numSlices = 48;
   renderer.render(scene.root);
   CHECK(messages.contains("brickSize 1"));
