@@ -6,8 +6,10 @@
 #include <ShapeTF/draggers/SoTFScrollBarDragger.h>
 #include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/elements/SoLutElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
+#include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
@@ -28,6 +30,7 @@ void init() {
   // Each initClass() returns at once when its type is already registered, which makes init()
   // idempotent without a flag of its own.
   SoLoadedVolumeElement::initClass();
+  SoLutElement::initClass();
   SoTrapezoid::initClass();
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
@@ -41,6 +44,7 @@ void init() {
   SoLut::initClass();
   SoVolumeSlicer::initClass();
   SoPCA::initClass();
+  SoLoadRaw::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

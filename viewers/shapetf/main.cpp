@@ -14,6 +14,7 @@ const Command kCommands[] = {
     {"lut", "print the lookup table of a TF file", shapetf::cli::runLut},
     {"check", "list the broken restrictions of a TF file", shapetf::cli::runCheck},
     {"pca", "train, apply and validate the statistical TF model (SoPCA)", shapetf::cli::runPca},
+    {"render", "render a volume offscreen to a PNG", shapetf::cli::runRender},
 };
 
 void printUsage(std::FILE* out) {
