@@ -12,6 +12,7 @@ packages=(
   xvfb xauth x11-utils
   python3 python3-pivy
   imagemagick
+  clang libclang-rt-14-dev llvm
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,8 +1,30 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds ShapeTF and runs every test (the README's test command).
+# The README's test command (what CI runs): installs the dependencies, then
+#   1. builds ShapeTF and runs every test (ctest; real-data tests skip without ../shared/data);
+#   2. builds it again with clang, AddressSanitizer and UBSan and runs the whole suite there, with
+#      LeakSanitizer on (Coin's own one-time allocations suppressed in tests/sanitizers/lsan.supp);
+#   3. runs each fuzz harness for FUZZ_SECONDS (default 45) from that build.
+# `--quick` runs stage 1 only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+jobs=$(nproc)
+
+echo "== stage 1: build and test"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+[ "${1:-}" = "--quick" ] && exit 0
+
+echo "== stage 2: the suite under AddressSanitizer, UBSan and LeakSanitizer"
+CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSHAPETF_SANITIZE=address,undefined -DSHAPETF_BUILD_FUZZERS=ON -DSHAPETF_BUILD_BENCH=OFF
+cmake --build build-sanitize -j"$jobs"
+export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer || echo /usr/lib/llvm-14/bin/llvm-symbolizer)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+
+echo "== stage 3: fuzzing"
+FUZZ_BUILD_DIR=build-sanitize FUZZ_SECONDS="${FUZZ_SECONDS:-45}" bash scripts/run-fuzzers.sh

@@ -41,5 +41,8 @@ shapetf_test_layer(editor)
 # Offscreen GL renders (EGL, no X display) compared with CPU references.
 shapetf_test_layer(image)
 
-add_subdirectory(consumer)
+# The consumer is an outside, uninstrumented program: it cannot link a sanitized library.
+if(NOT SHAPETF_SANITIZE)
+  add_subdirectory(consumer)
+endif()
 add_subdirectory(fuzz)
