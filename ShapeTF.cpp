@@ -4,6 +4,7 @@
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 
 #include <Inventor/SoDB.h>
@@ -23,6 +24,7 @@ void init() {
   SoGlobalLUT::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
+  SoTFViewportGroup::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
