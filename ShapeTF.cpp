@@ -1,11 +1,19 @@
 #include <ShapeTF/ShapeTF.h>
 
+#include <ShapeTF/draggers/SoTFDragger.h>
+#include <ShapeTF/draggers/SoTFLineDragger.h>
+#include <ShapeTF/draggers/SoTFPointDragger.h>
+#include <ShapeTF/draggers/SoTFScrollBarDragger.h>
+#include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
+#include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
+#include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInteraction.h>
@@ -25,6 +33,14 @@ void init() {
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
   SoTFViewportGroup::initClass();
+  SoTFDragger::initClass();
+  SoTFPointDragger::initClass();
+  SoTFLineDragger::initClass();
+  SoTFTriangleDragger::initClass();
+  SoTFScrollBarDragger::initClass();
+  SoTransferEditor::initClass();
+  SoLut::initClass();
+  SoVolumeSlicer::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

@@ -33,5 +33,8 @@ endfunction()
 shapetf_test_layer(core)
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
+shapetf_test_layer(editor)
+# Offscreen GL renders (EGL, no X display) compared with CPU references.
+shapetf_test_layer(image)
 
 add_subdirectory(consumer)
