@@ -9,6 +9,7 @@
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
@@ -41,6 +42,7 @@ void init() {
   SoTransferEditor::initClass();
   SoLut::initClass();
   SoVolumeSlicer::initClass();
+  SoPCA::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
