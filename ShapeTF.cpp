@@ -10,15 +10,21 @@
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoPCA.h>
+#include <ShapeTF/nodes/SoTFEditorGUI.h>
+#include <ShapeTF/nodes/SoTFExaminer.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/HeadlessGL.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInteraction.h>
 #include <Inventor/nodekits/SoNodeKit.h>
+
+#include <algorithm>
+#include <string>
 
 namespace ShapeTF {
 
@@ -43,6 +49,8 @@ void init() {
   SoLut::initClass();
   SoVolumeSlicer::initClass();
   SoPCA::initClass();
+  SoTFEditorGUI::initClass();
+  SoTFExaminer::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
@@ -50,3 +58,14 @@ bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
 } // namespace ShapeTF
 
 extern "C" void shapetf_init(void) { ShapeTF::init(); }
+
+extern "C" int shapetf_enable_headless_rendering(char* error, int errorSize) {
+  std::string message;
+  const bool ok = ShapeTF::enableHeadlessRendering(&message);
+  if (error && errorSize > 0) {
+    const std::size_t n = std::min<std::size_t>(message.size(), std::size_t(errorSize - 1));
+    message.copy(error, n);
+    error[n] = '\0';
+  }
+  return ok ? 1 : 0;
+}

@@ -19,3 +19,8 @@ SHAPETF_EXPORT bool isInitialized();
 
 /// C entry point for loaders that cannot call C++ (Python through ctypes, then Pivy).
 extern "C" SHAPETF_EXPORT void shapetf_init(void);
+
+/// C entry point for ShapeTF::enableHeadlessRendering() (render/HeadlessGL.h): returns 1 when
+/// offscreen rendering without a display is available, else 0 with the reason copied into `error`
+/// (at most errorSize - 1 characters and a NUL; `error` may be NULL).
+extern "C" SHAPETF_EXPORT int shapetf_enable_headless_rendering(char* error, int errorSize);

@@ -1,0 +1,164 @@
+#pragma once
+/// \file
+/// SoTFEditorGUI: the user-interface node of the TF editor (thesis 4.1.2, SoRadTFEEditorGUI). It
+/// holds every field a panel needs, so that a Qt panel, a Python script and a test all drive the
+/// editor through the same fields: the editor's command fields, mirrored, and global options of
+/// its own (units, the global colourbar, loading and saving TFs and colourbars).
+///
+/// Mirrored fields: setting `editor` to an SoTransferEditor connects each field below from the
+/// editor's field of the same name (the editor's values are taken first), and a value written to
+/// this node's field is passed on to the editor's (triggers are passed on only); so writing either
+/// side changes both, while the editor itself holds no connection to this node (a written network
+/// reads back the same). A mirrored field the editor lacks (or
+/// with another type) is named in `status` and a warning. `editor` NULL or another type: nothing
+/// is connected (another type also warns). Connections of an earlier editor are removed.
+///   params (SoSFNode), selected (SoSFInt32), isSimple, active, useGlobalColors (SoSFBool),
+///   currentTrapezoidColors (SoMFColor), addTrapezoid, removeSelected, undo, redo (SoSFTrigger),
+///   zoom, scroll (SoSFFloat), logHistogram, modulateLutByAlpha, showGlobalBar (SoSFBool).
+/// Their meaning, ranges and defaults are SoTransferEditor's (nodes/SoTransferEditor.h).
+///
+/// Fields of the description `params` (mirrored the same way from the SoTFParams1D in `params`
+/// and its SoGlobalLUT, whenever those change; with no SoTFParams1D they are not connected):
+///   - units (SoSFEnum Units): HOUNSFIELD, NORMALIZED or SCALAR, as SoTFParams1D::units.
+///     Default HOUNSFIELD.
+///   - globalLUTColors (SoMFColor), globalLUTPositions (SoMFFloat): the global colourbar (thesis
+///     4.2.2), as SoGlobalLUT's colors and positions. Writing them when the description has no
+///     SoGlobalLUT gives it one. A bar that breaks the rules of core/ColorBar.h is kept (the LUT
+///     repairs it) and its problems are named in `status`. Default empty.
+///
+/// File commands (each reports in `status`; a failure changes nothing and also warns):
+///   - tfFile (SoSFString): the .iv file for loadTF and saveTF. Default "".
+///   - loadTF (SoSFTrigger): reads the first SoTFParams1D of tfFile into `params` (trapezoids,
+///     colourbar, data range, bits, units). Refused when the file cannot be read, holds no
+///     SoTFParams1D, or has entries that cannot be used (SoTFParams1D::toModel's problems).
+///   - saveTF (SoSFTrigger): writes `params` to tfFile (atomically: a failed write keeps the file).
+///   - colorBarFile (SoSFString): the .iv file for loadColorBar and saveColorBar. Default "".
+///   - loadColorBar (SoSFTrigger): reads the first SoGlobalLUT of colorBarFile into the
+///     description's colourbar. Refused when unreadable, without an SoGlobalLUT, or malformed.
+///   - saveColorBar (SoSFTrigger): writes the description's colourbar as an SoGlobalLUT file.
+/// State (outputs, set by the node):
+///   - modified (SoSFBool): TRUE after the description changed since it was last loaded, saved or
+///     given to this node; an application asks before quitting with unsaved changes. Writable
+///     (FALSE to mark the current state as kept). Default FALSE.
+///   - status (SoSFString): the result of the last command or the last problem. Default "".
+///
+/// File format / defaults:
+/// \code
+/// SoTFEditorGUI {
+///   editor NULL
+///   params NULL
+///   selected -1
+///   isSimple FALSE
+///   active FALSE
+///   useGlobalColors FALSE
+///   currentTrapezoidColors [ ]
+///   zoom 1
+///   scroll 0
+///   logHistogram FALSE
+///   modulateLutByAlpha TRUE
+///   showGlobalBar TRUE
+///   units HOUNSFIELD
+///   globalLUTColors [ ]
+///   globalLUTPositions [ ]
+///   tfFile ""
+///   colorBarFile ""
+///   modified FALSE
+///   status ""
+/// }
+/// \endcode
+/// (The triggers are not written.)
+
+#include <ShapeTF/ShapeTFExport.h>
+
+#include <Inventor/fields/SoMFColor.h>
+#include <Inventor/fields/SoMFFloat.h>
+#include <Inventor/fields/SoSFBool.h>
+#include <Inventor/fields/SoSFEnum.h>
+#include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/fields/SoSFInt32.h>
+#include <Inventor/fields/SoSFNode.h>
+#include <Inventor/fields/SoSFString.h>
+#include <Inventor/fields/SoSFTrigger.h>
+#include <Inventor/nodes/SoNode.h>
+#include <Inventor/nodes/SoSubNode.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+class SoTFParams1D;
+
+class SHAPETF_EXPORT SoTFEditorGUI : public SoNode {
+  SO_NODE_HEADER(SoTFEditorGUI);
+
+public:
+  enum Units { HOUNSFIELD, NORMALIZED, SCALAR };
+
+  static void initClass();
+  SoTFEditorGUI();
+  SoTFEditorGUI(const SoTFEditorGUI&) = delete;
+  SoTFEditorGUI& operator=(const SoTFEditorGUI&) = delete;
+
+  SoSFNode editor;
+  // Mirrored from the editor.
+  SoSFNode params;
+  SoSFInt32 selected;
+  SoSFBool isSimple;
+  SoSFBool active;
+  SoSFBool useGlobalColors;
+  SoMFColor currentTrapezoidColors;
+  SoSFTrigger addTrapezoid;
+  SoSFTrigger removeSelected;
+  SoSFTrigger undo;
+  SoSFTrigger redo;
+  SoSFFloat zoom;
+  SoSFFloat scroll;
+  SoSFBool logHistogram;
+  SoSFBool modulateLutByAlpha;
+  SoSFBool showGlobalBar;
+  // Of the description.
+  SoSFEnum units;
+  SoMFColor globalLUTColors;
+  SoMFFloat globalLUTPositions;
+  // Files.
+  SoSFString tfFile;
+  SoSFTrigger loadTF;
+  SoSFTrigger saveTF;
+  SoSFString colorBarFile;
+  SoSFTrigger loadColorBar;
+  SoSFTrigger saveColorBar;
+  // State.
+  SoSFBool modified;
+  SoSFString status;
+
+  /// The names of the mirrored fields, in the order above.
+  static std::vector<std::string> mirroredFieldNames();
+
+  void notify(SoNotList* list) override;
+
+protected:
+  ~SoTFEditorGUI() override;
+  SbBool readInstance(SoInput* in, unsigned short flags) override;
+
+private:
+  void connectEditor();
+  void connectDescription();
+  void disconnectAll(std::vector<std::pair<SoField*, SoField*>>& pairs);
+  void mirror(SoField* mine, SoField* theirs, std::vector<std::pair<SoField*, SoField*>>& pairs);
+  bool forward(const SoField* changed, const std::vector<std::pair<SoField*, SoField*>>& pairs);
+  SoTFParams1D* description() const;
+  void doLoadTF();
+  void doSaveTF();
+  void doLoadColorBar();
+  void doSaveColorBar();
+  void colorBarEdited();
+  void report(const std::string& message, bool problem);
+  void setModified(bool value);
+
+  std::vector<std::pair<SoField*, SoField*>> editorPairs_;
+  std::vector<std::pair<SoField*, SoField*>> descriptionPairs_;
+  SoNode* connectedEditor_ = nullptr;
+  SoNode* connectedParams_ = nullptr;
+  SoNode* connectedLut_ = nullptr;
+  int busy_ = 0;
+};

@@ -1,0 +1,123 @@
+"""ShapeTF from Python: the library's Coin nodes through Pivy's field API.
+
+``import shapetf`` loads libShapeTF (globally, so that its node classes live in the same Coin as
+Pivy's), registers every node with ``shapetf_init()`` and returns Pivy objects, so everything
+else is plain Pivy: ``node.getField("sliders")``, ``field.connectFrom(other)``, ``SoDB.readAll``.
+
+The library is searched, in this order: the ``library`` argument of :func:`load`, the
+``SHAPETF_LIBRARY`` environment variable, the build tree next to this package
+(``build/libShapeTF.so``), then the system's loader path (``libShapeTF.so.0``).
+"""
+
+import ctypes
+import os
+
+from pivy import coin
+
+__all__ = ["load", "create", "field", "find", "read_iv", "render_png", "enable_headless_rendering"]
+
+_library = None
+
+
+def _candidates(library):
+    if library:
+        yield library
+    env = os.environ.get("SHAPETF_LIBRARY")
+    if env:
+        yield env
+    here = os.path.dirname(os.path.abspath(__file__))
+    yield os.path.normpath(os.path.join(here, "..", "..", "build", "libShapeTF.so"))
+    yield "libShapeTF.so.0"
+
+
+def load(library=None):
+    """Loads libShapeTF once and registers its nodes; returns the ctypes library."""
+    global _library
+    if _library is not None:
+        return _library
+    errors = []
+    for path in _candidates(library):
+        if os.path.sep in path and not os.path.exists(path):
+            errors.append(path + ": no such file")
+            continue
+        try:
+            lib = ctypes.CDLL(path, mode=ctypes.RTLD_GLOBAL)
+        except OSError as e:
+            errors.append(str(e))
+            continue
+        lib.shapetf_init.restype = None
+        lib.shapetf_init()
+        lib.shapetf_enable_headless_rendering.restype = ctypes.c_int
+        lib.shapetf_enable_headless_rendering.argtypes = [ctypes.c_char_p, ctypes.c_int]
+        _library = lib
+        return lib
+    raise ImportError("cannot load libShapeTF: " + "; ".join(errors))
+
+
+def create(type_name):
+    """A new node or engine of a registered type (e.g. "SoTFParams1D"), as a Pivy object."""
+    load()
+    t = coin.SoType.fromName(coin.SbName(type_name))
+    if t == coin.SoType.badType():
+        raise ValueError("no Coin type named " + repr(type_name) + " (is it a ShapeTF or Coin class?)")
+    if not t.canCreateInstance():
+        raise ValueError(type_name + " is abstract")
+    instance = t.createInstance()
+    base = "SoEngine" if t.isDerivedFrom(coin.SoEngine.getClassTypeId()) else "SoNode"
+    return coin.cast(instance, base)
+
+
+def field(container, name):
+    """The field `name` of a node or engine, cast to its concrete Pivy type (SoMFFloat, ...)."""
+    f = container.getField(coin.SbName(name))
+    if f is None:
+        raise KeyError(container.getTypeId().getName().getString() + " has no field " + repr(name))
+    return f
+
+
+def find(root, type_name):
+    """The first node of `type_name` (or derived) under `root`, searching the graph; None if none."""
+    load()
+    action = coin.SoSearchAction()
+    action.setType(coin.SoType.fromName(coin.SbName(type_name)))
+    action.setInterest(coin.SoSearchAction.FIRST)
+    action.setSearchingAll(True)
+    action.apply(root)
+    path = action.getPath()
+    return None if path is None else path.getTail()
+
+
+def read_iv(path):
+    """Reads an .iv file (a network, a TF) and returns its root SoSeparator; raises IOError."""
+    load()
+    inp = coin.SoInput()
+    if not inp.openFile(path):
+        raise IOError(path + ": cannot open")
+    root = coin.SoDB.readAll(inp)
+    inp.closeFile()
+    if root is None:
+        raise IOError(path + ": not a readable Inventor file")
+    return root
+
+
+def enable_headless_rendering():
+    """Makes SoOffscreenRenderer work without an X display (EGL); raises RuntimeError if it cannot."""
+    lib = load()
+    buf = ctypes.create_string_buffer(1024)
+    if not lib.shapetf_enable_headless_rendering(buf, len(buf)):
+        raise RuntimeError("headless rendering unavailable: " + buf.value.decode(errors="replace"))
+
+
+def render_png(root, path, width=256, height=256, background=(0.0, 0.0, 0.0)):
+    """Renders `root` offscreen to a PNG file of width x height; returns the RGB bytes (rows
+    bottom to top). Raises RuntimeError when rendering or writing fails."""
+    enable_headless_rendering()
+    renderer = coin.SoOffscreenRenderer(coin.SbViewportRegion(width, height))
+    renderer.setComponents(coin.SoOffscreenRenderer.RGB)
+    renderer.setBackgroundColor(coin.SbColor(*background))
+    if not renderer.render(root):
+        raise RuntimeError("SoOffscreenRenderer could not render")
+    pixels = bytes(renderer.getBuffer())
+    if not renderer.writeToFile(coin.SbString(path), coin.SbName("png")):
+        raise RuntimeError(path + ": could not write the PNG (is libsimage available?)")
+    return pixels
