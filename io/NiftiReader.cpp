@@ -115,7 +115,7 @@ Volume readNiftiVolume(const std::string& file, int bitsUsed, const ProgressCall
   checkVolumeDimensions(file, dims);
   const VoxelType type = niftiType(file, f.get<std::int16_t>(70));
   const float voxOffset = f.get<float>(108);
-  if (!std::isfinite(voxOffset) || voxOffset < 0.0f || (single && voxOffset < 348.0f))
+  if (!std::isfinite(voxOffset) || voxOffset < 0.0f || voxOffset > 1e12f || (single && voxOffset < 348.0f))
     throw Error(file + ": vox_offset " + std::to_string(voxOffset) + " is invalid");
   float slope = f.get<float>(112), inter = f.get<float>(116);
   if (!std::isfinite(slope) || slope == 0.0f) {

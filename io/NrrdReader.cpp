@@ -272,12 +272,21 @@ Volume readNrrdVolume(const std::string& file, int bitsUsed, const ProgressCallb
     if (encoding == Encoding::GZIP) return byteSkip;
     return byteSkip < 0 ? -1 : static_cast<std::int64_t>(start) + byteSkip;
   };
-  // Sizes first, all files, before the voxels are allocated.
-  if (encoding != Encoding::ASCII)
-    for (const auto& f : files) {
-      const std::uint64_t start = startOf(f);
+  // Sizes first, all files, before the voxels are allocated. Ascii needs at least one character and
+  // one separator per sample.
+  for (const auto& f : files) {
+    const std::uint64_t start = startOf(f);
+    if (encoding != Encoding::ASCII) {
       checkVoxelFileSize(f, encoding == Encoding::GZIP, skipOf(start), perFile * size, start);
+    } else {
+      std::error_code ec;
+      const std::uint64_t have = std::filesystem::file_size(f, ec);
+      if (ec) throw Error(f + ": no such file");
+      if (have < start || have - start + 1 < 2 * static_cast<std::uint64_t>(perFile))
+        throw Error(f + ": truncated: " + std::to_string(have > start ? have - start : 0) +
+                    " bytes of ascii data cannot hold " + std::to_string(perFile) + " samples");
     }
+  }
 
   Volume vol;
   vol.dims = {{static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])}};

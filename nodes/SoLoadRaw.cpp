@@ -14,6 +14,9 @@
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/misc/SoNotification.h>
 
+#include <Inventor/SoInput.h>
+
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -86,6 +89,25 @@ void SoLoadRaw::notify(SoNotList* list) {
   SoNode::notify(list);
 }
 
+SbBool SoLoadRaw::readInstance(SoInput* in, unsigned short flags) {
+  const SbBool ok = SoNode::readInstance(in, flags);
+  const char* current = in ? in->getCurFileName() : nullptr;
+  std::error_code ec;
+  if (current && *current && std::filesystem::is_regular_file(current, ec))
+    baseDir_ = std::filesystem::absolute(current, ec).parent_path().string();
+  return ok;
+}
+
+std::string SoLoadRaw::resolvedFileName() const {
+  const std::string name = fileName.getValue().getString();
+  std::error_code ec;
+  if (name.empty() || baseDir_.empty() || std::filesystem::path(name).is_absolute() ||
+      std::filesystem::exists(name, ec))
+    return name;
+  const std::string beside = (std::filesystem::path(baseDir_) / name).string();
+  return std::filesystem::exists(beside, ec) ? beside : name;
+}
+
 // Everything a load depends on, as text: equal keys give equal volumes.
 std::string SoLoadRaw::inputKey() const {
   std::ostringstream k;
@@ -125,7 +147,7 @@ std::shared_ptr<const shapetf::Volume> SoLoadRaw::getVolume() {
 }
 
 void SoLoadRaw::load() {
-  const std::string name = fileName.getValue().getString();
+  const std::string name = resolvedFileName();
   auto fresh = std::make_shared<shapetf::Volume>();
   try {
     if (name.empty()) {

@@ -17,7 +17,9 @@
 /// node's successful loads (renderers compare the volume pointer and the revision).
 ///
 /// Input fields:
-///   - fileName (SoSFString): file or DICOM directory; empty = the phantom. Default "".
+///   - fileName (SoSFString): file or DICOM directory; empty = the phantom. A relative name is tried
+///     as given (from the working directory), then from the folder of the .iv file the node was read
+///     from. Default "".
 ///   - format (SoSFEnum Format): AUTO (detect, see VolumeLoader.h), RAW, NRRD, NIFTI, DICOM. Default AUTO.
 ///   - voxelType (SoSFEnum VoxelType, RAW only): UNSIGNED_BYTE, SIGNED_BYTE, UNSIGNED_SHORT, SHORT,
 ///     INT, FLOAT. Default UNSIGNED_SHORT.
@@ -151,6 +153,7 @@ public:
   void getBoundingBox(SoGetBoundingBoxAction* action) override;
   void pick(SoPickAction* action) override;
   void notify(SoNotList* list) override;
+  SbBool readInstance(SoInput* in, unsigned short flags) override;
 
 protected:
   ~SoLoadRaw() override;
@@ -164,7 +167,10 @@ private:
 
   std::shared_ptr<const shapetf::Volume> volume_;
   std::uint64_t revision_ = 0;
+  std::string resolvedFileName() const;
+
   std::string lastKey_;
+  std::string baseDir_; // folder of the .iv file this node was read from
   int lastBins_ = 0;
   bool stale_ = true;
   bool publishing_ = false;

@@ -286,3 +286,22 @@ TEST_CASE("SoLoadRaw: traversals put the volume into SoLoadedVolumeElement", "[S
   CHECK(inside.revision == 2);
   CHECK(inside.volume.use_count() >= 2); // shared with the node, not copied
 }
+
+TEST_CASE("SoLoadRaw: a relative fileName is found beside the .iv file", "[SoLoadRaw]") {
+  const std::string dir = shapetf::test::makeTempDir("soloadraw-relative");
+  writeRaw(dir + "/v.raw", std::vector<std::uint16_t>(8, 42));
+  {
+    std::ofstream iv(dir + "/scene.iv");
+    iv << "#Inventor V2.1 ascii\nSoLoadRaw { fileName \"v.raw\" dimensions 2 2 2 }\n";
+  }
+  std::string error;
+  SoSeparator* root = ShapeTF::readIvFile(dir + "/scene.iv", &error);
+  REQUIRE(root);
+  Ref keep(root);
+  auto* n = static_cast<SoLoadRaw*>(ShapeTF::findFirstNode(root, SoLoadRaw::getClassTypeId()));
+  REQUIRE(n);
+  const auto v = n->getVolume();
+  REQUIRE(v);
+  CHECK(n->status.getValue() == "LOADED");
+  CHECK(v->valueAt(1, 1, 1) == 42.0f);
+}

@@ -108,6 +108,8 @@ TEST_CASE("nrrd: bad headers are refused with the field named", "[nrrd][errors]"
   refuse("neg.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 -3 2\nencoding: raw\n\n", "dimension y = -3");
   refuse("huge.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 60000 60000 60000\nencoding: raw\n\n",
          "more than the limit");
+  refuse("asciihuge.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 1000\nencoding: ascii\n\n1 2 3",
+         "cannot hold 1000000000 samples");
   refuse("word.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 x 2\nencoding: raw\n\n", "\"x\" is not an integer");
   refuse("enc.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: bzip2\n\nx", "encoding \"bzip2\"");
   refuse("endian.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\nxx", "no \"endian\" field");
