@@ -34,5 +34,6 @@ bool wantsHelp(const std::vector<std::string>& args);
 
 int runLut(const std::vector<std::string>& args);
 int runCheck(const std::vector<std::string>& args);
+int runVolume(const std::vector<std::string>& args);
 
 } // namespace shapetf::cli

@@ -13,6 +13,7 @@ using shapetf::cli::Command;
 const Command kCommands[] = {
     {"lut", "print the lookup table of a TF file", shapetf::cli::runLut},
     {"check", "list the broken restrictions of a TF file", shapetf::cli::runCheck},
+    {"volume", "load a volume file or the phantom and describe it", shapetf::cli::runVolume},
 };
 
 void printUsage(std::FILE* out) {
