@@ -12,6 +12,7 @@
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 #include <ShapeTF/nodes/SoTFExaminer.h>
+#include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
@@ -51,6 +52,7 @@ void init() {
   SoPCA::initClass();
   SoTFEditorGUI::initClass();
   SoTFExaminer::initClass();
+  SoLoadRaw::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
