@@ -80,6 +80,7 @@ SoTFEditorGUI::SoTFEditorGUI() {
   SO_NODE_ADD_FIELD(saveColorBar, ());
   SO_NODE_ADD_FIELD(modified, (FALSE));
   SO_NODE_ADD_FIELD(status, (""));
+  SO_NODE_ADD_FIELD(failed, (FALSE));
   for (SoMField* f : {static_cast<SoMField*>(&currentTrapezoidColors), static_cast<SoMField*>(&globalLUTColors),
                       static_cast<SoMField*>(&globalLUTPositions)}) {
     f->setNum(0);
@@ -110,6 +111,7 @@ SoTFParams1D* SoTFEditorGUI::description() const {
 void SoTFEditorGUI::report(const std::string& message, bool problem) {
   ++busy_;
   status.setValue(message.c_str());
+  if (bool(failed.getValue()) != problem) failed.setValue(problem);
   --busy_;
   if (problem) SoDebugError::postWarning("SoTFEditorGUI", "%s", message.c_str());
 }
@@ -358,4 +360,10 @@ void SoTFEditorGUI::colorBarEdited() {
   report(problems.empty() ? "Colourbar: " + std::to_string(bar.positions.size()) + " colours"
                           : "Colourbar kept as written, repaired for the LUT: " + joined(problems),
          false);
+  if (!problems.empty()) {
+    // Shown to the user as a problem, but not posted as a warning: the bar may be mid-edit.
+    ++busy_;
+    failed.setValue(TRUE);
+    --busy_;
+  }
 }

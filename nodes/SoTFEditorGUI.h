@@ -41,6 +41,7 @@
 ///     given to this node; an application asks before quitting with unsaved changes. Writable
 ///     (FALSE to mark the current state as kept). Default FALSE.
 ///   - status (SoSFString): the result of the last command or the last problem. Default "".
+///   - failed (SoSFBool): TRUE when `status` reports a refusal or a problem. Default FALSE.
 ///
 /// File format / defaults:
 /// \code
@@ -64,6 +65,7 @@
 ///   colorBarFile ""
 ///   modified FALSE
 ///   status ""
+///   failed FALSE
 /// }
 /// \endcode
 /// (The triggers are not written.)
@@ -130,6 +132,7 @@ public:
   // State.
   SoSFBool modified;
   SoSFString status;
+  SoSFBool failed;
 
   /// The names of the mirrored fields, in the order above.
   static std::vector<std::string> mirroredFieldNames();

@@ -129,6 +129,7 @@ TEST_CASE("SoTFEditorGUI: saveTF/loadTF round trip and the modified flag", "[gui
   CHECK(rig.params->getTrapezoid(1)->height.getValue() == Approx(0.2274f));
   CHECK(rig.gui->modified.getValue() == FALSE);
   CHECK(std::string(rig.gui->status.getValue().getString()).find("Loaded 2") != std::string::npos);
+  CHECK(rig.gui->failed.getValue() == FALSE);
 
   rig.gui->tfFile = (dir + "/tf.iv").c_str();
   rig.gui->loadTF.touch();
@@ -145,6 +146,7 @@ TEST_CASE("SoTFEditorGUI: bad files and bad nodes are refused, naming them, with
   rig.gui->tfFile = (dir + "/missing.iv").c_str();
   rig.gui->loadTF.touch();
   CHECK(statusText().find("missing.iv") != std::string::npos);
+  CHECK(rig.gui->failed.getValue() == TRUE);
 
   writeText(dir + "/cube.iv", "#Inventor V2.1 ascii\nCube {}\n");
   rig.gui->tfFile = (dir + "/cube.iv").c_str();

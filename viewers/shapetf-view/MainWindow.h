@@ -1,0 +1,76 @@
+#pragma once
+// shapetf-view's main window: one SoQt render area showing the network (through its viewport
+// group: the 3D view and the 2D editor), the editor and PCA panels in a dock, menus for files,
+// a progress bar while a volume loads, and every error in the status bar and a dialog.
+
+#include "Network.h"
+
+#include <QImage>
+#include <QMainWindow>
+
+#include <string>
+
+class QLabel;
+class QProgressBar;
+class QTabWidget;
+class SoError;
+class SoQtRenderArea;
+
+namespace shapetf::view {
+
+class EditorPanel;
+class PcaPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+public:
+  explicit MainWindow(bool interactive);
+  ~MainWindow() override;
+  MainWindow(const MainWindow&) = delete;
+  MainWindow& operator=(const MainWindow&) = delete;
+
+  bool openNetwork(const QString& path);
+  bool openVolume(const QString& path);
+  bool openTransferFunction(const QString& path);
+  bool saveTransferFunction(const QString& path);
+  bool saveNetwork(const QString& path);
+  bool exportPng(const QString& path);
+
+  /// Renders the scene now and returns the render area's framebuffer (what the user sees).
+  QImage grabView();
+  /// Saves a picture of the whole window (panels and view) to `path`.
+  bool saveWindowShot(const QString& path);
+
+  Network& network() { return network_; }
+  PcaPanel* pcaPanel() { return pcaPanel_; }
+  EditorPanel* editorPanel() { return editorPanel_; }
+  QTabWidget* tabs() { return tabs_; }
+
+  /// Shows `text` in the status bar and, when interactive, in a dialog; also on stderr.
+  void showError(const QString& text);
+  void showMessage(const QString& text);
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+
+private:
+  void buildMenus();
+  void bindNetwork();
+  bool confirmDiscard(const QString& action);
+  void updateTitle();
+  static void coinMessage(const SoError* error, void* data);
+
+  bool interactive_;
+  Network network_;
+  SoQtRenderArea* area_ = nullptr;
+  EditorPanel* editorPanel_ = nullptr;
+  PcaPanel* pcaPanel_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* volumeLabel_ = nullptr;
+  void (*oldHandler_)(const SoError*, void*) = nullptr;
+  void* oldHandlerData_ = nullptr;
+};
+
+} // namespace shapetf::view

@@ -1,0 +1,124 @@
+#include "SelfTest.h"
+
+#include "MainWindow.h"
+#include "PcaPanel.h"
+
+#include <ShapeTF/nodes/SoLoadRaw.h>
+#include <ShapeTF/nodes/SoPCA.h>
+#include <ShapeTF/nodes/SoTFEditorGUI.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTransferEditor.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QSlider>
+#include <QTabWidget>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace shapetf::view {
+
+namespace {
+
+struct Checks {
+  int failed = 0;
+  void operator()(bool ok, const std::string& what) {
+    std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
+    std::fflush(stdout);
+    if (!ok) ++failed;
+  }
+};
+
+// Mean absolute difference per channel (0..255) over the left half of the view, the 3D region of
+// the shipped networks, and the share of its pixels brighter than the background.
+double meanDifference(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return -1.0;
+  double sum = 0.0;
+  long count = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width() / 2; ++x) {
+      const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+      sum += std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q));
+      count += 3;
+    }
+  }
+  return count ? sum / double(count) : -1.0;
+}
+
+double litShare(const QImage& a) {
+  long lit = 0, all = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width() / 2; ++x, ++all) {
+      const QRgb p = a.pixel(x, y);
+      if (qRed(p) + qGreen(p) + qBlue(p) > 3 * 60) ++lit;
+    }
+  }
+  return all ? double(lit) / double(all) : 0.0;
+}
+
+void settle() {
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+} // namespace
+
+int runSelfTest(MainWindow& window, const QString& outDir) {
+  Checks check;
+  Network& net = window.network();
+  SoTFEditorGUI* gui = net.gui();
+  SoPCA* pca = net.pca();
+  check(gui && net.editor(), "the network has an editor and its GUI node");
+  check(pca != nullptr, "the network has an SoPCA node");
+  check(net.loader() && net.loader()->getVolume() != nullptr,
+        "the volume is loaded (" + std::string(net.loader() ? net.loader()->status.getValue().getString() : "no loader") + ")");
+  if (!gui || !pca) return 1;
+  settle();
+
+  gui->zoom = 2.0f;
+  check(net.editor()->zoom.getValue() == 2.0f, "GUI zoom 2 reaches the editor");
+  gui->zoom = 1.0f;
+  gui->selected = 1;
+  check(net.editor()->selected.getValue() == 1, "GUI selected 1 reaches the editor");
+  check(gui->active.getValue() == TRUE, "the editor's state of trapezoid 1 comes back to the GUI node");
+
+  window.tabs()->setCurrentIndex(1);
+  const bool opened = window.pcaPanel()->openSliders();
+  check(opened, "Apply opens the sliders (" + std::to_string(pca->numEigenvectors.getValue()) + " kept of " +
+                    std::to_string(pca->numTFs.getValue()) + " TFs)");
+  QSlider* slider = window.pcaPanel()->slider(0);
+  check(slider != nullptr, "there is a slider for the first eigenvector");
+  if (!slider) return 1;
+
+  slider->setValue(slider->minimum() + (slider->maximum() - slider->minimum()) / 10);
+  settle();
+  const std::vector<float> tfA = net.description()->getParameterVector();
+  const QImage a = window.grabView();
+  slider->setValue(slider->minimum() + (slider->maximum() - slider->minimum()) * 9 / 10);
+  settle();
+  const std::vector<float> tfB = net.description()->getParameterVector();
+  const QImage b = window.grabView();
+
+  check(pca->sliders.getNum() > 0 && std::fabs(pca->sliders[0] - 0.9f) < 1e-3f, "the slider widget sets SoPCA.sliders[0] = 0.9");
+  check(tfA.size() == tfB.size() && tfA != tfB, "the slider move changes the TF (" + std::to_string(tfA.size()) + " parameters)");
+  check(!a.isNull() && a.width() > 0, "the view renders (" + std::to_string(a.width()) + " x " + std::to_string(a.height()) + ")");
+  const double lit = litShare(b);
+  check(lit > 0.01, "the volume is visible in the 3D view (" + std::to_string(lit * 100.0) + "% of its pixels lit)");
+  const double diff = meanDifference(a, b);
+  check(diff > 0.5, "the slider move changes the rendered image (mean difference " + std::to_string(diff) + " of 255)");
+
+  window.pcaPanel()->slider(0)->setValue(slider->maximum() / 2);
+  settle();
+  if (!outDir.isEmpty()) {
+    QDir().mkpath(outDir);
+    a.save(outDir + "/selftest-slider-0.1.png");
+    b.save(outDir + "/selftest-slider-0.9.png");
+    window.saveWindowShot(outDir + "/selftest-window.png");
+  }
+  std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
+  return check.failed ? 1 : 0;
+}
+
+} // namespace shapetf::view
