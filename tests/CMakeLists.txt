@@ -39,6 +39,8 @@ shapetf_test_layer(cli)
 shapetf_test_layer(editor)
 # Offscreen GL renders (EGL, no X display) compared with CPU references.
 shapetf_test_layer(image)
+# The shipped networks (iv/networks), rendered offscreen and compared with tests/reference.
+shapetf_test_layer(networks simage)
 shapetf_test_layer(data)
 
 add_subdirectory(consumer)

@@ -46,10 +46,11 @@ void paintSwatch(QToolButton* button, const QColor& color, bool enabled) {
 } // namespace
 
 EditorPanel::EditorPanel(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(makePrimitiveBox());
-  layout->addWidget(makeViewBox());
-  layout->addWidget(makeColorBarBox(), 1);
+  // Side by side: the panel sits in a dock under the view.
+  auto* layout = new QHBoxLayout(this);
+  layout->addWidget(makePrimitiveBox(), 3);
+  layout->addWidget(makeViewBox(), 3);
+  layout->addWidget(makeColorBarBox(), 4);
   setEnabled(false);
 }
 
@@ -146,7 +147,7 @@ QWidget* EditorPanel::makeColorBarBox() {
   bar_->setHorizontalHeaderLabels({tr("Position (0..1)"), tr("Colour")});
   bar_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   bar_->verticalHeader()->setVisible(false);
-  bar_->setMinimumHeight(110);
+  bar_->setMinimumHeight(90);
   layout->addWidget(bar_, 1);
   auto* buttons = new QHBoxLayout;
   auto* add = new QPushButton(tr("Add colour"));

@@ -50,8 +50,7 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
   dock->setObjectName("panels");
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   dock->setWidget(tabs_);
-  dock->setMinimumWidth(380);
-  addDockWidget(Qt::RightDockWidgetArea, dock);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
   connect(editorPanel_, &EditorPanel::problem, this, &MainWindow::showError);
   connect(editorPanel_, &EditorPanel::message, this, &MainWindow::showMessage);
   connect(pcaPanel_, &PcaPanel::problem, this, &MainWindow::showError);
@@ -68,7 +67,7 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
   oldHandler_ = SoDebugError::getHandlerCallback();
   oldHandlerData_ = SoDebugError::getHandlerData();
   SoDebugError::setHandlerCallback(&MainWindow::coinMessage, this);
-  resize(1280, 760);
+  resize(1280, 860);
 }
 
 MainWindow::~MainWindow() {

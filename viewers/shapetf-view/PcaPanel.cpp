@@ -33,7 +33,7 @@ PcaPanel::PcaPanel(QWidget* parent) : QWidget(parent) {
 
   // Page A: the stored TFs.
   auto* manage = new QWidget;
-  auto* m = new QVBoxLayout(manage);
+  auto* m = new QHBoxLayout(manage);
   auto* counts = new QGroupBox(tr("Stored transfer functions"));
   auto* form = new QFormLayout(counts);
   number_ = new QLabel;
@@ -64,24 +64,30 @@ PcaPanel::PcaPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(rename, 1, 1);
   grid->addWidget(remove, 1, 2);
   m->addWidget(pick);
+  auto* right = new QVBoxLayout;
   apply_ = new QPushButton(tr("Apply: open the sliders"));
   apply_->setToolTip(tr("One slider per kept eigenvector (needs at least two stored TFs)"));
-  m->addWidget(apply_);
+  right->addWidget(apply_);
   status_ = new QLabel;
   status_->setWordWrap(true);
   status_->setStyleSheet("color: #555;");
-  m->addWidget(status_);
-  m->addStretch();
+  status_->setMinimumWidth(260);
+  right->addWidget(status_);
+  right->addStretch();
+  m->addLayout(right, 1);
   pages_->addWidget(manage);
 
   // Page B: the sliders.
   auto* slidersPage = new QWidget;
   auto* s = new QVBoxLayout(slidersPage);
-  auto* box = new QGroupBox(tr("Principal components"));
+  auto* box = new QGroupBox(tr("Principal components: move a slider, the TF and the image follow"));
   sliderLayout_ = new QVBoxLayout(box);
   s->addWidget(box);
+  auto* performRow = new QHBoxLayout;
   auto* performButton = new QPushButton(tr("Perform: back to the stored TFs"));
-  s->addWidget(performButton);
+  performRow->addWidget(performButton);
+  performRow->addStretch();
+  s->addLayout(performRow);
   s->addStretch();
   pages_->addWidget(slidersPage);
 
@@ -174,10 +180,16 @@ void PcaPanel::refresh() {
 
 void PcaPanel::rebuildSliders() {
   while (QLayoutItem* item = sliderLayout_->takeAt(0)) {
-    if (QWidget* w = item->widget()) w->deleteLater();
+    if (QWidget* w = item->widget()) {
+      w->hide();
+      w->deleteLater();
+    }
     if (QLayout* l = item->layout()) {
       while (QLayoutItem* inner = l->takeAt(0)) {
-        if (inner->widget()) inner->widget()->deleteLater();
+        if (QWidget* w = inner->widget()) {
+          w->hide(); // deleted later, but gone from the screen now
+          w->deleteLater();
+        }
         delete inner;
       }
     }
@@ -190,7 +202,7 @@ void PcaPanel::rebuildSliders() {
     auto* name = new QLabel(tr("PC %1").arg(i + 1));
     auto* slider = new QSlider(Qt::Horizontal);
     slider->setRange(0, kSliderSteps);
-    slider->setMinimumWidth(160);
+    slider->setMinimumWidth(320);
     auto* value = new QLabel;
     value->setMinimumWidth(44);
     const float share = i < pca_->percentages.getNum() ? pca_->percentages[i] : 0.0f;
@@ -214,7 +226,7 @@ bool PcaPanel::openSliders() {
     emit problem(tr("Apply needs at least two different stored TFs"));
     return false;
   }
-  rebuildSliders();
+  if (int(sliders_.size()) != pca_->numEigenvectors.getValue()) rebuildSliders();
   refresh();
   pages_->setCurrentIndex(1);
   return true;

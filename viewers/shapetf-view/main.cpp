@@ -27,7 +27,7 @@ const char* const kUsage =
     "shows its 3D view and 2D transfer-function editor with the editor and PCA panels.\n"
     "  --volume FILE      load FILE (RAW, NRRD, NIfTI, DICOM directory) into the network's SoLoadRaw\n"
     "  --tab editor|pca   the panel shown first (default pca)\n"
-    "  --size WxH         window size in pixels (default 1280x760)\n"
+    "  --size WxH         window size in pixels (default 1280x860)\n"
     "  --screenshot FILE  save a picture of the window to FILE (PNG) and exit\n"
     "  --self-test        drive the application through its GUI and PCA fields, check that a slider\n"
     "                     move changes the image, print the checks, exit 0 (passed) or 1\n"
@@ -51,7 +51,7 @@ int usageError(const char* text) {
 int main(int argc, char* argv[]) {
   QString network, volume, screenshot, outDir, tab = "pca";
   bool selfTest = false, haveVolume = false;
-  int width = 1280, height = 760;
+  int width = 1280, height = 860;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     auto value = [&](const char* option) -> const char* {
