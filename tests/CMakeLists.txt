@@ -43,4 +43,21 @@ shapetf_test_layer(image)
 shapetf_test_layer(networks simage)
 shapetf_test_layer(data)
 
+# Python scripting (python/shapetf, docs/examples) with Debian's python3 and Pivy; exits 77 (skipped)
+# where Pivy is not importable.
+add_test(NAME "python: pca_slider example" COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_pca_example.py")
+set_tests_properties("python: pca_slider example" PROPERTIES SKIP_RETURN_CODE 77
+  ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
+
+# shapetf-view under a virtual X server, scripted through its GUI and PCA fields (--self-test).
+if(TARGET shapetf-view)
+  find_program(SHAPETF_XVFB_RUN xvfb-run)
+  if(SHAPETF_XVFB_RUN)
+    add_test(NAME "app: shapetf-view --self-test under xvfb-run"
+             COMMAND "${SHAPETF_XVFB_RUN}" -a -s "-screen 0 1600x1000x24"
+                     "$<TARGET_FILE:shapetf-view>" --self-test --out "${CMAKE_BINARY_DIR}/test-tmp/app-self-test")
+    set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES TIMEOUT 300)
+  endif()
+endif()
+
 add_subdirectory(consumer)
