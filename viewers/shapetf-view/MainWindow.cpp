@@ -50,6 +50,7 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
   dock->setObjectName("panels");
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   dock->setWidget(tabs_);
+  tabs_->setMaximumHeight(290); // the view gets the rest of the height
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   connect(editorPanel_, &EditorPanel::problem, this, &MainWindow::showError);
   connect(editorPanel_, &EditorPanel::message, this, &MainWindow::showMessage);

@@ -6,6 +6,7 @@
 #include "SelfTest.h"
 
 #include <ShapeTF/ShapeTF.h>
+#include <ShapeTF/nodes/SoPCA.h>
 
 #include <Inventor/Qt/SoQt.h>
 
@@ -112,8 +113,10 @@ int main(int argc, char* argv[]) {
   } else if (haveVolume && !window->openVolume(volume) && !interactive) {
     return 3;
   }
-  window->tabs()->setCurrentIndex(tab == "editor" ? 0 : 1);
-  if (tab == "pca") window->pcaPanel()->openSliders();
+  // A network without SoPCA (basic.iv, advanced.iv) opens on the editor panel.
+  const bool pcaFirst = tab == "pca" && window->network().pca();
+  window->tabs()->setCurrentIndex(pcaFirst ? 1 : 0);
+  if (pcaFirst && window->network().pca()->numEigenvectors.getValue() > 0) window->pcaPanel()->openSliders();
 
   int code = 0;
   if (selfTest || !screenshot.isEmpty()) {
