@@ -42,7 +42,9 @@ struct Net {
     INFO(error);
     REQUIRE(root);
     root->ref();
-    for (const auto& w : warnings) INFO(w);
+    std::string all;
+    for (const auto& w : warnings) all += w + "\n";
+    INFO(all);
     CHECK(warnings.empty());
   }
   ~Net() { root->unref(); }

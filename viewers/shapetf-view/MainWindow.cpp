@@ -5,6 +5,7 @@
 
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
 
 #include <Inventor/Qt/SoQtRenderArea.h>
 #include <Inventor/errors/SoDebugError.h>
@@ -141,6 +142,10 @@ bool MainWindow::openNetwork(const QString& path) {
 }
 
 void MainWindow::bindNetwork() {
+  // Start with the last primitive selected, so that the panel shows its properties at once.
+  SoTFEditorGUI* gui = network_.gui();
+  SoTFParams1D* tf = network_.description();
+  if (gui && tf && gui->selected.getValue() < 0 && tf->getNumTrapezoids() > 0) gui->selected = tf->getNumTrapezoids() - 1;
   area_->setSceneGraph(network_.root());
   editorPanel_->bind(network_.gui());
   pcaPanel_->bind(network_.pca());
