@@ -223,6 +223,8 @@ bool MainWindow::saveNetwork(const QString& path) {
   return true;
 }
 
+QWidget* MainWindow::viewWidget() const { return area_->getGLWidget(); }
+
 QImage MainWindow::grabView() {
   auto* gl = qobject_cast<QGLWidget*>(area_->getGLWidget());
   if (!gl) return QImage();

@@ -46,6 +46,8 @@ public:
   PcaPanel* pcaPanel() { return pcaPanel_; }
   EditorPanel* editorPanel() { return editorPanel_; }
   QTabWidget* tabs() { return tabs_; }
+  /// The render area's GL widget (events sent to it reach the scene as the user's would).
+  QWidget* viewWidget() const;
 
   /// Shows `text` in the status bar and, when interactive, in a dialog; also on stderr.
   void showError(const QString& text);

@@ -6,10 +6,15 @@
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
+#include <ShapeTF/nodes/SoTFExaminer.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
+#include <Inventor/nodes/SoCamera.h>
+
 #include <QApplication>
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QDir>
 #include <QSlider>
 #include <QTabWidget>
@@ -83,6 +88,36 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
   gui->selected = 1;
   check(net.editor()->selected.getValue() == 1, "GUI selected 1 reaches the editor");
   check(gui->active.getValue() == TRUE, "the editor's state of trapezoid 1 comes back to the GUI node");
+
+  // Keys and a mouse drag over the 3D region reach the examiner, as the user's would.
+  auto* camera = dynamic_cast<SoCamera*>(SoNode::getByName("Camera3D"));
+  QWidget* view = window.viewWidget();
+  check(camera != nullptr && view != nullptr, "the network has a camera named Camera3D and a view");
+  if (camera && view) {
+    const QPoint over3D(view->width() / 5, view->height() / 2);
+    const SbRotation start = camera->orientation.getValue();
+    QMouseEvent hover(QEvent::MouseMove, over3D, Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &hover);
+    QKeyEvent left(QEvent::KeyPress, Qt::Key_Left, Qt::NoModifier);
+    QApplication::sendEvent(view, &left);
+    QKeyEvent leftUp(QEvent::KeyRelease, Qt::Key_Left, Qt::NoModifier);
+    QApplication::sendEvent(view, &leftUp);
+    settle();
+    const SbRotation afterKey = camera->orientation.getValue();
+    check(!(afterKey == start), "the Left key over the 3D view turns the camera");
+    QMouseEvent press(QEvent::MouseButtonPress, over3D, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &press);
+    auto* examiner = dynamic_cast<SoTFExaminer*>(SoNode::getByName("Examiner"));
+    check(examiner && examiner->interacting.getValue(), "pressing in the 3D view starts an interaction (lower quality)");
+    QMouseEvent drag(QEvent::MouseMove, over3D + QPoint(40, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &drag);
+    QMouseEvent release(QEvent::MouseButtonRelease, over3D + QPoint(40, 0), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &release);
+    settle();
+    check(!(camera->orientation.getValue() == afterKey), "a mouse drag in the 3D view turns the camera");
+    check(examiner && !examiner->interacting.getValue(), "releasing ends the interaction");
+    camera->orientation = start; // back to the network's view for the images below
+  }
 
   window.tabs()->setCurrentIndex(1);
   const bool opened = window.pcaPanel()->openSliders();
