@@ -11,11 +11,9 @@
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/events/SoKeyboardEvent.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace shapetf::internal {
 namespace {
@@ -109,12 +107,6 @@ void TransferEditorController::writeTrapezoid(int index, const Trapezoid& t) {
   stale_ = true;
 }
 
-void TransferEditorController::recordIfChanged(const TransferFunction& before) {
-  TransferFunction raw, repaired;
-  readModel(raw, repaired);
-  if (!sameTransferFunction(before, raw)) history_.record(before);
-}
-
 void TransferEditorController::select(int index) {
   lastSelected_ = index;
   syncing_ = true;
@@ -186,12 +178,23 @@ void TransferEditorController::refresh() {
   syncSelectionFields();
 }
 
+void TransferEditorController::setReading(bool reading) {
+  reading_ = reading;
+  stale_ = decorStale_ = true;
+  if (reading) return;
+  historyOwner_ = editor_->params.getValue();
+  selectionWritten();
+}
+
 void TransferEditorController::fieldChanged(SoField* f) {
   SoTransferEditor& e = *editor_;
+  if (reading_) return;
   if (f == &e.params) {
     stale_ = true;
     if (!editing_) decorStale_ = true;
-    if (!editing_ && !dragging_ && e.params.getValue() != reportedBadParams_) reportedBadParams_ = nullptr;
+    // The history belongs to one description: undoing into another would overwrite it.
+    if (e.params.getValue() != historyOwner_) history_.clear();
+    historyOwner_ = e.params.getValue();
     return;
   }
   if (syncing_) return;
@@ -364,9 +367,8 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
       if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) break;
       ColorBar bar = repaired.globalColors;
       if (dragColorPosition(bar, id.index, dragStartValue_, delta[0] / v.zoom) && !(bar == raw.globalColors)) {
-        editing_ = true;
-        static_cast<SoGlobalLUT*>(g)->positions.setValues(0, static_cast<int>(bar.positions.size()),
-                                                        bar.positions.data());
+        editing_ = true; // the whole (repaired) bar, so colours stay paired with their positions
+        static_cast<SoGlobalLUT*>(g)->setFromModel(bar);
         editing_ = false;
       }
       break;
@@ -386,34 +388,13 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
   refresh();
 }
 
-void TransferEditorController::handleDragFinished(const HandleId& id) {
+void TransferEditorController::handleDragFinished(const HandleId&) {
   if (!dragging_) return;
   dragging_ = false;
-  if (id.kind == HandleId::Part || id.kind == HandleId::ColorPosition) recordIfChanged(dragStartRaw_);
+  TransferFunction raw, repaired;
+  readModel(raw, repaired);
+  if (!sameTransferFunction(dragStartRaw_, raw)) history_.record(dragStartRaw_); // a whole drag: one step
   refresh();
-}
-
-bool TransferEditorController::handleKey(const SoKeyboardEvent* event) {
-  if (event->getState() != SoButtonEvent::DOWN) return false;
-  const EditorView v = view();
-  switch (event->getKey()) {
-    case SoKeyboardEvent::DELETE: removeSelected(); return true;
-    case SoKeyboardEvent::Z:
-      if (!event->wasCtrlDown()) return false;
-      stepHistory(false);
-      return true;
-    case SoKeyboardEvent::Y:
-      if (!event->wasCtrlDown()) return false;
-      stepHistory(true);
-      return true;
-    case SoKeyboardEvent::PAD_ADD:
-    case SoKeyboardEvent::EQUAL: editor_->zoom = std::min(kMaxZoom, v.zoom * 1.5f); return true;
-    case SoKeyboardEvent::PAD_SUBTRACT:
-    case SoKeyboardEvent::MINUS: editor_->zoom = std::max(kMinZoom, v.zoom / 1.5f); return true;
-    case SoKeyboardEvent::LEFT_ARROW: editor_->scroll = std::max(0.0f, v.scroll - 0.1f); return true;
-    case SoKeyboardEvent::RIGHT_ARROW: editor_->scroll = std::min(1.0f, v.scroll + 0.1f); return true;
-    default: return false;
-  }
 }
 
 } // namespace shapetf::internal

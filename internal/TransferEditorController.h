@@ -14,7 +14,6 @@
 #include <string>
 
 class SoField;
-class SoKeyboardEvent;
 class SoTFParams1D;
 class SoTransferEditor;
 
@@ -33,8 +32,9 @@ public:
     if (stale_) refresh();
   }
   void refresh();
-  /// Keyboard shortcuts; true when the key was used.
-  bool handleKey(const SoKeyboardEvent* event);
+  /// While a file is read, field changes only mark the drawing stale; afterwards the selection is
+  /// checked like a written one.
+  void setReading(bool reading);
 
   EditorHandles& handles() { return *handles_; }
   const EditHistory& history() const { return history_; }
@@ -51,7 +51,6 @@ private:
   EditorView view() const;
   void writeModel(const TransferFunction& tf);
   void writeTrapezoid(int index, const Trapezoid& t);
-  void recordIfChanged(const TransferFunction& before);
   void select(int index);
   void syncSelectionFields();
 
@@ -71,12 +70,14 @@ private:
   bool syncing_ = false;
   bool editing_ = false;
   bool dragging_ = false;
+  bool reading_ = false;
   int lastSelected_ = -1;
   TransferFunction dragStartRaw_;
   Trapezoid dragStartTrapezoid_;
   float dragStartValue_ = 0.0f;
   std::string lastWarnings_;
   const void* reportedBadParams_ = nullptr;
+  const void* historyOwner_ = nullptr;
 };
 
 } // namespace shapetf::internal

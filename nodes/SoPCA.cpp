@@ -69,6 +69,7 @@ void SoPCA::initClass() {
 
 SoPCA::SoPCA() {
   SO_NODE_CONSTRUCTOR(SoPCA);
+  Busy busy(this); // emptying the multi-value fields below notifies; that is no user action
   SO_NODE_ADD_FIELD(params, (nullptr));
   SO_NODE_ADD_FIELD(numTFs, (0));
   SO_NODE_ADD_FIELD(numParamsPerTF, (0));
@@ -250,7 +251,7 @@ void SoPCA::doSave() {
     }
   }
   std::string name;
-  for (int k = n + 1;; ++k) {
+  for (int k = 1;; ++k) {
     name = "TF " + std::to_string(k);
     if (tfNames.find(SbString(name.c_str())) < 0) break;
   }

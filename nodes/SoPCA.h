@@ -41,8 +41,8 @@
 ///   - finalDataMins, finalDataMaxs (SoMFFloat): k values, row minima and maxima of Y = P^T D.
 ///   - finalDataAdjust (SoMFFloat): v, k values, v_j = min_j + s_j * (max_j - min_j).
 ///   - status (SoSFString): the last message: the model summary, what an output adjusted (limited
-///     heights, repaired trapezoids), or why an action was refused. Refusals and unreadable stored
-///     sets are also posted with SoDebugError::postWarning.
+///     heights, repaired trapezoids), or why an action was refused. Refusals, and unusable stored
+///     sets read from a file, are also posted with SoDebugError::postWarning.
 /// Slider and action fields:
 ///   - sliders (SoMFFloat): k values in [0, 1], one per kept eigenvector. Set to the projection of
 ///     the mean (v = 0) whenever the model is refitted; a change writes the output TF
@@ -155,6 +155,9 @@ public:
   /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
   std::vector<float> getStoredTF(int index) const;
 
+  /// Passes the notification on (SoNode::notify), then runs the action of the field that changed
+  /// (SoNotList::getLastField()): a trigger, `sliders`, `informationPercentage` or the stored set.
+  /// Notifications caused by the node's own writes are ignored.
   void notify(SoNotList* list) override;
 
 protected:

@@ -100,6 +100,7 @@
 #include <vector>
 
 class SoFieldSensor;
+class SoKeyboardEvent;
 class SoOrthographicCamera;
 class SoSensor;
 class SoTFParams1D;
@@ -174,9 +175,16 @@ public:
 protected:
   ~SoTransferEditor() override;
   void setDefaultOnNonWritingFields() override;
+  /// A copy gets draggers of its own, bound to its own behaviour (Coin's kit copy would share
+  /// the original's drag callbacks).
+  void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
+  /// Fields read from a file do not run commands; the state is checked once after reading.
+  SbBool readInstance(SoInput* in, unsigned short flags) override;
 
 private:
   friend class shapetf::internal::TransferEditorController;
+  /// Keyboard shortcuts (see above), as writes to the command fields; true when the key was used.
+  bool handleKey(const SoKeyboardEvent* event);
   std::unique_ptr<shapetf::internal::TransferEditorController> controller_;
   std::vector<SoFieldSensor*> sensors_;
 };

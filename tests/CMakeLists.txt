@@ -36,12 +36,12 @@ target_link_libraries(shapetf_core_tests PRIVATE gdcmMSFF ZLIB::ZLIB)
 target_include_directories(shapetf_core_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
+shapetf_test_layer(data)
 shapetf_test_layer(editor)
 # Offscreen GL renders (EGL, no X display) compared with CPU references.
 shapetf_test_layer(image)
 # The shipped networks (iv/networks), rendered offscreen and compared with tests/reference.
 shapetf_test_layer(networks simage)
-shapetf_test_layer(data)
 
 # Python scripting (python/shapetf, docs/examples) with Debian's python3 and Pivy; exits 77 (skipped)
 # where Pivy is not importable.
@@ -61,3 +61,4 @@ if(TARGET shapetf-view)
 endif()
 
 add_subdirectory(consumer)
+add_subdirectory(fuzz)

@@ -183,3 +183,37 @@ TEST_CASE("the editor writes only its fields and reads back", "[editor][file]") 
         test::sampleTransferFunction().trapezoids);
   back->unref();
 }
+
+TEST_CASE("a new description starts a new history", "[editor][undo]") {
+  EditorRig rig(test::sampleTransferFunction());
+  rig.editor->addTrapezoid.touch();
+  REQUIRE(rig.editor->getUndoCount() == 1);
+  SoTFParams1D* other = new SoTFParams1D;
+  other->ref();
+  rig.editor->params = other;
+  CHECK(rig.editor->getUndoCount() == 0);
+  rig.editor->undo.touch();
+  CHECK(other->getNumTrapezoids() == 0);
+  rig.editor->params = rig.params;
+  other->unref();
+}
+
+TEST_CASE("a copied editor edits its own copy of the description", "[editor][copy]") {
+  EditorRig rig(test::sampleTransferFunction());
+  auto* copy = static_cast<SoTransferEditor*>(rig.editor->copy());
+  copy->ref();
+  auto* copiedParams = static_cast<SoTFParams1D*>(copy->params.getValue());
+  REQUIRE(copiedParams != nullptr);
+  CHECK(copiedParams != rig.params);
+  CHECK(copiedParams->toModel().trapezoids == rig.params->toModel().trapezoids);
+  SoTransferEditor* original = rig.editor;
+  original->ref();
+  rig.root->replaceChild(original, copy);
+  const float before = rig.model().trapezoids[0].lowerLeft;
+  rig.drag(rig.toPixel(copy->getPartGrabPoint(0, TrapezoidPart::LowerLeft)), SbVec2s(-10, 0));
+  CHECK(copiedParams->toModel().trapezoids[0].lowerLeft < before);
+  CHECK(rig.model().trapezoids[0].lowerLeft == before);
+  rig.root->replaceChild(copy, original);
+  original->unref();
+  copy->unref();
+}

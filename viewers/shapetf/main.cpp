@@ -15,6 +15,7 @@ const Command kCommands[] = {
     {"check", "list the broken restrictions of a TF file", shapetf::cli::runCheck},
     {"pca", "train, apply and validate the statistical TF model (SoPCA)", shapetf::cli::runPca},
     {"volume", "load a volume file or the phantom and describe it", shapetf::cli::runVolume},
+    {"render", "render a volume offscreen to a PNG", shapetf::cli::runRender},
 };
 
 void printUsage(std::FILE* out) {
