@@ -119,6 +119,8 @@ endforeach()
 install(FILES ShapeTF.h "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h"
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ShapeTF")
 install(DIRECTORY iv/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/iv")
+# The Python module (docs/python.md), where Debian's /usr/bin/python3 finds it under the prefix.
+install(DIRECTORY python/shapetf DESTINATION "lib/python3/dist-packages" PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY draggers/geometry/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/draggers")
 install(EXPORT ShapeTFTargets NAMESPACE ShapeTF:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF")
 configure_package_config_file(cmake/ShapeTFConfig.cmake.in
