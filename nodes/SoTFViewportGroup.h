@@ -8,31 +8,31 @@
 /// Traversal: child i is traversed in region i of the current viewport, with the state pushed
 /// before and popped after, so no property, camera or transform of one child reaches another
 /// (each child acts like an SoSeparator). Inside the child, SoViewportRegionElement is the region:
-/// cameras take their aspect ratio from it, GL rendering draws into it only, and positions are
+/// cameras take their aspect ratio from it, GL rendering maps into it (glViewport; wide lines at
+/// a region's edge can bleed a pixel over it), and positions are
 /// region-relative wherever Coin normalizes them (SoEvent::getNormalizedPosition() with the
 /// element, SoRayPickAction's ray, draggers' projectors). Event positions themselves stay window
 /// pixels from the bottom left, as Coin defines them.
 ///
 /// Events (SoHandleEventAction): an event goes to the one child whose region contains the event's
 /// position (for keyboard events the position of the mouse when the key was pressed); where
-/// regions overlap, the last such child; outside every region, to none. A dragger that grabs
-/// the events (SoHandleEventAction::setGrabber()) gets them straight from the action until it lets
-/// go, so a drag that leaves its region still ends in its dragger, measured in its region. Picks made while that child
-/// handles the event (SoHandleEventAction::getPickedPoint(), which draggers use) see only that
-/// child. A pick applied from outside event handling (an application's own SoRayPickAction) is
-/// sent to every child, each in its region; make such picks on a child's path when the regions
-/// matter. Bounding boxes and the callback action traverse every child in its region;
-/// SoGetMatrixAction sees only the child on its path; other actions (search, write) see the plain
-/// group.
+/// regions overlap, the last such child; outside every region, to none. Picks made while that
+/// child handles the event (SoHandleEventAction::getPickedPoint(), which draggers use) see only
+/// that child. A dragger that grabs the events (SoHandleEventAction::setGrabber()) gets them
+/// straight from the action until it lets go, so a drag that leaves its region still ends in its
+/// dragger, measured in its region. A pick applied from outside event handling (an application's
+/// own SoRayPickAction) is sent to every child, each in its region; make such picks on a child's
+/// path when the regions matter. Bounding boxes and the callback action traverse every child in
+/// its region; SoGetMatrixAction sees only the child on its path; other actions (search, write)
+/// see the plain group.
 ///
 /// Fields:
 ///   - regions (SoMFVec4f): one (x, y, width, height) per child, as fractions of the viewport
 ///     (0 0 1 1 is all of it), origin at the bottom left. A child needs x >= 0, y >= 0,
 ///     width > 0, height > 0, x + width <= 1 and y + height <= 1 (1e-6 tolerance), all finite;
 ///     a child whose region breaks that, or which has no entry, is not traversed, with one warning
-///     (SoDebugError) per child and value. Entries beyond the children are
-///     ignored. Empty (the default): the children share the viewport in equal columns, left to
-///     right.
+///     (SoDebugError) per child and value. Entries beyond the children are ignored. Empty (the
+///     default): the children share the viewport in equal columns, left to right.
 ///
 /// File format / defaults:
 /// \code

@@ -7,10 +7,13 @@
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 #include <ShapeTF/nodes/SoTFExaminer.h>
+#include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
+#include <Inventor/SbViewVolume.h>
 #include <Inventor/nodes/SoCamera.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
 
 #include <QApplication>
 #include <QKeyEvent>
@@ -96,6 +99,7 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
   if (camera && view) {
     const QPoint over3D(view->width() / 5, view->height() / 2);
     const SbRotation start = camera->orientation.getValue();
+    const SbVec3f startPosition = camera->position.getValue();
     QMouseEvent hover(QEvent::MouseMove, over3D, Qt::NoButton, Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(view, &hover);
     QKeyEvent left(QEvent::KeyPress, Qt::Key_Left, Qt::NoModifier);
@@ -117,6 +121,42 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
     check(!(camera->orientation.getValue() == afterKey), "a mouse drag in the 3D view turns the camera");
     check(examiner && !examiner->interacting.getValue(), "releasing ends the interaction");
     camera->orientation = start; // back to the network's view for the images below
+    camera->position = startPosition;
+  }
+
+  // A drag in the editor region moves the plateau of the selected vessel trapezoid (its draggers
+  // get the events through the viewport group), and the GUI node's undo takes it back.
+  auto* layout = dynamic_cast<SoTFViewportGroup*>(SoNode::getByName("Layout"));
+  SoTransferEditor* editor = net.editor();
+  if (layout && view && net.description()) {
+    const SbViewportRegion full(short(view->width()), short(view->height()));
+    SbViewportRegion region;
+    if (layout->getChildViewport(0, full, region)) {
+      const SbVec2s origin = region.getViewportOriginPixels();
+      const SbVec2s size = region.getViewportSizePixels();
+      const SbViewVolume volume = editor->getCamera()->getViewVolume(float(size[0]) / float(size[1]));
+      SbVec3f screen;
+      volume.projectToScreen(editor->getPartGrabPoint(1, shapetf::TrapezoidPart::Plateau), screen);
+      const QPoint at(origin[0] + int(std::lround(screen[0] * size[0])),
+                      view->height() - 1 - (origin[1] + int(std::lround(screen[1] * size[1]))));
+      const std::vector<float> before = net.description()->getParameterVector();
+      QMouseEvent press(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(view, &press);
+      for (int step = 1; step <= 4; ++step) {
+        QMouseEvent move(QEvent::MouseMove, at + QPoint(0, -10 * step), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+      }
+      QMouseEvent release(QEvent::MouseButtonRelease, at + QPoint(0, -40), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+      QApplication::sendEvent(view, &release);
+      settle();
+      const std::vector<float> after = net.description()->getParameterVector();
+      check(after.size() == before.size() && after.size() >= 10 && after[9] > before[9],
+            "dragging the vessel plateau up in the editor raises its height (" +
+                std::to_string(before.size() >= 10 ? before[9] : -1.0f) + " -> " +
+                std::to_string(after.size() >= 10 ? after[9] : -1.0f) + ")");
+      gui->undo.touch();
+      check(net.description()->getParameterVector() == before, "GUI undo takes the drag back");
+    }
   }
 
   window.tabs()->setCurrentIndex(1);
