@@ -9,5 +9,6 @@ mkdir -p "$out"
 run() { xvfb-run -a -s "-screen 0 1600x1000x24" "$app" "$@"; }
 run --tab pca --screenshot "$out/app-pca.png"
 run --tab editor --screenshot "$out/app-editor.png"
+run --tab pca-list --screenshot "$out/app-pca-list.png"
 run "$(dirname "$0")/../iv/networks/basic.iv" --tab editor --screenshot "$out/app-basic.png"
-echo "wrote $out/app-pca.png $out/app-editor.png $out/app-basic.png"
+echo "wrote $out/app-pca.png $out/app-editor.png $out/app-pca-list.png $out/app-basic.png"

@@ -156,10 +156,13 @@ void PcaPanel::refresh() {
   const int n = pca_->numTFs.getValue();
   number_->setText(QString::number(n));
   parameters_->setText(QString::number(pca_->numParamsPerTF.getValue()));
+  double kept = 0.0;
+  for (int i = 0; i < std::min(pca_->numEigenvectors.getValue(), pca_->percentages.getNum()); ++i) kept += pca_->percentages[i];
   components_->setText(pca_->numEigenvectors.getValue() > 0
-                           ? tr("%1 of %2 (%3% of the variance kept)")
+                           ? tr("%1 of %2 (%3% of the variance; goal %4%)")
                                  .arg(pca_->numEigenvectors.getValue())
                                  .arg(pca_->percentages.getNum())
+                                 .arg(kept, 0, 'f', 2)
                                  .arg(double(pca_->informationPercentage.getValue()) * 100.0, 0, 'f', 0)
                            : tr("none (needs two different TFs)"));
   const int current = stored_->currentIndex();

@@ -186,6 +186,29 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
 
   window.pcaPanel()->slider(0)->setValue(slider->maximum() / 2);
   settle();
+
+  // The File menu's actions: save and reopen the network, save and load a TF, export the view.
+  const QString dir = outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-self-test" : outDir;
+  QDir().mkpath(dir);
+  check(gui->modified.getValue() == TRUE, "the slider edits count as unsaved TF changes");
+  check(window.saveTransferFunction(dir + "/tf.iv") && gui->modified.getValue() == FALSE,
+        "Save TF writes the TF and clears the unsaved-changes flag");
+  const std::vector<float> saved = net.description()->getParameterVector();
+  check(window.openTransferFunction(QString(SHAPETF_VIEW_SOURCE_NETWORKS) + "/../tf/cta_05.iv") &&
+            net.description()->getParameterVector() != saved,
+        "Open TF loads cta_05.iv into the editor");
+  check(window.openTransferFunction(dir + "/tf.iv") && net.description()->getParameterVector() == saved,
+        "Open TF of the saved file gives the saved TF back");
+  check(!window.openTransferFunction(dir + "/no-such-tf.iv") && net.description()->getParameterVector() == saved,
+        "Open TF of a missing file is refused and changes nothing");
+  check(window.exportPng(dir + "/export.png") && !QImage(dir + "/export.png").isNull(), "Export PNG writes the view");
+  check(window.saveNetwork(dir + "/network.iv"), "Save network writes the whole network");
+  Network reopened;
+  std::string error;
+  const bool again = reopened.open((dir + "/network.iv").toStdString(), &error);
+  check(again && reopened.pca() && reopened.pca()->numTFs.getValue() == 12 && reopened.gui() &&
+            reopened.description() && reopened.description()->getParameterVector() == saved,
+        "the saved network reads back with its PCA model and TF" + (again ? std::string() : ": " + error));
   if (!outDir.isEmpty()) {
     QDir().mkpath(outDir);
     a.save(outDir + "/selftest-slider-0.1.png");

@@ -21,13 +21,14 @@
 namespace {
 
 const char* const kUsage =
-    "usage: shapetf-view [NETWORK.iv] [--volume FILE] [--tab editor|pca] [--size WxH]\n"
+    "usage: shapetf-view [NETWORK.iv] [--volume FILE] [--tab editor|pca|pca-list] [--size WxH]\n"
     "                    [--screenshot FILE] [--self-test [--out DIR]]\n"
     "\n"
     "Opens NETWORK.iv (default: pca.iv, the PCA network on the built-in CT-angiography phantom) and\n"
     "shows its 3D view and 2D transfer-function editor with the editor and PCA panels.\n"
     "  --volume FILE      load FILE (RAW, NRRD, NIfTI, DICOM directory) into the network's SoLoadRaw\n"
-    "  --tab editor|pca   the panel shown first (default pca)\n"
+    "  --tab editor|pca|pca-list  the panel shown first: the editor, the PCA sliders (default), or\n"
+    "                     the PCA list of stored TFs\n"
     "  --size WxH         window size in pixels (default 1280x860)\n"
     "  --screenshot FILE  save a picture of the window to FILE (PNG) and exit\n"
     "  --self-test        drive the application through its GUI and PCA fields, check that a slider\n"
@@ -78,7 +79,9 @@ int main(int argc, char* argv[]) {
       outDir = v;
     } else if (!std::strcmp(a, "--tab")) {
       const char* v = value(a);
-      if (!v || (std::strcmp(v, "editor") && std::strcmp(v, "pca"))) return usageError("--tab takes editor or pca");
+      if (!v || (std::strcmp(v, "editor") && std::strcmp(v, "pca") && std::strcmp(v, "pca-list"))) {
+        return usageError("--tab takes editor, pca or pca-list");
+      }
       tab = v;
     } else if (!std::strcmp(a, "--size")) {
       const char* v = value(a);
@@ -114,9 +117,9 @@ int main(int argc, char* argv[]) {
     return 3;
   }
   // A network without SoPCA (basic.iv, advanced.iv) opens on the editor panel.
-  const bool pcaFirst = tab == "pca" && window->network().pca();
+  const bool pcaFirst = tab != "editor" && window->network().pca();
   window->tabs()->setCurrentIndex(pcaFirst ? 1 : 0);
-  if (pcaFirst && window->network().pca()->numEigenvectors.getValue() > 0) window->pcaPanel()->openSliders();
+  if (pcaFirst && tab == "pca" && window->network().pca()->numEigenvectors.getValue() > 0) window->pcaPanel()->openSliders();
 
   int code = 0;
   if (selfTest || !screenshot.isEmpty()) {
