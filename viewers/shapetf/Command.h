@@ -35,6 +35,7 @@ bool wantsHelp(const std::vector<std::string>& args);
 int runLut(const std::vector<std::string>& args);
 int runCheck(const std::vector<std::string>& args);
 int runPca(const std::vector<std::string>& args);
+int runVolume(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 
 } // namespace shapetf::cli

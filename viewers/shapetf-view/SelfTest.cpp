@@ -1,0 +1,222 @@
+#include "SelfTest.h"
+
+#include "MainWindow.h"
+#include "PcaPanel.h"
+
+#include <ShapeTF/nodes/SoLoadRaw.h>
+#include <ShapeTF/nodes/SoPCA.h>
+#include <ShapeTF/nodes/SoTFEditorGUI.h>
+#include <ShapeTF/nodes/SoTFExaminer.h>
+#include <ShapeTF/nodes/SoTFViewportGroup.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTransferEditor.h>
+
+#include <Inventor/SbViewVolume.h>
+#include <Inventor/nodes/SoCamera.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
+
+#include <QApplication>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QDir>
+#include <QSlider>
+#include <QTabWidget>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace shapetf::view {
+
+namespace {
+
+struct Checks {
+  int failed = 0;
+  void operator()(bool ok, const std::string& what) {
+    std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
+    std::fflush(stdout);
+    if (!ok) ++failed;
+  }
+};
+
+// Mean absolute difference per channel (0..255) over the left half of the view, the 3D region of
+// the shipped networks, and the share of its pixels brighter than the background.
+double meanDifference(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return -1.0;
+  double sum = 0.0;
+  long count = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width() / 2; ++x) {
+      const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+      sum += std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q));
+      count += 3;
+    }
+  }
+  return count ? sum / double(count) : -1.0;
+}
+
+double litShare(const QImage& a) {
+  long lit = 0, all = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width() / 2; ++x, ++all) {
+      const QRgb p = a.pixel(x, y);
+      if (qRed(p) + qGreen(p) + qBlue(p) > 3 * 60) ++lit;
+    }
+  }
+  return all ? double(lit) / double(all) : 0.0;
+}
+
+void settle() {
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+} // namespace
+
+int runSelfTest(MainWindow& window, const QString& outDir) {
+  Checks check;
+  Network& net = window.network();
+  SoTFEditorGUI* gui = net.gui();
+  SoPCA* pca = net.pca();
+  check(gui && net.editor(), "the network has an editor and its GUI node");
+  check(pca != nullptr, "the network has an SoPCA node");
+  check(net.loader() && net.loader()->getVolume() != nullptr,
+        "the volume is loaded (" + std::string(net.loader() ? net.loader()->status.getValue().getString() : "no loader") + ")");
+  if (!gui || !pca) return 1;
+  settle();
+
+  gui->zoom = 2.0f;
+  check(net.editor()->zoom.getValue() == 2.0f, "GUI zoom 2 reaches the editor");
+  gui->zoom = 1.0f;
+  gui->selected = 1;
+  check(net.editor()->selected.getValue() == 1, "GUI selected 1 reaches the editor");
+  check(gui->active.getValue() == TRUE, "the editor's state of trapezoid 1 comes back to the GUI node");
+
+  // Keys and a mouse drag over the 3D region reach the examiner, as the user's would.
+  auto* camera = dynamic_cast<SoCamera*>(SoNode::getByName("Camera3D"));
+  QWidget* view = window.viewWidget();
+  check(camera != nullptr && view != nullptr, "the network has a camera named Camera3D and a view");
+  if (camera && view) {
+    const QPoint over3D(view->width() / 5, view->height() / 2);
+    const SbRotation start = camera->orientation.getValue();
+    const SbVec3f startPosition = camera->position.getValue();
+    QMouseEvent hover(QEvent::MouseMove, over3D, Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &hover);
+    QKeyEvent left(QEvent::KeyPress, Qt::Key_Left, Qt::NoModifier);
+    QApplication::sendEvent(view, &left);
+    QKeyEvent leftUp(QEvent::KeyRelease, Qt::Key_Left, Qt::NoModifier);
+    QApplication::sendEvent(view, &leftUp);
+    settle();
+    const SbRotation afterKey = camera->orientation.getValue();
+    check(!(afterKey == start), "the Left key over the 3D view turns the camera");
+    QMouseEvent press(QEvent::MouseButtonPress, over3D, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &press);
+    auto* examiner = dynamic_cast<SoTFExaminer*>(SoNode::getByName("Examiner"));
+    check(examiner && examiner->interacting.getValue(), "pressing in the 3D view starts an interaction (lower quality)");
+    QMouseEvent drag(QEvent::MouseMove, over3D + QPoint(40, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &drag);
+    QMouseEvent release(QEvent::MouseButtonRelease, over3D + QPoint(40, 0), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &release);
+    settle();
+    check(!(camera->orientation.getValue() == afterKey), "a mouse drag in the 3D view turns the camera");
+    check(examiner && !examiner->interacting.getValue(), "releasing ends the interaction");
+    camera->orientation = start; // back to the network's view for the images below
+    camera->position = startPosition;
+  }
+
+  // A drag in the editor region moves the plateau of the selected vessel trapezoid (its draggers
+  // get the events through the viewport group), and the GUI node's undo takes it back.
+  auto* layout = dynamic_cast<SoTFViewportGroup*>(SoNode::getByName("Layout"));
+  SoTransferEditor* editor = net.editor();
+  if (layout && view && net.description()) {
+    const SbViewportRegion full(short(view->width()), short(view->height()));
+    SbViewportRegion region;
+    if (layout->getChildViewport(0, full, region)) {
+      const SbVec2s origin = region.getViewportOriginPixels();
+      const SbVec2s size = region.getViewportSizePixels();
+      const SbViewVolume volume = editor->getCamera()->getViewVolume(float(size[0]) / float(size[1]));
+      SbVec3f screen;
+      volume.projectToScreen(editor->getPartGrabPoint(1, shapetf::TrapezoidPart::Plateau), screen);
+      const QPoint at(origin[0] + int(std::lround(screen[0] * size[0])),
+                      view->height() - 1 - (origin[1] + int(std::lround(screen[1] * size[1]))));
+      const std::vector<float> before = net.description()->getParameterVector();
+      QMouseEvent press(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(view, &press);
+      for (int step = 1; step <= 4; ++step) {
+        QMouseEvent move(QEvent::MouseMove, at + QPoint(0, -10 * step), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+      }
+      QMouseEvent release(QEvent::MouseButtonRelease, at + QPoint(0, -40), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+      QApplication::sendEvent(view, &release);
+      settle();
+      const std::vector<float> after = net.description()->getParameterVector();
+      check(after.size() == before.size() && after.size() >= 10 && after[9] > before[9],
+            "dragging the vessel plateau up in the editor raises its height (" +
+                std::to_string(before.size() >= 10 ? before[9] : -1.0f) + " -> " +
+                std::to_string(after.size() >= 10 ? after[9] : -1.0f) + ")");
+      gui->undo.touch();
+      check(net.description()->getParameterVector() == before, "GUI undo takes the drag back");
+    }
+  }
+
+  window.tabs()->setCurrentIndex(1);
+  const bool opened = window.pcaPanel()->openSliders();
+  check(opened, "Apply opens the sliders (" + std::to_string(pca->numEigenvectors.getValue()) + " kept of " +
+                    std::to_string(pca->numTFs.getValue()) + " TFs)");
+  QSlider* slider = window.pcaPanel()->slider(0);
+  check(slider != nullptr, "there is a slider for the first eigenvector");
+  if (!slider) return 1;
+
+  slider->setValue(slider->minimum() + (slider->maximum() - slider->minimum()) / 10);
+  settle();
+  const std::vector<float> tfA = net.description()->getParameterVector();
+  const QImage a = window.grabView();
+  slider->setValue(slider->minimum() + (slider->maximum() - slider->minimum()) * 9 / 10);
+  settle();
+  const std::vector<float> tfB = net.description()->getParameterVector();
+  const QImage b = window.grabView();
+
+  check(pca->sliders.getNum() > 0 && std::fabs(pca->sliders[0] - 0.9f) < 1e-3f, "the slider widget sets SoPCA.sliders[0] = 0.9");
+  check(tfA.size() == tfB.size() && tfA != tfB, "the slider move changes the TF (" + std::to_string(tfA.size()) + " parameters)");
+  check(!a.isNull() && a.width() > 0, "the view renders (" + std::to_string(a.width()) + " x " + std::to_string(a.height()) + ")");
+  const double lit = litShare(b);
+  check(lit > 0.01, "the volume is visible in the 3D view (" + std::to_string(lit * 100.0) + "% of its pixels lit)");
+  const double diff = meanDifference(a, b);
+  check(diff > 0.5, "the slider move changes the rendered image (mean difference " + std::to_string(diff) + " of 255)");
+
+  window.pcaPanel()->slider(0)->setValue(slider->maximum() / 2);
+  settle();
+
+  // The File menu's actions: save and reopen the network, save and load a TF, export the view.
+  const QString dir = outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-self-test" : outDir;
+  QDir().mkpath(dir);
+  check(gui->modified.getValue() == TRUE, "the slider edits count as unsaved TF changes");
+  check(window.saveTransferFunction(dir + "/tf.iv") && gui->modified.getValue() == FALSE,
+        "Save TF writes the TF and clears the unsaved-changes flag");
+  const std::vector<float> saved = net.description()->getParameterVector();
+  check(window.openTransferFunction(QString(SHAPETF_VIEW_SOURCE_NETWORKS) + "/../tf/cta_05.iv") &&
+            net.description()->getParameterVector() != saved,
+        "Open TF loads cta_05.iv into the editor");
+  check(window.openTransferFunction(dir + "/tf.iv") && net.description()->getParameterVector() == saved,
+        "Open TF of the saved file gives the saved TF back");
+  check(!window.openTransferFunction(dir + "/no-such-tf.iv") && net.description()->getParameterVector() == saved,
+        "Open TF of a missing file is refused and changes nothing");
+  check(window.exportPng(dir + "/export.png") && !QImage(dir + "/export.png").isNull(), "Export PNG writes the view");
+  check(window.saveNetwork(dir + "/network.iv"), "Save network writes the whole network");
+  Network reopened;
+  std::string error;
+  const bool again = reopened.open((dir + "/network.iv").toStdString(), &error);
+  check(again && reopened.pca() && reopened.pca()->numTFs.getValue() == 12 && reopened.gui() &&
+            reopened.description() && reopened.description()->getParameterVector() == saved,
+        "the saved network reads back with its PCA model and TF" + (again ? std::string() : ": " + error));
+  if (!outDir.isEmpty()) {
+    QDir().mkpath(outDir);
+    a.save(outDir + "/selftest-slider-0.1.png");
+    b.save(outDir + "/selftest-slider-0.9.png");
+    window.saveWindowShot(outDir + "/selftest-window.png");
+  }
+  std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
+  return check.failed ? 1 : 0;
+}
+
+} // namespace shapetf::view
