@@ -17,7 +17,10 @@ option(SHAPETF_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SHAPETF_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 set(SHAPETF_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
 if(SHAPETF_SANITIZE)
-  add_compile_options(-fsanitize=${SHAPETF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -fno-sanitize=vptr: Coin's API asks for casts of SoPath* to SoFullPath* (a subclass without
+  # data of its own) to see inside nodekits, which the vptr check reports.
+  add_compile_options(-fsanitize=${SHAPETF_SANITIZE} -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SHAPETF_SANITIZE})
 endif()
 if(SHAPETF_BUILD_FUZZERS)

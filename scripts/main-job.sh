@@ -1,20 +1,17 @@
 #!/usr/bin/env bash
 # The main job on the built-in default: installs the dependencies, builds ShapeTF, then opens the
 # PCA network (iv/networks/pca.iv) on the procedural CT-angiography phantom in shapetf-view when a
-# display is there; without a display it renders that network offscreen to out/main-job.png.
+# display is there; without one it runs the same window under xvfb-run and saves a screenshot to
+# out/main-job.png. Extra arguments go to shapetf-view (e.g. --volume FILE).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build build -j"$(nproc)"
 mkdir -p out
-if [ -n "${DISPLAY:-}" ] && [ -x build/viewers/shapetf-view ]; then
+if [ -n "${DISPLAY:-}" ]; then
   exec build/viewers/shapetf-view "$@"
 fi
-if build/viewers/shapetf --help | grep -q "^  render"; then
-  build/viewers/shapetf render --phantom --tf iv/tf/cta_01.iv -o out/main-job.png "$@"
-  echo "main-job: no display; rendered the phantom with iv/tf/cta_01.iv to out/main-job.png"
-else
-  build/viewers/shapetf lut iv/tf/cta_01.iv --bits 8 > out/main-job.csv
-  echo "main-job: wrote the LUT of iv/tf/cta_01.iv to out/main-job.csv"
-fi
+# No display: the same application on a virtual X server, saved as a screenshot.
+xvfb-run -a -s "-screen 0 1600x1000x24" build/viewers/shapetf-view --screenshot out/main-job.png "$@"
+echo "main-job: no display; shapetf-view opened iv/networks/pca.iv on the built-in phantom, screenshot in out/main-job.png"

@@ -17,13 +17,14 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 [ "${1:-}" = "--quick" ] && exit 0
 
 echo "== stage 2: the suite under AddressSanitizer, UBSan and LeakSanitizer"
-CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSHAPETF_SANITIZE=address,undefined -DSHAPETF_BUILD_FUZZERS=ON -DSHAPETF_BUILD_BENCH=OFF
-cmake --build build-sanitize -j"$jobs"
+# Set before building too: test discovery runs the sanitized test executables.
 export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer || echo /usr/lib/llvm-14/bin/llvm-symbolizer)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSHAPETF_SANITIZE=address,undefined -DSHAPETF_BUILD_FUZZERS=ON -DSHAPETF_BUILD_BENCH=OFF
+cmake --build build-sanitize -j"$jobs"
 ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
 
 echo "== stage 3: fuzzing"

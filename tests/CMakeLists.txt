@@ -57,6 +57,14 @@ if(TARGET shapetf-view)
              COMMAND "${SHAPETF_XVFB_RUN}" -a -s "-screen 0 1600x1000x24"
                      "$<TARGET_FILE:shapetf-view>" --self-test --out "${CMAKE_BINARY_DIR}/test-tmp/app-self-test")
     set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES TIMEOUT 300)
+    if(SHAPETF_SANITIZE)
+      # Under the sanitizers the app still runs with AddressSanitizer and UBSan, but without the
+      # leak check: Qt, D-Bus and Mesa's DRI driver keep process-lifetime allocations, some in
+      # modules unloaded before exit that LeakSanitizer cannot name. The app's classes are plain
+      # Qt widgets over the nodes, whose leaks the other layers check.
+      set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES
+                           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endif()
   endif()
 endif()
 

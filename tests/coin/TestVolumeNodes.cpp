@@ -40,18 +40,7 @@ SoNode* readNode(const std::string& text) {
   return node;
 }
 
-std::string writeNode(SoNode* node) {
-  SoOutput out;
-  out.setBuffer(malloc(1024), 1024, realloc);
-  SoWriteAction write(&out);
-  write.apply(node);
-  void* buffer = nullptr;
-  size_t size = 0;
-  out.getBuffer(buffer, size);
-  std::string text(static_cast<char*>(buffer), size);
-  free(buffer);
-  return text;
-}
+std::string writeNode(SoNode* node) { return ShapeTF::writeIvString(node); }
 
 } // namespace
 
