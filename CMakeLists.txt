@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.25)
 project(ShapeTF VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Coin3D nodes for statistical transfer-function design in medical volume rendering")
 
@@ -14,6 +14,17 @@ set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 option(SHAPETF_BUILD_TESTS "Build the test suite" ON)
 option(SHAPETF_BUILD_VIEWERS "Build the shapetf command and the shapetf-view application" ON)
 option(SHAPETF_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SHAPETF_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+set(SHAPETF_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(SHAPETF_SANITIZE)
+  add_compile_options(-fsanitize=${SHAPETF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SHAPETF_SANITIZE})
+endif()
+if(SHAPETF_BUILD_FUZZERS)
+  # The library and the harnesses share coverage instrumentation; libFuzzer's main is linked
+  # into the harness executables only.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 set(SHAPETF_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with the real CT volumes used by the data tests and benchmarks (tests skip when absent)")
 
@@ -51,6 +62,8 @@ file(GLOB internal_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/internal/*.cpp
 list(APPEND SHAPETF_SOURCES ${internal_sources} "${CMAKE_SOURCE_DIR}/ShapeTF.cpp")
 
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
+# The LUT sampler runs on every TF edit; its inner loops are written to vectorize.
+set_source_files_properties(core/LutSampler.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
 generate_export_header(ShapeTF BASE_NAME SHAPETF
   EXPORT_FILE_NAME "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h")

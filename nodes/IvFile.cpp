@@ -3,6 +3,8 @@
 #include <ShapeTF/core/AtomicFile.h>
 #include <ShapeTF/core/Error.h>
 
+#include <ShapeTF/internal/IvPreflight.h>
+
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
 #include <Inventor/SoOutput.h>
@@ -16,6 +18,7 @@
 #include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -64,9 +67,27 @@ private:
   void* debugData_;
 };
 
+// Coin says "Coin read error: WHAT\n\tOccurred at line N in FILE"; users read "FILE line N: WHAT".
+std::string formatReadError(const std::string& name, const std::string& coinText) {
+  std::string what = coinText;
+  const std::string prefix = "Coin read error: ";
+  if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
+  std::string line;
+  const size_t at = what.find("Occurred at line");
+  if (at != std::string::npos) {
+    std::istringstream rest(what.substr(at + 16));
+    int number = 0;
+    if (rest >> number) line = " line " + std::to_string(number);
+    what.erase(at);
+  }
+  while (!what.empty() && std::isspace(static_cast<unsigned char>(what.back()))) what.pop_back();
+  return name + line + ": " + what;
+}
+
 std::string joinErrors(const std::string& name, const std::vector<std::string>& errors) {
-  std::string text = name + ": cannot read the .iv file";
-  for (const auto& e : errors) text += "\n  " + e;
+  if (errors.empty()) return name + ": holds no readable scene";
+  std::string text;
+  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + formatReadError(name, e);
   return text;
 }
 
@@ -84,7 +105,7 @@ SoSeparator* readFrom(SoInput& in, const std::string& name, std::string* error,
       root->ref();
       root->unref();
     }
-    if (error) *error = joinErrors(name, messages.errors.empty() ? std::vector<std::string>{"no scene"} : messages.errors);
+    if (error) *error = joinErrors(name, messages.errors);
     return nullptr;
   }
   return root;
@@ -116,12 +137,23 @@ SoNode* findIn(SoNode* node, const SoType& type, std::set<SoNode*>& visited) {
 } // namespace
 
 SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector<std::string>* warnings) {
-  std::FILE* probe = std::fopen(path.c_str(), "rb");
-  if (!probe) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
     if (error) *error = path + ": cannot open: " + std::strerror(errno);
     return nullptr;
   }
-  std::fclose(probe);
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  if (file.bad()) {
+    if (error) *error = path + ": cannot read: " + std::strerror(errno);
+    return nullptr;
+  }
+  const std::string unsafe = internal::findUnsafeIvConstruct(contents.str());
+  if (!unsafe.empty()) {
+    if (error) *error = path + " " + unsafe;
+    return nullptr;
+  }
+  // Coin reads the file itself, so that File nodes and textures resolve relative to its folder.
   SoInput in;
   if (!in.openFile(path.c_str(), TRUE)) {
     if (error) *error = path + ": cannot open as an .iv file";
@@ -132,6 +164,11 @@ SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector
 
 SoSeparator* readIvString(const std::string& text, const std::string& name, std::string* error,
                           std::vector<std::string>* warnings) {
+  const std::string unsafe = internal::findUnsafeIvConstruct(text);
+  if (!unsafe.empty()) {
+    if (error) *error = name + " " + unsafe;
+    return nullptr;
+  }
   SoInput in;
   in.setBuffer(text.data(), text.size());
   return readFrom(in, name, error, warnings);
