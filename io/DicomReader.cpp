@@ -6,6 +6,7 @@
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
+#include <gdcmSequenceOfFragments.h>
 #include <gdcmStringFilter.h>
 #include <gdcmTag.h>
 #include <gdcmUIDs.h>
@@ -111,7 +112,11 @@ double orderSlices(const std::string& path, std::vector<SliceInfo>& slices) {
         if (std::fabs(s.orientation[i] - first.orientation[i]) > 1e-4)
           throw Error(path + ": slices " + first.file + " and " + s.file + " have different ImageOrientationPatient");
     const auto n = normalOf(first.orientation);
-    for (SliceInfo& s : slices) s.along = s.position[0] * n[0] + s.position[1] * n[1] + s.position[2] * n[2];
+    for (SliceInfo& s : slices) {
+      s.along = s.position[0] * n[0] + s.position[1] * n[1] + s.position[2] * n[2];
+      if (!std::isfinite(s.along))
+        throw Error(s.file + ": ImagePositionPatient/ImageOrientationPatient do not give a finite slice position");
+    }
   } else {
     for (SliceInfo& s : slices) s.along = s.instance;
   }
@@ -165,6 +170,24 @@ void maskStoredBits(unsigned char* data, std::size_t count, const gdcm::PixelFor
 
 } // namespace
 
+namespace {
+Volume readSeries(const std::string& path, int bitsUsed, const ProgressCallback& progress);
+// The pixel data must be able to hold the image its header claims: native data at least as many
+// bytes, compressed data at least 1/65536 of them (far beyond any real compression ratio). A header
+// claiming gigabytes over a few stored bytes is refused before anything is allocated for it.
+void checkPixelDataSize(const std::string& file, const gdcm::Image& img, std::size_t needed) {
+  const gdcm::DataElement& de = img.GetDataElement();
+  std::uint64_t have = 0;
+  if (const gdcm::ByteValue* bv = de.GetByteValue()) have = bv->GetLength();
+  else if (const gdcm::SequenceOfFragments* sf = de.GetSequenceOfFragments()) have = 65536ull * sf->ComputeByteLength();
+  if (have < needed)
+    throw Error(file + ": the pixel data (" + std::to_string(have) + " bytes" +
+                (de.GetByteValue() ? "" : " as decoded at most") + ") cannot hold the " + std::to_string(needed) +
+                " bytes that Rows, Columns and the pixel format say (truncated?)");
+}
+
+} // namespace
+
 bool hasDicomMagic(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   char buf[132] = {};
@@ -173,7 +196,20 @@ bool hasDicomMagic(const std::string& file) {
 }
 
 Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCallback& progress) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no such file or directory");
+  // GDCM reports most problems by return values, but some of its code throws: those become our
+  // error type too.
+  try {
+    return readSeries(path, bitsUsed, progress);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(path + ": GDCM failed: " + e.what());
+  }
+}
+
+namespace {
+
+Volume readSeries(const std::string& path, int bitsUsed, const ProgressCallback& progress) {  if (!std::filesystem::exists(path)) throw Error(path + ": no such file or directory");
   std::vector<SliceInfo> slices;
   for (const std::string& f : listFiles(path)) {
     SliceInfo info;
@@ -213,6 +249,7 @@ Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCall
       checkVolumeSpacing(path, vol.spacing);
       sliceCount = static_cast<std::size_t>(dims[0] * dims[1] * (frames > 1 ? frames : 1));
       sliceBytes = sliceCount * voxelTypeSize(type);
+      checkPixelDataSize(file, img, sliceBytes); // before the allocation
       bytes.resize(sliceBytes * slices.size());
     } else if (img.GetDimension(0) != static_cast<unsigned>(vol.dims[0]) ||
                img.GetDimension(1) != static_cast<unsigned>(vol.dims[1]) || frames != 1) {
@@ -222,6 +259,7 @@ Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCall
     } else if (pixelType(file, pf) != type) {
       throw Error(file + ": pixel format " + pf.GetScalarTypeAsString() + " differs from " + slices[0].file);
     }
+    checkPixelDataSize(file, img, sliceBytes);
     if (img.GetBufferLength() != sliceBytes)
       throw Error(file + ": the pixel data has " + std::to_string(img.GetBufferLength()) + " bytes, " +
                   std::to_string(sliceBytes) + " expected");
@@ -256,4 +294,5 @@ Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCall
   return vol;
 }
 
+} // namespace
 } // namespace shapetf

@@ -148,6 +148,38 @@ std::array<float, 3> parseSpacing(const Header& h, const std::string& file, int 
   return sp;
 }
 
+// Splits "name.%03d.raw" into ("name.", "%03d") and ".raw", so that the file's text never reaches
+// printf as a format. Exactly one %d/%i/%u conversion (flags 0/-/+/space, a width) is allowed; "%%"
+// stands for a literal percent sign.
+std::pair<std::pair<std::string, std::string>, std::string> splitPattern(const std::string& file,
+                                                                          const std::string& pattern) {
+  std::string prefix, conversion, suffix;
+  bool found = false;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    std::string& out = found ? suffix : prefix;
+    if (pattern[i] != '%') {
+      out += pattern[i];
+      continue;
+    }
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      out += '%';
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < pattern.size() && std::strchr("0-+ ", pattern[j])) ++j;
+    std::size_t digits = 0;
+    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j, ++digits;
+    if (found || j >= pattern.size() || !std::strchr("diu", pattern[j]) || digits > 3)
+      throw Error(file + ": \"data file\" pattern \"" + pattern + "\" needs exactly one %d (optionally like %03d)");
+    conversion = pattern.substr(i, j - i) + "d";
+    found = true;
+    i = j;
+  }
+  if (!found) throw Error(file + ": \"data file\" pattern \"" + pattern + "\" has no %d");
+  return {{prefix, conversion}, suffix};
+}
+
 // The data files in order, each with the number of samples it holds.
 std::vector<std::string> dataFiles(const Header& h, const std::string& file, std::size_t& perFile,
                                    const std::array<std::int64_t, 3>& dims, int dimension) {
@@ -176,10 +208,11 @@ std::vector<std::string> dataFiles(const Header& h, const std::string& file, std
     if (w.size() > 4) subdim = static_cast<int>(parseInt(file, "data file", w[4]));
     if (step == 0 || (last - first) / step < 0 || (last - first) / step > kMaxVolumeDimension)
       throw Error(file + ": \"data file\" range " + w[1] + " " + w[2] + " " + w[3] + " is not a valid sequence");
+    const auto [before, after] = splitPattern(file, w[0]);
     for (long i = first; step > 0 ? i <= last : i >= last; i += step) {
-      char name[4096];
-      std::snprintf(name, sizeof name, w[0].c_str(), static_cast<int>(i));
-      names.push_back(resolve(name));
+      char number[32];
+      std::snprintf(number, sizeof number, before.second.c_str(), static_cast<int>(i));
+      names.push_back(resolve(before.first + number + after));
     }
   } else {
     return {resolve(it->second)};
@@ -200,7 +233,19 @@ void readAscii(const std::string& path, std::uint64_t start, VoxelType type, std
   in.seekg(static_cast<std::streamoff>(start));
   const int size = voxelTypeSize(type);
   std::size_t i = 0;
+  double lo = -2147483648.0, hi = 2147483647.0;
+  switch (type) {
+  case VoxelType::UNSIGNED_BYTE: lo = 0; hi = 255; break;
+  case VoxelType::SIGNED_BYTE: lo = -128; hi = 127; break;
+  case VoxelType::UNSIGNED_SHORT: lo = 0; hi = 65535; break;
+  case VoxelType::SHORT: lo = -32768; hi = 32767; break;
+  case VoxelType::INT: break;
+  case VoxelType::FLOAT: lo = -3.4e38; hi = 3.4e38; break;
+  }
   for (double v; i < count && in >> v; ++i) {
+    if (!(v >= lo && v <= hi) || (type != VoxelType::FLOAT && v != std::floor(v)))
+      throw Error(path + ": ascii sample " + std::to_string(i) + " (" + std::to_string(v) + ") does not fit type " +
+                  voxelTypeName(type));
     unsigned char buf[4];
     switch (type) {
     case VoxelType::UNSIGNED_BYTE: { const auto x = static_cast<std::uint8_t>(v); std::memcpy(buf, &x, 1); break; }
@@ -275,6 +320,7 @@ Volume readNrrdVolume(const std::string& file, int bitsUsed, const ProgressCallb
   // Sizes first, all files, before the voxels are allocated. Ascii needs at least one character and
   // one separator per sample.
   for (const auto& f : files) {
+    if (!std::filesystem::is_regular_file(f)) throw Error(file + ": data file \"" + f + "\" does not exist");
     const std::uint64_t start = startOf(f);
     if (encoding != Encoding::ASCII) {
       checkVoxelFileSize(f, encoding == Encoding::GZIP, skipOf(start), perFile * size, start);

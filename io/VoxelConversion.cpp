@@ -86,7 +86,8 @@ void convert(const std::string& file, const SampleBuffer& in, float slope, float
              const ProgressCallback& progress, float p0, float p1) {
   const float mid = 0.5f * (p0 + p1);
   const Range r = in.count ? scan<T>(file, in.data, in.count, progress, p0, mid) : Range{0.0, 0.0, true};
-  const bool exact = r.integral && r.max - r.min <= 65535.0;
+  // Whole numbers beyond 2^31 (large floats) take the quantized path, so that no cast overflows.
+  const bool exact = r.integral && r.max - r.min <= 65535.0 && r.min >= -2147483648.0 && r.max <= 2147483647.0;
   double shift = 0.0, step = 0.0;
   if (exact) {
     if (r.min >= 0.0 && r.max <= 65535.0) shift = 0.0;
@@ -139,6 +140,10 @@ void samplesToVolume(const std::string& file, SampleBuffer in, float slope, floa
   }
   out.minValue = out.valueOffset + out.valueScale * static_cast<float>(lo);
   out.maxValue = out.valueOffset + out.valueScale * static_cast<float>(hi);
+  if (!std::isfinite(out.minValue) || !std::isfinite(out.maxValue) || !std::isfinite(out.valueScale) ||
+      !std::isfinite(out.valueOffset))
+    throw Error(file + ": the rescaled values overflow single precision (slope " + std::to_string(slope) +
+                ", intercept " + std::to_string(intercept) + ")");
   int needed = 8;
   while (needed < 16 && (hi >> needed) != 0) ++needed;
   if (bitsUsed > 0 && needed > bitsUsed && (hi >> bitsUsed) != 0)

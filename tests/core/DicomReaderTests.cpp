@@ -198,6 +198,19 @@ TEST_CASE("dicom: mixed series, duplicates, gaps, sizes and empty folders are re
     writeSlice(dir + "/b.dcm", b);
     CHECK_THROWS_WITH(readDicomVolume(dir), Catch::Contains("b.dcm") && Catch::Contains("5 x 3"));
   }
+  SECTION("pixel data shorter than Rows x Columns") {
+    const std::string dir = test::makeTempDir("dicom-short");
+    writeSlice(dir + "/a.dcm", SliceSpec{});
+    // Raise Columns from 4 to 400 in the file; the 24 bytes of pixel data stay.
+    std::string bytes = test::readTextFile(dir + "/a.dcm");
+    const std::string columns("\x28\x00\x11\x00US\x02\x00\x04\x00", 10);
+    const auto at = bytes.find(columns);
+    REQUIRE(at != std::string::npos);
+    bytes[at + 8] = static_cast<char>(400 % 256);
+    bytes[at + 9] = static_cast<char>(400 / 256);
+    test::writeBytes(dir + "/a.dcm", bytes);
+    CHECK_THROWS_WITH(readDicomVolume(dir), Catch::Contains("a.dcm") && Catch::Contains("cannot hold"));
+  }
   SECTION("no DICOM image") {
     const std::string dir = test::makeTempDir("dicom-empty");
     test::writeBytes(dir + "/notes.txt", "hello");

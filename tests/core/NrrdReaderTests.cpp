@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdint>
+#include <filesystem>
 
 using namespace shapetf;
 using shapetf::test::bytesOf;
@@ -82,6 +83,9 @@ TEST_CASE("nrrd: multi-file data, printf form and LIST form", "[nrrd]") {
   test::writeBytes(dir + "/m.nhdr", header("endian: little\nencoding: raw\ndata file: s.%d 1 5 1\n"));
   checkValues(readNrrdVolume(dir + "/m.nhdr"));
   test::writeBytes(dir + "/r.nhdr", header("endian: little\nencoding: raw\ndata file: s.%d 5 1 -1\n"));
+  test::writeBytes(dir + "/p.nhdr", header("endian: little\nencoding: raw\ndata file: %%/../s.%1d 1 5 1\n"));
+  std::filesystem::create_directories(dir + "/%");
+  checkValues(readNrrdVolume(dir + "/p.nhdr"));
   const Volume reversed = readNrrdVolume(dir + "/r.nhdr");
   CHECK(reversed.valueAt(0, 0, 0) == float(kValues[4 * 12]));
   test::writeBytes(dir + "/l.nhdr", header("endian: little\nencoding: gzip\ndata file: LIST\ng0.gz\ng1.gz\ng2.gz\ng3.gz\ng4.gz\n"));
@@ -89,7 +93,7 @@ TEST_CASE("nrrd: multi-file data, printf form and LIST form", "[nrrd]") {
   test::writeBytes(dir + "/few.nhdr", header("endian: little\nencoding: raw\ndata file: s.%d 1 4 1\n"));
   CHECK_THROWS_WITH(readNrrdVolume(dir + "/few.nhdr"), Catch::Contains("few.nhdr") && Catch::Contains("4 files"));
   test::writeBytes(dir + "/gap.nhdr", header("endian: little\nencoding: raw\ndata file: s.%d 2 6 1\n"));
-  CHECK_THROWS_WITH(readNrrdVolume(dir + "/gap.nhdr"), Catch::Contains("s.6") && Catch::Contains("no such file"));
+  CHECK_THROWS_WITH(readNrrdVolume(dir + "/gap.nhdr"), Catch::Contains("gap.nhdr") && Catch::Contains("s.6\" does not exist"));
 }
 
 TEST_CASE("nrrd: bad headers are refused with the field named", "[nrrd][errors]") {
@@ -110,6 +114,10 @@ TEST_CASE("nrrd: bad headers are refused with the field named", "[nrrd][errors]"
          "more than the limit");
   refuse("asciihuge.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 1000\nencoding: ascii\n\n1 2 3",
          "cannot hold 1000000000 samples");
+  refuse("pattern.nhdr", header("endian: little\nencoding: raw\ndata file: s.%s%n 1 5 1\n"), "needs exactly one %d");
+  refuse("nopattern.nhdr", header("endian: little\nencoding: raw\ndata file: s.x 1 5 1\n"), "s.x 1 5 1\" does not exist");
+  refuse("asciirange.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 1 1\nencoding: ascii\n\n7 300",
+         "ascii sample 1 (300.000000) does not fit type UNSIGNED_BYTE");
   refuse("word.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 x 2\nencoding: raw\n\n", "\"x\" is not an integer");
   refuse("enc.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: bzip2\n\nx", "encoding \"bzip2\"");
   refuse("endian.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\nxx", "no \"endian\" field");

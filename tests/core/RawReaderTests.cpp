@@ -111,6 +111,18 @@ TEST_CASE("raw: every voxel type maps to the right data values", "[raw]") {
     CHECK(w.valueAt(2, 0, 0) == 3071.0f);
     CHECK(w.bitsUsed == 12);
   }
+  SECTION("FLOAT beyond 2^31 is quantized, not cast") {
+    test::writeBytes(dir + "/v.raw", bytesOf(std::vector<float>{1e30f, 1e30f, 1e30f, 1e30f}));
+    const Volume v = readRawVolume(rawOptions(dir + "/v.raw", VoxelType::FLOAT, 4, 1, 1));
+    CHECK(v.valueAt(0, 0, 0) == 1e30f);
+    CHECK(v.voxels[0] == 0);
+  }
+  SECTION("a rescale that overflows float is refused") {
+    test::writeBytes(dir + "/v.raw", bytesOf(std::vector<std::int32_t>{0, 1000, 2000, 30000}));
+    auto o = rawOptions(dir + "/v.raw", VoxelType::INT, 4, 1, 1);
+    o.rescaleSlope = 1e36f;
+    CHECK_THROWS_WITH(readRawVolume(o), Catch::Contains("overflow"));
+  }
   SECTION("FLOAT NaN is refused with the sample index") {
     test::writeBytes(dir + "/v.raw", bytesOf(std::vector<float>{0.0f, std::nanf(""), 1.0f, 2.0f}));
     CHECK_THROWS_WITH(readRawVolume(rawOptions(dir + "/v.raw", VoxelType::FLOAT, 4, 1, 1)),
