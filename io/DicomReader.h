@@ -2,7 +2,9 @@
 /// \file
 /// DICOM through GDCM: a series from a directory (every regular file in it, not recursive; files
 /// that are not DICOM images, such as DICOMDIR or notes, are skipped), or a single file (one slice
-/// or a multi-frame image). GDCM decodes every transfer syntax it knows, including JPEG 2000,
+/// or a multi-frame image). Only DICOM Part 10 files (the "DICM" preamble at byte 128) are read;
+/// their File Meta Information is checked here before GDCM sees it, because GDCM aborts on some
+/// malformed meta groups. GDCM decodes every transfer syntax it knows, including JPEG 2000,
 /// JPEG lossless, JPEG-LS and RLE.
 ///
 /// Slices are ordered by ImagePositionPatient projected on the slice normal (the cross product of

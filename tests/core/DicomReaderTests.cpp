@@ -211,6 +211,22 @@ TEST_CASE("dicom: mixed series, duplicates, gaps, sizes and empty folders are re
     test::writeBytes(dir + "/a.dcm", bytes);
     CHECK_THROWS_WITH(readDicomVolume(dir), Catch::Contains("a.dcm") && Catch::Contains("cannot hold"));
   }
+  SECTION("a meta header element longer than the file (GDCM would abort)") {
+    const std::string dir = test::makeTempDir("dicom-meta");
+    writeSlice(dir + "/a.dcm", SliceSpec{});
+    std::string bytes = test::readTextFile(dir + "/a.dcm");
+    const auto at = bytes.find(std::string("\x02\x00\x10\x00UI", 6));
+    REQUIRE(at != std::string::npos);
+    bytes[at + 6] = '\xf5';
+    bytes[at + 7] = '\xff';
+    test::writeBytes(dir + "/a.dcm", bytes);
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/a.dcm"),
+                      Catch::Contains("a.dcm") && Catch::Contains("(0002,0010) of 65525 bytes runs past the end"));
+    test::writeBytes(dir + "/b.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00\x01\x02\x00\x00", 8));
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/b.dcm"), Catch::Contains("has no VR"));
+    test::writeBytes(dir + "/c.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00", 4));
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/c.dcm"), Catch::Contains("ends inside an element"));
+  }
   SECTION("no DICOM image") {
     const std::string dir = test::makeTempDir("dicom-empty");
     test::writeBytes(dir + "/notes.txt", "hello");
