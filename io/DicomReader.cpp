@@ -1,6 +1,7 @@
 #include <ShapeTF/io/DicomReader.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/io/DicomPreflight.h>
 #include <ShapeTF/io/VoxelConversion.h>
 
 #include <gdcmImage.h>
@@ -53,50 +54,9 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n\0") - b + 1);
 }
 
-// GDCM asserts (aborting the program) on some malformed File Meta Information, for example an
-// element longer than the file, so the meta group is walked here first. False when the file has no
-// "DICM" preamble; throws when its meta group is malformed.
-bool checkMetaHeader(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < 132 || bytes.compare(128, 4, "DICM") != 0) return false;
-  const auto u16 = [&](std::size_t at) {
-    return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at]) |
-                                      (static_cast<unsigned char>(bytes[at + 1]) << 8));
-  };
-  const auto tag = [](std::uint32_t element) {
-    char text[16];
-    std::snprintf(text, sizeof text, "(0002,%04X)", static_cast<unsigned>(element));
-    return std::string(text);
-  };
-  std::size_t pos = 132;
-  while (pos + 2 <= bytes.size() && u16(pos) == 0x0002) {
-    if (pos + 8 > bytes.size()) throw Error(file + ": malformed DICOM meta header (it ends inside an element)");
-    const std::uint32_t element = u16(pos + 2);
-    const std::string vr = bytes.substr(pos + 4, 2);
-    if (!std::isupper(static_cast<unsigned char>(vr[0])) || !std::isupper(static_cast<unsigned char>(vr[1])))
-      throw Error(file + ": malformed DICOM meta header (element " + tag(element) + " has no VR)");
-    static const char* const longVrs[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
-    const bool isLong = std::any_of(std::begin(longVrs), std::end(longVrs), [&](const char* v) { return vr == v; });
-    std::uint64_t length = 0, header = 8;
-    if (isLong) {
-      header = 12;
-      if (pos + 12 > bytes.size()) throw Error(file + ": malformed DICOM meta header (it ends inside " + tag(element) + ")");
-      length = u16(pos + 8) | (static_cast<std::uint64_t>(u16(pos + 10)) << 16);
-    } else {
-      length = u16(pos + 6);
-    }
-    if (pos + header + length > bytes.size())
-      throw Error(file + ": malformed DICOM meta header (element " + tag(element) + " of " +
-                  std::to_string(length) + " bytes runs past the end of the file)");
-    pos += static_cast<std::size_t>(header + length);
-  }
-  return true;
-}
-
 // Reads the header up to the pixel data; false when the file is not a DICOM image.
 bool readInfo(const std::string& file, SliceInfo& info) {
-  if (!checkMetaHeader(file)) return false;
+  if (!checkDicomStructure(file)) return false; // GDCM aborts on some broken files: see DicomPreflight.h
   gdcm::Reader reader;
   reader.SetFileName(file.c_str());
   if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) return false;

@@ -223,7 +223,7 @@ TEST_CASE("dicom: mixed series, duplicates, gaps, sizes and empty folders are re
     CHECK_THROWS_WITH(readDicomVolume(dir + "/a.dcm"),
                       Catch::Contains("a.dcm") && Catch::Contains("(0002,0010) of 65525 bytes runs past the end"));
     test::writeBytes(dir + "/b.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00\x01\x02\x00\x00", 8));
-    CHECK_THROWS_WITH(readDicomVolume(dir + "/b.dcm"), Catch::Contains("has no VR"));
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/b.dcm"), Catch::Contains("(0002,0001) has no valid VR"));
     test::writeBytes(dir + "/c.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00", 4));
     CHECK_THROWS_WITH(readDicomVolume(dir + "/c.dcm"), Catch::Contains("ends inside an element"));
   }

@@ -1,0 +1,145 @@
+#include <ShapeTF/io/DicomPreflight.h>
+
+#include <ShapeTF/core/Error.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+namespace shapetf {
+namespace {
+
+constexpr std::uint32_t kUndefined = 0xffffffffu;
+constexpr int kMaxDepth = 16;
+
+class Walker {
+public:
+  Walker(const std::string& file, const std::string& bytes) : file_(file), b_(bytes) {}
+
+  // Walks elements in [pos, end) until end, or until an item/sequence delimiter when `delimited`.
+  // Returns the position after the last element (after the delimiter when one ended the walk).
+  // With `onlyGroup` >= 0 the walk stops before the first element of another group (the meta group).
+  std::size_t walk(std::size_t pos, std::size_t end, bool explicitVr, bool big, int depth, bool delimited,
+                   long onlyGroup = -1) {
+    if (depth > kMaxDepth) fail(pos, "sequences nest more than 16 levels deep");
+    while (pos < end) {
+      if (onlyGroup >= 0 && (pos + 2 > end || u16(pos, big) != static_cast<std::uint32_t>(onlyGroup))) return pos;
+      if (pos + 8 > end) fail(pos, "the file ends inside an element header");
+      const std::uint32_t group = u16(pos, big), element = u16(pos + 2, big);
+      if (group == 0xfffe) {
+        const std::uint32_t length = u32(pos + 4, big);
+        if (element == 0xe00d && delimited) return pos + 8; // item delimiter
+        fail(pos, "item tag (FFFE," + hex(element) + ") outside a sequence (length " + std::to_string(length) + ")");
+      }
+      std::size_t header = 8;
+      std::uint32_t length = 0;
+      std::string vr;
+      if (explicitVr) {
+        vr = b_.substr(pos + 4, 2);
+        if (!std::isupper(static_cast<unsigned char>(vr[0])) || !std::isupper(static_cast<unsigned char>(vr[1])))
+          fail(pos, "element " + tag(group, element) + " has no valid VR");
+        static const char* const longVrs[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
+        if (std::any_of(std::begin(longVrs), std::end(longVrs), [&](const char* v) { return vr == v; })) {
+          if (pos + 12 > end) fail(pos, "the file ends inside element " + tag(group, element));
+          header = 12;
+          length = u32(pos + 8, big);
+        } else {
+          length = u16(pos + 6, big);
+        }
+      } else {
+        length = u32(pos + 4, big);
+      }
+      pos += header;
+      if (length == kUndefined) {
+        if (explicitVr && vr != "SQ" && vr != "UN" && !(group == 0x7fe0 && element == 0x0010))
+          fail(pos, "element " + tag(group, element) + " of VR " + vr + " has an undefined length");
+        // Content of an undefined-length UN is implicit VR little endian.
+        const bool innerExplicit = explicitVr && vr != "UN";
+        pos = items(pos, end, innerExplicit, vr == "UN" ? false : big, depth + 1, group == 0x7fe0);
+      } else {
+        if (length > end - pos)
+          fail(pos, "element " + tag(group, element) + " of " + std::to_string(length) + " bytes runs past the end of " +
+                        (depth ? "its item" : "the file"));
+        if (vr == "SQ") items(pos, pos + length, explicitVr, big, depth + 1, false);
+        if (group == 0x0002 && element == 0x0010) syntax_ = b_.substr(pos, length);
+        pos += length;
+      }
+    }
+    if (delimited) fail(pos, "an item has no delimiter");
+    return pos;
+  }
+
+private:
+  // Items of a sequence (or fragments of encapsulated pixel data) from pos; an undefined-length
+  // sequence ends with its delimiter, a defined one at `end`.
+  std::size_t items(std::size_t pos, std::size_t end, bool explicitVr, bool big, int depth, bool fragments) {
+    while (pos < end) {
+      if (pos + 8 > end) fail(pos, "the file ends inside an item header");
+      const std::uint32_t group = u16(pos, big), element = u16(pos + 2, big), length = u32(pos + 4, big);
+      pos += 8;
+      if (group == 0xfffe && element == 0xe0dd) return pos; // sequence delimiter
+      if (group != 0xfffe || element != 0xe000) fail(pos - 8, tag(group, element) + " where an item must be");
+      if (length == kUndefined) {
+        if (fragments) fail(pos - 8, "a pixel data fragment has an undefined length");
+        pos = walk(pos, end, explicitVr, big, depth, true);
+      } else {
+        if (length > end - pos) fail(pos - 8, "an item of " + std::to_string(length) + " bytes runs past its sequence");
+        if (!fragments) walk(pos, pos + length, explicitVr, big, depth, false);
+        pos += length;
+      }
+    }
+    return pos;
+  }
+
+  std::uint32_t u16(std::size_t at, bool big) const {
+    const auto a = static_cast<unsigned char>(b_[at]), c = static_cast<unsigned char>(b_[at + 1]);
+    return big ? (a << 8 | c) : (c << 8 | a);
+  }
+  std::uint32_t u32(std::size_t at, bool big) const {
+    return big ? (u16(at, true) << 16 | u16(at + 2, true)) : (u16(at + 2, false) << 16 | u16(at, false));
+  }
+  static std::string hex(std::uint32_t v) {
+    char t[8];
+    std::snprintf(t, sizeof t, "%04X", static_cast<unsigned>(v & 0xffff));
+    return t;
+  }
+  static std::string tag(std::uint32_t g, std::uint32_t e) { return "(" + hex(g) + "," + hex(e) + ")"; }
+  [[noreturn]] void fail(std::size_t at, const std::string& what) const {
+    throw Error(file_ + ": malformed DICOM file at byte " + std::to_string(at) + ": " + what);
+  }
+
+  const std::string& file_;
+  const std::string& b_;
+
+public:
+  /// The Transfer Syntax UID met in the walk, padding removed.
+  std::string syntax() const {
+    std::string t = syntax_;
+    while (!t.empty() && (t.back() == '\0' || t.back() == ' ')) t.pop_back();
+    return t;
+  }
+
+private:
+  std::string syntax_;
+};
+
+} // namespace
+
+bool checkDicomStructure(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 132 || bytes.compare(128, 4, "DICM") != 0) return false;
+  Walker w(file, bytes);
+  // The meta group is always explicit VR little endian; the data set follows in its syntax.
+  const std::size_t dataSet = w.walk(132, bytes.size(), true, false, 0, false, 0x0002);
+  const std::string ts = w.syntax();
+  if (ts == "1.2.840.10008.1.2.1.99") return true; // deflated: GDCM inflates it, nothing to walk here
+  if (ts == "1.2.840.10008.1.2") w.walk(dataSet, bytes.size(), false, false, 0, false);
+  else w.walk(dataSet, bytes.size(), true, ts == "1.2.840.10008.1.2.2", 0, false);
+  return true;
+}
+
+} // namespace shapetf
