@@ -39,7 +39,10 @@ public:
       std::string vr;
       if (explicitVr) {
         vr = b_.substr(pos + 4, 2);
-        if (!std::isupper(static_cast<unsigned char>(vr[0])) || !std::isupper(static_cast<unsigned char>(vr[1])))
+        static const char* const vrs[] = {"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FL", "FD", "IS", "LO",
+                                          "LT", "OB", "OD", "OF", "OL", "OV", "OW", "PN", "SH", "SL", "SQ",
+                                          "SS", "ST", "SV", "TM", "UC", "UI", "UL", "UN", "UR", "US", "UT", "UV"};
+        if (std::none_of(std::begin(vrs), std::end(vrs), [&](const char* v) { return vr == v; }))
           fail(pos, "element " + tag(group, element) + " has no valid VR");
         static const char* const longVrs[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV"};
         if (std::any_of(std::begin(longVrs), std::end(longVrs), [&](const char* v) { return vr == v; })) {
@@ -136,6 +139,7 @@ bool checkDicomStructure(const std::string& file) {
   // The meta group is always explicit VR little endian; the data set follows in its syntax.
   const std::size_t dataSet = w.walk(132, bytes.size(), true, false, 0, false, 0x0002);
   const std::string ts = w.syntax();
+  if (ts.empty()) throw Error(file + ": malformed DICOM file: the meta group has no Transfer Syntax UID (0002,0010)");
   if (ts == "1.2.840.10008.1.2.1.99") return true; // deflated: GDCM inflates it, nothing to walk here
   if (ts == "1.2.840.10008.1.2") w.walk(dataSet, bytes.size(), false, false, 0, false);
   else w.walk(dataSet, bytes.size(), true, ts == "1.2.840.10008.1.2.2", 0, false);

@@ -62,5 +62,8 @@ TEST_CASE("dicom preflight: broken structures are refused with the element named
   CHECK_THROWS_WITH(check("deep.dcm", part10(deep)), Catch::Contains("more than 16 levels"));
   CHECK_THROWS_WITH(check("item.dcm", part10(kItem)), Catch::Contains("outside a sequence"));
   CHECK_THROWS_WITH(check("vr.dcm", part10(tag(0x0010, 0x0010) + "p1" + le16(0))), Catch::Contains("no valid VR"));
+  CHECK_THROWS_WITH(check("uk.dcm", part10(tag(0x0010, 0x0010) + "UK" + le16(0))), Catch::Contains("no valid VR"));
+  CHECK_THROWS_WITH(check("nots.dcm", std::string(128, '\0') + "DICM" + shortEl(0x0002, 0x0000, "UL", le32(0))),
+                    Catch::Contains("no Transfer Syntax UID"));
   CHECK_THROWS_WITH(check("cut.dcm", part10(tag(0x0010, 0x0010) + "PN")), Catch::Contains("ends inside an element header"));
 }
