@@ -77,6 +77,26 @@ bool readInfo(const std::string& file, SliceInfo& info) {
   info.instance = inst.empty() ? 0.0 : inst[0];
   const auto thick = numbers(get(0x0018, 0x0050));
   info.thickness = thick.empty() ? 0.0 : thick[0];
+  // The pixel module is checked before GDCM's image reader sees it: GDCM asserts (aborts) on some
+  // values, e.g. more than 4 samples per pixel.
+  const auto value = [&](std::uint16_t e) {
+    const auto v = numbers(get(0x0028, e));
+    return v.empty() ? -1.0 : v[0];
+  };
+  const double spp = value(0x0002), allocated = value(0x0100), stored = value(0x0101), high = value(0x0102),
+               representation = value(0x0103);
+  if (spp != -1.0 && spp != 1.0)
+    throw Error(file + ": SamplesPerPixel " + std::to_string(static_cast<long>(spp)) +
+                ": only grey images (1 sample per pixel) are supported");
+  if (allocated != -1.0 && allocated != 8.0 && allocated != 16.0 && allocated != 32.0)
+    throw Error(file + ": BitsAllocated " + std::to_string(static_cast<long>(allocated)) + " is not 8, 16 or 32");
+  const double bits = allocated == -1.0 ? 16.0 : allocated;
+  if (stored != -1.0 && (stored < 1.0 || stored > bits))
+    throw Error(file + ": BitsStored " + std::to_string(static_cast<long>(stored)) + " does not fit BitsAllocated");
+  if (high != -1.0 && (high < 0.0 || high >= bits))
+    throw Error(file + ": HighBit " + std::to_string(static_cast<long>(high)) + " does not fit BitsAllocated");
+  if (representation != -1.0 && representation != 0.0 && representation != 1.0)
+    throw Error(file + ": PixelRepresentation " + std::to_string(static_cast<long>(representation)) + " is not 0 or 1");
   const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
   const gdcm::DataElement& tsElement = reader.GetFile().GetHeader().GetDataElement(gdcm::Tag(0x0002, 0x0010));
   const gdcm::ByteValue* tsValue = tsElement.GetByteValue();

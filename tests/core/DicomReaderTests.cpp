@@ -227,6 +227,16 @@ TEST_CASE("dicom: mixed series, duplicates, gaps, sizes and empty folders are re
     test::writeBytes(dir + "/c.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00", 4));
     CHECK_THROWS_WITH(readDicomVolume(dir + "/c.dcm"), Catch::Contains("ends inside an element"));
   }
+  SECTION("a pixel module GDCM would abort on") {
+    const std::string dir = test::makeTempDir("dicom-spp");
+    writeSlice(dir + "/a.dcm", SliceSpec{});
+    std::string bytes = test::readTextFile(dir + "/a.dcm");
+    const auto at = bytes.find(std::string("\x28\x00\x02\x00US\x02\x00\x01\x00", 10));
+    REQUIRE(at != std::string::npos);
+    bytes[at + 8] = '\xfd';
+    test::writeBytes(dir + "/a.dcm", bytes);
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/a.dcm"), Catch::Contains("a.dcm: SamplesPerPixel 253"));
+  }
   SECTION("no DICOM image") {
     const std::string dir = test::makeTempDir("dicom-empty");
     test::writeBytes(dir + "/notes.txt", "hello");
