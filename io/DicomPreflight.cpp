@@ -140,6 +140,17 @@ bool checkDicomStructure(const std::string& file) {
   const std::size_t dataSet = w.walk(132, bytes.size(), true, false, 0, false, 0x0002);
   const std::string ts = w.syntax();
   if (ts.empty()) throw Error(file + ": malformed DICOM file: the meta group has no Transfer Syntax UID (0002,0010)");
+  if (ts.find_first_not_of("0123456789.") != std::string::npos)
+    throw Error(file + ": malformed DICOM file: the Transfer Syntax UID is not a UID (digits and dots)");
+  // The group length, when there, must match the meta group GDCM will read.
+  if (bytes.compare(132, 6, std::string("\x02\x00\x00\x00UL", 6)) == 0 && bytes.size() >= 144) {
+    const auto b = [&](std::size_t at) { return static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at])); };
+    const std::uint64_t length = b(140) | b(141) << 8 | b(142) << 16 | b(143) << 24;
+    if (length != dataSet - 144)
+      throw Error(file + ": malformed DICOM file: the meta group length (0002,0000) says " + std::to_string(length) +
+                  " bytes, the group has " + std::to_string(dataSet - 144));
+  }
+  if (dataSet >= bytes.size()) throw Error(file + ": malformed DICOM file: there is no data set after the meta group");
   if (ts == "1.2.840.10008.1.2.1.99") return true; // deflated: GDCM inflates it, nothing to walk here
   if (ts == "1.2.840.10008.1.2") w.walk(dataSet, bytes.size(), false, false, 0, false);
   else w.walk(dataSet, bytes.size(), true, ts == "1.2.840.10008.1.2.2", 0, false);

@@ -65,5 +65,12 @@ TEST_CASE("dicom preflight: broken structures are refused with the element named
   CHECK_THROWS_WITH(check("uk.dcm", part10(tag(0x0010, 0x0010) + "UK" + le16(0))), Catch::Contains("no valid VR"));
   CHECK_THROWS_WITH(check("nots.dcm", std::string(128, '\0') + "DICM" + shortEl(0x0002, 0x0000, "UL", le32(0))),
                     Catch::Contains("no Transfer Syntax UID"));
+  const std::string ts = shortEl(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1") + '\0');
+  const std::string body = shortEl(0x0028, 0x0010, "US", le16(2));
+  CHECK_THROWS_WITH(check("glen.dcm", std::string(128, '\0') + "DICM" + shortEl(0x0002, 0x0000, "UL", le32(99)) + ts + body),
+                    Catch::Contains("(0002,0000) says 99 bytes, the group has 28"));
+  CHECK(check("glen-ok.dcm", std::string(128, '\0') + "DICM" + shortEl(0x0002, 0x0000, "UL", le32(28)) + ts + body));
+  CHECK_THROWS_WITH(check("empty.dcm", std::string(128, '\0') + "DICM" + ts), Catch::Contains("no data set"));
+  CHECK_THROWS_WITH(check("uid.dcm", part10(body, "1.2.x\xff")), Catch::Contains("not a UID"));
   CHECK_THROWS_WITH(check("cut.dcm", part10(tag(0x0010, 0x0010) + "PN")), Catch::Contains("ends inside an element header"));
 }
