@@ -1,16 +1,16 @@
 #pragma once
 /// \file
-/// A structural check of a DICOM Part 10 file before GDCM parses it. Debian's GDCM 3.0 is built
-/// with assertions on, and some malformed files (a file meta group cut short, an element length
-/// past the end of the file) end the whole process in an assert instead of an error; fuzzing
-/// found them (tests/fuzz/FuzzDicom.cpp). This walk refuses such files with a reason first.
+/// A structural check of a DICOM Part 10 file before GDCM parses it.
 ///
-/// Checked: the 128-byte preamble and "DICM"; every element of the file meta group (0002) is
-/// explicit VR little endian with a known VR and a length inside the file; the meta group is
-/// followed by a data set; the top-level elements of the data set, in the transfer syntax the
-/// meta group names (implicit or explicit VR, little or big endian; compressed syntaxes are
-/// explicit little endian), have lengths inside the file. An element of undefined length (a
-/// sequence or encapsulated pixel data) ends the walk: its items are left to GDCM.
+/// GDCM 3.0.21 aborts the whole program (assert) on some malformed files, for example an element
+/// longer than the file, in the File Meta Information or in the data set (it then retries in a
+/// compatibility mode that asserts). So the file's element structure is walked first, without
+/// interpreting values: a Transfer Syntax UID in the meta group, tags, VRs (one of the 34 DICOM VRs
+/// in explicit VR syntaxes), lengths within
+/// their parent, sequences and items of undefined length closed by their delimiters, at most 16
+/// levels deep. Implicit and explicit VR little endian and explicit big endian data sets are walked;
+/// a deflated data set only has its meta group checked. A file GDCM would have to "recover" from is
+/// refused with a message naming the element.
 
 #include <ShapeTF/ShapeTFExport.h>
 
@@ -18,7 +18,8 @@
 
 namespace shapetf {
 
-/// True when `file` passes the walk above; otherwise false with the reason in `problem`.
-SHAPETF_EXPORT bool checkDicomStructure(const std::string& file, std::string* problem);
+/// False when the file has no "DICM" preamble at byte 128 (not a Part 10 file). Throws
+/// shapetf::Error naming the file and the element when the structure is broken.
+SHAPETF_EXPORT bool checkDicomStructure(const std::string& file);
 
 } // namespace shapetf

@@ -1,11 +1,13 @@
 #include <ShapeTF/io/DicomReader.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/io/DicomPreflight.h>
 #include <ShapeTF/io/VoxelConversion.h>
 
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmReader.h>
+#include <gdcmSequenceOfFragments.h>
 #include <gdcmStringFilter.h>
 #include <gdcmTag.h>
 #include <gdcmUIDs.h>
@@ -13,9 +15,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -52,6 +56,7 @@ std::string trim(const std::string& s) {
 
 // Reads the header up to the pixel data; false when the file is not a DICOM image.
 bool readInfo(const std::string& file, SliceInfo& info) {
+  if (!checkDicomStructure(file)) return false; // GDCM aborts on some broken files: see DicomPreflight.h
   gdcm::Reader reader;
   reader.SetFileName(file.c_str());
   if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010))) return false;
@@ -72,6 +77,26 @@ bool readInfo(const std::string& file, SliceInfo& info) {
   info.instance = inst.empty() ? 0.0 : inst[0];
   const auto thick = numbers(get(0x0018, 0x0050));
   info.thickness = thick.empty() ? 0.0 : thick[0];
+  // The pixel module is checked before GDCM's image reader sees it: GDCM asserts (aborts) on some
+  // values, e.g. more than 4 samples per pixel.
+  const auto value = [&](std::uint16_t e) {
+    const auto v = numbers(get(0x0028, e));
+    return v.empty() ? -1.0 : v[0];
+  };
+  const double spp = value(0x0002), allocated = value(0x0100), stored = value(0x0101), high = value(0x0102),
+               representation = value(0x0103);
+  if (spp != -1.0 && spp != 1.0)
+    throw Error(file + ": SamplesPerPixel " + std::to_string(static_cast<long>(spp)) +
+                ": only grey images (1 sample per pixel) are supported");
+  if (allocated != -1.0 && allocated != 8.0 && allocated != 16.0 && allocated != 32.0)
+    throw Error(file + ": BitsAllocated " + std::to_string(static_cast<long>(allocated)) + " is not 8, 16 or 32");
+  const double bits = allocated == -1.0 ? 16.0 : allocated;
+  if (stored != -1.0 && (stored < 1.0 || stored > bits))
+    throw Error(file + ": BitsStored " + std::to_string(static_cast<long>(stored)) + " does not fit BitsAllocated");
+  if (high != -1.0 && (high < 0.0 || high >= bits))
+    throw Error(file + ": HighBit " + std::to_string(static_cast<long>(high)) + " does not fit BitsAllocated");
+  if (representation != -1.0 && representation != 0.0 && representation != 1.0)
+    throw Error(file + ": PixelRepresentation " + std::to_string(static_cast<long>(representation)) + " is not 0 or 1");
   const gdcm::TransferSyntax& ts = reader.GetFile().GetHeader().GetDataSetTransferSyntax();
   const gdcm::DataElement& tsElement = reader.GetFile().GetHeader().GetDataElement(gdcm::Tag(0x0002, 0x0010));
   const gdcm::ByteValue* tsValue = tsElement.GetByteValue();
@@ -111,7 +136,11 @@ double orderSlices(const std::string& path, std::vector<SliceInfo>& slices) {
         if (std::fabs(s.orientation[i] - first.orientation[i]) > 1e-4)
           throw Error(path + ": slices " + first.file + " and " + s.file + " have different ImageOrientationPatient");
     const auto n = normalOf(first.orientation);
-    for (SliceInfo& s : slices) s.along = s.position[0] * n[0] + s.position[1] * n[1] + s.position[2] * n[2];
+    for (SliceInfo& s : slices) {
+      s.along = s.position[0] * n[0] + s.position[1] * n[1] + s.position[2] * n[2];
+      if (!std::isfinite(s.along))
+        throw Error(s.file + ": ImagePositionPatient/ImageOrientationPatient do not give a finite slice position");
+    }
   } else {
     for (SliceInfo& s : slices) s.along = s.instance;
   }
@@ -165,6 +194,24 @@ void maskStoredBits(unsigned char* data, std::size_t count, const gdcm::PixelFor
 
 } // namespace
 
+namespace {
+Volume readSeries(const std::string& path, int bitsUsed, const ProgressCallback& progress);
+// The pixel data must be able to hold the image its header claims: native data at least as many
+// bytes, compressed data at least 1/65536 of them (far beyond any real compression ratio). A header
+// claiming gigabytes over a few stored bytes is refused before anything is allocated for it.
+void checkPixelDataSize(const std::string& file, const gdcm::Image& img, std::size_t needed) {
+  const gdcm::DataElement& de = img.GetDataElement();
+  std::uint64_t have = 0;
+  if (const gdcm::ByteValue* bv = de.GetByteValue()) have = bv->GetLength();
+  else if (const gdcm::SequenceOfFragments* sf = de.GetSequenceOfFragments()) have = 65536ull * sf->ComputeByteLength();
+  if (have < needed)
+    throw Error(file + ": the pixel data (" + std::to_string(have) + " bytes" +
+                (de.GetByteValue() ? "" : " as decoded at most") + ") cannot hold the " + std::to_string(needed) +
+                " bytes that Rows, Columns and the pixel format say (truncated?)");
+}
+
+} // namespace
+
 bool hasDicomMagic(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   char buf[132] = {};
@@ -173,13 +220,28 @@ bool hasDicomMagic(const std::string& file) {
 }
 
 Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCallback& progress) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no such file or directory");
+  // GDCM reports most problems by return values, but some of its code throws: those become our
+  // error type too.
+  try {
+    return readSeries(path, bitsUsed, progress);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(path + ": GDCM failed: " + e.what());
+  }
+}
+
+namespace {
+
+Volume readSeries(const std::string& path, int bitsUsed, const ProgressCallback& progress) {  if (!std::filesystem::exists(path)) throw Error(path + ": no such file or directory");
   std::vector<SliceInfo> slices;
   for (const std::string& f : listFiles(path)) {
     SliceInfo info;
     if (readInfo(f, info)) slices.push_back(std::move(info));
   }
-  if (slices.empty()) throw Error(path + ": no DICOM image found (not a DICOM file, or a directory without one)");
+  if (slices.empty())
+    throw Error(path + ": no DICOM image found (no file with the \"DICM\" preamble of a DICOM Part 10 file and an "
+                "image in it)");
   for (const SliceInfo& s : slices)
     if (s.series != slices.front().series)
       throw Error(path + ": more than one series (SeriesInstanceUID " + slices.front().series + " in " +
@@ -213,6 +275,7 @@ Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCall
       checkVolumeSpacing(path, vol.spacing);
       sliceCount = static_cast<std::size_t>(dims[0] * dims[1] * (frames > 1 ? frames : 1));
       sliceBytes = sliceCount * voxelTypeSize(type);
+      checkPixelDataSize(file, img, sliceBytes); // before the allocation
       bytes.resize(sliceBytes * slices.size());
     } else if (img.GetDimension(0) != static_cast<unsigned>(vol.dims[0]) ||
                img.GetDimension(1) != static_cast<unsigned>(vol.dims[1]) || frames != 1) {
@@ -222,6 +285,7 @@ Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCall
     } else if (pixelType(file, pf) != type) {
       throw Error(file + ": pixel format " + pf.GetScalarTypeAsString() + " differs from " + slices[0].file);
     }
+    checkPixelDataSize(file, img, sliceBytes);
     if (img.GetBufferLength() != sliceBytes)
       throw Error(file + ": the pixel data has " + std::to_string(img.GetBufferLength()) + " bytes, " +
                   std::to_string(sliceBytes) + " expected");
@@ -256,4 +320,5 @@ Volume readDicomVolume(const std::string& path, int bitsUsed, const ProgressCall
   return vol;
 }
 
+} // namespace
 } // namespace shapetf

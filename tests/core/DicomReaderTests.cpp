@@ -198,6 +198,45 @@ TEST_CASE("dicom: mixed series, duplicates, gaps, sizes and empty folders are re
     writeSlice(dir + "/b.dcm", b);
     CHECK_THROWS_WITH(readDicomVolume(dir), Catch::Contains("b.dcm") && Catch::Contains("5 x 3"));
   }
+  SECTION("pixel data shorter than Rows x Columns") {
+    const std::string dir = test::makeTempDir("dicom-short");
+    writeSlice(dir + "/a.dcm", SliceSpec{});
+    // Raise Columns from 4 to 400 in the file; the 24 bytes of pixel data stay.
+    std::string bytes = test::readTextFile(dir + "/a.dcm");
+    const std::string columns("\x28\x00\x11\x00US\x02\x00\x04\x00", 10);
+    const auto at = bytes.find(columns);
+    REQUIRE(at != std::string::npos);
+    bytes[at + 8] = static_cast<char>(400 % 256);
+    bytes[at + 9] = static_cast<char>(400 / 256);
+    test::writeBytes(dir + "/a.dcm", bytes);
+    CHECK_THROWS_WITH(readDicomVolume(dir), Catch::Contains("a.dcm") && Catch::Contains("cannot hold"));
+  }
+  SECTION("a meta header element longer than the file (GDCM would abort)") {
+    const std::string dir = test::makeTempDir("dicom-meta");
+    writeSlice(dir + "/a.dcm", SliceSpec{});
+    std::string bytes = test::readTextFile(dir + "/a.dcm");
+    const auto at = bytes.find(std::string("\x02\x00\x10\x00UI", 6));
+    REQUIRE(at != std::string::npos);
+    bytes[at + 6] = '\xf5';
+    bytes[at + 7] = '\xff';
+    test::writeBytes(dir + "/a.dcm", bytes);
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/a.dcm"),
+                      Catch::Contains("a.dcm") && Catch::Contains("(0002,0010) of 65525 bytes runs past the end"));
+    test::writeBytes(dir + "/b.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00\x01\x02\x00\x00", 8));
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/b.dcm"), Catch::Contains("(0002,0001) has no valid VR"));
+    test::writeBytes(dir + "/c.dcm", std::string(128, '\0') + "DICM" + std::string("\x02\x00\x01\x00", 4));
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/c.dcm"), Catch::Contains("ends inside an element"));
+  }
+  SECTION("a pixel module GDCM would abort on") {
+    const std::string dir = test::makeTempDir("dicom-spp");
+    writeSlice(dir + "/a.dcm", SliceSpec{});
+    std::string bytes = test::readTextFile(dir + "/a.dcm");
+    const auto at = bytes.find(std::string("\x28\x00\x02\x00US\x02\x00\x01\x00", 10));
+    REQUIRE(at != std::string::npos);
+    bytes[at + 8] = '\xfd';
+    test::writeBytes(dir + "/a.dcm", bytes);
+    CHECK_THROWS_WITH(readDicomVolume(dir + "/a.dcm"), Catch::Contains("a.dcm: SamplesPerPixel 253"));
+  }
   SECTION("no DICOM image") {
     const std::string dir = test::makeTempDir("dicom-empty");
     test::writeBytes(dir + "/notes.txt", "hello");
