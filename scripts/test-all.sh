@@ -25,7 +25,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSHAPETF_SANITIZE=address,undefined -DSHAPETF_BUILD_FUZZERS=ON -DSHAPETF_BUILD_BENCH=OFF
 cmake --build build-sanitize -j"$jobs"
-ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+# The soaks and the 512 x 512 x 1000 volume run in stage 1; under the sanitizers they would take
+# most of the time budget.
+ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "soak:|512 x 512 x 1000"
 
 echo "== stage 3: fuzzing"
 FUZZ_BUILD_DIR=build-sanitize FUZZ_SECONDS="${FUZZ_SECONDS:-45}" bash scripts/run-fuzzers.sh

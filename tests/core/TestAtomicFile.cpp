@@ -6,7 +6,11 @@
 #include <ShapeTF/core/AtomicFile.h>
 #include <ShapeTF/core/Error.h>
 
+#include <csignal>
 #include <filesystem>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 TEST_CASE("writeFileAtomically replaces the target and leaves no temporary", "[core][file]") {
   const std::string dir = shapetf::test::makeTempDir("atomic");
@@ -39,4 +43,68 @@ TEST_CASE("a failed write names the file and keeps the old one", "[core][file]")
     ++entries;
   }
   CHECK(entries == 2);
+}
+
+namespace {
+int countEntries(const std::string& dir) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    (void)e;
+    ++n;
+  }
+  return n;
+}
+} // namespace
+
+TEST_CASE("a write cut off by the file size limit fails cleanly and keeps the old file", "[core][file]") {
+  const std::string dir = shapetf::test::makeTempDir("atomic-limit");
+  const std::string path = dir + "/model.iv";
+  shapetf::writeFileAtomically(path, "the user's trained model");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    // The writer runs out of room after 64 KiB, as on a full disk.
+    struct rlimit limit = {64 * 1024, 64 * 1024};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    signal(SIGXFSZ, SIG_IGN);
+    try {
+      shapetf::writeFileAtomically(path, std::string(4 << 20, 'x'));
+    } catch (const shapetf::Error& e) {
+      _exit(std::string(e.what()).find(path) != std::string::npos ? 0 : 3);
+    }
+    _exit(4);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(shapetf::test::readTextFile(path) == "the user's trained model");
+  CHECK(countEntries(dir) == 1);
+}
+
+TEST_CASE("a writer killed midway leaves the old file intact", "[core][file]") {
+  const std::string dir = shapetf::test::makeTempDir("atomic-kill");
+  const std::string path = dir + "/tf.iv";
+  shapetf::writeFileAtomically(path, "the last saved TF");
+  // A writer of a large file, killed once its temporary file beside the target has data in it.
+  const pid_t writer = fork();
+  REQUIRE(writer >= 0);
+  if (writer == 0) {
+    for (;;) shapetf::writeFileAtomically(path, std::string(256 << 20, 'z'));
+  }
+  bool sawTemporary = false;
+  for (int i = 0; i < 2000 && !sawTemporary; ++i) {
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("tf.iv.tmp-", 0) == 0 && std::filesystem::file_size(e.path()) > 0) sawTemporary = true;
+    }
+    usleep(1000);
+  }
+  kill(writer, SIGKILL);
+  waitpid(writer, nullptr, 0);
+  CHECK(sawTemporary);
+  const std::string now = shapetf::test::readTextFile(path);
+  // Either the old file, or (if a whole write finished first) the new one: never a part of it.
+  CHECK((now == "the last saved TF" || now == std::string(256 << 20, 'z')));
+  std::filesystem::remove_all(dir);
 }
