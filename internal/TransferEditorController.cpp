@@ -1,7 +1,5 @@
 #include "TransferEditorController.h"
-
 #include "EditorScene.h"
-
 #include <ShapeTF/core/ColorBarEditing.h>
 #include <ShapeTF/core/EditorLayout.h>
 #include <ShapeTF/core/TrapezoidValidity.h>
@@ -198,6 +196,8 @@ void TransferEditorController::fieldChanged(SoField* f) {
     return;
   }
   if (syncing_) return;
+  // Commands are events, not state: a touched trigger must not be written and fire again on reading.
+  if (f->isOfType(SoSFTrigger::getClassTypeId())) f->setDefault(TRUE);
   if (f == &e.addTrapezoid) return addTrapezoid();
   if (f == &e.removeSelected) return removeSelected();
   if (f == &e.undo) return stepHistory(false);

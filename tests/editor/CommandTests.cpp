@@ -210,3 +210,27 @@ TEST_CASE("a copied editor edits its own copy of the description", "[editor][cop
   original->unref();
   copy->unref();
 }
+
+TEST_CASE("touched commands are not written: reading a saved editor runs none of them", "[editor][file]") {
+  EditorRig rig(test::sampleTransferFunction());
+  rig.editor->addTrapezoid.touch();
+  rig.editor->undo.touch();
+  rig.editor->redo.touch();
+  const int count = rig.params->getNumTrapezoids();
+  const std::string text = ShapeTF::writeIvString(rig.editor);
+  // The names stand in the "fields [ ... ]" header Coin writes for extension nodes; a written
+  // value would start a line of its own.
+  for (const char* command : {"addTrapezoid", "undo", "redo"}) {
+    INFO(text);
+    CHECK(text.find(std::string("\n  ") + command) == std::string::npos);
+    CHECK(text.find(std::string(" ") + command + "\n") == std::string::npos);
+  }
+  std::string error;
+  SoSeparator* back = ShapeTF::readIvString(text, "editor.iv", &error);
+  INFO(error);
+  REQUIRE(back);
+  back->ref();
+  auto* editor = static_cast<SoTransferEditor*>(back->getChild(0));
+  CHECK(static_cast<SoTFParams1D*>(editor->params.getValue())->getNumTrapezoids() == count);
+  back->unref();
+}

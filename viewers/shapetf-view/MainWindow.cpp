@@ -16,6 +16,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QSaveFile>
 #include <QGLWidget>
 #include <QLabel>
 #include <QMenuBar>
@@ -232,9 +233,18 @@ QImage MainWindow::grabView() {
   return gl->grabFrameBuffer();
 }
 
+namespace {
+// PNGs go to a temporary beside the target and replace it only when complete (QSaveFile), like
+// every other file ShapeTF writes: a failed export keeps the old image.
+bool savePngAtomically(const QImage& image, const QString& path) {
+  QSaveFile file(path);
+  return file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") && file.commit();
+}
+} // namespace
+
 bool MainWindow::exportPng(const QString& path) {
   const QImage image = grabView();
-  if (image.isNull() || !image.save(path, "PNG")) {
+  if (image.isNull() || !savePngAtomically(image, path)) {
     showError(tr("Could not write %1").arg(path));
     return false;
   }
@@ -251,7 +261,7 @@ bool MainWindow::saveWindowShot(const QString& path) {
     const QPoint at = area_->getGLWidget()->mapTo(this, QPoint(0, 0));
     painter.drawImage(at, view);
   }
-  return shot.save(path, "PNG");
+  return savePngAtomically(shot.toImage(), path);
 }
 
 bool MainWindow::confirmDiscard(const QString& action) {
