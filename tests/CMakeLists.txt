@@ -57,6 +57,11 @@ if(TARGET shapetf-view)
              COMMAND "${SHAPETF_XVFB_RUN}" -a -s "-screen 0 1600x1000x24"
                      "$<TARGET_FILE:shapetf-view>" --self-test --out "${CMAKE_BINARY_DIR}/test-tmp/app-self-test")
     set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES TIMEOUT 300)
+    add_test(NAME "app: a crashed session's autosave is restored at the next start"
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/autosave-recovery.sh" "$<TARGET_FILE:shapetf-view>"
+                     "${CMAKE_BINARY_DIR}/test-tmp/app-autosave")
+    set_tests_properties("app: a crashed session's autosave is restored at the next start" PROPERTIES
+                         TIMEOUT 300 PASS_REGULAR_EXPRESSION "autosave recovery: passed")
     if(SHAPETF_SANITIZE)
       # Under the sanitizers the app still runs with AddressSanitizer and UBSan, but without the
       # leak check: Qt, D-Bus and Mesa's DRI driver keep process-lifetime allocations, some in

@@ -16,7 +16,11 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <ShapeTF/nodes/SessionAutosave.h>
+#include <ShapeTF/nodes/SoPCA.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
 #include <QSaveFile>
+#include <QTimer>
 #include <QGLWidget>
 #include <QLabel>
 #include <QMenuBar>
@@ -74,6 +78,8 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
 }
 
 MainWindow::~MainWindow() {
+  // A clean end: nothing to offer at the next start.
+  if (autosave_) autosave_->finish();
   SoDebugError::setHandlerCallback(oldHandler_, oldHandlerData_);
   area_->setSceneGraph(nullptr);
   delete area_;
@@ -280,6 +286,56 @@ bool MainWindow::confirmDiscard(const QString& action) {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (confirmDiscard(tr("quit"))) event->accept();
   else event->ignore();
+}
+
+void MainWindow::startAutosave(const QString& dir, bool restoreWithoutAsking) {
+  autosave_ = std::make_unique<ShapeTF::SessionAutosave>(dir.toStdString());
+  if (autosave_->hasRecovery()) {
+    const bool restore =
+        restoreWithoutAsking ||
+        (interactive_ && QMessageBox::question(this, tr("Restore the autosave?"),
+                                               tr("ShapeTF did not end cleanly last time. Restore the transfer "
+                                                  "function and the PCA set it was working on?")) == QMessageBox::Yes);
+    if (restore) restoreAutosave();
+  }
+  std::string error;
+  if (!autosave_->begin(&error)) {
+    showError(tr("Autosave is off: %1").arg(QString::fromStdString(error)));
+    autosave_.reset();
+    return;
+  }
+  auto* timer = new QTimer(this);
+  connect(timer, &QTimer::timeout, this, &MainWindow::autosaveNow);
+  timer->start(2000);
+  autosaveNow();
+}
+
+void MainWindow::autosaveNow() {
+  std::string error;
+  if (autosave_ && !autosave_->save(network_.description(), network_.pca(), &error)) {
+    showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(error)));
+  }
+}
+
+void MainWindow::restoreAutosave() {
+  SoTFParams1D* tf = nullptr;
+  SoPCA* pca = nullptr;
+  std::string error;
+  if (!autosave_->readRecovery(&tf, &pca, &error)) {
+    showError(tr("The autosave could not be read: %1").arg(QString::fromStdString(error)));
+    return;
+  }
+  SoTFParams1D* description = network_.description();
+  if (pca && network_.pca()) {
+    // The PCA's stored TFs and model; it keeps pointing at the network's own description.
+    network_.pca()->copyFieldValues(pca);
+    network_.pca()->params = description;
+  }
+  if (tf && description) description->setFromModel(tf->toModel());
+  if (tf) tf->unref();
+  if (pca) pca->unref();
+  showMessage(tr("Restored the autosave of the last session"));
+  std::fprintf(stderr, "shapetf-view: Restored the autosave of the last session (%s)\n", autosave_->autosavePath().c_str());
 }
 
 } // namespace shapetf::view

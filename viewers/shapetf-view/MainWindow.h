@@ -8,9 +8,14 @@
 #include <QImage>
 #include <QMainWindow>
 
+#include <memory>
+
 #include <string>
 
 class QLabel;
+namespace ShapeTF {
+class SessionAutosave;
+}
 class QProgressBar;
 class QTabWidget;
 class SoError;
@@ -36,6 +41,9 @@ public:
   bool saveTransferFunction(const QString& path);
   bool saveNetwork(const QString& path);
   bool exportPng(const QString& path);
+  /// Keeps the TF and PCA set autosaved in `dir` every 2 s. When the last session there did not
+  /// end cleanly, offers its autosave back (restores it without asking when `restoreWithoutAsking`).
+  void startAutosave(const QString& dir, bool restoreWithoutAsking);
 
   /// Renders the scene now and returns the render area's framebuffer (what the user sees).
   QImage grabView();
@@ -62,6 +70,8 @@ private:
   bool confirmDiscard(const QString& action);
   void updateTitle();
   static void coinMessage(const SoError* error, void* data);
+  void autosaveNow();
+  void restoreAutosave();
 
   bool interactive_;
   Network network_;
@@ -73,6 +83,7 @@ private:
   QLabel* volumeLabel_ = nullptr;
   void (*oldHandler_)(const SoError*, void*) = nullptr;
   void* oldHandlerData_ = nullptr;
+  std::unique_ptr<ShapeTF::SessionAutosave> autosave_;
 };
 
 } // namespace shapetf::view

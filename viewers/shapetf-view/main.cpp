@@ -16,13 +16,14 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace {
 
 const char* const kUsage =
     "usage: shapetf-view [NETWORK.iv] [--volume FILE] [--tab editor|pca|pca-list] [--size WxH]\n"
-    "                    [--screenshot FILE] [--self-test [--out DIR]]\n"
+    "                    [--screenshot FILE] [--self-test [--out DIR]] [--autosave-dir DIR] [--recover]\n"
     "\n"
     "Opens NETWORK.iv (default: pca.iv, the PCA network on the built-in CT-angiography phantom) and\n"
     "shows its 3D view and 2D transfer-function editor with the editor and PCA panels.\n"
@@ -33,7 +34,11 @@ const char* const kUsage =
     "  --screenshot FILE  save a picture of the window to FILE (PNG) and exit\n"
     "  --self-test        drive the application through its GUI and PCA fields, check that a slider\n"
     "                     move changes the image, print the checks, exit 0 (passed) or 1\n"
-    "  --out DIR          with --self-test: save the before/after views and the window there\n";
+    "  --out DIR          with --self-test: save the before/after views and the window there\n"
+    "  --autosave-dir DIR keep the TF and PCA set autosaved in DIR (interactive default:\n"
+    "                     $XDG_STATE_HOME/shapetf or ~/.local/state/shapetf); after a crash the next\n"
+    "                     start offers them back\n"
+    "  --recover          restore an autosave left by a crashed session without asking\n";
 
 QString defaultNetwork() {
   for (const char* dir : {SHAPETF_VIEW_SOURCE_NETWORKS, SHAPETF_VIEW_INSTALLED_NETWORKS}) {
@@ -50,9 +55,17 @@ int usageError(const char* text) {
 
 } // namespace
 
+QString defaultAutosaveDir() {
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  if (state && *state) return QString::fromLocal8Bit(state) + "/shapetf";
+  return QString::fromLocal8Bit(home && *home ? home : "/tmp") + "/.local/state/shapetf";
+}
+
 int main(int argc, char* argv[]) {
   QString network, volume, screenshot, outDir, tab = "pca";
-  bool selfTest = false, haveVolume = false;
+  QString autosaveDir;
+  bool selfTest = false, haveVolume = false, recover = false;
   int width = 1280, height = 860;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
@@ -89,6 +102,12 @@ int main(int argc, char* argv[]) {
           height > 8192) {
         return usageError("--size takes WxH, each from 320x240 to 8192x8192");
       }
+    } else if (!std::strcmp(a, "--autosave-dir")) {
+      const char* v = value(a);
+      if (!v) return usageError("--autosave-dir needs a directory");
+      autosaveDir = v;
+    } else if (!std::strcmp(a, "--recover")) {
+      recover = true;
     } else if (!std::strcmp(a, "--self-test")) {
       selfTest = true;
     } else if (a[0] == '-') {
@@ -116,6 +135,9 @@ int main(int argc, char* argv[]) {
   } else if (haveVolume && !window->openVolume(volume) && !interactive) {
     return 3;
   }
+  // Interactive sessions autosave by default; scripted runs only into a folder they name.
+  if (autosaveDir.isEmpty() && interactive) autosaveDir = defaultAutosaveDir();
+  if (!autosaveDir.isEmpty()) window->startAutosave(autosaveDir, recover);
   // A network without SoPCA (basic.iv, advanced.iv) opens on the editor panel.
   const bool pcaFirst = tab != "editor" && window->network().pca();
   window->tabs()->setCurrentIndex(pcaFirst ? 1 : 0);

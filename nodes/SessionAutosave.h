@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// SessionAutosave: keeps a copy of the current transfer function and PCA set in a folder while
+/// an application runs, so that after a crash the next start can offer them back.
+///
+/// The folder holds `autosave.iv` (an SoSeparator with the SoTFParams1D and the SoPCA, written
+/// through writeIvFile(), so always whole) and `running.lock` while a session is open. A session
+/// that ends with finish() removes both; one that crashes leaves them, and the next
+/// SessionAutosave on the folder reports hasRecovery(). Nothing here changes the nodes it saves.
+
+#include <ShapeTF/ShapeTFExport.h>
+
+#include <string>
+
+class SoPCA;
+class SoTFParams1D;
+
+namespace ShapeTF {
+
+class SHAPETF_EXPORT SessionAutosave {
+public:
+  /// Looks at `directory` (created if missing) for what an earlier session left.
+  explicit SessionAutosave(std::string directory);
+  ~SessionAutosave() = default;
+  SessionAutosave(const SessionAutosave&) = delete;
+  SessionAutosave& operator=(const SessionAutosave&) = delete;
+
+  /// True when an earlier session left an autosave without ending cleanly.
+  bool hasRecovery() const { return recovery_; }
+  std::string autosavePath() const { return directory_ + "/autosave.iv"; }
+
+  /// Reads the earlier session's autosave; the nodes come back referenced (unref them), either
+  /// may be NULL when it was not saved. False with `error` when the file cannot be read.
+  bool readRecovery(SoTFParams1D** tf, SoPCA** pca, std::string* error) const;
+
+  /// Marks this session as running. False with `error` when the folder cannot be written.
+  bool begin(std::string* error);
+  /// Writes `tf` and `pca` (either may be NULL) when they differ from the last save. Returns
+  /// false with `error` on a failed write (the previous autosave stays).
+  bool save(SoTFParams1D* tf, SoPCA* pca, std::string* error);
+  /// A clean end: removes the autosave and the lock.
+  void finish();
+
+private:
+  std::string directory_;
+  std::string lastText_;
+  bool recovery_ = false;
+  bool running_ = false;
+};
+
+} // namespace ShapeTF
