@@ -55,6 +55,7 @@ public:
       } else {
         length = u32(pos + 4, big);
       }
+      if (explicitVr) checkImageAttribute(pos, header, group, element, vr, length);
       pos += header;
       if (length == kUndefined) {
         if (explicitVr && vr != "SQ" && vr != "UN" && !(group == 0x7fe0 && element == 0x0010))
@@ -76,6 +77,35 @@ public:
   }
 
 private:
+  // GDCM reads these attributes with a fixed VR (and US ones with one value) and asserts when the
+  // file says otherwise; UN is left to GDCM, which converts it.
+  void checkImageAttribute(std::size_t pos, std::size_t header, std::uint32_t group, std::uint32_t element,
+                           const std::string& vr, std::uint32_t length) {
+    struct Expected {
+      std::uint32_t group, element;
+      const char* vr;
+    };
+    static const Expected kExpected[] = {
+        {0x0008, 0x0060, "CS"}, {0x0018, 0x0050, "DS"}, {0x0018, 0x0088, "DS"}, {0x0020, 0x000e, "UI"},
+        {0x0020, 0x0013, "IS"}, {0x0020, 0x0032, "DS"}, {0x0020, 0x0037, "DS"}, {0x0028, 0x0002, "US"},
+        {0x0028, 0x0004, "CS"}, {0x0028, 0x0006, "US"}, {0x0028, 0x0008, "IS"}, {0x0028, 0x0010, "US"},
+        {0x0028, 0x0011, "US"}, {0x0028, 0x0030, "DS"}, {0x0028, 0x0100, "US"}, {0x0028, 0x0101, "US"},
+        {0x0028, 0x0102, "US"}, {0x0028, 0x0103, "US"}, {0x0028, 0x1050, "DS"}, {0x0028, 0x1051, "DS"},
+        {0x0028, 0x1052, "DS"}, {0x0028, 0x1053, "DS"}, {0x0028, 0x1054, "LO"}};
+    // The retired Recognition Code makes GDCM assert unless it names ACR-NEMA or MIPS 2.0.
+    const std::size_t shown = std::min<std::size_t>(length, 8);
+    if (group == 0x0008 && element == 0x0010 && pos + header + shown <= b_.size()) {
+      const std::string value = b_.substr(pos + header, shown);
+      if (value.compare(0, 8, "ACR-NEMA") != 0 && value.compare(0, 7, "ACRNEMA") != 0 && value.compare(0, 8, "MIPS 2.0") != 0)
+        fail(pos, "element (0008,0010) Recognition Code is neither ACR-NEMA nor MIPS 2.0");
+    }
+    for (const Expected& e : kExpected) {
+      if (e.group != group || e.element != element || vr == "UN") continue;
+      if (vr != e.vr) fail(pos, "element " + tag(group, element) + " has VR " + vr + ", not " + e.vr);
+      if (vr == "US" && length != 2) fail(pos, "element " + tag(group, element) + " holds " + std::to_string(length) + " bytes, not one US value");
+    }
+  }
+
   // Items of a sequence (or fragments of encapsulated pixel data) from pos; an undefined-length
   // sequence ends with its delimiter, a defined one at `end`.
   std::size_t items(std::size_t pos, std::size_t end, bool explicitVr, bool big, int depth, bool fragments) {
