@@ -67,8 +67,9 @@ if(TARGET shapetf-view)
       # leak check: Qt, D-Bus and Mesa's DRI driver keep process-lifetime allocations, some in
       # modules unloaded before exit that LeakSanitizer cannot name. The app's classes are plain
       # Qt widgets over the nodes, whose leaks the other layers check.
-      set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES
-                           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+      set_tests_properties("app: shapetf-view --self-test under xvfb-run"
+                           "app: a crashed session's autosave is restored at the next start"
+                           PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endif()
   endif()
 endif()
