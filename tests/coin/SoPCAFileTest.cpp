@@ -21,17 +21,10 @@ using shapetf::test::sourcePath;
 namespace {
 
 SoTFParams1D* loadCta(int i) {
-  char name[32];
-  std::snprintf(name, sizeof name, "iv/tf/cta_%02d.iv", i);
   std::string error;
-  SoSeparator* root = ShapeTF::readIvFile(sourcePath(name), &error);
+  SoTFParams1D* tf = shapetf::test::loadTransferFunction(shapetf::test::ctaPath(i), &error);
   INFO(error);
-  REQUIRE(root);
-  root->ref();
-  auto* tf = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()));
   REQUIRE(tf);
-  tf->ref();
-  root->unref();
   return tf;
 }
 

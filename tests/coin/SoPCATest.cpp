@@ -25,22 +25,13 @@ namespace {
 // The first SoTFParams1D of a file, referenced.
 SoTFParams1D* loadTF(const std::string& path) {
   std::string error;
-  SoSeparator* root = ShapeTF::readIvFile(path, &error);
+  SoTFParams1D* tf = shapetf::test::loadTransferFunction(path, &error);
   INFO(error);
-  REQUIRE(root);
-  root->ref();
-  auto* tf = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()));
   REQUIRE(tf);
-  tf->ref();
-  root->unref();
   return tf;
 }
 
-std::string ctaPath(int i) {
-  char name[32];
-  std::snprintf(name, sizeof name, "iv/tf/cta_%02d.iv", i);
-  return sourcePath(name);
-}
+using shapetf::test::ctaPath;
 
 // An SoPCA holding the twelve CTA TFs, `params` left at a copy of CTA_1 (the output template).
 SoPCA* trainedOnCta() {

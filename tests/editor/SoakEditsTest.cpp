@@ -37,16 +37,12 @@ long residentKilobytes() {
 }
 
 shapetf::TransferFunction cta(int i) {
-  char name[32];
-  std::snprintf(name, sizeof name, "iv/tf/cta_%02d.iv", i);
   std::string error;
-  SoSeparator* root = ShapeTF::readIvFile(shapetf::test::sourcePath(name), &error);
-  REQUIRE(root);
-  root->ref();
-  auto* p = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()));
+  SoTFParams1D* p = shapetf::test::loadTransferFunction(shapetf::test::ctaPath(i), &error);
+  INFO(error);
   REQUIRE(p);
   const shapetf::TransferFunction tf = p->toModel();
-  root->unref();
+  p->unref();
   return tf;
 }
 

@@ -1,6 +1,10 @@
 #include "support/TestSupport.h"
 
+#include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+
 #include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/errors/SoReadError.h>
 
 #include <cstdio>
@@ -27,6 +31,27 @@ void requireDataOrSkip(const std::string& path) {
               "SHAPETF_DATA_DIR to the shared data folder)\n", path.c_str());
   std::fflush(stdout);
   std::_Exit(kSkipExitCode);
+}
+
+std::string ctaPath(int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "iv/tf/cta_%02d.iv", i);
+  return sourcePath(name);
+}
+
+SoTFParams1D* loadTransferFunction(const std::string& path, std::string* error) {
+  std::string readError;
+  SoSeparator* root = ShapeTF::readIvFile(path, &readError);
+  if (!root) {
+    if (error) *error = readError;
+    return nullptr;
+  }
+  root->ref();
+  auto* tf = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()));
+  if (tf) tf->ref();
+  else if (error) *error = path + ": holds no SoTFParams1D";
+  root->unref();
+  return tf;
 }
 
 std::string makeTempDir(const std::string& name) {

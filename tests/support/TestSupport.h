@@ -3,6 +3,8 @@
 
 #include <Inventor/errors/SoError.h>
 
+class SoTFParams1D;
+
 #include <string>
 #include <vector>
 
@@ -21,6 +23,13 @@ std::string dataPath(const std::string& relative);
 /// Ends this test process with kSkipExitCode and a message naming the missing path when `path`
 /// does not exist. Call it first in every test that reads ../shared/data.
 void requireDataOrSkip(const std::string& path);
+
+/// iv/tf/cta_NN.iv in the source tree, i in 1..12 (the thesis's CTA transfer functions).
+std::string ctaPath(int i);
+
+/// The first SoTFParams1D in an .iv file, referenced (unref it when done); NULL with `error` set
+/// when the file does not read or holds none.
+SoTFParams1D* loadTransferFunction(const std::string& path, std::string* error = nullptr);
 
 /// A fresh empty folder under the build tree, unique to this process and `name`.
 std::string makeTempDir(const std::string& name);
