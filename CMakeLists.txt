@@ -95,6 +95,10 @@ target_include_directories(ShapeTF PRIVATE "${SHAPETF_GEOMETRY_DIR}")
 target_link_libraries(ShapeTF PUBLIC Coin::Coin PRIVATE Eigen3::Eigen ZLIB::ZLIB Threads::Threads gdcmMSFF
                       OpenGL::GL OpenGL::EGL)
 target_include_directories(ShapeTF SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+# Preset files of 3D Slicer (XML) and ParaView (JSON), io/*PresetFile.cpp; linked privately.
+find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(ShapeTF PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
 target_compile_options(ShapeTF PRIVATE -Wall -Wextra)
 target_compile_definitions(ShapeTF PRIVATE
   SHAPETF_IV_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ShapeTF/iv")

@@ -13,6 +13,7 @@ packages=(
   python3 python3-pivy
   imagemagick
   clang libclang-rt-14-dev llvm
+  libtinyxml2-dev nlohmann-json3-dev
 )
 missing=()
 for p in "${packages[@]}"; do

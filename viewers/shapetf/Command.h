@@ -37,5 +37,7 @@ int runCheck(const std::vector<std::string>& args);
 int runPca(const std::vector<std::string>& args);
 int runVolume(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
+int runImport(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
 
 } // namespace shapetf::cli

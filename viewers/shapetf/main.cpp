@@ -16,6 +16,8 @@ const Command kCommands[] = {
     {"pca", "train, apply and validate the statistical TF model (SoPCA)", shapetf::cli::runPca},
     {"volume", "load a volume file or the phantom and describe it", shapetf::cli::runVolume},
     {"render", "render a volume offscreen to a PNG", shapetf::cli::runRender},
+    {"import", "turn Slicer/ParaView presets into TF files", shapetf::cli::runImport},
+    {"export", "write a TF file as a Slicer, ParaView or VTK preset", shapetf::cli::runExport},
 };
 
 void printUsage(std::FILE* out) {
