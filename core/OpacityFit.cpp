@@ -79,8 +79,9 @@ Edges maximalPrimitive(const std::vector<Knot>& k, double h, double c0, double c
   double lr = 1.0;
   for (const Knot& q : k) {
     if (q.g >= h) continue;
-    if (q.x < c0) ll = std::max(ll, (h * q.x - q.g * c0) / (h - q.g));
-    if (q.x > c1) lr = std::min(lr, (h * q.x - q.g * c1) / (h - q.g));
+    // A knot at c0 itself below h is the low side of a step (two points at one position).
+    if (q.x <= c0) ll = std::max(ll, (h * q.x - q.g * c0) / (h - q.g));
+    if (q.x >= c1) lr = std::min(lr, (h * q.x - q.g * c1) / (h - q.g));
   }
   Edges e{};
   e.h = h;

@@ -111,6 +111,9 @@ PresetImport importPreset(const VolumePropertyPreset& preset, const PresetImport
   } else {
     measure(tf, preset, report);
   }
+  // The sampled table has the last word over the fit's own bookkeeping.
+  report.withinTolerance = report.withinTolerance && report.maxOpacityError <= options.fit.tolerance;
+  report.exact = report.exact && report.maxOpacityError < 1e-4;
   return out;
 }
 

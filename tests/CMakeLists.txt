@@ -42,6 +42,17 @@ shapetf_test_layer(editor)
 shapetf_test_layer(image)
 # The shipped networks (iv/networks), rendered offscreen and compared with tests/reference.
 shapetf_test_layer(networks simage)
+# Presets of 3D Slicer, ParaView and VTK in and out (docs/interop.md).
+shapetf_test_layer(interop)
+# VTK's own vtkPiecewiseFunction/vtkColorTransferFunction built from `shapetf export --format vtk`,
+# against the LUT; exits 77 (skipped) where Debian's python3-vtk9 is not installed.
+add_test(NAME "interop: VTK builds the exported TF equal to the LUT"
+         COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/interop/vtk_check.py" "$<TARGET_FILE:shapetf>"
+                 "${CMAKE_SOURCE_DIR}/iv/tf/cta_01.iv" "${CMAKE_SOURCE_DIR}/iv/tf/pca_A.iv"
+                 "${CMAKE_SOURCE_DIR}/iv/tf/aneurism_vessels.iv" "${CMAKE_SOURCE_DIR}/iv/presets/CT-AAA.iv"
+                 "${CMAKE_SOURCE_DIR}/iv/presets/CT-Fat.iv" "${CMAKE_SOURCE_DIR}/iv/presets/MR-Angio.iv"
+                 "${CMAKE_BINARY_DIR}/test-tmp/vtk-check")
+set_tests_properties("interop: VTK builds the exported TF equal to the LUT" PROPERTIES SKIP_RETURN_CODE 77)
 
 # Python scripting (python/shapetf, docs/examples) with Debian's python3 and Pivy; exits 77 (skipped)
 # where Pivy is not importable.
