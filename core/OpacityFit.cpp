@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace shapetf {
@@ -40,7 +41,6 @@ struct Edges {
 
 struct Candidate {
   Edges e;
-  std::vector<double> alpha; // at every grid position
 };
 
 // The knots of g = f + tol on [0, 1], with f's constant ends made explicit.
@@ -100,7 +100,7 @@ std::vector<double> levels(const std::vector<double>& y, double tol, bool withSt
     h.push_back(v + tol);
   }
   if (withSteps) {
-    for (double v = tol; v < 1.0; v += tol) h.push_back(v);
+    for (double v = tol; v < 1.0; v += tol / 2.0) h.push_back(v);
   }
   std::vector<double> out;
   for (double v : h) {
@@ -112,65 +112,77 @@ std::vector<double> levels(const std::vector<double>& y, double tol, bool withSt
   return out;
 }
 
+using Bits = std::vector<std::uint64_t>;
+
+bool test(const Bits& b, size_t i) { return (b[i >> 6] >> (i & 63)) & 1u; }
+
 bool cover(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& grid,
            double tol, bool withSteps, int maxPrimitives, std::vector<Trapezoid>& chosen) {
   const auto knots = knotsOf(x, y, tol);
   const size_t n = grid.size();
+  const size_t words = (n + 63) / 64;
   std::vector<double> target(n);
   for (size_t i = 0; i < n; ++i) target[i] = piecewiseLinearAt(x, y, grid[i]) - tol;
 
+  // Each candidate as the set of needed grid positions it lifts to f - tol, and how close it
+  // comes to f over all of them (the tie-break: the nearer, the smaller the mean error).
   std::vector<Candidate> candidates;
+  std::vector<Bits> covers;
+  std::vector<double> closeness;
   for (double h : levels(y, tol, withSteps)) {
     for (const auto& [c0, c1] : piecesAbove(knots, h)) {
-      Candidate c{maximalPrimitive(knots, h, c0, c1), std::vector<double>(n)};
-      for (size_t i = 0; i < n; ++i) c.alpha[i] = c.e.at(grid[i]);
-      candidates.push_back(std::move(c));
+      Candidate c{maximalPrimitive(knots, h, c0, c1)};
+      Bits bits(words, 0);
+      double close = 0.0;
+      for (size_t i = 0; i < n; ++i) {
+        if (target[i] <= 0.0) continue;
+        const double a = c.e.at(grid[i]);
+        close += std::min(a, target[i] + tol);
+        if (a >= target[i]) bits[i >> 6] |= std::uint64_t{1} << (i & 63);
+      }
+      candidates.push_back(c);
+      covers.push_back(std::move(bits));
+      closeness.push_back(close);
     }
   }
 
-  std::vector<char> open(n);
+  Bits open(words, 0);
   size_t remaining = 0;
-  for (size_t i = 0; i < n; ++i) remaining += open[i] = target[i] > 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    if (target[i] > 0.0) {
+      open[i >> 6] |= std::uint64_t{1} << (i & 63);
+      ++remaining;
+    }
+  }
   std::vector<size_t> picks;
   while (remaining > 0 && static_cast<int>(picks.size()) < maxPrimitives) {
     size_t best = candidates.size();
     size_t bestCount = 0;
-    double bestGap = 0.0;
     for (size_t c = 0; c < candidates.size(); ++c) {
       size_t count = 0;
-      double gap = 0.0;
-      for (size_t i = 0; i < n; ++i) {
-        if (!open[i]) continue;
-        if (candidates[c].alpha[i] >= target[i]) ++count;
-        else gap += target[i] - candidates[c].alpha[i];
-      }
-      if (count > bestCount || (count == bestCount && count > 0 && gap < bestGap)) {
+      for (size_t w = 0; w < words; ++w) count += static_cast<size_t>(__builtin_popcountll(covers[c][w] & open[w]));
+      if (count > bestCount || (count == bestCount && count > 0 && closeness[c] > closeness[best])) {
         best = c;
         bestCount = count;
-        bestGap = gap;
       }
     }
     if (best == candidates.size()) break;
     picks.push_back(best);
-    for (size_t i = 0; i < n; ++i) {
-      if (open[i] && candidates[best].alpha[i] >= target[i]) {
-        open[i] = 0;
-        --remaining;
-      }
-    }
+    for (size_t w = 0; w < words; ++w) open[w] &= ~covers[best][w];
+    remaining -= bestCount;
   }
 
   // Drop primitives whose every needed position another primitive covers too.
   std::vector<int> covering(n, 0);
   for (size_t c : picks)
-    for (size_t i = 0; i < n; ++i) covering[i] += target[i] > 0.0 && candidates[c].alpha[i] >= target[i];
+    for (size_t i = 0; i < n; ++i) covering[i] += test(covers[c], i);
   std::vector<size_t> kept;
   for (size_t k = picks.size(); k-- > 0;) {
-    const auto& a = candidates[picks[k]].alpha;
+    const Bits& b = covers[picks[k]];
     bool redundant = true;
-    for (size_t i = 0; i < n && redundant; ++i) redundant = !(target[i] > 0.0 && a[i] >= target[i] && covering[i] == 1);
+    for (size_t i = 0; i < n && redundant; ++i) redundant = !(test(b, i) && covering[i] == 1);
     if (redundant) {
-      for (size_t i = 0; i < n; ++i) covering[i] -= target[i] > 0.0 && a[i] >= target[i];
+      for (size_t i = 0; i < n; ++i) covering[i] -= test(b, i);
     } else {
       kept.push_back(picks[k]);
     }
@@ -209,6 +221,10 @@ OpacityFitResult fitOpacity(const std::vector<double>& x, const std::vector<doub
   }
   if (options.maxPrimitives < 1 || options.maxPrimitives > 256) {
     throw Error("opacity fit limit " + std::to_string(options.maxPrimitives) + " is outside [1, 256]");
+  }
+  if (x.size() > kMaxFitPoints) {
+    throw Error("opacity fit of " + std::to_string(x.size()) + " points: at most " + std::to_string(kMaxFitPoints) +
+                " are supported");
   }
   if (options.entries < 2 || options.entries > 65536) {
     throw Error("opacity fit grid of " + std::to_string(options.entries) + " entries is outside [2, 65536]");

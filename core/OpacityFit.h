@@ -17,10 +17,10 @@
 ///     lowerLeft = max(0, max_k (h x_k - g_k c0) / (h - g_k)) over the points left of c0 with
 ///     g_k < h (a line and a piecewise-linear g only need comparing at g's points), the falling
 ///     slope mirrors it; a piece reaching p = 1 gives a ramp, one starting at p = 0 a zero-width
-///     left slope. Levels: every y_k and y_k + tolerance, and multiples of tolerance.
+///     left slope. Levels: every y_k and y_k + tolerance, and multiples of tolerance / 2.
 ///  2. Greedy cover. Every candidate lies under f + tolerance by construction, so only
 ///     M >= f - tolerance remains: repeatedly take the candidate that lifts the most grid positions
-///     still below f - tolerance up to it (ties: the smaller summed gap to f), until none is left or
+///     still below f - tolerance up to it (ties: the one closer to f over all positions), until none is left or
 ///     maxPrimitives are used; then drop every primitive the others make redundant.
 ///  3. Exactness first. The fit is run with tolerance 1e-6 first; if it succeeds, f already is a
 ///     maximum of primitives and the result is exact (up to float rounding). Otherwise the fit
@@ -30,9 +30,14 @@
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Trapezoid.h>
 
+#include <cstddef>
 #include <vector>
 
 namespace shapetf {
+
+/// Most points a fit accepts (Slicer's and ParaView's presets have at most a dozen); the cost grows
+/// with the points times the grid.
+constexpr size_t kMaxFitPoints = 256;
 
 struct OpacityFitOptions {
   /// Largest allowed |M - f|; default one 8-bit step.
@@ -51,8 +56,9 @@ struct OpacityFitResult {
   bool withinTolerance = false;
 };
 
-/// Fits f as documented above. Throws shapetf::Error when the points are empty, of unequal count,
-/// not finite, decreasing in x, outside [0,1], or the options are out of range.
+/// Fits f as documented above. Throws shapetf::Error when the points are empty, more than
+/// kMaxFitPoints, of unequal count, not finite, decreasing in x, outside [0,1], or the options are
+/// out of range.
 SHAPETF_EXPORT OpacityFitResult fitOpacity(const std::vector<double>& x, const std::vector<double>& y,
                                            const OpacityFitOptions& options = {});
 

@@ -1,0 +1,1 @@
+<MRML><VolumeProperty name="bad" scalarOpacity="4 5 0 1 2" colorTransfer="4 0 0 0 0"/></MRML>
