@@ -2,6 +2,7 @@
 
 #include "EditorPanel.h"
 #include "PcaPanel.h"
+#include "PresetMenu.h"
 
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
@@ -13,8 +14,13 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QUrl>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
 #include <ShapeTF/nodes/SessionAutosave.h>
 #include <ShapeTF/nodes/SoPCA.h>
@@ -71,6 +77,7 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
   statusBar()->addPermanentWidget(volumeLabel_);
   statusBar()->addPermanentWidget(progress_);
   buildMenus();
+  buildPresetsMenu();
   oldHandler_ = SoDebugError::getHandlerCallback();
   oldHandlerData_ = SoDebugError::getHandlerData();
   SoDebugError::setHandlerCallback(&MainWindow::coinMessage, this);
@@ -336,6 +343,37 @@ void MainWindow::restoreAutosave() {
   if (pca) pca->unref();
   showMessage(tr("Restored the autosave of the last session"));
   std::fprintf(stderr, "shapetf-view: Restored the autosave of the last session (%s)\n", autosave_->autosavePath().c_str());
+}
+
+void MainWindow::buildPresetsMenu() {
+  QString dir = QString(SHAPETF_VIEW_SOURCE_NETWORKS) + "/../presets";
+  if (!QFileInfo::exists(dir)) dir = QString(SHAPETF_VIEW_INSTALLED_NETWORKS) + "/../presets";
+  presets_ = new PresetMenu(*this, menuBar()->addMenu(tr("&Presets")), QDir::cleanPath(dir), interactive_);
+  setAcceptDrops(true);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString path = url.toLocalFile();
+    if (PresetMenu::isPresetFile(path) || path.endsWith(".iv", Qt::CaseInsensitive)) {
+      event->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (urls.isEmpty()) return;
+  const QString path = urls.front().toLocalFile();
+  if (PresetMenu::isPresetFile(path)) {
+    presets_->importFile(path);
+  } else if (path.endsWith(".iv", Qt::CaseInsensitive) && confirmDiscard(tr("load another TF"))) {
+    openTransferFunction(path);
+  } else {
+    showError(tr("%1 is not a preset (.vp, .xml, .json) or TF (.iv) file").arg(path));
+  }
+  event->acceptProposedAction();
 }
 
 } // namespace shapetf::view

@@ -25,6 +25,7 @@ namespace shapetf::view {
 
 class EditorPanel;
 class PcaPanel;
+class PresetMenu;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -54,6 +55,8 @@ public:
   PcaPanel* pcaPanel() { return pcaPanel_; }
   EditorPanel* editorPanel() { return editorPanel_; }
   QTabWidget* tabs() { return tabs_; }
+  /// The Presets menu's actions (import, apply, export; docs/interop.md).
+  PresetMenu* presets() { return presets_; }
   /// The render area's GL widget (events sent to it reach the scene as the user's would).
   QWidget* viewWidget() const;
 
@@ -63,9 +66,13 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  /// Files dropped on the window: presets (.vp, .xml, .json) are imported, .iv files opened as TF.
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
 private:
   void buildMenus();
+  void buildPresetsMenu();
   void bindNetwork();
   bool confirmDiscard(const QString& action);
   void updateTitle();
@@ -84,6 +91,7 @@ private:
   void (*oldHandler_)(const SoError*, void*) = nullptr;
   void* oldHandlerData_ = nullptr;
   std::unique_ptr<ShapeTF::SessionAutosave> autosave_;
+  PresetMenu* presets_ = nullptr;
 };
 
 } // namespace shapetf::view

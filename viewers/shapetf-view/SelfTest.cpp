@@ -2,6 +2,16 @@
 
 #include "MainWindow.h"
 #include "PcaPanel.h"
+#include "PresetMenu.h"
+
+#include <ShapeTF/core/LutSampler.h>
+#include <ShapeTF/io/ParaviewPresetFile.h>
+#include <ShapeTF/io/PresetConversion.h>
+#include <ShapeTF/io/SlicerPresetFile.h>
+#include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+
+#include <Inventor/nodes/SoSeparator.h>
 
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoPCA.h>
@@ -16,6 +26,13 @@
 #include <Inventor/nodes/SoOrthographicCamera.h>
 
 #include <QApplication>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QUrl>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QDir>
@@ -69,6 +86,105 @@ double litShare(const QImage& a) {
 
 void settle() {
   for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+
+// Largest |LUT alpha - the preset's opacity| over the LUT of `tf`.
+double presetDistance(const shapetf::TransferFunction& tf, const shapetf::VolumePropertyPreset& preset) {
+  const shapetf::Lut lut = shapetf::sampleLut(tf);
+  double worst = 0.0;
+  for (int i = 0; i < lut.size(); ++i) {
+    const double x = tf.dataMin + (double(i) / lut.size()) * (double(tf.dataMax) - tf.dataMin);
+    worst = std::max(worst, std::fabs(lut.alpha[i] - shapetf::presetOpacityAt(preset, x)));
+  }
+  return worst;
+}
+
+bool dropFile(MainWindow& window, const QString& path) {
+  QMimeData data;
+  data.setUrls({QUrl::fromLocalFile(path)});
+  const QPoint at(window.width() / 2, window.height() / 2);
+  QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &enter);
+  if (!enter.isAccepted()) return false;
+  QDropEvent drop(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &drop);
+  settle();
+  return true;
+}
+
+// The Presets menu (issue 15): apply a shipped preset, import from a Slicer file, export as
+// Slicer/ParaView/VTK, and drops of preset files on the window.
+void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
+  Network& net = window.network();
+  SoTFParams1D* description = net.description();
+  auto* slicer = static_cast<SoVolumeSlicer*>(ShapeTF::findFirstNode(net.root(), SoVolumeSlicer::getClassTypeId()));
+  QMenu* presets = nullptr;
+  for (QAction* a : window.menuBar()->actions())
+    if (a->menu() && a->text() == QObject::tr("&Presets")) presets = a->menu();
+  auto* apply = presets ? presets->findChild<QMenu*>("applyPreset") : nullptr;
+  check(apply && apply->actions().size() >= 20, "the Presets menu lists the shipped presets (" +
+                                                      std::to_string(apply ? apply->actions().size() : 0) + ")");
+  if (!apply || !description || !window.presets()) return;
+  const QImage before = window.grabView();
+  for (QAction* a : apply->actions())
+    if (a->text() == "CT-Bone") a->trigger();
+  settle();
+  const SbVec2f range = description->dataRange.getValue();
+  check(range[0] == -3024.0f && range[1] == 3071.0f && description->getNumTrapezoids() == 2,
+        "Apply preset CT-Bone loads its 2 primitives over -3024 .. 3071 HU");
+  check(slicer && slicer->shading.getValue(), "CT-Bone's shade 1 turns the slicer's shading on");
+  const double changed = meanDifference(before, window.grabView());
+  check(changed > 0.5, "the applied preset changes the rendered image (mean difference " + std::to_string(changed) + ")");
+  window.saveWindowShot(dir + "/preset-ct-bone.png");
+
+  const QString xml = dir + "/two-presets.xml";
+  QFile f(xml);
+  f.open(QIODevice::WriteOnly);
+  f.write("<MRML><VolumeProperty name='CT-Box' shade='0' scalarOpacity='8 -1000 0 0 0 0 0.5 1000 0.5'"
+          " colorTransfer='8 -1000 1 0 0 1000 1 1 0'/><VolumeProperty name='Other' scalarOpacity='4 0 0 1 1'"
+          " colorTransfer='4 0 0 0 0'/></MRML>\n");
+  f.close();
+  check(window.presets()->importFile(xml, "CT-Box") && description->getNumTrapezoids() == 1 &&
+            description->dataRange.getValue()[0] == -1000.0f && slicer && !slicer->shading.getValue(),
+        "Import from a Slicer file applies the preset CT-Box (1 primitive, -1000 .. 1000, shading off)");
+  check(!window.presets()->importFile(xml) && description->getNumTrapezoids() == 1,
+        "importing a file of two presets without a name is refused and changes nothing");
+
+  window.presets()->applyPresetFile(window.presets()->presetsDir() + "/CT-Cardiac3.iv");
+  const shapetf::TransferFunction current = description->toModel();
+  const bool exported = window.presets()->exportCurrent("slicer", dir + "/current.vp") &&
+                        window.presets()->exportCurrent("paraview", dir + "/current.json") &&
+                        window.presets()->exportCurrent("vtk", dir + "/current.py");
+  check(exported, "Export writes the current TF as Slicer .vp, ParaView JSON and a VTK script");
+  if (!exported) return;
+  try {
+    const auto vp = shapetf::readSlicerPresets((dir + "/current.vp").toStdString());
+    const auto pv = shapetf::readParaviewPresets((dir + "/current.json").toStdString());
+    const double dVp = presetDistance(current, vp[0]), dPv = presetDistance(current, pv[0]);
+    char text[160];
+    std::snprintf(text, sizeof text, "the exported opacity equals the LUT's (largest difference %.2g in .vp, %.2g in JSON)",
+                  dVp, dPv);
+    check(dVp < 1e-5 && dPv < 1e-5, text);
+  } catch (const std::exception& e) {
+    check(false, std::string("the exports read back: ") + e.what());
+  }
+  description->setFromModel(shapetf::TransferFunction{});
+  const bool dropped = dropFile(window, dir + "/current.json");
+  const shapetf::TransferFunction back = description->toModel();
+  shapetf::VolumePropertyPreset original;
+  for (const auto& b : shapetf::exportPreset(current, "current", {}).opacity) original.opacity.push_back(b);
+  const double roundTrip = back.trapezoids.empty() ? 1.0 : presetDistance(back, original);
+  check(dropped && back.dataMin == current.dataMin && roundTrip <= 1.0 / 255.0,
+        "dropping the exported ParaView JSON on the window imports it (" + std::to_string(back.trapezoids.size()) +
+            " primitives, opacity within " + std::to_string(roundTrip) + " of the TF before)");
+  QFile bad(dir + "/broken.json");
+  bad.open(QIODevice::WriteOnly);
+  bad.write("[{\"Name\": \"x\", \"Points\": [0, 0, 0.5");
+  bad.close();
+  const std::vector<float> kept = description->getParameterVector();
+  check(dropFile(window, dir + "/broken.json") && description->getParameterVector() == kept,
+        "dropping a malformed JSON file is refused and leaves the TF as it was");
 }
 
 } // namespace
@@ -209,6 +325,7 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
   check(again && reopened.pca() && reopened.pca()->numTFs.getValue() == 12 && reopened.gui() &&
             reopened.description() && reopened.description()->getParameterVector() == saved,
         "the saved network reads back with its PCA model and TF" + (again ? std::string() : ": " + error));
+  checkPresets(window, dir, check);
   if (!outDir.isEmpty()) {
     QDir().mkpath(outDir);
     a.save(outDir + "/selftest-slider-0.1.png");
