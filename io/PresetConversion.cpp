@@ -63,9 +63,13 @@ PresetImport importPreset(const VolumePropertyPreset& preset, const PresetImport
   if (options.bitsUsed < 1 || options.bitsUsed > 16) {
     throw Error(where + ": bitsUsed " + std::to_string(options.bitsUsed) + " is outside [1, 16]");
   }
-  const double lo = std::min(preset.opacity.front().x, preset.colors.front().x);
-  const double hi = std::max(preset.opacity.back().x, preset.colors.back().x);
-  if (!(hi > lo)) throw Error(where + ": every point lies at " + std::to_string(lo) + ", so there is no data range");
+  const bool ownRange = !(std::isfinite(options.rangeMin) && std::isfinite(options.rangeMax));
+  const double lo = ownRange ? std::min(preset.opacity.front().x, preset.colors.front().x) : options.rangeMin;
+  const double hi = ownRange ? std::max(preset.opacity.back().x, preset.colors.back().x) : options.rangeMax;
+  if (!(hi > lo)) {
+    throw Error(where + (ownRange ? ": every point lies at " + std::to_string(lo) + ", so there is no data range"
+                                  : ": data range " + std::to_string(lo) + " .. " + std::to_string(hi) + " is empty"));
+  }
 
   PresetImport out;
   TransferFunction& tf = out.tf;
@@ -73,21 +77,31 @@ PresetImport importPreset(const VolumePropertyPreset& preset, const PresetImport
   tf.dataMax = static_cast<float>(hi);
   tf.bitsUsed = options.bitsUsed;
   const double width = static_cast<double>(tf.dataMax) - tf.dataMin;
-  auto normalized = [&](double x) { return std::clamp((x - tf.dataMin) / width, 0.0, 1.0); };
 
-  std::vector<double> xs, ys;
+  // The opacity on [0, 1]: the points inside, and the preset's values at both ends of the range.
+  std::vector<double> xs{0.0}, ys{presetOpacityAt(preset, tf.dataMin)};
   for (const auto& p : preset.opacity) {
-    xs.push_back(normalized(p.x));
+    const double q = (p.x - tf.dataMin) / width;
+    if (q <= 0.0 || q >= 1.0) continue;
+    xs.push_back(q);
     ys.push_back(p.alpha);
   }
+  xs.push_back(1.0);
+  ys.push_back(presetOpacityAt(preset, tf.dataMax));
   OpacityFitOptions fit = options.fit;
   fit.entries = 1 << options.bitsUsed;
   const OpacityFitResult result = fitOpacity(xs, ys, fit);
   tf.trapezoids = result.primitives;
+  auto addColor = [&](double p, const Rgb& c) {
+    tf.globalColors.positions.push_back(static_cast<float>(p));
+    tf.globalColors.colors.push_back(c);
+  };
+  addColor(0.0, presetColorAt(preset, tf.dataMin));
   for (const auto& c : preset.colors) {
-    tf.globalColors.positions.push_back(static_cast<float>(normalized(c.x)));
-    tf.globalColors.colors.push_back({static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b)});
+    const double q = (c.x - tf.dataMin) / width;
+    if (q > 0.0 && q < 1.0) addColor(q, {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b)});
   }
+  addColor(1.0, presetColorAt(preset, tf.dataMax));
 
   PresetImportReport& report = out.report;
   report.name = preset.name;

@@ -4,7 +4,8 @@
 ///
 /// importPreset():
 ///   - data range: from the leftmost to the rightmost point of the opacity and colour transfers
-///     together (Slicer's CT presets span -3024 .. 3071 HU); bitsUsed from the options (12);
+///     together (Slicer's CT presets span -3024 .. 3071 HU), or the options' range; bitsUsed from
+///     the options (12);
 ///   - opacity: fitOpacity() (core/OpacityFit.h) of the normalized opacity points;
 ///   - colours: the colour points become the global colourbar (exact: both are linear between the
 ///     same points). Each primitive then either takes its six colours from the colour transfer at
@@ -23,6 +24,7 @@
 #include <ShapeTF/core/TransferFunction.h>
 #include <ShapeTF/io/VolumePropertyPreset.h>
 
+#include <cmath>
 #include <string>
 
 namespace shapetf {
@@ -30,6 +32,11 @@ namespace shapetf {
 struct PresetImportOptions {
   OpacityFitOptions fit;
   int bitsUsed = 12;
+  /// When both are finite (and min < max): the data range to import onto instead of the preset's
+  /// own; the preset is cut to it or extended by its end values (VTK's clamping), so that presets
+  /// of different ranges share one parameter space (for a PCA over them).
+  double rangeMin = std::nan("");
+  double rangeMax = std::nan("");
   /// Largest colour channel error accepted for per-primitive colours (half an 8-bit step, so that
   /// an export and import again stays within one step).
   double colorTolerance = 0.5 / 255.0;

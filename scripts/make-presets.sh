@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates iv/presets/: 3D Slicer's CT and MR volume-rendering presets imported as TF files
-# (shapetf import, docs/interop.md), and docs/interop-presets-table.md, the import report.
+# (shapetf import, docs/interop.md), and the import report's table in docs/interop.md.
 # usage: scripts/make-presets.sh [BUILD_DIR] [PRESETS_XML]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,12 +14,16 @@ trap 'rm -rf "$tmp"' EXIT
 "$shapetf" import slicer "$xml" --all -o "$tmp/all" > "$tmp/report.md"
 rm -rf "$root/iv/presets"
 mkdir -p "$root/iv/presets"
-for f in "$tmp"/all/CT-*.iv "$tmp"/all/MR-*.iv; do
-  # The header names the source file only, so the files do not depend on where it lay.
-  cp "$f" "$root/iv/presets/"
-done
-{
-  echo "<!-- written by scripts/make-presets.sh from Slicer's presets.xml; do not edit -->"
-  cat "$tmp/report.md"
-} > "$root/docs/interop-presets-table.md"
+# The files' header names the source file only, so they do not depend on where it lay.
+cp "$tmp"/all/CT-*.iv "$tmp"/all/MR-*.iv "$root/iv/presets/"
+# The import report (all presets of the file) replaces the table between the markers.
+python3 - "$root/docs/interop.md" "$tmp/report.md" <<'PY'
+import sys
+doc, table = sys.argv[1], open(sys.argv[2]).read()
+text = open(doc).read()
+begin, end = "<!-- presets-table-begin -->", "<!-- presets-table-end -->"
+head, rest = text.split(begin, 1)
+_, tail = rest.split(end, 1)
+open(doc, "w").write(head + begin + "\n" + table + end + tail)
+PY
 echo "make-presets: $(ls "$root/iv/presets" | wc -l) presets in iv/presets"

@@ -149,3 +149,39 @@ TEST_CASE("shapetf export writes Slicer .vp and XML, ParaView JSON and a VTK scr
   CHECK_THAT(bad.err, Contains("\"blender\" is not slicer, paraview or vtk"));
   CHECK_FALSE(std::filesystem::exists(dir + "/x"));
 }
+
+TEST_CASE("SoPCA trains on the CT presets that are one ramp on a common range", "[interop][cli][pca][data]") {
+  const std::string xml = shapetf::test::dataPath("presets/slicer-presets.xml");
+  shapetf::test::requireDataOrSkip(xml);
+  const std::string dir = shapetf::test::makeTempDir("preset-pca");
+  const auto r = runShapetf({"import", "slicer", xml, "--all", "--range", "-1024", "3071", "--tolerance", "0.02",
+                             "-o", dir + "/presets"});
+  REQUIRE(r.exitCode == 0);
+  std::vector<std::string> ramps;
+  for (const char* name : {"CT-Bone", "CT-Bones", "CT-Cardiac2", "CT-Cropped-Volume-Bone", "CT-MIP", "CT-Soft-Tissue",
+                           "CT-X-ray"}) {
+    const std::string path = dir + "/presets/" + name + ".iv";
+    SoTFParams1D* params = shapetf::test::loadTransferFunction(path);
+    REQUIRE(params);
+    INFO(name);
+    CHECK(params->dataRange.getValue() == SbVec2f(-1024.0f, 3071.0f));
+    REQUIRE(params->getNumTrapezoids() == 1);
+    CHECK(params->getTrapezoid(0)->isSimple.getValue());
+    params->unref();
+    ramps.push_back(path);
+  }
+  // CT-MIP is exact: its ramp starts at -637.62 HU and is opaque from 700 HU.
+  SoTFParams1D* mip = shapetf::test::loadTransferFunction(dir + "/presets/CT-MIP.iv");
+  REQUIRE(mip);
+  const auto tf = mip->toModel();
+  mip->unref();
+  CHECK(tf.toDataValue(tf.trapezoids[0].lowerLeft) == Approx(-637.62).margin(0.01));
+  CHECK(tf.toDataValue(tf.trapezoids[0].upperLeft) == Approx(700.0).margin(0.01));
+  std::vector<std::string> args{"pca", "train"};
+  args.insert(args.end(), ramps.begin(), ramps.end());
+  args.insert(args.end(), {"-o", dir + "/model.iv", "--json"});
+  const auto train = runShapetf(args);
+  REQUIRE(train.exitCode == 0);
+  CHECK_THAT(train.out, Contains("\"numTFs\": 7"));
+  CHECK_THAT(train.out, Contains("\"percentages\": [91."));
+}

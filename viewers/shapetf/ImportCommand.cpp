@@ -12,6 +12,7 @@
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -22,7 +23,7 @@ namespace {
 
 const char* kImportHelp =
     "usage: shapetf import slicer|paraview FILE [--name NAME | --all | --list] -o OUT.iv|DIR\n"
-    "                      [--tolerance T] [--max-primitives N] [--bits N]\n"
+    "                      [--tolerance T] [--max-primitives N] [--bits N] [--range MIN MAX]\n"
     "\n"
     "Turns volume-rendering presets into TF files (an SoTFParams1D of trapezoids and ramps whose\n"
     "maximum fits the preset's opacity, docs/interop.md). FILE is 3D Slicer's presets XML (or any\n"
@@ -35,6 +36,8 @@ const char* kImportHelp =
     "  --tolerance T       largest opacity error of the fit, in (0.000001, 0.5) (default 1/255)\n"
     "  --max-primitives N  most primitives per preset, in [1, 256] (default 128)\n"
     "  --bits N            bitsUsed of the TF and grid of the fit, in [1, 16] (default 12)\n"
+    "  --range MIN MAX     data range of the TFs (default: each preset's own, from its first to its\n"
+    "                      last point); presets are cut to it or extended by their end values\n"
     "Prints a table per preset: primitives, whether the fit is exact, largest and mean opacity error\n"
     "and largest colour error of the 2^bits-entry LUT against the preset. The preset's `shade` sets\n"
     "SoVolumeSlicer.shading in the file. Exit 0 when every preset is within the tolerance, 1 when\n"
@@ -144,6 +147,13 @@ int runImport(const std::vector<std::string>& args) {
     else if (a == "--tolerance") options.fit.tolerance = parseDouble(a, value());
     else if (a == "--max-primitives") options.fit.maxPrimitives = parseInt(a, value(), 1, 256);
     else if (a == "--bits") options.bitsUsed = parseInt(a, value(), 1, 16);
+    else if (a == "--range") {
+      options.rangeMin = parseDouble(a, value());
+      options.rangeMax = parseDouble(a, value());
+      if (!(std::isfinite(options.rangeMin) && std::isfinite(options.rangeMax) && options.rangeMin < options.rangeMax)) {
+        throw UsageError{"--range needs two finite numbers MIN < MAX"};
+      }
+    }
     else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option \"" + a + "\" (see shapetf import --help)"};
     else if (format.empty()) format = a;
     else if (file.empty()) file = a;
