@@ -67,6 +67,8 @@ std::vector<VolumePropertyPreset> parseParaviewPresets(const std::string& text, 
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     throw Error(fileName + ": malformed JSON at byte " + std::to_string(e.byte) + " (" + e.what() + ")");
+  } catch (const json::exception& e) {
+    throw Error(fileName + ": unreadable JSON (" + std::string(e.what()) + ")");
   }
   std::vector<VolumePropertyPreset> out;
   if (doc.is_object()) {
@@ -96,7 +98,8 @@ std::string writeParaviewPresets(const std::vector<VolumePropertyPreset>& preset
     for (const auto& o : p.opacity) points.insert(points.end(), {o.x, o.alpha, 0.5, 0.0});
     doc.push_back({{"ColorSpace", "RGB"}, {"Name", p.name}, {"Points", points}, {"RGBPoints", rgb}});
   }
-  return doc.dump(2) + "\n";
+  // A name read from XML need not be valid UTF-8, which JSON requires: such bytes become U+FFFD.
+  return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 } // namespace shapetf

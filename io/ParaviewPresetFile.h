@@ -23,7 +23,8 @@ SHAPETF_EXPORT std::vector<VolumePropertyPreset> readParaviewPresets(const std::
 SHAPETF_EXPORT std::vector<VolumePropertyPreset> parseParaviewPresets(const std::string& text,
                                                                        const std::string& fileName);
 
-/// An array of one object per preset, midpoints 0.5 and sharpness 0 (linear segments).
+/// An array of one object per preset, midpoints 0.5 and sharpness 0 (linear segments). Bytes of a
+/// name that are not valid UTF-8 are written as U+FFFD.
 SHAPETF_EXPORT std::string writeParaviewPresets(const std::vector<VolumePropertyPreset>& presets);
 
 } // namespace shapetf

@@ -71,6 +71,12 @@ PresetImport importPreset(const VolumePropertyPreset& preset, const PresetImport
                                   : ": data range " + std::to_string(lo) + " .. " + std::to_string(hi) + " is empty"));
   }
 
+  // The model keeps its range in floats: it must fit there and stay an interval.
+  constexpr double kLargest = 1e30;
+  if (std::fabs(lo) > kLargest || std::fabs(hi) > kLargest || !(static_cast<float>(hi) > static_cast<float>(lo))) {
+    throw Error(where + ": data range " + std::to_string(lo) + " .. " + std::to_string(hi) +
+                " is too large or too narrow for a TF's float dataRange");
+  }
   PresetImport out;
   TransferFunction& tf = out.tf;
   tf.dataMin = static_cast<float>(lo);

@@ -5,11 +5,46 @@
 namespace shapetf {
 namespace {
 
-// A Python string literal: the name may hold quotes or backslashes.
+// True when `s` is well-formed UTF-8 as Python's decoder wants it (no overlong forms, no
+// surrogates, nothing above U+10FFFF).
+bool validUtf8(const std::string& s) {
+  auto byte = [&](size_t i) { return static_cast<unsigned char>(s[i]); };
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = byte(i);
+    int extra = 0;
+    unsigned char lo = 0x80, hi = 0xbf; // allowed range of the second byte
+    if (c < 0x80) extra = 0;
+    else if (c >= 0xc2 && c <= 0xdf) extra = 1;
+    else if (c >= 0xe0 && c <= 0xef) {
+      extra = 2;
+      if (c == 0xe0) lo = 0xa0;
+      if (c == 0xed) hi = 0x9f;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      extra = 3;
+      if (c == 0xf0) lo = 0x90;
+      if (c == 0xf4) hi = 0x8f;
+    } else {
+      return false;
+    }
+    if (extra > 0 && i + extra >= s.size()) return false;
+    for (int k = 1; k <= extra; ++k) {
+      const unsigned char b = byte(i + k);
+      if (k == 1 ? (b < lo || b > hi) : (b >> 6) != 0x2) return false;
+    }
+    i += 1 + extra;
+  }
+  return true;
+}
+
+// A Python string literal: the name may hold quotes, backslashes, control bytes, and bytes that
+// are not UTF-8 (those become '?').
 std::string pythonString(const std::string& s) {
+  const bool utf8 = validUtf8(s);
   std::string out = "\"";
   for (unsigned char c : s) {
-    if (c == '\\' || c == '"') {
+    if (c >= 0x80 && !utf8) {
+      out += '?';
+    } else if (c == '\\' || c == '"') {
       out += '\\';
       out += static_cast<char>(c);
     } else if (c < 0x20 || c == 0x7f) {

@@ -4,6 +4,7 @@
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/io/ParaviewPresetFile.h>
 #include <ShapeTF/io/SlicerPresetFile.h>
+#include <ShapeTF/io/VtkScriptWriter.h>
 
 #include <string>
 
@@ -130,4 +131,15 @@ TEST_CASE("bad ParaView presets are refused naming file, preset and value", "[in
              Contains("preset \"N\": opacity point 1 at 1 lies left of point 0 at 5"));
   CHECK_THAT(errorOf([] { parseParaviewPresets("[]", "e.json"); }), Contains("e.json: holds no preset"));
   CHECK_THAT(errorOf([] { parseParaviewPresets("[3]", "n.json"); }), Contains("n.json: entry 0 is not a JSON object"));
+}
+
+TEST_CASE("names that are not UTF-8 are written as valid JSON and Python", "[interop][paraview][vtk]") {
+  auto p = parseSlicerPresets(volumeProperty("A", "4 0 0 1 1", "4 0 0 0 0"), "t.xml")[0];
+  p.name = "CT-\xb7\x9a" "ed";
+  const auto back = parseParaviewPresets(shapetf::writeParaviewPresets({p}), "back.json");
+  REQUIRE(back.size() == 1);
+  CHECK(back[0].name == "CT-\xef\xbf\xbd\xef\xbf\xbd" "ed"); // two U+FFFD
+  CHECK_THAT(shapetf::writeVtkScript(p), Catch::Matchers::Contains("NAME = \"CT-??ed\""));
+  p.name = "Kn\xc3\xb6" "chel \"1\"";
+  CHECK_THAT(shapetf::writeVtkScript(p), Catch::Matchers::Contains("NAME = \"Kn\xc3\xb6" "chel \\\"1\\\"\""));
 }
