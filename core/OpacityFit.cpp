@@ -116,8 +116,38 @@ using Bits = std::vector<std::uint64_t>;
 
 bool test(const Bits& b, size_t i) { return (b[i >> 6] >> (i & 63)) & 1u; }
 
+// A lower bound on any cover from `covers`: grid positions no two of which one candidate covers
+// (each needs a primitive of its own), picked greedily, the least covered first.
+int independentPositions(const std::vector<Bits>& covers, size_t n) {
+  const size_t words = (covers.size() + 63) / 64;
+  std::vector<Bits> by(n, Bits(words, 0));
+  std::vector<size_t> count(n, 0);
+  for (size_t c = 0; c < covers.size(); ++c) {
+    for (size_t i = 0; i < n; ++i) {
+      if (test(covers[c], i)) {
+        by[i][c >> 6] |= std::uint64_t{1} << (c & 63);
+        ++count[i];
+      }
+    }
+  }
+  std::vector<size_t> order;
+  for (size_t i = 0; i < n; ++i)
+    if (count[i] > 0) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return count[a] < count[b]; });
+  Bits used(words, 0);
+  int independent = 0;
+  for (size_t i : order) {
+    bool free = true;
+    for (size_t w = 0; w < words && free; ++w) free = (by[i][w] & used[w]) == 0;
+    if (!free) continue;
+    ++independent;
+    for (size_t w = 0; w < words; ++w) used[w] |= by[i][w];
+  }
+  return independent;
+}
+
 bool cover(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& grid,
-           double tol, bool withSteps, int maxPrimitives, std::vector<Trapezoid>& chosen) {
+           double tol, bool withSteps, int maxPrimitives, std::vector<Trapezoid>& chosen, int* lowerBound) {
   const auto knots = knotsOf(x, y, tol);
   const size_t n = grid.size();
   const size_t words = (n + 63) / 64;
@@ -189,6 +219,7 @@ bool cover(const std::vector<double>& x, const std::vector<double>& y, const std
   }
   chosen.clear();
   for (size_t k = kept.size(); k-- > 0;) chosen.push_back(candidates[kept[k]].e.toTrapezoid());
+  if (lowerBound) *lowerBound = independentPositions(covers, n);
   return remaining == 0;
 }
 
@@ -234,14 +265,15 @@ OpacityFitResult fitOpacity(const std::vector<double>& x, const std::vector<doub
   grid.insert(grid.end(), x.begin(), x.end());
 
   OpacityFitResult result;
-  if (cover(x, y, grid, kExactTolerance, false, options.maxPrimitives, result.primitives)) {
+  if (cover(x, y, grid, kExactTolerance, false, options.maxPrimitives, result.primitives, nullptr)) {
     result.exact = result.withinTolerance = true;
+    result.lowerBound = static_cast<int>(result.primitives.size());
     return result;
   }
   // A margin for the float rounding of the edges in the LUT (a slope's error is its steepness
   // times about 6e-8), so that the sampled table stays within tolerance.
   const double tol = options.tolerance * 0.95;
-  result.withinTolerance = cover(x, y, grid, tol, true, options.maxPrimitives, result.primitives);
+  result.withinTolerance = cover(x, y, grid, tol, true, options.maxPrimitives, result.primitives, &result.lowerBound);
   return result;
 }
 

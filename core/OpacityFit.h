@@ -25,7 +25,7 @@
 ///  3. Exactness first. The fit is run with tolerance 1e-6 first; if it succeeds, f already is a
 ///     maximum of primitives and the result is exact (up to float rounding). Otherwise the fit
 ///     is run with the given tolerance.
-/// Greedy cover does not promise the minimum count; docs/interop.md compares it with a lower bound.
+/// Greedy cover does not promise the minimum count; lowerBound says how far it can be from it.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Trapezoid.h>
@@ -54,6 +54,10 @@ struct OpacityFitResult {
   bool exact = false;
   /// True when every grid position is within the tolerance (always true when exact).
   bool withinTolerance = false;
+  /// No cover made of the candidates of step 1 has fewer primitives: grid positions of which no
+  /// two share a candidate, each needing one of its own (greedy, so a bound, not the minimum).
+  /// For an exact fit, the count of its primitives (not searched further).
+  int lowerBound = 0;
 };
 
 /// Fits f as documented above. Throws shapetf::Error when the points are empty, more than

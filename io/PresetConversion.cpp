@@ -112,6 +112,7 @@ PresetImport importPreset(const VolumePropertyPreset& preset, const PresetImport
   PresetImportReport& report = out.report;
   report.name = preset.name;
   report.primitives = static_cast<int>(tf.trapezoids.size());
+  report.lowerBound = result.lowerBound;
   report.exact = result.exact;
   report.withinTolerance = result.withinTolerance;
 

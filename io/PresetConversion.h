@@ -45,6 +45,8 @@ struct PresetImportOptions {
 struct PresetImportReport {
   std::string name;
   int primitives = 0;
+  /// OpacityFitResult::lowerBound: no cover of the fit's candidates has fewer primitives.
+  int lowerBound = 0;
   bool exact = false;
   bool withinTolerance = false;
   bool perPrimitiveColors = false;

@@ -37,7 +37,7 @@ TEST_CASE("shapetf import --name writes one TF file with the shading mapped", "[
   const std::string in = writeFile(dir, "two.xml", kTwoPresets);
   const auto r = runShapetf({"import", "slicer", in, "--name", "CT-Box", "-o", dir + "/box.iv"});
   REQUIRE(r.exitCode == 0);
-  CHECK_THAT(r.out, Contains("| CT-Box | 1 | exact |"));
+  CHECK_THAT(r.out, Contains("| CT-Box | 1 | 1 | exact |"));
   SoTFParams1D* params = shapetf::test::loadTransferFunction(dir + "/box.iv");
   REQUIRE(params);
   const auto tf = params->toModel();

@@ -110,6 +110,8 @@ TEST_CASE("a concave rise is fitted within tolerance, not exactly", "[interop][f
   CHECK_FALSE(r.exact);
   CHECK(r.withinTolerance);
   CHECK(r.primitives.size() > 2);
+  CHECK(r.lowerBound >= 2);
+  CHECK(r.lowerBound <= int(r.primitives.size()));
   CHECK(fitError(r.primitives, x, y, 4096) <= 1.0 / 255.0);
   // Coarser tolerance, fewer primitives; a limit too low for the tolerance is reported.
   shapetf::OpacityFitOptions coarse;

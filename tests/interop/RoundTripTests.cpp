@@ -40,6 +40,8 @@ TEST_CASE("every CT preset of Slicer's file imports within 1/255", "[interop][pr
     CHECK(r.withinTolerance);
     CHECK(r.maxOpacityError <= kTolerance);
     CHECK(r.meanOpacityError <= r.maxOpacityError);
+    CHECK(r.lowerBound >= 1);
+    CHECK(r.lowerBound <= r.primitives);
     CHECK(r.maxColorError <= 0.5 / 255.0);
     CHECK(imported.tf.dataMin == float(std::min(p.opacity.front().x, p.colors.front().x)));
     // Recompute the error independently of the report, on the 4096-entry LUT.

@@ -38,7 +38,8 @@ const char* kImportHelp =
     "  --bits N            bitsUsed of the TF and grid of the fit, in [1, 16] (default 12)\n"
     "  --range MIN MAX     data range of the TFs (default: each preset's own, from its first to its\n"
     "                      last point); presets are cut to it or extended by their end values\n"
-    "Prints a table per preset: primitives, whether the fit is exact, largest and mean opacity error\n"
+    "Prints a table per preset: primitives (and a lower bound for the fit's candidates), whether the\n"
+    "fit is exact, largest and mean opacity error\n"
     "and largest colour error of the 2^bits-entry LUT against the preset. The preset's `shade` sets\n"
     "SoVolumeSlicer.shading in the file. Exit 0 when every preset is within the tolerance, 1 when\n"
     "one is not (its file is still written, the best fit within the limit), 2 on bad input (no\n"
@@ -190,8 +191,8 @@ int runImport(const std::vector<std::string>& args) {
   // Fit everything before writing anything, so that bad input leaves no file behind.
   std::vector<std::pair<std::string, std::string>> files;
   bool allWithin = true;
-  std::printf("| preset | primitives | fit | max opacity error | mean opacity error | max colour error | colours |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf("| preset | primitives | lower bound | fit | max opacity error | mean opacity error | max colour error | colours |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   for (const auto* p : chosen) {
     shapetf::PresetImport imported;
     try {
@@ -202,7 +203,7 @@ int runImport(const std::vector<std::string>& args) {
     for (const auto& w : p->warnings) std::fprintf(stderr, "shapetf import: warning: %s\n", w.c_str());
     const auto& r = imported.report;
     allWithin = allWithin && r.withinTolerance;
-    std::printf("| %s | %d | %s | %s | %s | %s | %s |\n", p->name.c_str(), r.primitives,
+    std::printf("| %s | %d | %d | %s | %s | %s | %s | %s |\n", p->name.c_str(), r.primitives, r.lowerBound,
                 r.exact ? "exact" : (r.withinTolerance ? "within tolerance" : "**over tolerance**"),
                 formatError(r.maxOpacityError).c_str(), formatError(r.meanOpacityError).c_str(),
                 formatError(r.maxColorError).c_str(), r.perPrimitiveColors ? "per primitive" : "colourbar");
