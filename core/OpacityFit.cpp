@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -146,6 +147,35 @@ int independentPositions(const std::vector<Bits>& covers, size_t n) {
   return independent;
 }
 
+// Two primitives for one: where a single candidate covers every position that only the pair
+// covers, it replaces both. One pass over the pairs of `kept`; `covering` (how many kept
+// primitives cover each position) stays up to date.
+void mergePairs(const std::vector<Bits>& covers, size_t n, std::vector<int>& covering, std::vector<size_t>& kept) {
+  const size_t words = (n + 63) / 64;
+  Bits only(words);
+  for (size_t a = 0; a < kept.size(); ++a) {
+    for (size_t b = a + 1; b < kept.size(); ++b) {
+      const Bits& A = covers[kept[a]];
+      const Bits& B = covers[kept[b]];
+      std::fill(only.begin(), only.end(), 0);
+      for (size_t i = 0; i < n; ++i) {
+        const int own = test(A, i) + test(B, i);
+        if (own > 0 && covering[i] == own) only[i >> 6] |= std::uint64_t{1} << (i & 63);
+      }
+      for (size_t c = 0; c < covers.size(); ++c) {
+        bool all = true;
+        for (size_t w = 0; w < words && all; ++w) all = (only[w] & ~covers[c][w]) == 0;
+        if (!all) continue;
+        for (size_t i = 0; i < n; ++i) covering[i] += test(covers[c], i) - test(A, i) - test(B, i);
+        kept[a] = c;
+        kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(b));
+        b = a; // the new primitive a against every later one again
+        break;
+      }
+    }
+  }
+}
+
 bool cover(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& grid,
            double tol, bool withSteps, int maxPrimitives, std::vector<Trapezoid>& chosen, int* lowerBound) {
   const auto knots = knotsOf(x, y, tol);
@@ -217,6 +247,7 @@ bool cover(const std::vector<double>& x, const std::vector<double>& y, const std
       kept.push_back(picks[k]);
     }
   }
+  if (remaining == 0) mergePairs(covers, n, covering, kept);
   chosen.clear();
   for (size_t k = kept.size(); k-- > 0;) chosen.push_back(candidates[kept[k]].e.toTrapezoid());
   if (lowerBound) *lowerBound = independentPositions(covers, n);

@@ -20,8 +20,10 @@
 ///     left slope. Levels: every y_k and y_k + tolerance, and multiples of tolerance / 2.
 ///  2. Greedy cover. Every candidate lies under f + tolerance by construction, so only
 ///     M >= f - tolerance remains: repeatedly take the candidate that lifts the most grid positions
-///     still below f - tolerance up to it (ties: the one closer to f over all positions), until none is left or
-///     maxPrimitives are used; then drop every primitive the others make redundant.
+///     still below f - tolerance up to it (ties: the one closer to f over all positions), until
+///     none is left or maxPrimitives are used; then drop every primitive the others make
+///     redundant, and replace any two primitives by one candidate that covers every position
+///     only those two cover.
 ///  3. Exactness first. The fit is run with tolerance 1e-6 first; if it succeeds, f already is a
 ///     maximum of primitives and the result is exact (up to float rounding). Otherwise the fit
 ///     is run with the given tolerance.
