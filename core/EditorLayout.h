@@ -9,9 +9,8 @@ namespace shapetf::layout {
 
 constexpr float kCurveHeight = 0.5f;
 
-// Data-axis tick labels (baseline) and tick marks.
+// Data-axis tick marks (the labels under them are placed in pixels, see kLabel* below).
 constexpr float kTickLength = 0.012f;
-constexpr float kTickLabelY = -0.045f;
 
 // Colourbars, each [bottom, top]: (A) the selected primitive's colours, (B) the LUT, (C) the
 // global colourbar; triangle draggers hang under (C) from its bottom edge.
@@ -21,14 +20,23 @@ constexpr float kBarCBottom = -0.205f, kBarCTop = -0.165f;
 constexpr float kTriangleDepth = 0.03f;
 
 // Scroll bar track and zoom slider track (x ranges; both at the same height).
-constexpr float kScrollTrackLeft = 0.0f, kScrollTrackRight = 0.74f;
+constexpr float kScrollTrackLeft = 0.0f, kScrollTrackRight = 0.70f;
 constexpr float kSliderBottom = -0.29f, kSliderTop = -0.26f;
 constexpr float kZoomTrackLeft = 0.84f, kZoomTrackRight = 1.0f;
 
 // The rectangle the camera shows (a viewport of aspect >= kAspect shows all of it).
 constexpr float kViewLeft = -0.1f, kViewRight = 1.04f;
-constexpr float kViewBottom = -0.32f, kViewTop = 0.545f;
+constexpr float kViewBottom = -0.32f, kViewTop = 0.56f;
 constexpr float kAspect = (kViewRight - kViewLeft) / (kViewTop - kViewBottom);
+// A viewport narrower than kAspect shows the whole rectangle too: the camera then shows more
+// height instead of cropping the sides (SoTransferEditor adjusts its camera's height).
+
+// Labels are SoText2 (pixel-sized fonts) placed in pixels: their font sizes follow the pixels per
+// world unit, relative to kReferencePixelsPerUnit (a 600-pixel-high viewport), between a
+// minimum and a maximum, so a small editor gets smaller labels instead of overlapping ones.
+constexpr float kReferencePixelsPerUnit = 600.0f / (kViewTop - kViewBottom);
+constexpr float kAxisFont = 13.0f, kAxisFontMin = 8.0f, kAxisFontMax = 16.0f;
+constexpr float kSmallFont = 11.0f, kSmallFontMin = 7.0f, kSmallFontMax = 14.0f;
 
 // Depth order (the camera looks down -z): lines, then points above them, the selected
 // primitive's draggers above the others'.

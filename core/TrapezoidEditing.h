@@ -13,9 +13,17 @@
 ///
 /// Restrictions: the result must be valid in the sense of checkTrapezoid() (nothing leaves [0,1],
 /// height in [0,1], lowerLeft <= upperLeft and upperRight <= lowerRight so the lower points stay
-/// out of the plateau's base projection, upperLeft <= upperRight). dragPart() accepts a proposal
-/// only when it keeps all of them; otherwise the last valid state stays (the thesis's "last valid
-/// position is restored"), there is no clamping to the limit.
+/// out of the plateau's base projection, upperLeft <= upperRight).
+///
+/// Two ways to keep them during a drag:
+///   - projectPart() (what the editor does): the target is the valid position nearest to the
+///     requested one along the part's free axes. Every restriction on a part's motion is a bound
+///     on dx alone or on dh alone, so the valid motions form a rectangle
+///     [dxMin, dxMax] x [dhMin, dhMax] (partLimits()) and the nearest valid motion is the request
+///     clamped to it: a point slides along the limit it meets, a forbidden component never blocks
+///     an allowed one (a point at height 1 dragged right and up still moves right).
+///   - dragPart() (the thesis's original rule): a proposal that breaks a restriction is refused
+///     as a whole and the last valid state stays.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Trapezoid.h>
@@ -38,10 +46,24 @@ SHAPETF_EXPORT bool partMovesHeight(const Trapezoid& t, TrapezoidPart part);
 /// above; may be invalid.
 SHAPETF_EXPORT Trapezoid movePart(const Trapezoid& start, TrapezoidPart part, float dx, float dh);
 
-/// One motion event of a drag that began at `start` and has moved (dx, dh) in total: `current`
-/// becomes movePart(start, ...) when that is valid and returns true; otherwise `current` (the last
-/// valid state) is kept and the result is false.
+/// The refusal rule, for one motion event of a drag that began at `start` and has moved (dx, dh)
+/// in total: `current` becomes movePart(start, ...) when that is valid and returns true;
+/// otherwise `current` (the last valid state) is kept and the result is false.
 SHAPETF_EXPORT bool dragPart(Trapezoid& current, const Trapezoid& start, TrapezoidPart part, float dx, float dh);
+
+/// The motions (dx, dh) of `part` that keep a valid `start` valid: dx in [dxMin, dxMax], dh in
+/// [dhMin, dhMax], each range containing 0. An axis the part does not move along has the range
+/// [0, 0]. For an invalid `start` the ranges may be empty (min > max).
+struct PartLimits {
+  float dxMin = 0.0f, dxMax = 0.0f;
+  float dhMin = 0.0f, dhMax = 0.0f;
+};
+SHAPETF_EXPORT PartLimits partLimits(const Trapezoid& start, TrapezoidPart part);
+
+/// The valid trapezoid nearest to movePart(start, part, dx, dh) among the motions of `part`:
+/// movePart() with dx and dh clamped to partLimits() (non-finite dx or dh count as 0). The
+/// result is valid whenever `start` is; for an invalid `start` it is `start` itself.
+SHAPETF_EXPORT Trapezoid projectPart(const Trapezoid& start, TrapezoidPart part, float dx, float dh);
 
 /// A ramp made from `t` (thesis 4.2.1 "isSimple"): the two left points stay, the two right points
 /// move to the end of the range (1).

@@ -52,6 +52,11 @@ SbBool SoTFDragger::setUpConnections(SbBool onoff, SbBool doitalways) {
   return !(connectionsSetUp = onoff);
 }
 
+const SoPickedPoint* SoTFDragger::getPickedPointForStart(SoHandleEventAction* action) {
+  if (pressChooser_) return pressChooser_(pressChooserData_, this, action);
+  return inherited::getPickedPointForStart(action);
+}
+
 SoNode* SoTFDragger::findGeometry(SoNode* root, const char* name) {
   if (!root) return nullptr;
   SoSearchAction search;

@@ -17,6 +17,12 @@
 ///     SbLineProjector) or PLANE (x and y, an SbPlaneProjector). Default PLANE.
 ///   - isActive (from SoDragger): TRUE while dragged.
 ///
+/// Overlapping draggers: Coin starts the drag of the first dragger in traversal order whose
+/// geometry is foremost under the pointer. A client that owns several draggers can decide
+/// instead (setPressChooser()): for each press the chooser is asked, per dragger, for the picked
+/// point that starts it (NULL: this dragger does not take the press). The SoTransferEditor uses
+/// it so that the handle nearest to the pointer wins.
+///
 /// Geometry: each concrete class reads its parts once per class (the first instance) from
 /// "<ClassName>.iv", searched in the SoInput directory list (SoInput::addDirectoryFirst()), and
 /// falls back to the copy compiled into the library from draggers/geometry/<ClassName>.iv.
@@ -58,6 +64,14 @@ public:
   /// `translation` when the current drag started.
   SbVec3f getStartTranslation() const { return startTranslation_; }
 
+  /// Decides which picked point, if any, starts a drag of `dragger` on a press (see above).
+  using PressChooser = const SoPickedPoint* (*)(void* data, SoTFDragger* dragger, SoHandleEventAction* action);
+  /// Installs `chooser` (NULL: Coin's rule, the foremost picked point).
+  void setPressChooser(PressChooser chooser, void* data) {
+    pressChooser_ = chooser;
+    pressChooserData_ = data;
+  }
+
   SoTFDragger(const SoTFDragger&) = delete;
   SoTFDragger& operator=(const SoTFDragger&) = delete;
 
@@ -66,6 +80,7 @@ protected:
   ~SoTFDragger() override;
 
   SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
+  const SoPickedPoint* getPickedPointForStart(SoHandleEventAction* action) override;
 
   /// Reads a class's geometry: `fileName` from the SoInput search path (SoInput::addDirectoryFirst)
   /// when it is there and defines every name in `partNames`, otherwise `compiledIn` (a warning
@@ -91,6 +106,8 @@ private:
   void dragFinish();
 
   SoFieldSensor* translationSensor_ = nullptr;
+  PressChooser pressChooser_ = nullptr;
+  void* pressChooserData_ = nullptr;
   SbLineProjector lineProjector_;
   SbPlaneProjector planeProjector_;
   SbMatrix startLocalToWorld_;

@@ -6,7 +6,15 @@
 #include <ShapeTF/draggers/SoTFScrollBarDragger.h>
 #include <ShapeTF/draggers/SoTFTriangleDragger.h>
 
+#include <Inventor/SbViewVolume.h>
+#include <Inventor/SbViewportRegion.h>
+#include <Inventor/SoPickedPoint.h>
+#include <Inventor/actions/SoHandleEventAction.h>
+#include <Inventor/events/SoEvent.h>
 #include <Inventor/nodes/SoBaseColor.h>
+#include <Inventor/nodes/SoCoordinate3.h>
+#include <Inventor/nodes/SoLineSet.h>
+#include <Inventor/nodes/SoPickStyle.h>
 #include <Inventor/nodes/SoClipPlane.h>
 #include <Inventor/nodes/SoDrawStyle.h>
 #include <Inventor/nodes/SoSeparator.h>
@@ -14,6 +22,7 @@
 #include <Inventor/nodes/SoTranslation.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace shapetf::internal {
 namespace {
@@ -56,6 +65,20 @@ EditorHandles::EditorHandles(SoSeparator* root, EditorHandleListener* listener) 
   sliders->addChild(scrollThumb_);
   sliders->addChild(zoomKnob_);
   root_->addChild(sliders);
+  // Outline of the part the keyboard moves (Tab, arrows): drawn, never picked.
+  focus_ = new SoSeparator;
+  auto* unpickable = new SoPickStyle;
+  unpickable->style = SoPickStyle::UNPICKABLE;
+  auto* focusColor = new SoBaseColor;
+  focusColor->rgb.setValue(1.0f, 1.0f, 1.0f);
+  auto* focusStyle = new SoDrawStyle;
+  focusStyle->lineWidth = 1.0f;
+  focus_->addChild(unpickable);
+  focus_->addChild(focusColor);
+  focus_->addChild(focusStyle);
+  focus_->addChild(new SoCoordinate3);
+  focus_->addChild(new SoLineSet);
+  root_->addChild(focus_);
   bind(scrollThumb_, {HandleId::Scroll, 0, TrapezoidPart::LowerLeft});
   bind(zoomKnob_, {HandleId::Zoom, 0, TrapezoidPart::LowerLeft});
 }
@@ -63,8 +86,9 @@ EditorHandles::EditorHandles(SoSeparator* root, EditorHandleListener* listener) 
 EditorHandles::~EditorHandles() = default;
 
 void EditorHandles::bind(SoTFDragger* dragger, const HandleId& id) {
-  bindings_.push_back(std::make_unique<Binding>(Binding{this, id}));
+  bindings_.push_back(std::make_unique<Binding>(Binding{this, id, dragger}));
   Binding* b = bindings_.back().get();
+  dragger->setPressChooser(&EditorHandles::choosePressCB, b);
   dragger->addStartCallback(&EditorHandles::startCB, b);
   dragger->addMotionCallback(&EditorHandles::motionCB, b);
   dragger->addFinishCallback(&EditorHandles::finishCB, b);
@@ -143,7 +167,8 @@ void EditorHandles::rebuild(int trapezoids, int colorPositions) {
   }
 }
 
-void EditorHandles::layout(const TransferFunction& tf, const EditorView& view, int selected, bool showGlobalBar) {
+void EditorHandles::layout(const TransferFunction& tf, const EditorView& view, int selected, TrapezoidPart focus,
+                          bool showGlobalBar) {
   const int n = std::min(trapezoidCount(), static_cast<int>(tf.trapezoids.size()));
   for (int i = 0; i < n; ++i) {
     const Trapezoid& t = tf.trapezoids[i];
@@ -153,11 +178,12 @@ void EditorHandles::layout(const TransferFunction& tf, const EditorView& view, i
     setIfChanged(depth->translation, SbVec3f(0, 0, isSelected ? layout::kSelectedZ : 0.0f));
     auto* color = static_cast<SoBaseColor*>(h.group->getChild(1));
     auto* style = static_cast<SoDrawStyle*>(h.group->getChild(2));
+    // Inactive primitives: grey, 1 px, long dashes (short ones vanish against the histogram).
     SbColor c = isSelected ? SbColor(1.0f, 0.8f, 0.2f) : SbColor(0.78f, 0.84f, 0.92f);
-    if (!t.active) c = isSelected ? SbColor(0.62f, 0.52f, 0.3f) : SbColor(0.42f, 0.44f, 0.48f);
+    if (!t.active) c = isSelected ? SbColor(0.85f, 0.72f, 0.45f) : SbColor(0.66f, 0.68f, 0.72f);
     if (color->rgb.getNum() != 1 || color->rgb[0] != c) color->rgb.setValue(c);
-    setIfChanged(style->lineWidth, isSelected ? 3.0f : 2.0f);
-    setIfChanged(style->linePattern, static_cast<unsigned short>(t.active ? 0xffff : 0x0f0f));
+    setIfChanged(style->lineWidth, t.active ? (isSelected ? 3.0f : 2.0f) : 1.0f);
+    setIfChanged(style->linePattern, static_cast<unsigned short>(t.active ? 0xffff : 0x00ff));
     const float y = t.height * layout::kCurveHeight;
     const SbVec3f ll(view.toView(t.lowerLeft), 0, 0), ul(view.toView(t.upperLeft), y, 0),
         ur(view.toView(t.upperRight), y, 0), lr(view.toView(t.lowerRight), 0, 0);
@@ -198,6 +224,150 @@ void EditorHandles::layout(const TransferFunction& tf, const EditorView& view, i
                                                    (layout::kZoomTrackRight - layout::kZoomTrackLeft);
   setIfChanged(zoomKnob_->translation,
                SbVec3f(zoomX, 0.5f * (layout::kSliderBottom + layout::kSliderTop), layout::kPointZ));
+
+  // The focus outline: a square around a point, a frame along a line.
+  std::vector<SbVec3f> outline;
+  if (selected >= 0 && selected < n) {
+    const HandleId id{HandleId::Part, selected, focus};
+    SoTFDragger* d = dragger(id);
+    const bool shown = !(tf.trapezoids[selected].isSimple &&
+                         (focus == TrapezoidPart::LowerRight || focus == TrapezoidPart::RightSlope));
+    if (d && shown) {
+      const float r = 0.017f, z = layout::kSelectedZ + layout::kPointZ + 0.001f;
+      SbVec3f a = grabPoint(id), b = a;
+      if (d->isOfType(SoTFLineDragger::getClassTypeId())) {
+        auto* line = static_cast<SoTFLineDragger*>(d);
+        a = line->point0.getValue();
+        b = line->point1.getValue();
+      }
+      const SbVec3f corners[4] = {{std::min(a[0], b[0]) - r, std::min(a[1], b[1]) - r, z},
+                                  {std::max(a[0], b[0]) + r, std::min(a[1], b[1]) - r, z},
+                                  {std::max(a[0], b[0]) + r, std::max(a[1], b[1]) + r, z},
+                                  {std::min(a[0], b[0]) - r, std::max(a[1], b[1]) + r, z}};
+      outline.assign(corners, corners + 4);
+      outline.push_back(corners[0]);
+    }
+  }
+  auto* coords = static_cast<SoCoordinate3*>(focus_->getChild(3));
+  auto* lines = static_cast<SoLineSet*>(focus_->getChild(4));
+  coords->point.setValues(0, static_cast<int>(outline.size()), outline.data());
+  coords->point.setNum(static_cast<int>(outline.size()));
+  if (lines->numVertices.getNum() != 1 || lines->numVertices[0] != static_cast<int>(outline.size()))
+    lines->numVertices.setValue(static_cast<int>(outline.size()));
+}
+
+const EditorHandles::Binding* EditorHandles::bindingOf(const SoTFDragger* d) const {
+  for (const auto& b : bindings_)
+    if (b->dragger == d) return b.get();
+  return nullptr;
+}
+
+PressCandidate EditorHandles::measure(const HandleId& id, const SbViewVolume& volume, const SbVec2f& pointer,
+                                      const SbVec2f& size) const {
+  auto toPixels = [&](const SbVec3f& world) {
+    SbVec3f screen;
+    volume.projectToScreen(world, screen);
+    return SbVec2f(screen[0] * size[0], screen[1] * size[1]);
+  };
+  PressCandidate c;
+  c.id = id;
+  SoTFDragger* d = dragger(id);
+  if (id.kind == HandleId::ColorPosition || id.kind == HandleId::Scroll) {
+    c.rank = 2; // areas: picked only where the pointer is inside them
+    c.distance = 0.0f;
+  } else if (d->isOfType(SoTFLineDragger::getClassTypeId())) {
+    auto* line = static_cast<SoTFLineDragger*>(d);
+    const SbVec3f t = d->translation.getValue();
+    const SbVec2f a = toPixels(t + line->point0.getValue()), b = toPixels(t + line->point1.getValue());
+    const SbVec2f ab = b - a;
+    const float len2 = ab.dot(ab);
+    const float u = len2 > 0.0f ? std::clamp((pointer - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
+    c.rank = 1;
+    c.distance = (a + u * ab - pointer).length();
+  } else {
+    c.rank = 0;
+    c.distance = (toPixels(grabPoint(id)) - pointer).length();
+  }
+  return c;
+}
+
+void EditorHandles::beginPress(SoHandleEventAction* action, const SbViewVolume& volume,
+                               const SbViewportRegion& viewport, int selected, bool cycle) {
+  pressing_ = true;
+  chosen_ = nullptr;
+  chosenPoint_ = nullptr;
+  candidates_.clear();
+  const SbVec2s sizePx = viewport.getViewportSizePixels();
+  const SbVec2f size(sizePx[0], sizePx[1]);
+  const SbVec2f normalized = action->getEvent()->getNormalizedPosition(viewport);
+  const SbVec2f pointer(normalized[0] * size[0], normalized[1] * size[1]);
+  // Every dragger of this editor that Coin's pick (within its pick radius) finds under the pointer.
+  std::vector<std::pair<const Binding*, const SoPickedPoint*>> hits;
+  const SoPickedPointList& picked = action->getPickedPointList();
+  for (int i = 0; i < picked.getLength(); ++i) {
+    const auto* path = static_cast<const SoFullPath*>(picked[i]->getPath());
+    for (int k = path->getLength() - 1; k >= 0; --k) {
+      SoNode* node = path->getNode(k);
+      if (!node->isOfType(SoTFDragger::getClassTypeId())) continue;
+      const Binding* b = bindingOf(static_cast<SoTFDragger*>(node));
+      if (b && std::none_of(hits.begin(), hits.end(), [&](const auto& h) { return h.first == b; }))
+        hits.emplace_back(b, picked[i]);
+      break;
+    }
+  }
+  if (hits.empty()) return;
+  std::vector<std::pair<PressCandidate, std::size_t>> ranked;
+  for (std::size_t i = 0; i < hits.size(); ++i) ranked.emplace_back(measure(hits[i].first->id, volume, pointer, size), i);
+  auto better = [&](const std::pair<PressCandidate, std::size_t>& x, const std::pair<PressCandidate, std::size_t>& y) {
+    const PressCandidate &a = x.first, &b = y.first;
+    if (std::fabs(a.distance - b.distance) > 0.5f) return a.distance < b.distance;
+    if (a.rank != b.rank) return a.rank < b.rank;
+    const bool aSel = a.id.kind == HandleId::Part && a.id.index == selected;
+    const bool bSel = b.id.kind == HandleId::Part && b.id.index == selected;
+    if (aSel != bSel) return aSel;
+    return x.second < y.second;
+  };
+  // Insertion order keeps the comparison's half-pixel tolerance from breaking a sort's contract.
+  std::vector<std::pair<PressCandidate, std::size_t>> sorted;
+  for (const auto& r : ranked) {
+    auto at = sorted.begin();
+    while (at != sorted.end() && !better(r, *at)) ++at;
+    sorted.insert(at, r);
+  }
+  std::vector<HandleId> ids;
+  for (const auto& r : sorted) {
+    candidates_.push_back(r.first);
+    ids.push_back(r.first.id);
+  }
+  std::size_t choice = 0;
+  // The same handles as at the last press (the order may differ: the press selects a trapezoid).
+  const bool same = ids.size() == lastCandidates_.size() &&
+                    std::all_of(ids.begin(), ids.end(), [&](const HandleId& id) {
+                      return std::find(lastCandidates_.begin(), lastCandidates_.end(), id) != lastCandidates_.end();
+                    });
+  if (cycle && same && (pointer - lastPress_).length() <= 3.0f) {
+    const HandleId previous = lastCandidates_[lastChoice_];
+    choice = (std::find(ids.begin(), ids.end(), previous) - ids.begin() + 1) % ids.size();
+  }
+  lastPress_ = pointer;
+  lastCandidates_ = ids;
+  lastChoice_ = choice;
+  if (choice != 0) std::rotate(candidates_.begin(), candidates_.begin() + choice, candidates_.end());
+  chosen_ = hits[sorted[choice].second].first->dragger;
+  chosenPoint_ = hits[sorted[choice].second].second;
+}
+
+void EditorHandles::endPress() {
+  pressing_ = false;
+  chosen_ = nullptr;
+  chosenPoint_ = nullptr;
+}
+
+const SoPickedPoint* EditorHandles::choosePressCB(void* data, SoTFDragger* d, SoHandleEventAction* action) {
+  auto* b = static_cast<Binding*>(data);
+  EditorHandles* self = b->owner;
+  if (!self->pressing_) return action->getPickedPoint();
+  return d == self->chosen_ ? self->chosenPoint_ : nullptr;
 }
 
 SoTFDragger* EditorHandles::dragger(const HandleId& id) const {

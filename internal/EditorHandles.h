@@ -14,6 +14,10 @@
 #include <vector>
 
 class SoDragger;
+class SoHandleEventAction;
+class SoPickedPoint;
+class SbViewVolume;
+class SbViewportRegion;
 class SoSeparator;
 class SoSwitch;
 class SoTFDragger;
@@ -25,6 +29,17 @@ struct HandleId {
   Kind kind = Part;
   int index = -1; ///< trapezoid or colour position
   TrapezoidPart part = TrapezoidPart::LowerLeft;
+  friend bool operator==(const HandleId& a, const HandleId& b) {
+    return a.kind == b.kind && a.index == b.index && (a.kind != Part || a.part == b.part);
+  }
+};
+
+/// A dragger under the pointer at a press: its distance from the pointer in pixels (to a point's
+/// centre, to a line's segment, 0 inside an area) and its rank (0 point, 1 line, 2 area).
+struct PressCandidate {
+  HandleId id;
+  float distance = 0.0f;
+  int rank = 0;
 };
 
 class EditorHandleListener {
@@ -50,8 +65,22 @@ public:
   int trapezoidCount() const { return static_cast<int>(trapezoids_.size()); }
   int colorPositionCount() const { return static_cast<int>(triangles_.size()); }
 
-  /// Places every dragger for `tf` (trapezoids already repaired) and colours the trapezoids.
-  void layout(const TransferFunction& tf, const EditorView& view, int selected, bool showGlobalBar);
+  /// Places every dragger for `tf` (trapezoids already repaired) and colours the trapezoids;
+  /// `focus` (the keyboard's part of the selected trapezoid) gets an outline.
+  void layout(const TransferFunction& tf, const EditorView& view, int selected, TrapezoidPart focus,
+              bool showGlobalBar);
+
+  /// Decides, for the press `action` carries, which dragger takes it: of the draggers Coin picks
+  /// within its pick radius, the nearest to the pointer (in pixels of `viewport`, positions
+  /// projected with `volume`); at equal distance (within half a pixel) points before lines before
+  /// areas, then the selected trapezoid's before others. With `cycle` (Shift held) and a press
+  /// within 3 pixels of the previous one, the candidate after the previously chosen one is taken.
+  /// Until endPress() only that dragger starts on the press.
+  void beginPress(SoHandleEventAction* action, const SbViewVolume& volume, const SbViewportRegion& viewport,
+                  int selected, bool cycle);
+  void endPress();
+  /// The candidates of the last press, best first (for tests and messages).
+  const std::vector<PressCandidate>& pressCandidates() const { return candidates_; }
 
   SoTFDragger* dragger(const HandleId& id) const;
   /// Where a press grabs the dragger `id`, in editor world units (a point's centre, a line's
@@ -62,6 +91,7 @@ private:
   struct Binding {
     EditorHandles* owner;
     HandleId id;
+    SoTFDragger* dragger;
   };
   struct TrapezoidHandles {
     SoSeparator* group = nullptr;
@@ -71,6 +101,10 @@ private:
   static void startCB(void* data, SoDragger* dragger);
   static void motionCB(void* data, SoDragger* dragger);
   static void finishCB(void* data, SoDragger* dragger);
+  static const SoPickedPoint* choosePressCB(void* data, SoTFDragger* dragger, SoHandleEventAction* action);
+  const Binding* bindingOf(const SoTFDragger* dragger) const;
+  PressCandidate measure(const HandleId& id, const SbViewVolume& volume, const SbVec2f& pointer,
+                         const SbVec2f& size) const;
   void bind(SoTFDragger* dragger, const HandleId& id);
   TrapezoidHandles makeTrapezoid(int index);
 
@@ -84,6 +118,15 @@ private:
   SoTFDragger* scrollThumb_ = nullptr;
   SoTFDragger* zoomKnob_ = nullptr;
   std::vector<std::unique_ptr<Binding>> bindings_;
+  SoSeparator* focus_ = nullptr;
+  // The press being handled: the chosen dragger and the picked point that starts it.
+  bool pressing_ = false;
+  SoTFDragger* chosen_ = nullptr;
+  const SoPickedPoint* chosenPoint_ = nullptr;
+  std::vector<PressCandidate> candidates_;
+  SbVec2f lastPress_{-1000.0f, -1000.0f};
+  std::vector<HandleId> lastCandidates_;
+  std::size_t lastChoice_ = 0;
 };
 
 } // namespace shapetf::internal

@@ -118,51 +118,172 @@ Rgb lutBarColor(const Lut& lut, float p, bool modulateByAlpha) {
   return c;
 }
 
-void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, const EditorView& view) {
+float labelFont(const ScreenMetrics& m, float nominal, float minimum, float maximum) {
+  return std::clamp(std::round(nominal * m.pixelsPerUnit / layout::kReferencePixelsPerUnit), minimum, maximum);
+}
+
+float labelWidth(const std::string& text, float font) {
+  float em = 0.0f;
+  for (char c : text) em += (c == '.' || c == ' ' || c == '-') ? 0.4f : (c == 'm' || c == 'w') ? 1.0f : 0.66f;
+  return em * font + 2.0f;
+}
+
+namespace {
+
+/// The largest font (whole pixels) at which `text` fits into `roomPx`.
+float fittingFont(const std::string& text, float roomPx) {
+  return std::floor((roomPx - 2.0f) / (labelWidth(text, 1.0f) - 2.0f));
+}
+
+constexpr float kTitleGap = 3.0f;   // pixels between a label and what it labels
+constexpr float kOpacityLabelX = -0.012f;
+
+const char* const kBarLabels[3] = {"selected", "LUT", "global"};
+const float kBarMid[3] = {0.5f * (layout::kBarABottom + layout::kBarATop), 0.5f * (layout::kBarBBottom + layout::kBarBTop),
+                          0.5f * (layout::kBarCBottom + layout::kBarCTop)};
+
+/// Baseline that centres a label of `font` pixels on world height y.
+float centredBaseline(const ScreenMetrics& m, float y, float font) { return y - 0.36f * font / m.pixelsPerUnit; }
+
+} // namespace
+
+void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, const EditorView& view,
+               const ScreenMetrics& m) {
   root->removeAllChildren();
   auto* pick = new SoPickStyle;
   pick->style = SoPickStyle::UNPICKABLE;
   root->addChild(pick);
+  const float ppu = m.pixelsPerUnit;
   std::vector<SbVec3f> frame = {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, layout::kCurveHeight, 0}};
   std::vector<SbVec3f> grid;
   for (float h : {0.25f, 0.5f, 0.75f, 1.0f}) {
     grid.emplace_back(0.0f, h * layout::kCurveHeight, 0.0f);
     grid.emplace_back(1.0f, h * layout::kCurveHeight, 0.0f);
   }
-  std::vector<SbVec3f> ticks;
-  for (const AxisTick& tick : axisTicks(tf, units, view)) {
+  // Tick labels: as many as fit side by side with a gap of one em.
+  const float font = labelFont(m, layout::kAxisFont, layout::kAxisFontMin, layout::kAxisFontMax);
+  std::vector<AxisTick> ticks = axisTicks(tf, units, view);
+  float widest = 0.0f;
+  for (const AxisTick& t : ticks) widest = std::max(widest, labelWidth(t.label, font));
+  const int fitting = static_cast<int>(ppu / (widest + font));
+  if (fitting < static_cast<int>(ticks.size())) ticks = axisTicks(tf, units, view, std::clamp(fitting, 2, 9));
+  const float tickBaseline = -layout::kTickLength - (kTitleGap + 0.8f * font) / ppu;
+  // The units name goes left of the first label, or replaces it where the margin is too narrow.
+  const std::string unitsText = unitsName(units);
+  const float unitsWidth = labelWidth(unitsText, font) / ppu;
+  const float leftmost = m.visibleLeft + 2.0f / ppu;
+  float unitsRight = kOpacityLabelX;
+  std::vector<SbVec3f> marks;
+  bool first = true;
+  for (const AxisTick& tick : ticks) {
     const float x = view.toView(tick.position);
     if (x < -1e-4f || x > 1.0f + 1e-4f) continue;
-    ticks.emplace_back(x, 0.0f, 0.0f);
-    ticks.emplace_back(x, -layout::kTickLength, 0.0f);
+    marks.emplace_back(x, 0.0f, 0.0f);
+    marks.emplace_back(x, -layout::kTickLength, 0.0f);
     grid.emplace_back(x, 0.0f, 0.0f);
     grid.emplace_back(x, layout::kCurveHeight, 0.0f);
-    addText(root, x, layout::kTickLabelY, tick.label, SoText2::CENTER, kTextColor);
+    const float half = 0.5f * labelWidth(tick.label, font) / ppu;
+    if (x + half > m.visibleRight - 1.0f / ppu) continue; // would be cut at the right edge
+    if (first) {
+      first = false;
+      const float right = std::min(kOpacityLabelX, x - half - font / ppu);
+      if (right - unitsWidth < leftmost) continue; // no room for both: the units win
+      unitsRight = right;
+    }
+    addText(root, x, tickBaseline, tick.label, SoText2::CENTER, kTextColor, font);
   }
+  addText(root, unitsRight, tickBaseline, unitsText, SoText2::RIGHT, SbColor(0.6f, 0.8f, 1.0f), font);
   addLines(root, grid, SbColor(0.2f, 0.22f, 0.26f), 1.0f);
   addLines(root, frame, kAxisColor, 1.5f);
-  addLines(root, ticks, kAxisColor, 1.5f);
+  addLines(root, marks, kAxisColor, 1.5f);
+  // Opacity scale: "0" sits just above the axis so that it keeps clear of the units name.
+  const float small = labelFont(m, layout::kSmallFont, layout::kSmallFontMin, layout::kSmallFontMax);
   for (float h : {0.0f, 0.5f, 1.0f}) {
     char label[16];
     std::snprintf(label, sizeof label, h == 0.5f ? "%.1f" : "%.0f", h);
-    addText(root, -0.012f, h * layout::kCurveHeight - 0.008f, label, SoText2::RIGHT, kTextColor);
+    const float y = h * layout::kCurveHeight;
+    const float base = h == 0.0f ? y + 0.3f * font / ppu : centredBaseline(m, y, font);
+    addText(root, kOpacityLabelX, std::min(base, layout::kCurveHeight - 0.8f * font / ppu), label, SoText2::RIGHT,
+            kTextColor, font);
   }
-  addText(root, -0.012f, layout::kCurveHeight + 0.02f, "opacity", SoText2::LEFT, kTextColor, 12.0f);
-  addText(root, -0.04f, layout::kTickLabelY, unitsName(units), SoText2::RIGHT, SbColor(0.6f, 0.8f, 1.0f));
-  const float labelY = 0.5f * (layout::kBarABottom + layout::kBarATop) - 0.008f;
-  addText(root, -0.012f, labelY, "selected", SoText2::RIGHT, kTextColor, 11.0f);
-  addText(root, -0.012f, 0.5f * (layout::kBarBBottom + layout::kBarBTop) - 0.008f, "LUT", SoText2::RIGHT,
-          kTextColor, 11.0f);
-  addText(root, -0.012f, 0.5f * (layout::kBarCBottom + layout::kBarCTop) - 0.008f, "global", SoText2::RIGHT,
-          kTextColor, 11.0f);
+  addText(root, 0.005f, layout::kCurveHeight + (kTitleGap + 0.3f * small) / ppu, "opacity", SoText2::LEFT, kTextColor,
+          small);
+  // Colourbar names in the left margin: as large as the margin and the bars' spacing allow.
+  const float marginPx = (kOpacityLabelX - m.visibleLeft) * ppu - 3.0f;
+  const float spacingPx = (layout::kBarATop - layout::kBarBTop) * ppu;
+  float barFont = std::min(small, std::floor(spacingPx / 1.25f));
+  for (const char* name : kBarLabels) barFont = std::min(barFont, fittingFont(name, marginPx));
+  if (barFont >= 5.0f) {
+    for (int i = 0; i < 3; ++i)
+      addText(root, kOpacityLabelX, centredBaseline(m, kBarMid[i], barFont), kBarLabels[i], SoText2::RIGHT, kTextColor,
+              barFont);
+  }
+  // Zoom read-out between the scroll track and the zoom track; the short form where space is tight.
   char zoom[32];
   std::snprintf(zoom, sizeof zoom, "zoom %.1fx", view.zoom);
-  addText(root, layout::kZoomTrackLeft - 0.025f, layout::kSliderBottom + 0.006f, zoom, SoText2::RIGHT, kTextColor,
-          11.0f);
+  std::string zoomText = zoom;
+  const float zoomRight = layout::kZoomTrackLeft - 0.02f;
+  const float roomPx = (zoomRight - layout::kScrollTrackRight) * ppu - 6.0f;
+  const float sliderMid = 0.5f * (layout::kSliderBottom + layout::kSliderTop);
+  const float sliderPx = (layout::kSliderTop - layout::kSliderBottom) * ppu + 6.0f;
+  float zoomFont = std::min(small, std::floor(sliderPx / 1.25f));
+  if (labelWidth(zoomText, zoomFont) > roomPx) {
+    std::snprintf(zoom, sizeof zoom, "%.1fx", view.zoom);
+    zoomText = zoom;
+  }
+  zoomFont = std::min(zoomFont, fittingFont(zoomText, roomPx));
+  if (zoomFont >= 5.0f)
+    addText(root, zoomRight, centredBaseline(m, sliderMid, zoomFont), zoomText, SoText2::RIGHT, kTextColor, zoomFont);
   // Slider tracks.
-  const float yMid = 0.5f * (layout::kSliderBottom + layout::kSliderTop);
   addFrame(root, layout::kScrollTrackLeft, layout::kScrollTrackRight, layout::kSliderBottom, layout::kSliderTop);
-  addLines(root, {{layout::kZoomTrackLeft, yMid, 0}, {layout::kZoomTrackRight, yMid, 0}}, kAxisColor, 3.0f);
+  addLines(root, {{layout::kZoomTrackLeft, sliderMid, 0}, {layout::kZoomTrackRight, sliderMid, 0}}, kAxisColor, 3.0f);
+}
+
+void buildReadout(SoSeparator* root, const std::string& text, const ScreenMetrics& m) {
+  root->removeAllChildren();
+  if (text.empty()) return;
+  auto* pick = new SoPickStyle;
+  pick->style = SoPickStyle::UNPICKABLE;
+  root->addChild(pick);
+  const float ppu = m.pixelsPerUnit;
+  const float small = labelFont(m, layout::kSmallFont, layout::kSmallFontMin, layout::kSmallFontMax);
+  // Room right of the "opacity" title, up to the right end of the curve area.
+  const float roomPx = (1.0f - 0.005f) * ppu - labelWidth("opacity", small) - 12.0f;
+  const float font = std::min(small, fittingFont(text, roomPx));
+  if (font < 5.0f) return;
+  addText(root, 1.0f, layout::kCurveHeight + (kTitleGap + 0.3f * small) / ppu, text, SoText2::RIGHT,
+          SbColor(1.0f, 0.85f, 0.45f), font);
+}
+
+void buildInactiveFills(SoSeparator* root, const TransferFunction& tf, const EditorView& view) {
+  root->removeAllChildren();
+  std::vector<SbVec3f> pts;
+  for (const Trapezoid& t : tf.trapezoids) {
+    if (t.active) continue;
+    const float y = t.height * layout::kCurveHeight;
+    for (const SbVec3f& p : {SbVec3f(view.toView(t.lowerLeft), 0, -0.0008f), SbVec3f(view.toView(t.lowerRight), 0, -0.0008f),
+                             SbVec3f(view.toView(t.upperRight), y, -0.0008f), SbVec3f(view.toView(t.upperLeft), y, -0.0008f)})
+      pts.push_back(p);
+  }
+  if (pts.empty()) return;
+  auto* pick = new SoPickStyle;
+  pick->style = SoPickStyle::UNPICKABLE;
+  auto* blend = new SoTransparencyType;
+  blend->value = SoTransparencyType::BLEND;
+  auto* material = new SoMaterial;
+  material->diffuseColor.setValue(0.7f, 0.72f, 0.76f);
+  material->transparency = 0.82f;
+  auto* coords = new SoCoordinate3;
+  coords->point.setValues(0, static_cast<int>(pts.size()), pts.data());
+  auto* faces = new SoFaceSet;
+  const int quads = static_cast<int>(pts.size()) / 4;
+  faces->numVertices.setNum(quads);
+  for (int i = 0; i < quads; ++i) faces->numVertices.set1Value(i, 4);
+  root->addChild(pick);
+  root->addChild(blend);
+  root->addChild(material);
+  root->addChild(coords);
+  root->addChild(faces);
 }
 
 void buildHistogram(SoSeparator* root, const HistogramInput& h, const TransferFunction& tf, const EditorView& view) {
@@ -219,6 +340,9 @@ void buildColorBars(SoSeparator* root, const ColorBarInput& in, const EditorView
     ps[i] = view.toPosition(xs[i]);
   }
   std::vector<SbColor> colors(kBarColumns + 1);
+  auto* inactive = new SoSeparator;
+  buildInactiveFills(inactive, tf, view);
+  root->addChild(inactive);
   // The resulting opacity curve, filled with the LUT's colours, translucent over the histogram.
   if (in.lut && in.lut->size() > 0) {
     auto* fill = new SoSeparator;

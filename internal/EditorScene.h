@@ -12,9 +12,29 @@ class SoSeparator;
 
 namespace shapetf::internal {
 
+/// How the editor's world maps to the viewport's pixels (labels are placed in pixels).
+struct ScreenMetrics {
+  float pixelsPerUnit = 694.0f; ///< pixels per world unit (the same in x and y)
+  float visibleLeft = -0.1f, visibleRight = 1.04f, visibleBottom = -0.32f, visibleTop = 0.56f; ///< world
+};
+
+/// Font size for a label: `nominal` scaled by the pixels per unit, kept in [minimum, maximum].
+float labelFont(const ScreenMetrics& m, float nominal, float minimum, float maximum);
+/// A conservative estimate of a label's width in pixels (DejaVu Sans, `font` pixels).
+float labelWidth(const std::string& text, float font);
+
 /// Data axis with round ticks and labels in `units`, the opacity scale on the left, the zoom
-/// read-out and the units name.
-void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, const EditorView& view);
+/// read-out and the units name, sized for `screen` so that no two labels overlap: as many ticks
+/// as their labels leave room for, fonts that shrink with the viewport.
+void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, const EditorView& view,
+               const ScreenMetrics& screen);
+
+/// The read-out line, right-aligned at the top right of the curve area, its font fitted so that
+/// it keeps clear of the "opacity" title. Empty text: nothing.
+void buildReadout(SoSeparator* root, const std::string& text, const ScreenMetrics& screen);
+
+/// Light, translucent fills under inactive trapezoids (they are not in the LUT's curve).
+void buildInactiveFills(SoSeparator* root, const TransferFunction& tf, const EditorView& view);
 
 struct HistogramInput {
   const float* counts = nullptr;

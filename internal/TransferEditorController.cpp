@@ -8,10 +8,15 @@
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
+#include <Inventor/SbLine.h>
+#include <Inventor/actions/SoHandleEventAction.h>
 #include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace shapetf::internal {
 namespace {
@@ -149,12 +154,14 @@ void TransferEditorController::refresh() {
   if (editor_->selected.getValue() >= n) select(n - 1);
   const int sel = editor_->selected.getValue();
   const EditorView v = view();
-  handles_->layout(tf, v, sel, editor_->showGlobalBar.getValue() != FALSE);
+  handles_->layout(tf, v, sel, static_cast<TrapezoidPart>(editor_->selectedPart.getValue()),
+                   editor_->showGlobalBar.getValue() != FALSE);
   SoTFParams1D* desc = description();
   const AxisUnits units = desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
   if (decorStale_) {
     decorStale_ = false;
-    buildAxis(static_cast<SoSeparator*>(editor_->getAnyPart("axisGroup", TRUE)), tf, units, v);
+    readoutStale_ = true;
+    buildAxis(static_cast<SoSeparator*>(editor_->getAnyPart("axisGroup", TRUE)), tf, units, v, screen_);
     HistogramInput h;
     h.counts = editor_->histogram.getValues(0);
     h.bins = editor_->histogram.getNum();
@@ -173,7 +180,167 @@ void TransferEditorController::refresh() {
   bars.modulateByAlpha = editor_->modulateLutByAlpha.getValue() != FALSE;
   bars.showGlobalBar = editor_->showGlobalBar.getValue() != FALSE;
   buildColorBars(static_cast<SoSeparator*>(editor_->getAnyPart("colorBarGroup", TRUE)), bars, v);
+  if (readoutStale_) {
+    readoutStale_ = false;
+    buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_);
+  }
   syncSelectionFields();
+}
+
+AxisUnits TransferEditorController::units() {
+  SoTFParams1D* desc = description();
+  return desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
+}
+
+void TransferEditorController::setViewport(const SbViewportRegion& viewport) {
+  const SbVec2s px = viewport.getViewportSizePixels();
+  if (px == viewportPixels_ || px[0] <= 0 || px[1] <= 0) return;
+  viewportPixels_ = px;
+  fitCamera();
+  stale_ = decorStale_ = true;
+}
+
+void TransferEditorController::fitCamera() {
+  namespace L = layout;
+  const float w = L::kViewRight - L::kViewLeft, h = L::kViewTop - L::kViewBottom;
+  const float aspect = static_cast<float>(viewportPixels_[0]) / viewportPixels_[1];
+  // ADJUST_CAMERA shows height x height*aspect, and for aspect < 1 also scales by 1/aspect: pick
+  // the height that shows the whole rectangle either way.
+  const float height = aspect >= 1.0f ? std::max(h, w / aspect) : std::max(w, h * aspect);
+  auto* cam = editor_->getCamera();
+  if (cam->height.getValue() != height) cam->height = height;
+  const SbViewVolume vv = viewVolume();
+  const SbVec3f centre = cam->position.getValue();
+  screen_.pixelsPerUnit = static_cast<float>(viewportPixels_[1]) / vv.getHeight();
+  screen_.visibleLeft = centre[0] - 0.5f * vv.getWidth();
+  screen_.visibleRight = centre[0] + 0.5f * vv.getWidth();
+  screen_.visibleBottom = centre[1] - 0.5f * vv.getHeight();
+  screen_.visibleTop = centre[1] + 0.5f * vv.getHeight();
+}
+
+SbViewVolume TransferEditorController::viewVolume() const {
+  const float aspect = static_cast<float>(viewportPixels_[0]) / viewportPixels_[1];
+  SbViewVolume vv = editor_->getCamera()->getViewVolume(aspect);
+  if (aspect < 1.0f) vv.scale(1.0f / aspect);
+  return vv;
+}
+
+std::string TransferEditorController::axisValueText(const TransferFunction& tf, double position) {
+  const AxisUnits u = units();
+  const double value = toAxisValue(tf, u, position);
+  char text[48];
+  if (u == AxisUnits::Normalized) std::snprintf(text, sizeof text, "%.3f", value);
+  else std::snprintf(text, sizeof text, u == AxisUnits::Hounsfield ? "%.0f HU" : "%.0f", value);
+  return text;
+}
+
+std::string TransferEditorController::describePart(const TransferFunction& tf, int index, TrapezoidPart part) {
+  if (index < 0 || index >= static_cast<int>(tf.trapezoids.size())) return "";
+  const Trapezoid& t = tf.trapezoids[index];
+  std::string out = std::string(partName(part)) + " of #" + std::to_string(index) + ": ";
+  auto at = [&](float p) { return axisValueText(tf, p); };
+  switch (part) {
+    case TrapezoidPart::LowerLeft: out += at(t.lowerLeft); break;
+    case TrapezoidPart::UpperLeft: out += at(t.upperLeft); break;
+    case TrapezoidPart::UpperRight: out += at(t.upperRight); break;
+    case TrapezoidPart::LowerRight: out += at(t.lowerRight); break;
+    case TrapezoidPart::LeftSlope: out += at(t.lowerLeft) + " .. " + at(t.upperLeft); break;
+    case TrapezoidPart::RightSlope: out += at(t.upperRight) + " .. " + at(t.lowerRight); break;
+    case TrapezoidPart::Plateau: out += at(t.upperLeft) + " .. " + at(t.upperRight); break;
+  }
+  if (partMovesHeight(t, part)) {
+    char h[32];
+    std::snprintf(h, sizeof h, ", height %.2f", t.height);
+    out += h;
+  }
+  return out;
+}
+
+void TransferEditorController::showReadout(const std::string& text) {
+  if (text == readoutShown_) return;
+  readoutShown_ = text;
+  editor_->readout.setValue(text.c_str());
+  editor_->readout.setDefault(TRUE); // an output: not written to files
+  buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_);
+}
+
+void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
+  SbLine ray;
+  viewVolume().projectPointToLine(normalized, ray);
+  const SbVec3f world = ray.getPosition();
+  const bool inside = world[0] >= 0.0f && world[0] <= 1.0f && world[1] >= 0.0f && world[1] <= layout::kCurveHeight;
+  if (bool(editor_->pointerInside.getValue()) != inside) editor_->pointerInside = inside;
+  editor_->pointerInside.setDefault(TRUE);
+  if (!inside) return showReadout("");
+  TransferFunction raw, tf;
+  readModel(raw, tf);
+  const float p = view().toPosition(world[0]);
+  const float value = static_cast<float>(toAxisValue(tf, units(), p));
+  const int n = lut_.size();
+  const float alpha = n > 0 ? lut_.alpha[std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1)] : 0.0f;
+  if (editor_->pointerValue.getValue() != value) editor_->pointerValue = value;
+  if (editor_->pointerOpacity.getValue() != alpha) editor_->pointerOpacity = alpha;
+  editor_->pointerValue.setDefault(TRUE);
+  editor_->pointerOpacity.setDefault(TRUE);
+  char text[64];
+  std::snprintf(text, sizeof text, ", opacity %.2f", alpha);
+  showReadout(axisValueText(tf, p) + text);
+}
+
+void TransferEditorController::beginPress(SoHandleEventAction* action, bool cycle) {
+  handles_->beginPress(action, viewVolume(), SbViewportRegion(viewportPixels_), editor_->selected.getValue(), cycle);
+}
+
+void TransferEditorController::endPress() { handles_->endPress(); }
+
+bool TransferEditorController::nudge(int entries, int heightSteps) {
+  TransferFunction before, repaired;
+  readModel(before, repaired);
+  const int sel = editor_->selected.getValue();
+  if (sel < 0 || sel >= static_cast<int>(repaired.trapezoids.size())) return false;
+  const auto part = static_cast<TrapezoidPart>(editor_->selectedPart.getValue());
+  const Trapezoid& start = repaired.trapezoids[sel];
+  const float entry = std::ldexp(1.0f, -repaired.bitsUsed);
+  const Trapezoid t = projectPart(start, part, entries * entry, heightSteps * 0.01f);
+  showReadout(describePart(repaired, sel, part));
+  if (t == before.trapezoids[sel]) return true;
+  writeTrapezoid(sel, t);
+  history_.record(before);
+  TransferFunction after = repaired;
+  after.trapezoids[sel] = t;
+  showReadout(describePart(after, sel, part));
+  refresh();
+  return true;
+}
+
+bool TransferEditorController::cycleFocus(bool forward) {
+  TransferFunction raw, tf;
+  readModel(raw, tf);
+  const int n = static_cast<int>(tf.trapezoids.size());
+  if (n == 0) return false;
+  int sel = editor_->selected.getValue();
+  int part = editor_->selectedPart.getValue();
+  if (sel < 0 || sel >= n) {
+    sel = forward ? 0 : n - 1;
+    part = forward ? -1 : kTrapezoidPartCount;
+  }
+  // Steps through the parts a primitive has (a ramp lacks the lower-right point and right slope).
+  for (int guard = 0; guard < 2 * kTrapezoidPartCount + 2; ++guard) {
+    part += forward ? 1 : -1;
+    if (part >= kTrapezoidPartCount || part < 0) {
+      sel = (sel + (forward ? 1 : n - 1)) % n;
+      part = forward ? 0 : kTrapezoidPartCount - 1;
+    }
+    const auto p = static_cast<TrapezoidPart>(part);
+    if (!tf.trapezoids[sel].isSimple || (p != TrapezoidPart::LowerRight && p != TrapezoidPart::RightSlope)) break;
+  }
+  if (sel != editor_->selected.getValue()) select(sel);
+  syncing_ = true;
+  if (editor_->selectedPart.getValue() != part) editor_->selectedPart = part;
+  syncing_ = false;
+  showReadout(describePart(tf, sel, static_cast<TrapezoidPart>(part)));
+  refresh();
+  return true;
 }
 
 void TransferEditorController::setReading(bool reading) {
@@ -206,6 +373,10 @@ void TransferEditorController::fieldChanged(SoField* f) {
   if (f == &e.isSimple || f == &e.active || f == &e.useGlobalColors || f == &e.currentTrapezoidColors)
     return propertyWritten(f);
   if (f == &e.zoom || f == &e.scroll) return viewWritten(f);
+  if (f == &e.selectedPart) {
+    stale_ = true;
+    return refresh();
+  }
   if (f == &e.histogram || f == &e.histogramRange || f == &e.logHistogram) decorStale_ = true;
   stale_ = true;
 }
@@ -333,10 +504,12 @@ void TransferEditorController::handleDragStarted(const HandleId& id) {
     case HandleId::Part:
       if (id.index < static_cast<int>(repaired.trapezoids.size())) {
         dragStartTrapezoid_ = repaired.trapezoids[id.index];
-        if (editor_->selected.getValue() != id.index) {
-          select(id.index);
-          refresh();
-        }
+        syncing_ = true;
+        if (editor_->selectedPart.getValue() != static_cast<int>(id.part)) editor_->selectedPart = static_cast<int>(id.part);
+        syncing_ = false;
+        if (editor_->selected.getValue() != id.index) select(id.index);
+        showReadout(describePart(repaired, id.index, id.part));
+        refresh();
       }
       break;
     case HandleId::ColorPosition:
@@ -356,9 +529,12 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
   switch (id.kind) {
     case HandleId::Part: {
       if (id.index >= static_cast<int>(repaired.trapezoids.size())) break;
-      Trapezoid t = repaired.trapezoids[id.index];
-      dragPart(t, dragStartTrapezoid_, id.part, delta[0] / v.zoom, delta[1] / layout::kCurveHeight);
+      // The valid position nearest to the pointer's request: a blocked component slides along
+      // its limit while the free one follows the pointer.
+      const Trapezoid t = projectPart(dragStartTrapezoid_, id.part, delta[0] / v.zoom, delta[1] / layout::kCurveHeight);
       if (t != raw.trapezoids[id.index]) writeTrapezoid(id.index, t);
+      repaired.trapezoids[id.index] = t;
+      showReadout(describePart(repaired, id.index, id.part));
       break;
     }
     case HandleId::ColorPosition: {

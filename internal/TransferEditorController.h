@@ -4,6 +4,10 @@
 // parts and forwards to this class. Internal, not installed.
 
 #include "EditorHandles.h"
+#include "EditorScene.h"
+
+#include <Inventor/SbViewVolume.h>
+#include <Inventor/SbViewportRegion.h>
 
 #include <ShapeTF/core/EditHistory.h>
 #include <ShapeTF/core/EditorView.h>
@@ -14,6 +18,7 @@
 #include <string>
 
 class SoField;
+class SoHandleEventAction;
 class SoTFParams1D;
 class SoTransferEditor;
 
@@ -37,6 +42,25 @@ public:
   void setReading(bool reading);
 
   EditorHandles& handles() { return *handles_; }
+  const EditorHandles& handles() const { return *handles_; }
+
+  /// The viewport the editor is drawn in or gets events in (from the action's state): labels are
+  /// laid out in its pixels and the camera is fitted to it so that nothing is cropped.
+  void setViewport(const SbViewportRegion& viewport);
+  /// The camera's view volume for the current viewport (as Coin's ADJUST_CAMERA mapping makes it).
+  SbViewVolume viewVolume() const;
+
+  /// Pointer moved over the editor (normalized position in the viewport): updates the read-outs.
+  void pointerMoved(const SbVec2f& normalized);
+  /// A press: chooses the dragger that takes it (EditorHandles::beginPress); endPress() after.
+  void beginPress(SoHandleEventAction* action, bool cycle);
+  void endPress();
+  /// Keyboard: moves the selected part by `entries` LUT entries and the height by `heightSteps`
+  /// hundredths (one undo step); true when a part is selected (even if it could not move).
+  bool nudge(int entries, int heightSteps);
+  /// Keyboard: selects the next (previous) part, on to the next (previous) primitive after the
+  /// last (first); true when there is a primitive.
+  bool cycleFocus(bool forward);
   const EditHistory& history() const { return history_; }
 
   void handleDragStarted(const HandleId& id) override;
@@ -60,6 +84,12 @@ private:
   void selectionWritten();
   void propertyWritten(SoField* field);
   void viewWritten(SoField* field);
+  void fitCamera();
+  /// Shows `text` as the read-out (drawn and in the readout field).
+  void showReadout(const std::string& text);
+  std::string describePart(const TransferFunction& tf, int index, TrapezoidPart part);
+  std::string axisValueText(const TransferFunction& tf, double position);
+  AxisUnits units();
 
   SoTransferEditor* editor_;
   std::unique_ptr<EditorHandles> handles_;
@@ -76,6 +106,10 @@ private:
   Trapezoid dragStartTrapezoid_;
   float dragStartValue_ = 0.0f;
   std::string lastWarnings_;
+  SbVec2s viewportPixels_{960, 600};
+  ScreenMetrics screen_;
+  std::string readoutShown_;
+  bool readoutStale_ = true;
   const void* reportedBadParams_ = nullptr;
   const void* historyOwner_ = nullptr;
 };

@@ -39,6 +39,11 @@ void hold(SoNode*& slot, SoNode* node) {
 
 SO_NODE_SOURCE(SoTFEditorGUI);
 
+namespace {
+void copyEnumNames(SoSFEnum* field, const char* name) { SoTransferEditor::copyEnumNames(name, *field); }
+void copyEnumNames(SoField*, const char*) {}
+} // namespace
+
 void SoTFEditorGUI::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
   SoTFParams1D::initClass();
@@ -50,21 +55,13 @@ SoTFEditorGUI::SoTFEditorGUI() {
   ++busy_; // the defaults set below are not commands
   SO_NODE_CONSTRUCTOR(SoTFEditorGUI);
   SO_NODE_ADD_FIELD(editor, (nullptr));
-  SO_NODE_ADD_FIELD(params, (nullptr));
-  SO_NODE_ADD_FIELD(selected, (-1));
-  SO_NODE_ADD_FIELD(isSimple, (FALSE));
-  SO_NODE_ADD_FIELD(active, (FALSE));
-  SO_NODE_ADD_FIELD(useGlobalColors, (FALSE));
-  SO_NODE_ADD_FIELD(currentTrapezoidColors, (SbColor(0, 0, 0)));
-  SO_NODE_ADD_FIELD(addTrapezoid, ());
-  SO_NODE_ADD_FIELD(removeSelected, ());
-  SO_NODE_ADD_FIELD(undo, ());
-  SO_NODE_ADD_FIELD(redo, ());
-  SO_NODE_ADD_FIELD(zoom, (1.0f));
-  SO_NODE_ADD_FIELD(scroll, (0.0f));
-  SO_NODE_ADD_FIELD(logHistogram, (FALSE));
-  SO_NODE_ADD_FIELD(modulateLutByAlpha, (TRUE));
-  SO_NODE_ADD_FIELD(showGlobalBar, (TRUE));
+#define SHAPETF_ADD_GUI_FIELD(type, name, value) SO_NODE_ADD_FIELD(name, value);
+  SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_ADD_GUI_FIELD)
+#undef SHAPETF_ADD_GUI_FIELD
+  // Enum fields take the editor's value names (per field: the class list stays the editor's).
+#define SHAPETF_COPY_ENUM_NAMES(type, name, value) copyEnumNames(&name, #name);
+  SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_COPY_ENUM_NAMES)
+#undef SHAPETF_COPY_ENUM_NAMES
   SO_NODE_ADD_FIELD(units, (HOUNSFIELD));
   SO_NODE_DEFINE_ENUM_VALUE(Units, HOUNSFIELD);
   SO_NODE_DEFINE_ENUM_VALUE(Units, NORMALIZED);
@@ -98,9 +95,9 @@ SoTFEditorGUI::~SoTFEditorGUI() {
 }
 
 std::vector<std::string> SoTFEditorGUI::mirroredFieldNames() {
-  return {"params",         "selected", "isSimple", "active", "useGlobalColors",   "currentTrapezoidColors",
-          "addTrapezoid",   "removeSelected", "undo", "redo", "zoom",             "scroll",
-          "logHistogram",   "modulateLutByAlpha", "showGlobalBar"};
+#define SHAPETF_FIELD_NAME(type, name, value) #name,
+  return {SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_FIELD_NAME)};
+#undef SHAPETF_FIELD_NAME
 }
 
 SoTFParams1D* SoTFEditorGUI::description() const {

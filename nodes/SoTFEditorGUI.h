@@ -5,7 +5,10 @@
 /// editor through the same fields: the editor's command fields, mirrored, and global options of
 /// its own (units, the global colourbar, loading and saving TFs and colourbars).
 ///
-/// Mirrored fields: setting `editor` to an SoTransferEditor connects each field below from the
+/// Mirrored fields: this node declares every field of SoTransferEditor's list
+/// SHAPETF_TRANSFER_EDITOR_GUI_FIELDS (nodes/SoTransferEditor.h), the same names, types and
+/// defaults, so a field added to that list appears here without further code. Setting `editor`
+/// to an SoTransferEditor connects each field below from the
 /// editor's field of the same name (the editor's values are taken first), and a value written to
 /// this node's field is passed on to the editor's (triggers are passed on only); so writing either
 /// side changes both, while the editor itself holds no connection to this node (a written network
@@ -14,8 +17,10 @@
 /// is connected (another type also warns). Connections of an earlier editor are removed.
 ///   params (SoSFNode), selected (SoSFInt32), isSimple, active, useGlobalColors (SoSFBool),
 ///   currentTrapezoidColors (SoMFColor), addTrapezoid, removeSelected, undo, redo (SoSFTrigger),
-///   zoom, scroll (SoSFFloat), logHistogram, modulateLutByAlpha, showGlobalBar (SoSFBool).
-/// Their meaning, ranges and defaults are SoTransferEditor's (nodes/SoTransferEditor.h).
+///   zoom, scroll (SoSFFloat), logHistogram, modulateLutByAlpha, showGlobalBar (SoSFBool),
+///   selectedPart (SoSFEnum), and the read-outs pointerInside (SoSFBool), pointerValue,
+///   pointerOpacity (SoSFFloat) and readout (SoSFString), which an application shows in its
+///   status bar. Their meaning, ranges and defaults are SoTransferEditor's.
 ///
 /// Fields of the description `params` (mirrored the same way from the SoTFParams1D in `params`
 /// and its SoGlobalLUT, whenever those change; with no SoTFParams1D they are not connected):
@@ -58,6 +63,11 @@
 ///   logHistogram FALSE
 ///   modulateLutByAlpha TRUE
 ///   showGlobalBar TRUE
+///   selectedPart PLATEAU
+///   pointerInside FALSE
+///   pointerValue 0
+///   pointerOpacity 0
+///   readout ""
 ///   units HOUNSFIELD
 ///   globalLUTColors [ ]
 ///   globalLUTPositions [ ]
@@ -71,6 +81,7 @@
 /// (The triggers are not written.)
 
 #include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/fields/SoMFColor.h>
 #include <Inventor/fields/SoMFFloat.h>
@@ -102,22 +113,8 @@ public:
   SoTFEditorGUI& operator=(const SoTFEditorGUI&) = delete;
 
   SoSFNode editor;
-  // Mirrored from the editor.
-  SoSFNode params;
-  SoSFInt32 selected;
-  SoSFBool isSimple;
-  SoSFBool active;
-  SoSFBool useGlobalColors;
-  SoMFColor currentTrapezoidColors;
-  SoSFTrigger addTrapezoid;
-  SoSFTrigger removeSelected;
-  SoSFTrigger undo;
-  SoSFTrigger redo;
-  SoSFFloat zoom;
-  SoSFFloat scroll;
-  SoSFBool logHistogram;
-  SoSFBool modulateLutByAlpha;
-  SoSFBool showGlobalBar;
+  // Mirrored from the editor (one list, declared in nodes/SoTransferEditor.h).
+  SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_DECLARE_FIELD)
   // Of the description.
   SoSFEnum units;
   SoMFColor globalLUTColors;
@@ -134,7 +131,7 @@ public:
   SoSFString status;
   SoSFBool failed;
 
-  /// The names of the mirrored fields, in the order above.
+  /// The names of the mirrored fields, in the order of SHAPETF_TRANSFER_EDITOR_GUI_FIELDS.
   static std::vector<std::string> mirroredFieldNames();
 
   void notify(SoNotList* list) override;

@@ -9,7 +9,14 @@
 #include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 
+#include <Inventor/actions/SoCallbackAction.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/actions/SoHandleEventAction.h>
+#include <Inventor/actions/SoRayPickAction.h>
+#include <Inventor/elements/SoViewportRegionElement.h>
+#include <Inventor/events/SoLocation2Event.h>
+#include <Inventor/events/SoMouseButtonEvent.h>
 #include <Inventor/events/SoKeyboardEvent.h>
 #include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
@@ -17,10 +24,16 @@
 #include <Inventor/sensors/SoFieldSensor.h>
 
 #include <algorithm>
+#include <string>
 
 SO_KIT_SOURCE(SoTransferEditor);
 
 namespace {
+void takeViewport(shapetf::internal::TransferEditorController& c, SoAction* action) {
+  if (action->getState()->isElementEnabled(SoViewportRegionElement::getClassStackIndex()))
+    c.setViewport(SoViewportRegionElement::get(action->getState()));
+}
+
 void fieldChangedCB(void* data, SoSensor* sensor) {
   auto* editor = static_cast<SoTransferEditor*>(data);
   SoField* field = static_cast<SoFieldSensor*>(sensor)->getAttachedField();
@@ -45,26 +58,23 @@ SoTransferEditor::SoTransferEditor() {
   SO_KIT_ADD_CATALOG_ENTRY(lightModel, SoLightModel, FALSE, topSeparator, histogramGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(histogramGroup, SoSeparator, FALSE, topSeparator, axisGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(axisGroup, SoSeparator, FALSE, topSeparator, colorBarGroup, FALSE);
-  SO_KIT_ADD_CATALOG_ENTRY(colorBarGroup, SoSeparator, FALSE, topSeparator, handleGroup, FALSE);
+  SO_KIT_ADD_CATALOG_ENTRY(colorBarGroup, SoSeparator, FALSE, topSeparator, readoutGroup, FALSE);
+  SO_KIT_ADD_CATALOG_ENTRY(readoutGroup, SoSeparator, FALSE, topSeparator, handleGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(handleGroup, SoSeparator, FALSE, topSeparator, "", FALSE);
 
-  SO_KIT_ADD_FIELD(params, (nullptr));
+#define SHAPETF_ADD_KIT_FIELD(type, name, value) SO_KIT_ADD_FIELD(name, value);
+  SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_ADD_KIT_FIELD)
+#undef SHAPETF_ADD_KIT_FIELD
   SO_KIT_ADD_FIELD(histogram, (0.0f));
   SO_KIT_ADD_FIELD(histogramRange, (0.0f, 0.0f));
-  SO_KIT_ADD_FIELD(logHistogram, (FALSE));
-  SO_KIT_ADD_FIELD(selected, (-1));
-  SO_KIT_ADD_FIELD(isSimple, (FALSE));
-  SO_KIT_ADD_FIELD(active, (FALSE));
-  SO_KIT_ADD_FIELD(useGlobalColors, (FALSE));
-  SO_KIT_ADD_FIELD(currentTrapezoidColors, (SbColor(1, 1, 1)));
-  SO_KIT_ADD_FIELD(addTrapezoid, ());
-  SO_KIT_ADD_FIELD(removeSelected, ());
-  SO_KIT_ADD_FIELD(undo, ());
-  SO_KIT_ADD_FIELD(redo, ());
-  SO_KIT_ADD_FIELD(zoom, (1.0f));
-  SO_KIT_ADD_FIELD(scroll, (0.0f));
-  SO_KIT_ADD_FIELD(modulateLutByAlpha, (TRUE));
-  SO_KIT_ADD_FIELD(showGlobalBar, (TRUE));
+  SO_KIT_DEFINE_ENUM_VALUE(Part, LOWER_LEFT);
+  SO_KIT_DEFINE_ENUM_VALUE(Part, UPPER_LEFT);
+  SO_KIT_DEFINE_ENUM_VALUE(Part, UPPER_RIGHT);
+  SO_KIT_DEFINE_ENUM_VALUE(Part, LOWER_RIGHT);
+  SO_KIT_DEFINE_ENUM_VALUE(Part, LEFT_SLOPE);
+  SO_KIT_DEFINE_ENUM_VALUE(Part, RIGHT_SLOPE);
+  SO_KIT_DEFINE_ENUM_VALUE(Part, PLATEAU);
+  SO_KIT_SET_SF_ENUM_TYPE(selectedPart, Part);
   histogram.setNum(0);
   histogram.setDefault(TRUE);
   currentTrapezoidColors.setNum(0);
@@ -84,7 +94,7 @@ SoTransferEditor::SoTransferEditor() {
   setDefaultOnNonWritingFields();
   SoField* watched[] = {&params, &histogram, &histogramRange, &logHistogram, &selected, &isSimple,
                         &active, &useGlobalColors, &currentTrapezoidColors, &addTrapezoid, &removeSelected,
-                        &undo, &redo, &zoom, &scroll, &modulateLutByAlpha, &showGlobalBar};
+                        &undo, &redo, &zoom, &scroll, &modulateLutByAlpha, &showGlobalBar, &selectedPart};
   for (SoField* f : watched) {
     auto* sensor = new SoFieldSensor(&fieldChangedCB, this);
     // Synchronous: a command written by a script or a test has taken effect when the write returns.
@@ -92,6 +102,30 @@ SoTransferEditor::SoTransferEditor() {
     sensor->attach(f);
     sensors_.push_back(sensor);
   }
+}
+
+void SoTransferEditor::copyEnumNames(const char* name, SoSFEnum& field) {
+  int num = 0;
+  const int* values = nullptr;
+  const SbName* names = nullptr;
+  if (!fieldData) return;
+  const char* type = std::string(name) == "selectedPart" ? "Part" : name; // the enum types of the fields
+  fieldData->getEnumData(type, num, values, names);
+  if (num == 0) {
+    // The enum values are registered by the first instance's constructor.
+    auto* first = new SoTransferEditor;
+    first->ref();
+    first->unref();
+    fieldData->getEnumData(type, num, values, names);
+  }
+  if (num > 0) field.setEnums(num, values, names);
+}
+
+std::vector<std::pair<int, shapetf::TrapezoidPart>> SoTransferEditor::getLastPressCandidates() const {
+  std::vector<std::pair<int, shapetf::TrapezoidPart>> out;
+  for (const auto& c : controller_->handles().pressCandidates())
+    out.emplace_back(c.id.kind == shapetf::internal::HandleId::Part ? c.id.index : -1, c.id.part);
+  return out;
 }
 
 SoTransferEditor::~SoTransferEditor() {
@@ -107,7 +141,11 @@ void SoTransferEditor::setDefaultOnNonWritingFields() {
   histogramGroup.setDefault(TRUE);
   axisGroup.setDefault(TRUE);
   colorBarGroup.setDefault(TRUE);
+  readoutGroup.setDefault(TRUE);
   handleGroup.setDefault(TRUE);
+  for (SoField* f : {static_cast<SoField*>(&pointerInside), static_cast<SoField*>(&pointerValue),
+                     static_cast<SoField*>(&pointerOpacity), static_cast<SoField*>(&readout)})
+    f->setDefault(TRUE);
   inherited::setDefaultOnNonWritingFields();
 }
 
@@ -156,11 +194,13 @@ std::size_t SoTransferEditor::getUndoCount() const { return controller_->history
 std::size_t SoTransferEditor::getRedoCount() const { return controller_->history().redoCount(); }
 
 void SoTransferEditor::GLRender(SoGLRenderAction* action) {
+  takeViewport(*controller_, action);
   controller_->refreshIfStale();
   inherited::GLRender(action);
 }
 
 void SoTransferEditor::handleEvent(SoHandleEventAction* action) {
+  takeViewport(*controller_, action);
   controller_->refreshIfStale();
   const SoEvent* event = action->getEvent();
   if (event && event->isOfType(SoKeyboardEvent::getClassTypeId()) &&
@@ -168,20 +208,34 @@ void SoTransferEditor::handleEvent(SoHandleEventAction* action) {
     action->setHandled();
     return;
   }
+  const SbViewportRegion& vp = SoViewportRegionElement::get(action->getState());
+  if (event && event->isOfType(SoLocation2Event::getClassTypeId())) {
+    controller_->pointerMoved(event->getNormalizedPosition(vp));
+  }
+  if (event && SO_MOUSE_PRESS_EVENT(event, BUTTON1)) {
+    // The nearest handle takes the press (Shift: the next one), not the first one traversed.
+    controller_->beginPress(action, event->wasShiftDown() != FALSE);
+    inherited::handleEvent(action);
+    controller_->endPress();
+    return;
+  }
   inherited::handleEvent(action);
 }
 
 void SoTransferEditor::rayPick(SoRayPickAction* action) {
+  takeViewport(*controller_, action);
   controller_->refreshIfStale();
   inherited::rayPick(action);
 }
 
 void SoTransferEditor::getBoundingBox(SoGetBoundingBoxAction* action) {
+  takeViewport(*controller_, action);
   controller_->refreshIfStale();
   inherited::getBoundingBox(action);
 }
 
 void SoTransferEditor::callback(SoCallbackAction* action) {
+  takeViewport(*controller_, action);
   controller_->refreshIfStale();
   inherited::callback(action);
 }
@@ -189,7 +243,20 @@ void SoTransferEditor::callback(SoCallbackAction* action) {
 bool SoTransferEditor::handleKey(const SoKeyboardEvent* event) {
   if (event->getState() != SoButtonEvent::DOWN) return false;
   const float z = zoom.getValue(), s = scroll.getValue();
+  const bool ctrl = event->wasCtrlDown() != FALSE;
+  const int step = event->wasShiftDown() ? 10 : 1;
   switch (event->getKey()) {
+    case SoKeyboardEvent::LEFT_ARROW:
+      if (!ctrl && controller_->nudge(-step, 0)) return true;
+      scroll = std::max(0.0f, s - 0.1f);
+      return true;
+    case SoKeyboardEvent::RIGHT_ARROW:
+      if (!ctrl && controller_->nudge(step, 0)) return true;
+      scroll = std::min(1.0f, s + 0.1f);
+      return true;
+    case SoKeyboardEvent::UP_ARROW: return controller_->nudge(0, step);
+    case SoKeyboardEvent::DOWN_ARROW: return controller_->nudge(0, -step);
+    case SoKeyboardEvent::TAB: return controller_->cycleFocus(!event->wasShiftDown());
     case SoKeyboardEvent::DELETE: removeSelected.touch(); return true;
     case SoKeyboardEvent::Z:
       if (!event->wasCtrlDown()) return false;
@@ -203,8 +270,6 @@ bool SoTransferEditor::handleKey(const SoKeyboardEvent* event) {
     case SoKeyboardEvent::EQUAL: zoom = std::min(shapetf::kMaxZoom, z * 1.5f); return true;
     case SoKeyboardEvent::PAD_SUBTRACT:
     case SoKeyboardEvent::MINUS: zoom = std::max(shapetf::kMinZoom, z / 1.5f); return true;
-    case SoKeyboardEvent::LEFT_ARROW: scroll = std::max(0.0f, s - 0.1f); return true;
-    case SoKeyboardEvent::RIGHT_ARROW: scroll = std::min(1.0f, s + 0.1f); return true;
     default: return false;
   }
 }

@@ -22,8 +22,14 @@
 /// of the description, (C) the global colourbar with one triangle dragger per colour position; the
 /// scroll-bar thumb and the zoom knob. Each motion rule and restriction is in
 /// core/TrapezoidEditing.h: a motion that would break a restriction keeps the last valid position.
-/// Pressing any dragger of a primitive selects it. Keys: Delete removes the selected primitive,
-/// Ctrl+Z undoes, Ctrl+Y redoes, +/- zoom by 1.5x, Left/Right scroll by a tenth of the view.
+/// Where handles overlap, a press grabs the one nearest to the pointer (points before lines
+/// before areas at equal distance); Shift+press at the same place takes the next one. Pressing any
+/// dragger of a primitive selects it and the pressed part (selectedPart).
+/// Keys: Left/Right move the selected part by one LUT entry (Shift: ten), Up/Down change its
+/// height by 0.01 (Shift: 0.1) where it has one, each key one undo step, moved by the same rules
+/// as a drag; Tab / Shift+Tab select the next / previous part (on to the next primitive after the
+/// last); Delete removes the selected primitive; Ctrl+Z undoes, Ctrl+Y redoes; +/- zoom by 1.5x;
+/// Ctrl+Left/Right (and Left/Right with nothing selected) scroll by a tenth of the view.
 ///
 /// Fields:
 ///   - params (SoSFNode): the SoTFParams1D to edit. Anything else is reported (SoDebugError) and
@@ -56,6 +62,20 @@
 ///     warning. Default 0.
 ///   - modulateLutByAlpha (SoSFBool): colourbar B shows colour times alpha. Default TRUE.
 ///   - showGlobalBar (SoSFBool): show colourbar C and its triangle draggers. Default TRUE.
+///   - selectedPart (SoSFEnum Part): the part of the selected primitive the keys move: LOWER_LEFT,
+///     UPPER_LEFT, UPPER_RIGHT, LOWER_RIGHT, LEFT_SLOPE, RIGHT_SLOPE, PLATEAU; set by a press on a
+///     part and by Tab. A ramp has no LOWER_RIGHT or RIGHT_SLOPE: there the keys move nothing.
+///     Default PLATEAU.
+/// Read-outs (outputs, set by the editor, never written to files):
+///   - pointerInside (SoSFBool): the pointer is over the curve area. Default FALSE.
+///   - pointerValue (SoSFFloat): the data value under the pointer in the axis units (HU,
+///     0..1 or scalars, as the axis). Default 0.
+///   - pointerOpacity (SoSFFloat): the opacity of the resulting LUT at that value. Default 0.
+///   - readout (SoSFString): the line drawn at the top right of the editor: pointer value and
+///     opacity, or while a part is dragged (or moved by a key) its new positions and height in
+///     the axis units. Default "".
+/// The fields from `params` to `readout` in SHAPETF_TRANSFER_EDITOR_GUI_FIELDS are those an
+/// SoTFEditorGUI mirrors.
 /// The global colourbar itself is edited in params' SoGlobalLUT (its colors and positions);
 /// the triangle draggers move its positions, which must stay ascending in [0,1].
 ///
@@ -75,9 +95,10 @@
 ///   scroll 0
 ///   modulateLutByAlpha TRUE
 ///   showGlobalBar TRUE
+///   selectedPart PLATEAU
 /// }
 /// \endcode
-/// (The triggers addTrapezoid, removeSelected, undo, redo are not written.)
+/// (The triggers addTrapezoid, removeSelected, undo, redo and the read-outs are not written.)
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/EditHistory.h>
 #include <ShapeTF/core/EditorView.h>
@@ -87,6 +108,8 @@
 #include <Inventor/fields/SoMFColor.h>
 #include <Inventor/fields/SoMFFloat.h>
 #include <Inventor/fields/SoSFBool.h>
+#include <Inventor/fields/SoSFEnum.h>
+#include <Inventor/fields/SoSFString.h>
 #include <Inventor/fields/SoSFFloat.h>
 #include <Inventor/fields/SoSFInt32.h>
 #include <Inventor/fields/SoSFNode.h>
@@ -98,6 +121,32 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+/// The editor's fields that SoTFEditorGUI mirrors, as X(field type, name, default): declared and
+/// added from this one list by both nodes, so a field added here appears in both.
+#define SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(X)                                                            \
+  X(SoSFNode, params, (nullptr))                                                                         \
+  X(SoSFInt32, selected, (-1))                                                                           \
+  X(SoSFBool, isSimple, (FALSE))                                                                         \
+  X(SoSFBool, active, (FALSE))                                                                           \
+  X(SoSFBool, useGlobalColors, (FALSE))                                                                  \
+  X(SoMFColor, currentTrapezoidColors, (SbColor(1, 1, 1)))                                               \
+  X(SoSFTrigger, addTrapezoid, ())                                                                       \
+  X(SoSFTrigger, removeSelected, ())                                                                     \
+  X(SoSFTrigger, undo, ())                                                                               \
+  X(SoSFTrigger, redo, ())                                                                               \
+  X(SoSFFloat, zoom, (1.0f))                                                                             \
+  X(SoSFFloat, scroll, (0.0f))                                                                           \
+  X(SoSFBool, logHistogram, (FALSE))                                                                     \
+  X(SoSFBool, modulateLutByAlpha, (TRUE))                                                                \
+  X(SoSFBool, showGlobalBar, (TRUE))                                                                     \
+  X(SoSFEnum, selectedPart, (SoTransferEditor::PLATEAU))                                                 \
+  X(SoSFBool, pointerInside, (FALSE))                                                                    \
+  X(SoSFFloat, pointerValue, (0.0f))                                                                     \
+  X(SoSFFloat, pointerOpacity, (0.0f))                                                                   \
+  X(SoSFString, readout, (""))
+
+#define SHAPETF_DECLARE_FIELD(type, name, value) type name;
 
 class SoFieldSensor;
 class SoKeyboardEvent;
@@ -118,29 +167,23 @@ class SHAPETF_EXPORT SoTransferEditor : public SoBaseKit {
   SO_KIT_CATALOG_ENTRY_HEADER(histogramGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(axisGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(colorBarGroup);
+  SO_KIT_CATALOG_ENTRY_HEADER(readoutGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(handleGroup);
 
 public:
+  /// Parts of a trapezoid, in the order of shapetf::TrapezoidPart.
+  enum Part { LOWER_LEFT, UPPER_LEFT, UPPER_RIGHT, LOWER_RIGHT, LEFT_SLOPE, RIGHT_SLOPE, PLATEAU };
+
   static void initClass();
   SoTransferEditor();
 
-  SoSFNode params;
   SoMFFloat histogram;
   SoSFVec2f histogramRange;
-  SoSFBool logHistogram;
-  SoSFInt32 selected;
-  SoSFBool isSimple;
-  SoSFBool active;
-  SoSFBool useGlobalColors;
-  SoMFColor currentTrapezoidColors;
-  SoSFTrigger addTrapezoid;
-  SoSFTrigger removeSelected;
-  SoSFTrigger undo;
-  SoSFTrigger redo;
-  SoSFFloat zoom;
-  SoSFFloat scroll;
-  SoSFBool modulateLutByAlpha;
-  SoSFBool showGlobalBar;
+  SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_DECLARE_FIELD)
+
+  /// Gives `field` the value names of this class's enum field called `name` (for nodes that
+  /// mirror it); nothing for another name. Call after SoTransferEditor::initClass().
+  static void copyEnumNames(const char* name, SoSFEnum& field);
 
   /// Brings the drawing and the draggers up to date now (also done before each render, pick or
   /// event, so callers rarely need it).
@@ -156,6 +199,10 @@ public:
   SbVec3f getColorPositionGrabPoint(int index);
   SbVec3f getScrollGrabPoint();
   SbVec3f getZoomGrabPoint();
+
+  /// The candidates of the last press under the pointer, best first (see above), as parts of
+  /// trapezoids (index, part); other draggers as index -1. For tests.
+  std::vector<std::pair<int, shapetf::TrapezoidPart>> getLastPressCandidates() const;
 
   std::size_t getUndoCount() const;
   std::size_t getRedoCount() const;

@@ -1,8 +1,9 @@
 // Every editor dragger driven by synthesized mouse events: a press on the part, moves, a release;
-// the description changes by the expected amount in data units, forbidden moves keep the last
-// valid position.
+// the description changes by the expected amount in data units, moves past a restriction slide
+// along the limit.
 #include "EditorRig.h"
 
+#include <ShapeTF/core/EditorLayout.h>
 #include <ShapeTF/core/TrapezoidValidity.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
@@ -80,34 +81,45 @@ TEST_CASE("the plateau moves the whole trapezoid and its height", "[editor][drag
   CHECK(t.height == Approx(before.height - heightOf(rig, 30)).margin(1e-5));
 }
 
-TEST_CASE("a forbidden move restores the last valid position", "[editor][dragger][restriction]") {
+TEST_CASE("a move past a restriction slides along the limit", "[editor][dragger][restriction]") {
   EditorRig rig(test::sampleTransferFunction());
   const Trapezoid before = rig.model().trapezoids[0];
   const SbVec2s start = rig.toPixel(rig.editor->getPartGrabPoint(0, TrapezoidPart::LowerLeft));
   const int toUpperLeft = static_cast<int>((before.upperLeft - before.lowerLeft) / rig.worldPerPixel());
   rig.press(start);
   rig.moveTo(SbVec2s(start[0] + 10, start[1]));
-  const float valid = rig.model().trapezoids[0].lowerLeft;
-  CHECK(valid == Approx(before.lowerLeft + normalized(rig, 10)).margin(1e-5));
-  // Into the plateau's base projection: refused, the point stays where it last was valid.
+  CHECK(rig.model().trapezoids[0].lowerLeft == Approx(before.lowerLeft + normalized(rig, 10)).margin(1e-5));
+  // Into the plateau's base projection: the point stops at the upper-left point's x.
   rig.moveTo(SbVec2s(start[0] + toUpperLeft + 20, start[1]));
-  CHECK(rig.model().trapezoids[0].lowerLeft == valid);
+  CHECK(rig.model().trapezoids[0].lowerLeft == before.upperLeft);
   const SbVec3f shown = rig.editor->getPartGrabPoint(0, TrapezoidPart::LowerLeft);
-  CHECK(shown[0] == Approx(valid).margin(1e-5)); // the dragger is back at the last valid position
+  CHECK(shown[0] == Approx(before.upperLeft).margin(1e-5)); // the dragger shows the accepted position
   // Back inside the valid range, the drag goes on.
   rig.moveTo(SbVec2s(start[0] - 5, start[1]));
   CHECK(rig.model().trapezoids[0].lowerLeft == Approx(before.lowerLeft - normalized(rig, 5)).margin(1e-5));
   rig.release(SbVec2s(start[0] - 5, start[1]));
+  const Trapezoid t = rig.model().trapezoids[0];
 
-  // Left border of the data range, height above 1, upper-left passing upper-right.
+  // Left border of the data range: the slope stops at 0 and keeps its width.
   rig.dragPart(0, TrapezoidPart::LeftSlope, SbVec2s(-400, 0), 1);
-  CHECK(rig.model().trapezoids[0].lowerLeft == Approx(before.lowerLeft - normalized(rig, 5)).margin(1e-5));
-  rig.dragPart(0, TrapezoidPart::Plateau, SbVec2s(0, 400), 1);
-  CHECK(rig.model().trapezoids[0].height == before.height);
-  rig.dragPart(0, TrapezoidPart::UpperLeft, SbVec2s(200, 0), 1);
-  CHECK(rig.model().trapezoids[0].upperLeft == before.upperLeft);
-  rig.dragPart(0, TrapezoidPart::UpperRight, SbVec2s(-200, 0), 1);
-  CHECK(rig.model().trapezoids[0].upperRight == before.upperRight);
+  CHECK(rig.model().trapezoids[0].lowerLeft == 0.0f);
+  CHECK(rig.model().trapezoids[0].upperLeft == Approx(t.upperLeft - t.lowerLeft).margin(1e-6));
+  // Height above 1: clamped to 1, the horizontal part still moves.
+  rig.dragPart(0, TrapezoidPart::Plateau, SbVec2s(12, 400), 1);
+  CHECK(rig.model().trapezoids[0].height == 1.0f);
+  CHECK(rig.model().trapezoids[0].lowerRight == Approx(t.lowerRight + normalized(rig, 12)).margin(1e-5));
+  // The issue's case: the upper-left point at height 1, dragged 10 px right and 5 px up.
+  const Trapezoid u = rig.model().trapezoids[0];
+  rig.dragPart(0, TrapezoidPart::UpperLeft, SbVec2s(10, 5), 1);
+  CHECK(rig.model().trapezoids[0].upperLeft == Approx(u.upperLeft + normalized(rig, 10)).margin(1e-5));
+  CHECK(rig.model().trapezoids[0].height == 1.0f);
+  // Upper-left past upper-right and back: stops where they meet (a tent).
+  rig.dragPart(0, TrapezoidPart::UpperLeft, SbVec2s(300, 0), 1);
+  CHECK(rig.model().trapezoids[0].upperLeft == rig.model().trapezoids[0].upperRight);
+  // At the tent both upper points are under the pointer; the first (upper-left) is taken, and
+  // dragged far left it stops at the lower-left point.
+  rig.dragPart(0, TrapezoidPart::UpperRight, SbVec2s(-300, 0), 1);
+  CHECK(rig.model().trapezoids[0].upperLeft == rig.model().trapezoids[0].lowerLeft);
   CHECK(isValid(rig.model().trapezoids[0]));
 }
 
@@ -134,7 +146,7 @@ TEST_CASE("triangle draggers move global colour positions between their neighbou
   rig.drag(at, SbVec2s(50, 0));
   const float moved = rig.model().globalColors.positions[1];
   CHECK(moved == Approx(0.5 + normalized(rig, 50)).margin(1e-5));
-  // Past the right neighbour (1.0): refused.
+  // Past the right neighbour (1.0): refused (colour positions keep the refusal rule).
   rig.drag(rig.toPixel(rig.editor->getColorPositionGrabPoint(1)), SbVec2s(600, 0), 1);
   CHECK(rig.model().globalColors.positions[1] == moved);
 }
@@ -163,7 +175,7 @@ TEST_CASE("the scroll thumb and the zoom knob set scroll and zoom", "[editor][dr
   CHECK(rig.editor->zoom.getValue() == Approx(expectedZoom).epsilon(1e-4));
   const float z = rig.editor->zoom.getValue();
   rig.drag(rig.toPixel(rig.editor->getScrollGrabPoint()), SbVec2s(30, 0));
-  const double travel = 0.74 * (1.0 - 1.0 / z);
+  const double travel = (layout::kScrollTrackRight - layout::kScrollTrackLeft) * (1.0 - 1.0 / z);
   CHECK(rig.editor->scroll.getValue() == Approx(30 * rig.worldPerPixel() / travel).epsilon(1e-4));
   // Far right: the scroll stops at 1.
   rig.drag(rig.toPixel(rig.editor->getScrollGrabPoint()), SbVec2s(900, 0), 1);

@@ -69,7 +69,7 @@ TEST_CASE("keyboard: Delete, Ctrl+Z, Ctrl+Y, zoom and scroll keys", "[editor][ke
   CHECK(rig.model().trapezoids.size() == 1);
   key(rig, SoKeyboardEvent::PAD_ADD);
   CHECK(rig.editor->zoom.getValue() == Approx(1.5f));
-  key(rig, SoKeyboardEvent::RIGHT_ARROW);
+  key(rig, SoKeyboardEvent::RIGHT_ARROW, true); // Ctrl: scroll (without, the selected part moves)
   CHECK(rig.editor->scroll.getValue() == Approx(0.1f));
   key(rig, SoKeyboardEvent::MINUS);
   CHECK(rig.editor->zoom.getValue() == Approx(1.0f));
