@@ -130,6 +130,7 @@ EditorHandles::TrapezoidHandles EditorHandles::makeTrapezoid(int index) {
   h.rampHidden[0]->addChild(part(TrapezoidPart::RightSlope));
   h.group->addChild(h.rampHidden[0]);
   auto* points = new SoSeparator;
+  points->addChild(new SoDrawStyle); // points are drawn also for an inactive (invisible-lined) primitive
   auto* lift = new SoTranslation;
   lift->translation.setValue(0.0f, 0.0f, layout::kPointZ);
   points->addChild(lift);
@@ -178,12 +179,14 @@ void EditorHandles::layout(const TransferFunction& tf, const EditorView& view, i
     setIfChanged(depth->translation, SbVec3f(0, 0, isSelected ? layout::kSelectedZ : 0.0f));
     auto* color = static_cast<SoBaseColor*>(h.group->getChild(1));
     auto* style = static_cast<SoDrawStyle*>(h.group->getChild(2));
-    // Inactive primitives: grey, 1 px, long dashes (short ones vanish against the histogram).
+    // Inactive primitives: grey.
     SbColor c = isSelected ? SbColor(1.0f, 0.8f, 0.2f) : SbColor(0.78f, 0.84f, 0.92f);
     if (!t.active) c = isSelected ? SbColor(0.85f, 0.72f, 0.45f) : SbColor(0.66f, 0.68f, 0.72f);
     if (color->rgb.getNum() != 1 || color->rgb[0] != c) color->rgb.setValue(c);
-    setIfChanged(style->lineWidth, t.active ? (isSelected ? 3.0f : 2.0f) : 1.0f);
-    setIfChanged(style->linePattern, static_cast<unsigned short>(t.active ? 0xffff : 0x00ff));
+    setIfChanged(style->lineWidth, isSelected ? 3.0f : 2.0f);
+    // An inactive primitive's lines are drawn dashed by the editor's scene (EditorScene): its
+    // line draggers stay pickable but invisible (a drag shows their active geometry).
+    setIfChanged(style->style, static_cast<int>(t.active ? SoDrawStyle::FILLED : SoDrawStyle::INVISIBLE));
     const float y = t.height * layout::kCurveHeight;
     const SbVec3f ll(view.toView(t.lowerLeft), 0, 0), ul(view.toView(t.upperLeft), y, 0),
         ur(view.toView(t.upperRight), y, 0), lr(view.toView(t.lowerRight), 0, 0);
@@ -250,8 +253,12 @@ void EditorHandles::layout(const TransferFunction& tf, const EditorView& view, i
   }
   auto* coords = static_cast<SoCoordinate3*>(focus_->getChild(3));
   auto* lines = static_cast<SoLineSet*>(focus_->getChild(4));
-  coords->point.setValues(0, static_cast<int>(outline.size()), outline.data());
-  coords->point.setNum(static_cast<int>(outline.size()));
+  bool same = coords->point.getNum() == static_cast<int>(outline.size());
+  for (std::size_t i = 0; same && i < outline.size(); ++i) same = coords->point[static_cast<int>(i)] == outline[i];
+  if (!same) {
+    coords->point.setValues(0, static_cast<int>(outline.size()), outline.data());
+    coords->point.setNum(static_cast<int>(outline.size()));
+  }
   if (lines->numVertices.getNum() != 1 || lines->numVertices[0] != static_cast<int>(outline.size()))
     lines->numVertices.setValue(static_cast<int>(outline.size()));
 }

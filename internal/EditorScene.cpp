@@ -240,22 +240,30 @@ void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, c
 }
 
 void buildReadout(SoSeparator* root, const std::string& text, const ScreenMetrics& m) {
-  root->removeAllChildren();
-  if (text.empty()) return;
-  auto* pick = new SoPickStyle;
-  pick->style = SoPickStyle::UNPICKABLE;
-  root->addChild(pick);
   const float ppu = m.pixelsPerUnit;
   const float small = labelFont(m, layout::kSmallFont, layout::kSmallFontMin, layout::kSmallFontMax);
   // Room right of the "opacity" title, up to the right end of the curve area.
   const float roomPx = (1.0f - 0.005f) * ppu - labelWidth("opacity", small) - 12.0f;
-  const float font = std::min(small, fittingFont(text, roomPx));
-  if (font < 5.0f) return;
-  addText(root, 1.0f, layout::kCurveHeight + (kTitleGap + 0.3f * small) / ppu, text, SoText2::RIGHT,
-          SbColor(1.0f, 0.85f, 0.45f), font);
+  const float font = text.empty() ? 0.0f : std::min(small, fittingFont(text, roomPx));
+  if (font < 5.0f) return root->removeAllChildren();
+  const float y = layout::kCurveHeight + (kTitleGap + 0.3f * small) / ppu;
+  // Updated in place while a drag changes it on every motion event.
+  if (root->getNumChildren() == 2) {
+    auto* sep = static_cast<SoSeparator*>(root->getChild(1));
+    static_cast<SoFont*>(sep->getChild(1))->size = font;
+    static_cast<SoTranslation*>(sep->getChild(2))->translation.setValue(1.0f, y, 0.0f);
+    static_cast<SoText2*>(sep->getChild(3))->string = text.c_str();
+    return;
+  }
+  root->removeAllChildren();
+  auto* pick = new SoPickStyle;
+  pick->style = SoPickStyle::UNPICKABLE;
+  root->addChild(pick);
+  addText(root, 1.0f, y, text, SoText2::RIGHT, SbColor(1.0f, 0.85f, 0.45f), font);
 }
 
-void buildInactiveFills(SoSeparator* root, const TransferFunction& tf, const EditorView& view) {
+void buildInactiveShapes(SoSeparator* root, const TransferFunction& tf, const EditorView& view, int selected,
+                         float pixelsPerUnit) {
   root->removeAllChildren();
   std::vector<SbVec3f> pts;
   for (const Trapezoid& t : tf.trapezoids) {
@@ -268,6 +276,8 @@ void buildInactiveFills(SoSeparator* root, const TransferFunction& tf, const Edi
   if (pts.empty()) return;
   auto* pick = new SoPickStyle;
   pick->style = SoPickStyle::UNPICKABLE;
+  root->addChild(pick);
+  auto* fill = new SoSeparator;
   auto* blend = new SoTransparencyType;
   blend->value = SoTransparencyType::BLEND;
   auto* material = new SoMaterial;
@@ -279,11 +289,36 @@ void buildInactiveFills(SoSeparator* root, const TransferFunction& tf, const Edi
   const int quads = static_cast<int>(pts.size()) / 4;
   faces->numVertices.setNum(quads);
   for (int i = 0; i < quads; ++i) faces->numVertices.set1Value(i, 4);
-  root->addChild(pick);
-  root->addChild(blend);
-  root->addChild(material);
-  root->addChild(coords);
-  root->addChild(faces);
+  fill->addChild(blend);
+  fill->addChild(material);
+  fill->addChild(coords);
+  fill->addChild(faces);
+  root->addChild(fill);
+  // Dashed outlines, clipped to the visible window.
+  const float on = 6.0f / pixelsPerUnit, period = 10.0f / pixelsPerUnit;
+  for (int which = 0; which < 2; ++which) { // others, then the selected one
+    std::vector<SbVec3f> dashes;
+    for (int i = 0; i < static_cast<int>(tf.trapezoids.size()); ++i) {
+      const Trapezoid& t = tf.trapezoids[i];
+      if (t.active || (i == selected) != (which == 1)) continue;
+      const float y = t.height * layout::kCurveHeight;
+      const SbVec3f corner[4] = {{view.toView(t.lowerLeft), 0, 0.001f}, {view.toView(t.upperLeft), y, 0.001f},
+                                 {view.toView(t.upperRight), y, 0.001f}, {view.toView(t.lowerRight), 0, 0.001f}};
+      for (int k = 0; k < (t.isSimple ? 2 : 3); ++k) {
+        const SbVec3f a = corner[k], b = corner[k + 1];
+        const float length = (b - a).length();
+        for (float s = 0.0f; s < length; s += period) {
+          SbVec3f p = a + (b - a) * (s / length), q = a + (b - a) * (std::min(s + on, length) / length);
+          if (std::max(p[0], q[0]) < 0.0f || std::min(p[0], q[0]) > 1.0f) continue;
+          p[0] = std::clamp(p[0], 0.0f, 1.0f);
+          q[0] = std::clamp(q[0], 0.0f, 1.0f);
+          dashes.push_back(p);
+          dashes.push_back(q);
+        }
+      }
+    }
+    addLines(root, dashes, which == 1 ? SbColor(0.85f, 0.72f, 0.45f) : SbColor(0.7f, 0.72f, 0.76f), 1.0f);
+  }
 }
 
 void buildHistogram(SoSeparator* root, const HistogramInput& h, const TransferFunction& tf, const EditorView& view) {
@@ -341,7 +376,7 @@ void buildColorBars(SoSeparator* root, const ColorBarInput& in, const EditorView
   }
   std::vector<SbColor> colors(kBarColumns + 1);
   auto* inactive = new SoSeparator;
-  buildInactiveFills(inactive, tf, view);
+  buildInactiveShapes(inactive, tf, view, in.selected, in.pixelsPerUnit);
   root->addChild(inactive);
   // The resulting opacity curve, filled with the LUT's colours, translucent over the histogram.
   if (in.lut && in.lut->size() > 0) {

@@ -33,8 +33,11 @@ void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, c
 /// it keeps clear of the "opacity" title. Empty text: nothing.
 void buildReadout(SoSeparator* root, const std::string& text, const ScreenMetrics& screen);
 
-/// Light, translucent fills under inactive trapezoids (they are not in the LUT's curve).
-void buildInactiveFills(SoSeparator* root, const TransferFunction& tf, const EditorView& view);
+/// Inactive trapezoids (they are not in the LUT's curve): a light translucent fill and a dashed
+/// 1-pixel outline (6 pixels on, 4 off, drawn as segments: GL line stipple is not reliable),
+/// grey, amber-grey for the selected one. Their draggers' own lines are not drawn.
+void buildInactiveShapes(SoSeparator* root, const TransferFunction& tf, const EditorView& view, int selected,
+                         float pixelsPerUnit);
 
 struct HistogramInput {
   const float* counts = nullptr;
@@ -54,6 +57,7 @@ struct ColorBarInput {
   int selected = -1;      ///< trapezoid under bar A; -1 for none
   bool modulateByAlpha = true;
   bool showGlobalBar = true;
+  float pixelsPerUnit = 694.0f; ///< for the inactive outlines' dashes
 };
 
 /// Colourbars A (the selected primitive's colours over its base), B (the LUT, times alpha when

@@ -179,6 +179,7 @@ void TransferEditorController::refresh() {
   bars.selected = sel;
   bars.modulateByAlpha = editor_->modulateLutByAlpha.getValue() != FALSE;
   bars.showGlobalBar = editor_->showGlobalBar.getValue() != FALSE;
+  bars.pixelsPerUnit = screen_.pixelsPerUnit;
   buildColorBars(static_cast<SoSeparator*>(editor_->getAnyPart("colorBarGroup", TRUE)), bars, v);
   if (readoutStale_) {
     readoutStale_ = false;
