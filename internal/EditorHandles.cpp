@@ -78,7 +78,10 @@ EditorHandles::EditorHandles(SoSeparator* root, EditorHandleListener* listener) 
   focus_->addChild(focusStyle);
   focus_->addChild(new SoCoordinate3);
   focus_->addChild(new SoLineSet);
-  root_->addChild(focus_);
+  auto* clipped = new SoSeparator; // clipped to the visible window like the handles
+  addClipPlanes(clipped);
+  clipped->addChild(focus_);
+  root_->addChild(clipped);
   bind(scrollThumb_, {HandleId::Scroll, 0, TrapezoidPart::LowerLeft});
   bind(zoomKnob_, {HandleId::Zoom, 0, TrapezoidPart::LowerLeft});
 }
