@@ -3,6 +3,7 @@
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 
+#include <Inventor/sensors/SoFieldSensor.h>
 #include <Inventor/sensors/SoNodeSensor.h>
 
 #include <QCheckBox>
@@ -14,6 +15,8 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMainWindow>
+#include <QStatusBar>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -54,7 +57,10 @@ EditorPanel::EditorPanel(QWidget* parent) : QWidget(parent) {
   setEnabled(false);
 }
 
-EditorPanel::~EditorPanel() { delete sensor_; }
+EditorPanel::~EditorPanel() {
+  delete sensor_;
+  delete readoutSensor_;
+}
 
 QWidget* EditorPanel::makePrimitiveBox() {
   auto* box = new QGroupBox(tr("Primitive"));
@@ -173,15 +179,35 @@ QWidget* EditorPanel::makeColorBarBox() {
 void EditorPanel::bind(SoTFEditorGUI* gui) {
   delete sensor_;
   sensor_ = nullptr;
+  delete readoutSensor_;
+  readoutSensor_ = nullptr;
   gui_ = gui;
   setEnabled(gui != nullptr);
+  shownPositions_.clear();
+  shownColors_.clear();
+  if (!readout_) {
+    if (auto* main = qobject_cast<QMainWindow*>(window())) {
+      readout_ = new QLabel;
+      readout_->setMinimumWidth(260);
+      readout_->setToolTip(tr("Under the pointer in the TF editor: value and opacity; while dragging: the part's values"));
+      main->statusBar()->addPermanentWidget(readout_);
+    }
+  }
+  if (readout_) readout_->clear();
   if (!gui) return;
   sensor_ = new SoNodeSensor(&EditorPanel::changed, this);
   sensor_->attach(gui);
+  readoutSensor_ = new SoFieldSensor(&EditorPanel::readoutChanged, this);
+  readoutSensor_->attach(&gui->readout);
   refresh();
 }
 
 void EditorPanel::changed(void* data, SoSensor*) { static_cast<EditorPanel*>(data)->refresh(); }
+
+void EditorPanel::readoutChanged(void* data, SoSensor*) {
+  auto* self = static_cast<EditorPanel*>(data);
+  if (self->readout_ && self->gui_) self->readout_->setText(QString::fromUtf8(self->gui_->readout.getValue().getString()));
+}
 
 void EditorPanel::runCommand(const std::function<void()>& command) {
   if (!gui_ || refreshing_) return;
@@ -222,7 +248,23 @@ void EditorPanel::refresh() {
   logHistogram_->setChecked(gui_->logHistogram.getValue());
   showBar_->setChecked(gui_->showGlobalBar.getValue());
   modulate_->setChecked(gui_->modulateLutByAlpha.getValue());
+  refreshColorBarTable();
+  refreshing_ = false;
+}
+
+void EditorPanel::refreshColorBarTable() {
+  // The node sensor fires on every change of the GUI node, also for each pointer move (the
+  // read-outs): the table is rebuilt only when the colourbar itself changed.
   const int entries = std::min(gui_->globalLUTColors.getNum(), gui_->globalLUTPositions.getNum());
+  std::vector<float> positions(entries);
+  std::vector<unsigned> colors(entries);
+  for (int r = 0; r < entries; ++r) {
+    positions[r] = gui_->globalLUTPositions[r];
+    colors[r] = toQColor(gui_->globalLUTColors[r]).rgb();
+  }
+  if (positions == shownPositions_ && colors == shownColors_ && bar_->rowCount() == entries) return;
+  shownPositions_ = positions;
+  shownColors_ = colors;
   bar_->setRowCount(entries);
   for (int r = 0; r < entries; ++r) {
     auto* pos = new QTableWidgetItem(QString::number(double(gui_->globalLUTPositions[r]), 'f', 4));
@@ -233,7 +275,6 @@ void EditorPanel::refresh() {
     bar_->setItem(r, 0, pos);
     bar_->setItem(r, 1, col);
   }
-  refreshing_ = false;
 }
 
 void EditorPanel::pickColor(int anchor) {
@@ -289,6 +330,7 @@ void EditorPanel::colorBarCellEdited(int row, int column) {
   const double value = bar_->item(row, 0)->text().toDouble(&ok);
   if (!ok || !std::isfinite(value) || value < 0.0 || value > 1.0) {
     emit problem(tr("Colourbar position \"%1\" is not a number in [0, 1]; not changed").arg(bar_->item(row, 0)->text()));
+    shownPositions_.clear(); // puts the stored value back into the edited cell
     refresh();
     return;
   }

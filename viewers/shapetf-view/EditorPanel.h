@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <array>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -14,6 +15,7 @@ class QPushButton;
 class QSlider;
 class QTableWidget;
 class QToolButton;
+class SoFieldSensor;
 class SoNodeSensor;
 class SoSensor;
 class SoTFEditorGUI;
@@ -29,7 +31,9 @@ public:
   EditorPanel(const EditorPanel&) = delete;
   EditorPanel& operator=(const EditorPanel&) = delete;
 
-  /// Binds the panel to `gui` (NULL: disabled).
+  /// Binds the panel to `gui` (NULL: disabled). The editor's read-out (value and opacity under
+  /// the pointer, the dragged part's values: SoTFEditorGUI::readout) is shown in the status bar
+  /// of the main window the panel is in.
   void bind(SoTFEditorGUI* gui);
 
 signals:
@@ -39,6 +43,8 @@ signals:
 
 private:
   static void changed(void* data, SoSensor* sensor);
+  static void readoutChanged(void* data, SoSensor* sensor);
+  void refreshColorBarTable();
   void refresh();
   void pickColor(int anchor);
   void addColorBarEntry();
@@ -54,6 +60,10 @@ private:
 
   SoTFEditorGUI* gui_ = nullptr;
   SoNodeSensor* sensor_ = nullptr;
+  SoFieldSensor* readoutSensor_ = nullptr;
+  QLabel* readout_ = nullptr; // in the main window's status bar
+  std::vector<float> shownPositions_; // the colourbar table's contents, rebuilt only when they change
+  std::vector<unsigned> shownColors_;
   bool refreshing_ = false;
 
   QLabel* selection_ = nullptr;
