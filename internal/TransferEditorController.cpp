@@ -1,4 +1,5 @@
 #include "TransferEditorController.h"
+#include "EditorReadout.h"
 #include "EditorScene.h"
 #include <ShapeTF/core/ColorBarEditing.h>
 #include <ShapeTF/core/EditorLayout.h>
@@ -161,7 +162,7 @@ void TransferEditorController::refresh() {
   if (decorStale_) {
     decorStale_ = false;
     readoutStale_ = true;
-    buildAxis(static_cast<SoSeparator*>(editor_->getAnyPart("axisGroup", TRUE)), tf, units, v, screen_);
+    buildAxis(static_cast<SoSeparator*>(editor_->getAnyPart("axisGroup", TRUE)), tf, units, v, screen_.metrics());
     HistogramInput h;
     h.counts = editor_->histogram.getValues(0);
     h.bins = editor_->histogram.getNum();
@@ -179,11 +180,11 @@ void TransferEditorController::refresh() {
   bars.selected = sel;
   bars.modulateByAlpha = editor_->modulateLutByAlpha.getValue() != FALSE;
   bars.showGlobalBar = editor_->showGlobalBar.getValue() != FALSE;
-  bars.pixelsPerUnit = screen_.pixelsPerUnit;
+  bars.pixelsPerUnit = screen_.metrics().pixelsPerUnit;
   buildColorBars(static_cast<SoSeparator*>(editor_->getAnyPart("colorBarGroup", TRUE)), bars, v);
   if (readoutStale_) {
     readoutStale_ = false;
-    buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_);
+    buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_.metrics());
   }
   syncSelectionFields();
 }
@@ -194,75 +195,19 @@ AxisUnits TransferEditorController::units() {
 }
 
 void TransferEditorController::setViewport(const SbViewportRegion& viewport) {
-  const SbVec2s px = viewport.getViewportSizePixels();
-  if (px == viewportPixels_ || px[0] <= 0 || px[1] <= 0) return;
-  viewportPixels_ = px;
-  fitCamera();
+  if (!screen_.setPixels(viewport.getViewportSizePixels())) return;
+  screen_.fitCamera(editor_->getCamera());
   stale_ = decorStale_ = true;
 }
 
-void TransferEditorController::fitCamera() {
-  namespace L = layout;
-  const float w = L::kViewRight - L::kViewLeft, h = L::kViewTop - L::kViewBottom;
-  const float aspect = static_cast<float>(viewportPixels_[0]) / viewportPixels_[1];
-  // ADJUST_CAMERA shows height x height*aspect, and for aspect < 1 also scales by 1/aspect: pick
-  // the height that shows the whole rectangle either way.
-  const float height = aspect >= 1.0f ? std::max(h, w / aspect) : std::max(w, h * aspect);
-  auto* cam = editor_->getCamera();
-  if (cam->height.getValue() != height) cam->height = height;
-  const SbViewVolume vv = viewVolume();
-  const SbVec3f centre = cam->position.getValue();
-  screen_.pixelsPerUnit = static_cast<float>(viewportPixels_[1]) / vv.getHeight();
-  screen_.visibleLeft = centre[0] - 0.5f * vv.getWidth();
-  screen_.visibleRight = centre[0] + 0.5f * vv.getWidth();
-  screen_.visibleBottom = centre[1] - 0.5f * vv.getHeight();
-  screen_.visibleTop = centre[1] + 0.5f * vv.getHeight();
-}
-
-SbViewVolume TransferEditorController::viewVolume() const {
-  const float aspect = static_cast<float>(viewportPixels_[0]) / viewportPixels_[1];
-  SbViewVolume vv = editor_->getCamera()->getViewVolume(aspect);
-  if (aspect < 1.0f) vv.scale(1.0f / aspect);
-  return vv;
-}
-
-std::string TransferEditorController::axisValueText(const TransferFunction& tf, double position) {
-  const AxisUnits u = units();
-  const double value = toAxisValue(tf, u, position);
-  char text[48];
-  if (u == AxisUnits::Normalized) std::snprintf(text, sizeof text, "%.3f", value);
-  else std::snprintf(text, sizeof text, u == AxisUnits::Hounsfield ? "%.0f HU" : "%.0f", value);
-  return text;
-}
-
-std::string TransferEditorController::describePart(const TransferFunction& tf, int index, TrapezoidPart part) {
-  if (index < 0 || index >= static_cast<int>(tf.trapezoids.size())) return "";
-  const Trapezoid& t = tf.trapezoids[index];
-  std::string out = std::string(partName(part)) + " of #" + std::to_string(index) + ": ";
-  auto at = [&](float p) { return axisValueText(tf, p); };
-  switch (part) {
-    case TrapezoidPart::LowerLeft: out += at(t.lowerLeft); break;
-    case TrapezoidPart::UpperLeft: out += at(t.upperLeft); break;
-    case TrapezoidPart::UpperRight: out += at(t.upperRight); break;
-    case TrapezoidPart::LowerRight: out += at(t.lowerRight); break;
-    case TrapezoidPart::LeftSlope: out += at(t.lowerLeft) + " .. " + at(t.upperLeft); break;
-    case TrapezoidPart::RightSlope: out += at(t.upperRight) + " .. " + at(t.lowerRight); break;
-    case TrapezoidPart::Plateau: out += at(t.upperLeft) + " .. " + at(t.upperRight); break;
-  }
-  if (partMovesHeight(t, part)) {
-    char h[32];
-    std::snprintf(h, sizeof h, ", height %.2f", t.height);
-    out += h;
-  }
-  return out;
-}
+SbViewVolume TransferEditorController::viewVolume() const { return screen_.viewVolume(editor_->getCamera()); }
 
 void TransferEditorController::showReadout(const std::string& text) {
   if (text == readoutShown_) return;
   readoutShown_ = text;
   editor_->readout.setValue(text.c_str());
   editor_->readout.setDefault(TRUE); // an output: not written to files
-  buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_);
+  buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_.metrics());
 }
 
 void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
@@ -283,13 +228,11 @@ void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
   if (editor_->pointerOpacity.getValue() != alpha) editor_->pointerOpacity = alpha;
   editor_->pointerValue.setDefault(TRUE);
   editor_->pointerOpacity.setDefault(TRUE);
-  char text[64];
-  std::snprintf(text, sizeof text, ", opacity %.2f", alpha);
-  showReadout(axisValueText(tf, p) + text);
+  showReadout(pointerText(tf, units(), p, alpha));
 }
 
-void TransferEditorController::beginPress(SoHandleEventAction* action, bool cycle) {
-  handles_->beginPress(action, viewVolume(), SbViewportRegion(viewportPixels_), editor_->selected.getValue(), cycle);
+void TransferEditorController::beginPress(SoHandleEventAction* action, const SbViewportRegion& viewport, bool cycle) {
+  handles_->beginPress(action, viewVolume(), viewport, editor_->selected.getValue(), cycle);
 }
 
 void TransferEditorController::endPress() { handles_->endPress(); }
@@ -303,13 +246,13 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
   const Trapezoid& start = repaired.trapezoids[sel];
   const float entry = std::ldexp(1.0f, -repaired.bitsUsed);
   const Trapezoid t = projectPart(start, part, entries * entry, heightSteps * 0.01f);
-  showReadout(describePart(repaired, sel, part));
+  showReadout(describePart(repaired, units(), sel, part));
   if (t == before.trapezoids[sel]) return true;
   writeTrapezoid(sel, t);
   history_.record(before);
   TransferFunction after = repaired;
   after.trapezoids[sel] = t;
-  showReadout(describePart(after, sel, part));
+  showReadout(describePart(after, units(), sel, part));
   refresh();
   return true;
 }
@@ -339,7 +282,7 @@ bool TransferEditorController::cycleFocus(bool forward) {
   syncing_ = true;
   if (editor_->selectedPart.getValue() != part) editor_->selectedPart = part;
   syncing_ = false;
-  showReadout(describePart(tf, sel, static_cast<TrapezoidPart>(part)));
+  showReadout(describePart(tf, units(), sel, static_cast<TrapezoidPart>(part)));
   refresh();
   return true;
 }
@@ -509,7 +452,7 @@ void TransferEditorController::handleDragStarted(const HandleId& id) {
         if (editor_->selectedPart.getValue() != static_cast<int>(id.part)) editor_->selectedPart = static_cast<int>(id.part);
         syncing_ = false;
         if (editor_->selected.getValue() != id.index) select(id.index);
-        showReadout(describePart(repaired, id.index, id.part));
+        showReadout(describePart(repaired, units(), id.index, id.part));
         refresh();
       }
       break;
@@ -535,7 +478,7 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
       const Trapezoid t = projectPart(dragStartTrapezoid_, id.part, delta[0] / v.zoom, delta[1] / layout::kCurveHeight);
       if (t != raw.trapezoids[id.index]) writeTrapezoid(id.index, t);
       repaired.trapezoids[id.index] = t;
-      showReadout(describePart(repaired, id.index, id.part));
+      showReadout(describePart(repaired, units(), id.index, id.part));
       break;
     }
     case HandleId::ColorPosition: {

@@ -5,6 +5,7 @@
 
 #include "EditorHandles.h"
 #include "EditorScene.h"
+#include "EditorScreen.h"
 
 #include <Inventor/SbViewVolume.h>
 #include <Inventor/SbViewportRegion.h>
@@ -52,8 +53,9 @@ public:
 
   /// Pointer moved over the editor (normalized position in the viewport): updates the read-outs.
   void pointerMoved(const SbVec2f& normalized);
-  /// A press: chooses the dragger that takes it (EditorHandles::beginPress); endPress() after.
-  void beginPress(SoHandleEventAction* action, bool cycle);
+  /// A press in `viewport` (the editor's region of the window): chooses the dragger that takes
+  /// it (EditorHandles::beginPress); endPress() after.
+  void beginPress(SoHandleEventAction* action, const SbViewportRegion& viewport, bool cycle);
   void endPress();
   /// Keyboard: moves the selected part by `entries` LUT entries and the height by `heightSteps`
   /// hundredths (one undo step); true when a part is selected (even if it could not move).
@@ -84,11 +86,8 @@ private:
   void selectionWritten();
   void propertyWritten(SoField* field);
   void viewWritten(SoField* field);
-  void fitCamera();
   /// Shows `text` as the read-out (drawn and in the readout field).
   void showReadout(const std::string& text);
-  std::string describePart(const TransferFunction& tf, int index, TrapezoidPart part);
-  std::string axisValueText(const TransferFunction& tf, double position);
   AxisUnits units();
 
   SoTransferEditor* editor_;
@@ -106,8 +105,7 @@ private:
   Trapezoid dragStartTrapezoid_;
   float dragStartValue_ = 0.0f;
   std::string lastWarnings_;
-  SbVec2s viewportPixels_{960, 600};
-  ScreenMetrics screen_;
+  EditorScreen screen_;
   std::string readoutShown_;
   bool readoutStale_ = true;
   const void* reportedBadParams_ = nullptr;

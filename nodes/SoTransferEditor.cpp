@@ -214,7 +214,7 @@ void SoTransferEditor::handleEvent(SoHandleEventAction* action) {
   }
   if (event && SO_MOUSE_PRESS_EVENT(event, BUTTON1)) {
     // The nearest handle takes the press (Shift: the next one), not the first one traversed.
-    controller_->beginPress(action, event->wasShiftDown() != FALSE);
+    controller_->beginPress(action, vp, event->wasShiftDown() != FALSE);
     inherited::handleEvent(action);
     controller_->endPress();
     return;

@@ -4,6 +4,7 @@
 #include "EditorRig.h"
 
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/actions/SoHandleEventAction.h>
@@ -11,6 +12,8 @@
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <catch2/catch.hpp>
+
+#include <Inventor/SbVec4f.h>
 
 #include <set>
 
@@ -131,4 +134,33 @@ TEST_CASE("Shift+press at the same place cycles through the handles under the po
   CHECK(part == chosen[1]);
   CHECK(rig.editor->selectedPart.getValue() == static_cast<int>(part));
   rig.release(at);
+}
+
+TEST_CASE("the nearest handle wins also in an offset region of a viewport group", "[editor][picking]") {
+  EditorRig rig(test::sampleTransferFunction());
+  // The editor in the right part of a 1920 x 800 window, in a 960 x 600 region at (960, 200).
+  auto* window = new SoSeparator;
+  window->ref();
+  auto* group = new SoTFViewportGroup;
+  group->regions.set1Value(0, SbVec4f(0.5f, 0.25f, 0.5f, 0.75f));
+  group->addChild(rig.editor);
+  window->addChild(group);
+  const SbViewportRegion full(1920, 800);
+  const SbVec2s inRegion = rig.toPixel(rig.editor->getPartGrabPoint(0, TrapezoidPart::UpperLeft));
+  const SbVec2s at(static_cast<short>(960 + inRegion[0] + 4), static_cast<short>(200 + inRegion[1]));
+  SoMouseButtonEvent e;
+  e.setButton(SoMouseButtonEvent::BUTTON1);
+  e.setState(SoButtonEvent::DOWN);
+  e.setPosition(at);
+  SoHandleEventAction press(full);
+  press.setEvent(&e);
+  press.apply(window);
+  const auto c = rig.editor->getLastPressCandidates();
+  REQUIRE(c.size() >= 2);
+  CHECK(c[0].second == TrapezoidPart::Plateau); // 0 px, the upper-left point is 4 px away
+  e.setState(SoButtonEvent::UP);
+  SoHandleEventAction release(full);
+  release.setEvent(&e);
+  release.apply(window);
+  window->unref();
 }
