@@ -72,7 +72,7 @@ TEST_CASE("arrow keys nudge the selected part by one LUT entry, Shift by ten, ea
   CHECK(rig.editor->scroll.getValue() == Approx(0.1f));
 }
 
-TEST_CASE("Tab cycles the parts, on to the next primitive; Delete removes the selected one", "[editor][keys]") {
+TEST_CASE("Tab cycles the parts and on to the next primitive, Delete removes the selected one", "[editor][keys]") {
   TransferFunction tf = test::sampleTransferFunction();
   tf.trapezoids[1] = toRamp(tf.trapezoids[1]);
   test::EditorRig rig(tf);

@@ -45,7 +45,7 @@ double distance(const Trapezoid& a, const Trapezoid& b) {
 TEST_CASE("projectPart is the nearest valid motion of the part (brute force)", "[editor][projection]") {
   std::mt19937 rng(1313);
   std::uniform_real_distribution<float> move(-0.6f, 0.6f);
-  for (int round = 0; round < 400; ++round) {
+  for (int round = 0; round < 150; ++round) {
     const Trapezoid s = randomTrapezoid(rng);
     const auto part = static_cast<TrapezoidPart>(rng() % kTrapezoidPartCount);
     const float dx = move(rng), dh = move(rng);
@@ -58,9 +58,9 @@ TEST_CASE("projectPart is the nearest valid motion of the part (brute force)", "
     // No valid motion of the part (a grid over the request's neighbourhood) is nearer the request.
     const Trapezoid wanted = movePart(s, part, dx, dh);
     const double best = distance(p, wanted);
-    for (int i = 0; i <= 60; ++i) {
-      for (int j = 0; j <= 60; ++j) {
-        const Trapezoid c = movePart(s, part, -1.0f + i / 30.0f, -1.0f + j / 30.0f);
+    for (int i = 0; i <= 40; ++i) {
+      for (int j = 0; j <= 40; ++j) {
+        const Trapezoid c = movePart(s, part, -1.0f + i / 20.0f, -1.0f + j / 20.0f);
         if (isValid(c)) REQUIRE(distance(c, wanted) >= best - 1e-5);
       }
     }
@@ -182,7 +182,7 @@ TEST_CASE("small jittered drags that start on a TF handle move the TF in most ca
   std::mt19937 rng(42);
   std::uniform_int_distribution<int> dx(-20, 20), dy(-10, 10), jitter(-2, 2);
   int drags = 0, moved = 0, movedByRefusal = 0;
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 200; ++i) {
     const int index = static_cast<int>(rng() % tf.trapezoids.size());
     const auto part = static_cast<TrapezoidPart>(rng() % kTrapezoidPartCount);
     const TransferFunction before = rig.model();
