@@ -9,7 +9,7 @@
 /// Clients that restrict the motion (the SoTransferEditor) read getDragDelta() in a motion
 /// callback, decide, and write `translation` back: the dragger never accumulates its own position,
 /// every motion event is computed from the drag's start, so an overwritten translation does not
-/// disturb the drag (this is how "the last valid position is restored").
+/// disturb the drag (this is how the editor shows the accepted, projected position).
 ///
 /// Fields:
 ///   - translation (SoSFVec3f): position of the dragger in its parent's space. Default 0 0 0.

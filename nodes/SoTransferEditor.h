@@ -12,7 +12,9 @@
 /// world: x in [0,1] is the visible data window (zoom/scroll), opacity h is at y = 0.5 h, the
 /// colourbars, the scroll bar and the zoom slider lie below y = 0 (core/EditorLayout.h). Put the
 /// kit under its own viewport (a viewport-group node, or a separate render area) beside a 3D view;
-/// a viewport of aspect >= 1.32 shows everything. Drawn with a base-colour light model.
+/// any viewport shows everything: the kit fits its camera to the viewport (wider: margin left and
+/// right; narrower than about 1.3:1: margin above and below) and sizes its labels in pixels, so
+/// that they shrink with the viewport and never overlap. Drawn with a base-colour light model.
 ///
 /// Contents, bottom to top: the histogram backdrop; the data axis with round ticks labelled in the
 /// description's `units` (HU, 0..1, or scalars 0..2^bitsUsed-1, see core/EditorView.h); every
@@ -21,7 +23,8 @@
 /// grey and dashed; colourbars (A) the selected primitive's colours under its base, (B) the LUT
 /// of the description, (C) the global colourbar with one triangle dragger per colour position; the
 /// scroll-bar thumb and the zoom knob. Each motion rule and restriction is in
-/// core/TrapezoidEditing.h: a motion that would break a restriction keeps the last valid position.
+/// core/TrapezoidEditing.h: a drag goes to the valid position nearest to the pointer's request
+/// (shapetf::projectPart), so a blocked component slides along its limit while the other moves.
 /// Where handles overlap, a press grabs the one nearest to the pointer (points before lines
 /// before areas at equal distance); Shift+press at the same place takes the next one. Pressing any
 /// dragger of a primitive selects it and the pressed part (selectedPart).
