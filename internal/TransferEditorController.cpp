@@ -486,7 +486,15 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
       SoNode* g = desc ? desc->globalLUT.getValue() : nullptr;
       if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) break;
       ColorBar bar = repaired.globalColors;
-      if (dragColorPosition(bar, id.index, dragStartValue_, delta[0] / v.zoom) && !(bar == raw.globalColors)) {
+      // Like the trapezoid parts: the nearest valid position, so a triangle slides up to its
+      // neighbour instead of stopping short of it.
+      const auto& at = bar.positions;
+      const int n = static_cast<int>(at.size());
+      if (id.index < 0 || id.index >= n) break;
+      const float lo = id.index > 0 ? at[id.index - 1] : 0.0f, hi = id.index + 1 < n ? at[id.index + 1] : 1.0f;
+      const float dx = std::isfinite(delta[0]) ? delta[0] / v.zoom : 0.0f;
+      const float target = lo <= hi ? std::clamp(dragStartValue_ + dx, lo, hi) : dragStartValue_;
+      if (dragColorPosition(bar, id.index, target, 0.0f) && !(bar == raw.globalColors)) {
         editing_ = true; // the whole (repaired) bar, so colours stay paired with their positions
         static_cast<SoGlobalLUT*>(g)->setFromModel(bar);
         editing_ = false;

@@ -146,9 +146,10 @@ TEST_CASE("triangle draggers move global colour positions between their neighbou
   rig.drag(at, SbVec2s(50, 0));
   const float moved = rig.model().globalColors.positions[1];
   CHECK(moved == Approx(0.5 + normalized(rig, 50)).margin(1e-5));
-  // Past the right neighbour (1.0): refused (colour positions keep the refusal rule).
+  // Past the right neighbour (1.0): it stops at the neighbour (a step), like trapezoid points.
   rig.drag(rig.toPixel(rig.editor->getColorPositionGrabPoint(1)), SbVec2s(600, 0), 1);
-  CHECK(rig.model().globalColors.positions[1] == moved);
+  CHECK(rig.model().globalColors.positions[1] == 1.0f);
+  CHECK(moved < 1.0f);
 }
 
 TEST_CASE("a drag at 21x zoom moves a point 21 times less than at 1x", "[editor][dragger][zoom]") {
