@@ -18,7 +18,7 @@
 ///   params (SoSFNode), selected (SoSFInt32), isSimple, active, useGlobalColors (SoSFBool),
 ///   currentTrapezoidColors (SoMFColor), addTrapezoid, removeSelected, undo, redo (SoSFTrigger),
 ///   zoom, scroll (SoSFFloat), logHistogram, modulateLutByAlpha, showGlobalBar (SoSFBool),
-///   selectedPart (SoSFEnum), and the read-outs pointerInside (SoSFBool), pointerValue,
+///   selectedPart (SoSFEnum), trackPointer (SoSFBool), and the read-outs pointerInside (SoSFBool), pointerValue,
 ///   pointerOpacity (SoSFFloat) and readout (SoSFString), which an application shows in its
 ///   status bar. Their meaning, ranges and defaults are SoTransferEditor's.
 ///
@@ -64,6 +64,7 @@
 ///   modulateLutByAlpha TRUE
 ///   showGlobalBar TRUE
 ///   selectedPart PLATEAU
+///   trackPointer TRUE
 ///   pointerInside FALSE
 ///   pointerValue 0
 ///   pointerOpacity 0

@@ -209,7 +209,7 @@ void SoTransferEditor::handleEvent(SoHandleEventAction* action) {
     return;
   }
   const SbViewportRegion& vp = SoViewportRegionElement::get(action->getState());
-  if (event && event->isOfType(SoLocation2Event::getClassTypeId())) {
+  if (event && trackPointer.getValue() && event->isOfType(SoLocation2Event::getClassTypeId())) {
     controller_->pointerMoved(event->getNormalizedPosition(vp));
   }
   if (event && SO_MOUSE_PRESS_EVENT(event, BUTTON1)) {

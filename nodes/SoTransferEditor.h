@@ -69,6 +69,11 @@
 ///     UPPER_LEFT, UPPER_RIGHT, LOWER_RIGHT, LEFT_SLOPE, RIGHT_SLOPE, PLATEAU; set by a press on a
 ///     part and by Tab. A ramp has no LOWER_RIGHT or RIGHT_SLOPE: there the keys move nothing.
 ///     Default PLATEAU.
+///   - trackPointer (SoSFBool): follow the pointer over the editor for the read-outs below. Each
+///     change of them notifies the scene like any field, so a render area that also shows a
+///     volume redraws it while the pointer moves over the editor (SoQt merges the redraws); FALSE
+///     keeps the pointer read-outs as they are (the dragged part's values are still shown).
+///     Default TRUE.
 /// Read-outs (outputs, set by the editor, never written to files):
 ///   - pointerInside (SoSFBool): the pointer is over the curve area. Default FALSE.
 ///   - pointerValue (SoSFFloat): the data value under the pointer in the axis units (HU,
@@ -99,6 +104,7 @@
 ///   modulateLutByAlpha TRUE
 ///   showGlobalBar TRUE
 ///   selectedPart PLATEAU
+///   trackPointer TRUE
 /// }
 /// \endcode
 /// (The triggers addTrapezoid, removeSelected, undo, redo and the read-outs are not written.)
@@ -144,6 +150,7 @@
   X(SoSFBool, modulateLutByAlpha, (TRUE))                                                                \
   X(SoSFBool, showGlobalBar, (TRUE))                                                                     \
   X(SoSFEnum, selectedPart, (SoTransferEditor::PLATEAU))                                                 \
+  X(SoSFBool, trackPointer, (TRUE))                                                                      \
   X(SoSFBool, pointerInside, (FALSE))                                                                    \
   X(SoSFFloat, pointerValue, (0.0f))                                                                     \
   X(SoSFFloat, pointerOpacity, (0.0f))                                                                   \

@@ -19,7 +19,7 @@ TEST_CASE("the GUI node mirrors every field of the editor's list, same type and 
   auto* gui = new SoTFEditorGUI;
   gui->ref();
   const auto names = SoTFEditorGUI::mirroredFieldNames();
-  REQUIRE(names.size() == 20);
+  REQUIRE(names.size() == 21);
   CHECK(names.front() == "params");
   CHECK(names.back() == "readout");
   for (const std::string& name : names) {

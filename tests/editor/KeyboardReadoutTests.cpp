@@ -110,6 +110,11 @@ TEST_CASE("read-outs: value and opacity under the pointer, the dragged part's va
   CHECK(line.find(" HU, opacity 0.60") != std::string::npos);
   CHECK(gui->readout.getValue() == rig.editor->readout.getValue()); // for the app's status bar
   CHECK(gui->pointerValue.getValue() == rig.editor->pointerValue.getValue());
+  // trackPointer FALSE: the pointer read-outs stay as they are.
+  rig.editor->trackPointer = FALSE;
+  hover(rig, rig.toPixel(SbVec3f(0.7f, 0.1f, 0)));
+  CHECK(rig.editor->readout.getValue() == line.c_str());
+  rig.editor->trackPointer = TRUE;
   // Outside the curve area: no read-out.
   hover(rig, rig.toPixel(SbVec3f(0.5f, -0.25f, 0)));
   CHECK_FALSE(rig.editor->pointerInside.getValue());
