@@ -9,13 +9,19 @@
 /// Clients that restrict the motion (the SoTransferEditor) read getDragDelta() in a motion
 /// callback, decide, and write `translation` back: the dragger never accumulates its own position,
 /// every motion event is computed from the drag's start, so an overwritten translation does not
-/// disturb the drag (this is how "the last valid position is restored").
+/// disturb the drag (this is how the editor shows the accepted, projected position).
 ///
 /// Fields:
 ///   - translation (SoSFVec3f): position of the dragger in its parent's space. Default 0 0 0.
 ///   - motion (SoSFEnum Motion): HORIZONTAL (x only, an SbLineProjector), VERTICAL (y only, an
 ///     SbLineProjector) or PLANE (x and y, an SbPlaneProjector). Default PLANE.
 ///   - isActive (from SoDragger): TRUE while dragged.
+///
+/// Overlapping draggers: Coin starts the drag of the first dragger in traversal order whose
+/// geometry is foremost under the pointer. A client that owns several draggers can decide
+/// instead (setPressChooser()): for each press the chooser is asked, per dragger, for the picked
+/// point that starts it (NULL: this dragger does not take the press). The SoTransferEditor uses
+/// it so that the handle nearest to the pointer wins.
 ///
 /// Geometry: each concrete class reads its parts once per class (the first instance) from
 /// "<ClassName>.iv", searched in the SoInput directory list (SoInput::addDirectoryFirst()), and
@@ -58,6 +64,14 @@ public:
   /// `translation` when the current drag started.
   SbVec3f getStartTranslation() const { return startTranslation_; }
 
+  /// Decides which picked point, if any, starts a drag of `dragger` on a press (see above).
+  using PressChooser = const SoPickedPoint* (*)(void* data, SoTFDragger* dragger, SoHandleEventAction* action);
+  /// Installs `chooser` (NULL: Coin's rule, the foremost picked point).
+  void setPressChooser(PressChooser chooser, void* data) {
+    pressChooser_ = chooser;
+    pressChooserData_ = data;
+  }
+
   SoTFDragger(const SoTFDragger&) = delete;
   SoTFDragger& operator=(const SoTFDragger&) = delete;
 
@@ -66,6 +80,7 @@ protected:
   ~SoTFDragger() override;
 
   SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
+  const SoPickedPoint* getPickedPointForStart(SoHandleEventAction* action) override;
 
   /// Reads a class's geometry: `fileName` from the SoInput search path (SoInput::addDirectoryFirst)
   /// when it is there and defines every name in `partNames`, otherwise `compiledIn` (a warning
@@ -91,6 +106,8 @@ private:
   void dragFinish();
 
   SoFieldSensor* translationSensor_ = nullptr;
+  PressChooser pressChooser_ = nullptr;
+  void* pressChooserData_ = nullptr;
   SbLineProjector lineProjector_;
   SbPlaneProjector planeProjector_;
   SbMatrix startLocalToWorld_;

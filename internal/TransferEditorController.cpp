@@ -1,4 +1,5 @@
 #include "TransferEditorController.h"
+#include "EditorReadout.h"
 #include "EditorScene.h"
 #include <ShapeTF/core/ColorBarEditing.h>
 #include <ShapeTF/core/EditorLayout.h>
@@ -8,10 +9,15 @@
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
+#include <Inventor/SbLine.h>
+#include <Inventor/actions/SoHandleEventAction.h>
 #include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace shapetf::internal {
 namespace {
@@ -149,12 +155,14 @@ void TransferEditorController::refresh() {
   if (editor_->selected.getValue() >= n) select(n - 1);
   const int sel = editor_->selected.getValue();
   const EditorView v = view();
-  handles_->layout(tf, v, sel, editor_->showGlobalBar.getValue() != FALSE);
+  handles_->layout(tf, v, sel, static_cast<TrapezoidPart>(editor_->selectedPart.getValue()),
+                   editor_->showGlobalBar.getValue() != FALSE);
   SoTFParams1D* desc = description();
   const AxisUnits units = desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
   if (decorStale_) {
     decorStale_ = false;
-    buildAxis(static_cast<SoSeparator*>(editor_->getAnyPart("axisGroup", TRUE)), tf, units, v);
+    readoutStale_ = true;
+    buildAxis(static_cast<SoSeparator*>(editor_->getAnyPart("axisGroup", TRUE)), tf, units, v, screen_.metrics());
     HistogramInput h;
     h.counts = editor_->histogram.getValues(0);
     h.bins = editor_->histogram.getNum();
@@ -172,8 +180,111 @@ void TransferEditorController::refresh() {
   bars.selected = sel;
   bars.modulateByAlpha = editor_->modulateLutByAlpha.getValue() != FALSE;
   bars.showGlobalBar = editor_->showGlobalBar.getValue() != FALSE;
+  bars.pixelsPerUnit = screen_.metrics().pixelsPerUnit;
   buildColorBars(static_cast<SoSeparator*>(editor_->getAnyPart("colorBarGroup", TRUE)), bars, v);
+  if (readoutStale_) {
+    readoutStale_ = false;
+    buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_.metrics());
+  }
   syncSelectionFields();
+}
+
+AxisUnits TransferEditorController::units() {
+  SoTFParams1D* desc = description();
+  return desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
+}
+
+void TransferEditorController::setViewport(const SbViewportRegion& viewport) {
+  if (!screen_.setPixels(viewport.getViewportSizePixels())) return;
+  screen_.fitCamera(editor_->getCamera());
+  stale_ = decorStale_ = true;
+}
+
+SbViewVolume TransferEditorController::viewVolume() const { return screen_.viewVolume(editor_->getCamera()); }
+
+void TransferEditorController::showReadout(const std::string& text) {
+  if (text == readoutShown_) return;
+  readoutShown_ = text;
+  editor_->readout.setValue(text.c_str());
+  editor_->readout.setDefault(TRUE); // an output: not written to files
+  buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_.metrics());
+}
+
+void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
+  SbLine ray;
+  viewVolume().projectPointToLine(normalized, ray);
+  const SbVec3f world = ray.getPosition();
+  const bool inside = world[0] >= 0.0f && world[0] <= 1.0f && world[1] >= 0.0f && world[1] <= layout::kCurveHeight;
+  if (bool(editor_->pointerInside.getValue()) != inside) editor_->pointerInside = inside;
+  editor_->pointerInside.setDefault(TRUE);
+  if (!inside) return showReadout("");
+  TransferFunction raw, tf;
+  readModel(raw, tf);
+  const float p = view().toPosition(world[0]);
+  const float value = static_cast<float>(toAxisValue(tf, units(), p));
+  const int n = lut_.size();
+  const float alpha = n > 0 ? lut_.alpha[std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1)] : 0.0f;
+  if (editor_->pointerValue.getValue() != value) editor_->pointerValue = value;
+  if (editor_->pointerOpacity.getValue() != alpha) editor_->pointerOpacity = alpha;
+  editor_->pointerValue.setDefault(TRUE);
+  editor_->pointerOpacity.setDefault(TRUE);
+  showReadout(pointerText(tf, units(), p, alpha));
+}
+
+void TransferEditorController::beginPress(SoHandleEventAction* action, const SbViewportRegion& viewport, bool cycle) {
+  handles_->beginPress(action, viewVolume(), viewport, editor_->selected.getValue(), cycle);
+}
+
+void TransferEditorController::endPress() { handles_->endPress(); }
+
+bool TransferEditorController::nudge(int entries, int heightSteps) {
+  TransferFunction before, repaired;
+  readModel(before, repaired);
+  const int sel = editor_->selected.getValue();
+  if (sel < 0 || sel >= static_cast<int>(repaired.trapezoids.size())) return false;
+  const auto part = static_cast<TrapezoidPart>(editor_->selectedPart.getValue());
+  const Trapezoid& start = repaired.trapezoids[sel];
+  const float entry = std::ldexp(1.0f, -repaired.bitsUsed);
+  const Trapezoid t = projectPart(start, part, entries * entry, heightSteps * 0.01f);
+  showReadout(describePart(repaired, units(), sel, part));
+  if (t == before.trapezoids[sel]) return true;
+  writeTrapezoid(sel, t);
+  history_.record(before);
+  TransferFunction after = repaired;
+  after.trapezoids[sel] = t;
+  showReadout(describePart(after, units(), sel, part));
+  refresh();
+  return true;
+}
+
+bool TransferEditorController::cycleFocus(bool forward) {
+  TransferFunction raw, tf;
+  readModel(raw, tf);
+  const int n = static_cast<int>(tf.trapezoids.size());
+  if (n == 0) return false;
+  int sel = editor_->selected.getValue();
+  int part = editor_->selectedPart.getValue();
+  if (sel < 0 || sel >= n) {
+    sel = forward ? 0 : n - 1;
+    part = forward ? -1 : kTrapezoidPartCount;
+  }
+  // Steps through the parts a primitive has (a ramp lacks the lower-right point and right slope).
+  for (int guard = 0; guard < 2 * kTrapezoidPartCount + 2; ++guard) {
+    part += forward ? 1 : -1;
+    if (part >= kTrapezoidPartCount || part < 0) {
+      sel = (sel + (forward ? 1 : n - 1)) % n;
+      part = forward ? 0 : kTrapezoidPartCount - 1;
+    }
+    const auto p = static_cast<TrapezoidPart>(part);
+    if (!tf.trapezoids[sel].isSimple || (p != TrapezoidPart::LowerRight && p != TrapezoidPart::RightSlope)) break;
+  }
+  if (sel != editor_->selected.getValue()) select(sel);
+  syncing_ = true;
+  if (editor_->selectedPart.getValue() != part) editor_->selectedPart = part;
+  syncing_ = false;
+  showReadout(describePart(tf, units(), sel, static_cast<TrapezoidPart>(part)));
+  refresh();
+  return true;
 }
 
 void TransferEditorController::setReading(bool reading) {
@@ -206,6 +317,10 @@ void TransferEditorController::fieldChanged(SoField* f) {
   if (f == &e.isSimple || f == &e.active || f == &e.useGlobalColors || f == &e.currentTrapezoidColors)
     return propertyWritten(f);
   if (f == &e.zoom || f == &e.scroll) return viewWritten(f);
+  if (f == &e.selectedPart) {
+    stale_ = true;
+    return refresh();
+  }
   if (f == &e.histogram || f == &e.histogramRange || f == &e.logHistogram) decorStale_ = true;
   stale_ = true;
 }
@@ -333,10 +448,12 @@ void TransferEditorController::handleDragStarted(const HandleId& id) {
     case HandleId::Part:
       if (id.index < static_cast<int>(repaired.trapezoids.size())) {
         dragStartTrapezoid_ = repaired.trapezoids[id.index];
-        if (editor_->selected.getValue() != id.index) {
-          select(id.index);
-          refresh();
-        }
+        syncing_ = true;
+        if (editor_->selectedPart.getValue() != static_cast<int>(id.part)) editor_->selectedPart = static_cast<int>(id.part);
+        syncing_ = false;
+        if (editor_->selected.getValue() != id.index) select(id.index);
+        showReadout(describePart(repaired, units(), id.index, id.part));
+        refresh();
       }
       break;
     case HandleId::ColorPosition:
@@ -356,9 +473,12 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
   switch (id.kind) {
     case HandleId::Part: {
       if (id.index >= static_cast<int>(repaired.trapezoids.size())) break;
-      Trapezoid t = repaired.trapezoids[id.index];
-      dragPart(t, dragStartTrapezoid_, id.part, delta[0] / v.zoom, delta[1] / layout::kCurveHeight);
+      // The valid position nearest to the pointer's request: a blocked component slides along
+      // its limit while the free one follows the pointer.
+      const Trapezoid t = projectPart(dragStartTrapezoid_, id.part, delta[0] / v.zoom, delta[1] / layout::kCurveHeight);
       if (t != raw.trapezoids[id.index]) writeTrapezoid(id.index, t);
+      repaired.trapezoids[id.index] = t;
+      showReadout(describePart(repaired, units(), id.index, id.part));
       break;
     }
     case HandleId::ColorPosition: {
@@ -366,7 +486,15 @@ void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& 
       SoNode* g = desc ? desc->globalLUT.getValue() : nullptr;
       if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) break;
       ColorBar bar = repaired.globalColors;
-      if (dragColorPosition(bar, id.index, dragStartValue_, delta[0] / v.zoom) && !(bar == raw.globalColors)) {
+      // Like the trapezoid parts: the nearest valid position, so a triangle slides up to its
+      // neighbour instead of stopping short of it.
+      const auto& at = bar.positions;
+      const int n = static_cast<int>(at.size());
+      if (id.index < 0 || id.index >= n) break;
+      const float lo = id.index > 0 ? at[id.index - 1] : 0.0f, hi = id.index + 1 < n ? at[id.index + 1] : 1.0f;
+      const float dx = std::isfinite(delta[0]) ? delta[0] / v.zoom : 0.0f;
+      const float target = lo <= hi ? std::clamp(dragStartValue_ + dx, lo, hi) : dragStartValue_;
+      if (dragColorPosition(bar, id.index, target, 0.0f) && !(bar == raw.globalColors)) {
         editing_ = true; // the whole (repaired) bar, so colours stay paired with their positions
         static_cast<SoGlobalLUT*>(g)->setFromModel(bar);
         editing_ = false;
