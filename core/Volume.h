@@ -6,6 +6,12 @@
 /// stored value s is `valueOffset + valueScale * s` (for CT in HU: offset -1024 or the rescale
 /// intercept, scale 1 or the rescale slope). 8-, 12- and 16-bit data keep every value exactly;
 /// float data is quantized to 16 bits over its range.
+///
+/// Patient orientation: ShapeTF's patient frame is DICOM's LPS, in mm: +x towards the patient's
+/// left, +y posterior, +z superior. `direction` and `origin` place the voxel grid in it, as the
+/// file says (NIfTI sform, else qform, converted from RAS; NRRD space directions and space origin;
+/// DICOM ImageOrientationPatient and ImagePositionPatient); raw files and files without an
+/// orientation keep the identity: index axes i, j, k along x, y, z. The phantom is built in LPS.
 
 #include <array>
 #include <cstddef>
@@ -30,6 +36,11 @@ struct Volume {
   int bitsUsed = 16;
   /// "HU" when the values are Hounsfield units, empty when unknown.
   std::string unit;
+  /// direction[a]: the unit vector (LPS) along which index axis a (0 = i, 1 = j, 2 = k) grows.
+  /// A right-handed frame has determinant +1; -1 is a mirrored voxel order, as common in files.
+  std::array<std::array<float, 3>, 3> direction{{{{1.0f, 0.0f, 0.0f}}, {{0.0f, 1.0f, 0.0f}}, {{0.0f, 0.0f, 1.0f}}}};
+  /// LPS position of the centre of voxel (0, 0, 0) in mm; 0 0 0 when the file gives none.
+  std::array<float, 3> origin{{0.0f, 0.0f, 0.0f}};
 
   std::size_t voxelCount() const {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]);

@@ -1,6 +1,7 @@
 #include <ShapeTF/io/DicomReader.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/VolumeGeometry.h>
 #include <ShapeTF/io/DicomPreflight.h>
 #include <ShapeTF/io/VoxelConversion.h>
 
@@ -159,6 +160,17 @@ double orderSlices(const std::string& path, std::vector<SliceInfo>& slices) {
   return positioned ? mean : (first.thickness > 0.0 ? first.thickness : 1.0);
 }
 
+// DICOM is LPS already: i along the row cosines, j along the column cosines, k along their normal
+// (the slices are ordered along it), the origin at the first slice's ImagePositionPatient.
+void setPatientOrientation(const std::string& path, const SliceInfo& first, Volume& vol) {
+  if (first.orientation.size() != 6) return;
+  const auto& o = first.orientation;
+  const std::array<std::array<double, 3>, 3> axes{{{{o[0], o[1], o[2]}}, {{o[3], o[4], o[5]}}, normalOf(o)}};
+  std::array<double, 3> origin{};
+  if (first.position.size() == 3) origin = {{first.position[0], first.position[1], first.position[2]}};
+  setVolumeOrientation(vol, axes, origin, path + ": ImageOrientationPatient of " + first.file);
+}
+
 VoxelType pixelType(const std::string& file, const gdcm::PixelFormat& pf) {
   if (pf.GetSamplesPerPixel() != 1)
     throw Error(file + ": colour DICOM images (" + std::to_string(pf.GetSamplesPerPixel()) +
@@ -297,6 +309,7 @@ Volume readSeries(const std::string& path, int bitsUsed, const ProgressCallback&
     reportProgress(path, progress, 0.05f + 0.75f * static_cast<float>(i + 1) / static_cast<float>(slices.size()));
   }
   vol.unit = slices.front().modality == "CT" ? "HU" : "";
+  setPatientOrientation(path, slices.front(), vol);
   const std::size_t count = vol.voxelCount();
   const bool sameRescale = std::all_of(rescale.begin(), rescale.end(), [&](const auto& r) { return r == rescale.front(); });
   if (sameRescale) {

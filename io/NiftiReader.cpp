@@ -1,6 +1,7 @@
 #include <ShapeTF/io/NiftiReader.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/VolumeGeometry.h>
 #include <ShapeTF/io/VoxelConversion.h>
 #include <ShapeTF/io/VoxelFile.h>
 
@@ -82,6 +83,51 @@ std::string pairedImage(const std::string& file) {
   throw Error(file + ": two-file NIfTI (magic ni1) but no " + base + ".img or .img.gz beside it");
 }
 
+// The patient orientation: sform when sform_code > 0, else qform when qform_code > 0, else none.
+// NIfTI's frame is RAS, ShapeTF's LPS: x and y change sign.
+void readOrientation(const std::string& file, const Fields& f, Volume& vol) {
+  const int qcode = f.get<std::int16_t>(252), scode = f.get<std::int16_t>(254);
+  std::array<std::array<double, 3>, 3> axes{};
+  std::array<double, 3> origin{};
+  if (scode > 0) {
+    for (int r = 0; r < 3; ++r) {
+      for (int a = 0; a < 3; ++a) axes[a][r] = f.get<float>(280 + 16 * r + 4 * a);
+      origin[r] = f.get<float>(280 + 16 * r + 12);
+    }
+  } else if (qcode > 0) {
+    double b = f.get<float>(256), c = f.get<float>(260), d = f.get<float>(264);
+    if (!std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d))
+      throw Error(file + ": qform quaternion (quatern_b, c, d) is not finite");
+    const double sum = b * b + c * c + d * d;
+    double a = 0.0;
+    if (sum < 1.0) {
+      a = std::sqrt(1.0 - sum);
+    } else {
+      // A 180 degree rotation: b, c, d alone, made unit length.
+      const double norm = std::sqrt(sum);
+      b /= norm;
+      c /= norm;
+      d /= norm;
+    }
+    const double qfac = f.get<float>(76) < 0.0f ? -1.0 : 1.0;
+    const double r[3][3] = {{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
+                            {2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b)},
+                            {2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b}};
+    for (int ax = 0; ax < 3; ++ax)
+      for (int row = 0; row < 3; ++row) axes[ax][row] = r[row][ax] * (ax == 2 ? qfac : 1.0);
+    for (int i = 0; i < 3; ++i) origin[i] = f.get<float>(268 + 4 * i);
+  } else {
+    return;
+  }
+  for (auto& axis : axes) {
+    axis[0] = -axis[0];
+    axis[1] = -axis[1];
+  }
+  origin[0] = -origin[0];
+  origin[1] = -origin[1];
+  setVolumeOrientation(vol, axes, origin, file + (scode > 0 ? ": sform (srow_x, srow_y, srow_z)" : ": qform"));
+}
+
 } // namespace
 
 Volume readNiftiVolume(const std::string& file, int bitsUsed, const ProgressCallback& progress) {
@@ -130,6 +176,7 @@ Volume readNiftiVolume(const std::string& file, int bitsUsed, const ProgressCall
   vol.dims = {{static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])}};
   for (int d = 0; d < 3; ++d) vol.spacing[d] = d < ndim ? std::fabs(f.get<float>(80 + 4 * d)) : 1.0f;
   checkVolumeSpacing(file, vol.spacing);
+  readOrientation(file, f, vol);
 
   const std::string dataFile = single ? file : pairedImage(file);
   const bool gzip = isGzipFile(dataFile);

@@ -1,6 +1,7 @@
 #include <ShapeTF/io/NrrdReader.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/VolumeGeometry.h>
 #include <ShapeTF/io/VoxelConversion.h>
 #include <ShapeTF/io/VoxelFile.h>
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -115,6 +117,30 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
+// "(a,b,c) (d,e,f) ..." with "none" for a non-spatial axis (nullopt): the vectors of `field`.
+std::vector<std::optional<std::vector<double>>> parseVectors(const std::string& file, const std::string& field,
+                                                              const std::string& s) {
+  std::vector<std::optional<std::vector<double>>> out;
+  for (std::size_t pos = 0;;) {
+    while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
+    if (pos >= s.size()) break;
+    if (s.compare(pos, 4, "none") == 0) {
+      out.emplace_back();
+      pos += 4;
+      continue;
+    }
+    const auto close = s.find(')', pos);
+    if (s[pos] != '(' || close == std::string::npos) throw Error(file + ": malformed \"" + field + "\" \"" + s + "\"");
+    std::string inner = s.substr(pos + 1, close - pos - 1);
+    std::replace(inner.begin(), inner.end(), ',', ' ');
+    std::vector<double> v;
+    for (const auto& w : words(inner)) v.push_back(parseNumber(file, field, w));
+    out.emplace_back(v);
+    pos = close + 1;
+  }
+  return out;
+}
+
 std::array<float, 3> parseSpacing(const Header& h, const std::string& file, int dimension) {
   std::array<float, 3> sp{{1.0f, 1.0f, 1.0f}};
   if (const auto it = h.fields.find("spacings"); it != h.fields.end()) {
@@ -127,25 +153,46 @@ std::array<float, 3> parseSpacing(const Header& h, const std::string& file, int 
       if (!std::isnan(v)) sp[d] = std::fabs(v);
     }
   } else if (const auto dir = h.fields.find("spacedirections"); dir != h.fields.end()) {
-    // "(a,b,c) (d,e,f) (g,h,i)" or "none": the vector lengths are the spacings.
-    std::string s = dir->second;
-    int axis = 0;
-    for (std::size_t pos = 0; axis < dimension && pos < s.size();) {
-      while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
-      if (s.compare(pos, 4, "none") == 0) { pos += 4; ++axis; continue; }
-      if (pos >= s.size() || s[pos] != '(') throw Error(file + ": malformed \"space directions\" \"" + s + "\"");
-      const auto close = s.find(')', pos);
-      if (close == std::string::npos) throw Error(file + ": malformed \"space directions\" \"" + s + "\"");
-      std::string inner = s.substr(pos + 1, close - pos - 1);
-      std::replace(inner.begin(), inner.end(), ',', ' ');
+    // The vector lengths are the spacings.
+    const auto vectors = parseVectors(file, "space directions", dir->second);
+    for (int d = 0; d < dimension && d < static_cast<int>(vectors.size()); ++d) {
+      if (!vectors[d]) continue;
+      const auto& v = *vectors[d];
       double len2 = 0.0;
-      for (const auto& c : words(inner)) len2 += double(parseNumber(file, "space directions", c)) * parseNumber(file, "space directions", c);
-      if (len2 > 0.0) sp[axis] = static_cast<float>(std::sqrt(len2));
-      ++axis;
-      pos = close + 1;
+      for (const double c : v) len2 += c * c;
+      if (len2 > 0.0) sp[d] = static_cast<float>(std::sqrt(len2));
     }
   }
   return sp;
+}
+
+// Patient orientation from "space directions" and "space origin" of a 3D volume, converted from
+// the named "space" to LPS (RAS and LAS change sign; a space without anatomical names, such as
+// scanner-xyz or 3D-right-handed, is taken as LPS).
+void parseOrientation(const Header& h, const std::string& file, int dimension, Volume& vol) {
+  const auto dir = h.fields.find("spacedirections");
+  if (dimension != 3 || dir == h.fields.end()) return;
+  const auto vectors = parseVectors(file, "space directions", dir->second);
+  if (static_cast<int>(vectors.size()) != dimension)
+    throw Error(file + ": \"space directions\" has " + std::to_string(vectors.size()) + " vectors for dimension 3");
+  std::array<double, 3> sign{{1.0, 1.0, 1.0}};
+  if (const auto sp = h.fields.find("space"); sp != h.fields.end()) {
+    const std::string name = lower(sp->second);
+    if (name == "right-anterior-superior" || name == "ras") sign = {{-1.0, -1.0, 1.0}};
+    else if (name == "left-anterior-superior" || name == "las") sign = {{1.0, -1.0, 1.0}};
+  }
+  for (const auto& v : vectors)
+    if (v && v->size() != 3) throw Error(file + ": \"space directions\" needs vectors of 3 values: \"" + dir->second + "\"");
+  std::array<std::array<double, 3>, 3> axes{};
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) axes[a][c] = vectors[a] ? (*vectors[a])[c] * sign[c] : (a == c ? 1.0 : 0.0);
+  std::array<double, 3> origin{};
+  if (const auto o = h.fields.find("spaceorigin"); o != h.fields.end()) {
+    const auto v = parseVectors(file, "space origin", o->second);
+    if (v.size() != 1 || !v[0] || v[0]->size() != 3) throw Error(file + ": \"space origin\" \"" + o->second + "\" is not one 3D vector");
+    for (int c = 0; c < 3; ++c) origin[c] = (*v[0])[c] * sign[c];
+  }
+  setVolumeOrientation(vol, axes, origin, file + ": space directions");
 }
 
 // Splits "name.%03d.raw" into ("name.", "%03d") and ".raw", so that the file's text never reaches
@@ -338,6 +385,7 @@ Volume readNrrdVolume(const std::string& file, int bitsUsed, const ProgressCallb
   vol.dims = {{static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])}};
   vol.spacing = parseSpacing(h, file, dimension);
   checkVolumeSpacing(file, vol.spacing);
+  parseOrientation(h, file, dimension, vol);
   std::vector<unsigned char> bytes(count * size);
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::uint64_t start = startOf(files[i]);

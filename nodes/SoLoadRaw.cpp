@@ -45,6 +45,7 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_ADD_FIELD(rescaleSlope, (1.0f));
   SO_NODE_ADD_FIELD(rescaleIntercept, (0.0f));
   SO_NODE_ADD_FIELD(phantomSize, (128));
+  SO_NODE_ADD_FIELD(phantomCoverage, (CTA));
   SO_NODE_ADD_FIELD(histogramBins, (256));
   SO_NODE_ADD_FIELD(status, ("NONE"));
   SO_NODE_ADD_FIELD(errorMessage, (""));
@@ -53,6 +54,7 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_ADD_FIELD(histogram, (0.0f));
   SO_NODE_ADD_FIELD(histogramRange, (0.0f, 0.0f));
   SO_NODE_ADD_FIELD(modelMatrix, (SbMatrix::identity()));
+  SO_NODE_ADD_FIELD(patientMatrix, (SbMatrix::identity()));
   SO_NODE_ADD_FIELD(loadedDimensions, (0, 0, 0));
   SO_NODE_ADD_FIELD(loadedSpacing, (1.0f, 1.0f, 1.0f));
   histogram.setNum(0);
@@ -74,13 +76,16 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_DEFINE_ENUM_VALUE(ByteOrder, LITTLE);
   SO_NODE_DEFINE_ENUM_VALUE(ByteOrder, BIG);
   SO_NODE_SET_SF_ENUM_TYPE(byteOrder, ByteOrder);
+  SO_NODE_DEFINE_ENUM_VALUE(PhantomCoverage, CTA);
+  SO_NODE_DEFINE_ENUM_VALUE(PhantomCoverage, FULL_HEAD);
+  SO_NODE_SET_SF_ENUM_TYPE(phantomCoverage, PhantomCoverage);
 }
 
 SoLoadRaw::~SoLoadRaw() = default;
 
 bool SoLoadRaw::isOutput(const SoField* f) const {
   return f == &status || f == &errorMessage || f == &dataRange || f == &dataUnit || f == &histogram ||
-         f == &histogramRange || f == &modelMatrix || f == &loadedDimensions || f == &loadedSpacing;
+         f == &histogramRange || f == &modelMatrix || f == &patientMatrix || f == &loadedDimensions || f == &loadedSpacing;
 }
 
 void SoLoadRaw::notify(SoNotList* list) {
@@ -114,7 +119,7 @@ std::string SoLoadRaw::inputKey() const {
   k.precision(9);
   const std::string name = fileName.getValue().getString();
   if (name.empty()) {
-    k << "phantom " << phantomSize.getValue();
+    k << "phantom " << phantomSize.getValue() << ' ' << phantomCoverage.getValue();
     return k.str();
   }
   const SbVec3i32& d = dimensions.getValue();
@@ -151,7 +156,11 @@ void SoLoadRaw::load() {
   auto fresh = std::make_shared<shapetf::Volume>();
   try {
     if (name.empty()) {
-      *fresh = shapetf::makeHeadPhantom(phantomSize.getValue());
+      shapetf::HeadPhantomOptions o;
+      o.size = phantomSize.getValue();
+      o.coverage = phantomCoverage.getValue() == FULL_HEAD ? shapetf::HeadPhantomCoverage::FULL_HEAD
+                                                           : shapetf::HeadPhantomCoverage::CTA;
+      *fresh = shapetf::makeHeadPhantom(o);
     } else {
       shapetf::VolumeLoadOptions o;
       o.fileName = name;
@@ -195,13 +204,16 @@ void SoLoadRaw::load() {
 void SoLoadRaw::publish(const shapetf::Volume& v) {
   dataRange.setValue(v.minValue, v.maxValue);
   dataUnit.setValue(v.unit.c_str());
-  const shapetf::Matrix4 m = shapetf::volumeModelMatrix(v.dims, v.spacing);
-  modelMatrix.setValue(SbMatrix(m[0][0], m[0][1], m[0][2], m[0][3], m[1][0], m[1][1], m[1][2], m[1][3], m[2][0],
-                                m[2][1], m[2][2], m[2][3], m[3][0], m[3][1], m[3][2], m[3][3]));
+  const auto toSb = [](const shapetf::Matrix4& m) {
+    return SbMatrix(m[0][0], m[0][1], m[0][2], m[0][3], m[1][0], m[1][1], m[1][2], m[1][3], m[2][0], m[2][1], m[2][2],
+                    m[2][3], m[3][0], m[3][1], m[3][2], m[3][3]);
+  };
+  modelMatrix.setValue(toSb(shapetf::orientedModelMatrix(v)));
+  patientMatrix.setValue(toSb(shapetf::volumePatientMatrix(v)));
   loadedDimensions.setValue(v.dims[0], v.dims[1], v.dims[2]);
   loadedSpacing.setValue(v.spacing[0], v.spacing[1], v.spacing[2]);
   publishHistogram(v);
-  for (SoField* f : std::vector<SoField*>{&status, &errorMessage, &dataRange, &dataUnit, &modelMatrix,
+  for (SoField* f : std::vector<SoField*>{&status, &errorMessage, &dataRange, &dataUnit, &modelMatrix, &patientMatrix,
                                           &loadedDimensions, &loadedSpacing})
     f->setDefault(TRUE);
 }

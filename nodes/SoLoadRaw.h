@@ -35,6 +35,8 @@
 ///   - rescaleSlope, rescaleIntercept (SoSFFloat, RAW only): data value = slope * sample +
 ///     intercept (to HU for CT: typically 1 and -1024). slope > 0. Defaults 1 and 0.
 ///   - phantomSize (SoSFInt32): phantom voxels per axis, 8..512 (spacing 250 mm / size). Default 128.
+///   - phantomCoverage (SoSFEnum PhantomCoverage): CTA (a clinical aneurysm CTA's scan range, skull
+///     base to just above the circle of Willis, the skull cap outside it) or FULL_HEAD. Default CTA.
 ///   - histogramBins (SoSFInt32): bins of the histogram output, 1..65536. Default 256.
 ///
 /// Output fields, set by the node (read-only: a value set by hand is overwritten by the next load;
@@ -47,8 +49,12 @@
 ///   - histogram (SoMFFloat): voxel counts per bin (connect the TF editor's histogram to it).
 ///   - histogramRange (SoSFVec2f): the data values the bins span (= dataRange, or [min, min + 1] for
 ///     a constant volume); bin b covers [lo + b w, lo + (b + 1) w), w = (hi - lo) / bins.
-///   - modelMatrix (SoSFMatrix): maps texture coordinates [0,1]^3 to mm, volume centred at the
-///     origin (shapetf::volumeModelMatrix).
+///   - modelMatrix (SoSFMatrix): maps texture coordinates [0,1]^3 to mm in the patient frame (LPS:
+///     +x left, +y posterior, +z superior), the volume centred at the origin and turned by the
+///     file's orientation, as the renderer draws it (shapetf::orientedModelMatrix; without an
+///     orientation in the file, shapetf::volumeModelMatrix).
+///   - patientMatrix (SoSFMatrix): texture coordinates to LPS mm with the file's origin (the full
+///     affine, shapetf::volumePatientMatrix; the renderer keeps the volume centred instead).
 ///   - loadedDimensions (SoSFVec3i32), loadedSpacing (SoSFVec3f, mm): of the current volume.
 ///
 /// File format / defaults:
@@ -65,6 +71,7 @@
 ///   rescaleSlope 1
 ///   rescaleIntercept 0
 ///   phantomSize 128
+///   phantomCoverage CTA
 ///   histogramBins 256
 ///   status "NONE"
 ///   errorMessage ""
@@ -73,6 +80,7 @@
 ///   histogram [ ]
 ///   histogramRange 0 0
 ///   modelMatrix 1 0 0 0  0 1 0 0  0 0 1 0  0 0 0 1
+///   patientMatrix 1 0 0 0  0 1 0 0  0 0 1 0  0 0 0 1
 ///   loadedDimensions 0 0 0
 ///   loadedSpacing 1 1 1
 /// }
@@ -105,6 +113,7 @@ public:
   enum Format { AUTO, RAW, NRRD, NIFTI, DICOM };
   enum VoxelType { UNSIGNED_BYTE, SIGNED_BYTE, UNSIGNED_SHORT, SHORT, INT, FLOAT };
   enum ByteOrder { LITTLE, BIG };
+  enum PhantomCoverage { CTA, FULL_HEAD };
 
   static void initClass();
   SoLoadRaw();
@@ -123,6 +132,7 @@ public:
   SoSFFloat rescaleSlope;
   SoSFFloat rescaleIntercept;
   SoSFInt32 phantomSize;
+  SoSFEnum phantomCoverage;
   SoSFInt32 histogramBins;
 
   // Outputs (read-only).
@@ -133,6 +143,7 @@ public:
   SoMFFloat histogram;
   SoSFVec2f histogramRange;
   SoSFMatrix modelMatrix;
+  SoSFMatrix patientMatrix;
   SoSFVec3i32 loadedDimensions;
   SoSFVec3f loadedSpacing;
 

@@ -4,6 +4,7 @@
 
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/elements/SoVolumeOrientationScope.h>
 #include <ShapeTF/elements/SoLutElement.h>
 
 #include <Inventor/SbViewVolume.h>
@@ -93,6 +94,7 @@ void SoVolumeSlicer::updateBricks(const std::shared_ptr<const shapetf::Volume>& 
 
 void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   SoState* state = action->getState();
+  const SoVolumeOrientationScope patientFrame(state, this); // the file's orientation (LPS), popped on return
   // View-dependent every frame: never let a separator cache this.
   SoCacheElement::invalidate(state);
   const auto volume = SoLoadedVolumeElement::getVolume(state);
@@ -160,6 +162,7 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
 }
 
 void SoVolumeSlicer::getBoundingBox(SoGetBoundingBoxAction* action) {
+  const SoVolumeOrientationScope patientFrame(action->getState(), this);
   const auto volume = SoLoadedVolumeElement::getVolume(action->getState());
   if (!volume || volume->empty()) return;
   const shapetf::Box box = shapetf::volumeBox(*volume);

@@ -23,6 +23,7 @@
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +36,7 @@ namespace {
 const char* kRenderHelp =
     "usage: shapetf render [--volume FILE | --phantom] [--tf TF.iv | --network NET.iv] -o OUT.png\n"
     "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
-    "                      [--texture 3d|2d] [--shading] [--phantom-size N]\n"
+    "                      [--texture 3d|2d] [--shading] [--phantom-size N] [--full-head]\n"
     "                      [--raw-dims XxYxZ --raw-type TYPE [--raw-spacing SX,SY,SZ]]\n"
     "\n"
     "Renders a volume offscreen (no display needed) with SoVolumeSlicer and writes a PNG.\n"
@@ -45,6 +46,7 @@ const char* kRenderHelp =
     "                    int32 or float32 (little endian); --raw-spacing in mm (default 1,1,1)\n"
     "  --phantom         the procedural CTA head phantom (the default without --volume)\n"
     "  --phantom-size N  phantom voxels per axis, 8..512 (default 128)\n"
+    "  --full-head       the phantom with its skull cap (default: a CTA's scan range, open at the top)\n"
     "  --tf TF.iv        the first SoTFParams1D of the file, through SoLUT1D and SoLut (default:\n"
     "                    the thesis CTA_1, bone and vessels in HU)\n"
     "  --network NET.iv  a scene with its own SoLut and SoVolumeSlicer; the camera goes in front of\n"
@@ -55,7 +57,11 @@ const char* kRenderHelp =
     "  --slices N        slices across the volume, 0 = from the volume resolution (default 0)\n"
     "  --mode MODE       alpha (default), mip or aip compositing\n"
     "  --view AZ,EL      camera direction in degrees (default 0,0: looking along +y, z up;\n"
-    "                    azimuth turns about z, elevation raises the camera)\n"
+    "                    azimuth turns about z, elevation raises the camera; the phantom's\n"
+    "                    default is 180,60, from above and behind: the circle of Willis)\n"
+    "  --view NAME       anterior, posterior, left, right, superior or inferior, in the patient frame\n"
+    "                    (LPS, from the file's orientation): anterior looks at the face with the\n"
+    "                    patient's left on screen right; superior and inferior have anterior up\n"
     "  --texture 3d|2d   3D-texture (default) or 2D multi-texture slicing\n"
     "  --shading         gradient Blinn-Phong shading (alpha mode, 3d only)\n"
     "With --network, --slices, --mode, --texture and --shading set its SoVolumeSlicer's fields\n"
@@ -117,6 +123,7 @@ struct Options {
   int slices = 0;
   std::string mode = "alpha", texture = "3d";
   float azimuth = 0, elevation = 0;
+  bool viewGiven = false, fullHead = false;
   bool shading = false;
   // Which slicer options were given (they override a --network's SoVolumeSlicer only then).
   bool slicesGiven = false, modeGiven = false, textureGiven = false;
@@ -143,6 +150,7 @@ Options parse(const std::vector<std::string>& args) {
     };
     if (a == "--volume") o.volume = value();
     else if (a == "--phantom") o.phantom = true;
+    else if (a == "--full-head") o.fullHead = true;
     else if (a == "--phantom-size") o.phantomSize = parseInt(a, value(), kHeadPhantomMinSize, kHeadPhantomMaxSize);
     else if (a == "--tf") o.tf = value();
     else if (a == "--network") o.network = value();
@@ -186,6 +194,17 @@ Options parse(const std::vector<std::string>& args) {
       o.height = parseInt("--size height", s.substr(x + 1), 1, 8192);
     } else if (a == "--view") {
       const std::string& s = value();
+      o.viewGiven = true;
+      // Patient views in LPS (see OrbitCamera.h for azimuth and elevation).
+      static const std::pair<const char*, std::array<float, 2>> kViews[] = {
+          {"anterior", {{0, 0}}}, {"posterior", {{180, 0}}}, {"left", {{90, 0}}},
+          {"right", {{-90, 0}}},  {"superior", {{180, 90}}}, {"inferior", {{180, -90}}}};
+      const auto named = std::find_if(std::begin(kViews), std::end(kViews), [&](const auto& v) { return s == v.first; });
+      if (named != std::end(kViews)) {
+        o.azimuth = named->second[0];
+        o.elevation = named->second[1];
+        continue;
+      }
       const auto comma = s.find(',');
       std::size_t u1 = 0, u2 = 0;
       try {
@@ -197,7 +216,8 @@ Options parse(const std::vector<std::string>& args) {
       }
       if (comma == std::string::npos || u1 != comma || u2 != s.size() - comma - 1 || !std::isfinite(o.azimuth) ||
           !std::isfinite(o.elevation))
-        throw UsageError{"--view \"" + s + "\" is not AZIMUTH,ELEVATION in degrees"};
+        throw UsageError{"--view \"" + s + "\" is not AZIMUTH,ELEVATION in degrees or anterior, posterior, left, right, "
+                         "superior, inferior"};
     } else {
       throw UsageError{"unknown argument \"" + a + "\" (see shapetf render --help)"};
     }
@@ -260,7 +280,10 @@ std::shared_ptr<const Volume> loadCommandVolume(const Options& o) {
       }
       return std::make_shared<const Volume>(loadVolume(load));
     } else {
-      return std::make_shared<const Volume>(makeHeadPhantom(o.phantomSize));
+      HeadPhantomOptions phantom;
+      phantom.size = o.phantomSize;
+      phantom.coverage = o.fullHead ? HeadPhantomCoverage::FULL_HEAD : HeadPhantomCoverage::CTA;
+      return std::make_shared<const Volume>(makeHeadPhantom(phantom));
     }
   } catch (const Error& e) {
     throw UsageError{e.what()};
@@ -330,7 +353,10 @@ int runRender(const std::vector<std::string>& args) {
   }
   auto* root = new SoSeparator;
   root->ref();
-  root->addChild(ShapeTF::makeOrbitCamera(volumeBox(*source.volume), o.azimuth, o.elevation, o.width, o.height));
+  // The phantom's default view looks into the open skull from above and behind.
+  const bool phantomView = !o.viewGiven && !networkLoads && o.volume.empty();
+  root->addChild(ShapeTF::makeOrbitCamera(volumeBox(*source.volume), phantomView ? 180.0f : o.azimuth,
+                                          phantomView ? 60.0f : o.elevation, o.width, o.height));
   if (!networkLoads) {
     auto* callback = new SoCallback;
     callback->setCallback(setVolume, &source);

@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// SoVolumeOrientationScope: turns the current volume into the patient frame for one node's action.
+///
+/// A volume node (SoVolumeSlicer) draws the volume as a box centred on the origin along the
+/// voxel axes. When the volume in SoLoadedVolumeElement has a patient orientation
+/// (shapetf::Volume::direction not the identity: a NIfTI sform/qform, NRRD space directions or
+/// DICOM ImageOrientationPatient), this scope pushes the state and multiplies
+/// SoModelMatrixElement by shapetf::volumeOrientationMatrix() (rotation or reflection about the box
+/// centre, no translation), so that the patient's left, posterior and superior land on world +x,
+/// +y, +z (LPS); the destructor pops the state again. With the identity, or no volume, it does
+/// nothing. Used as the first statement of GLRender and getBoundingBox; a bounding box is then the
+/// turned box, its centre stays at the origin.
+
+#include <ShapeTF/ShapeTFExport.h>
+
+class SoNode;
+class SoState;
+
+class SHAPETF_EXPORT SoVolumeOrientationScope {
+public:
+  SoVolumeOrientationScope(SoState* state, SoNode* node);
+  ~SoVolumeOrientationScope();
+  SoVolumeOrientationScope(const SoVolumeOrientationScope&) = delete;
+  SoVolumeOrientationScope& operator=(const SoVolumeOrientationScope&) = delete;
+
+  /// True when the orientation was applied (the state was pushed).
+  bool applied() const { return state_ != nullptr; }
+
+private:
+  SoState* state_ = nullptr;
+};
