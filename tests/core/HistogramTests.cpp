@@ -38,15 +38,18 @@ TEST_CASE("histogram: bins are half-open, the last one closed, outside values ar
 }
 
 TEST_CASE("histogram: default range is the data range and counts every voxel", "[histogram]") {
-  const Volume p = makeHeadPhantom(24);
+  shapetf::HeadPhantomOptions full;
+  full.size = 24;
+  full.coverage = shapetf::HeadPhantomCoverage::FULL_HEAD; // the whole brain, not a CTA's slab
+  const Volume p = makeHeadPhantom(full);
   const Histogram h = computeHistogram(p, 256);
   CHECK(h.lo == p.minValue);
   CHECK(h.hi == p.maxValue);
   CHECK(std::accumulate(h.counts.begin(), h.counts.end(), 0.0) == double(p.voxelCount()));
   CHECK(h.outside == 0);
-  // Brain at 30 HU lands in the bin that holds 30.
+  // Brain at 30 HU (with +-4 HU noise) lands in the bin that holds 30 and its neighbours.
   const int brainBin = static_cast<int>((30.0f - h.lo) / (h.hi - h.lo) * 256);
-  CHECK(h.counts[brainBin] > 0.05f * p.voxelCount());
+  CHECK(h.counts[brainBin - 1] + h.counts[brainBin] + h.counts[brainBin + 1] > 0.05f * p.voxelCount());
   const Volume flat = line({7, 7, 7});
   const Histogram f = computeHistogram(flat, 4);
   CHECK(f.lo == 7.0f);
