@@ -79,3 +79,6 @@ if(NOT SHAPETF_SANITIZE)
   add_subdirectory(consumer)
 endif()
 add_subdirectory(fuzz)
+# The orientation image test writes a DICOM series with GDCM's writer.
+target_link_libraries(shapetf_image_tests PRIVATE gdcmMSFF)
+target_include_directories(shapetf_image_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

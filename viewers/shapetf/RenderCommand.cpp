@@ -197,8 +197,8 @@ Options parse(const std::vector<std::string>& args) {
       o.viewGiven = true;
       // Patient views in LPS (see OrbitCamera.h for azimuth and elevation).
       static const std::pair<const char*, std::array<float, 2>> kViews[] = {
-          {"anterior", {{0, 0}}}, {"posterior", {{180, 0}}}, {"left", {{90, 0}}},
-          {"right", {{-90, 0}}},  {"superior", {{180, 90}}}, {"inferior", {{180, -90}}}};
+          {"anterior", {{0, 0}}}, {"posterior", {{180, 0}}}, {"left", {{-90, 0}}},
+          {"right", {{90, 0}}},   {"superior", {{180, 90}}}, {"inferior", {{180, -90}}}};
       const auto named = std::find_if(std::begin(kViews), std::end(kViews), [&](const auto& v) { return s == v.first; });
       if (named != std::end(kViews)) {
         o.azimuth = named->second[0];
