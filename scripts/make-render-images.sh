@@ -22,6 +22,24 @@ mkdir -p "$out"
 # 2D multi-texture path of the same network, no shading (the 2D path has none).
 "$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 30,20 --texture 2d -o "$out/render-phantom-2d.png"
 
+# The PCA slider on the CTA phantom, seen from above into the open skull (the default view of
+# `shapetf render --phantom`): the TF at slider 0, 0.5 and 1 of the model of the twelve CTA TFs.
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+"$cli" pca train iv/tf/cta_*.iv -o "$tmp/model.iv" > /dev/null
+for s in 0 0.5 1; do
+  "$cli" pca apply "$tmp/model.iv" --slider "$s" -o "$tmp/slider-$s.iv" > /dev/null
+  "$cli" render --phantom --tf "$tmp/slider-$s.iv" --size 384x384 --slices 768 -o "$out/phantom-slider-$s.png"
+done
+if command -v montage > /dev/null; then
+  montage "$out/phantom-slider-0.png" "$out/phantom-slider-0.5.png" "$out/phantom-slider-1.png" -tile 3x1 \
+    -geometry +2+0 -background black "$out/phantom-sliders.png"
+fi
+# The main job's window (shapetf-view on iv/networks/pca.iv) under a virtual X server.
+if command -v xvfb-run > /dev/null && [ -x "$build/viewers/shapetf-view" ]; then
+  xvfb-run -a -s "-screen 0 1600x1000x24" "$build/viewers/shapetf-view" --screenshot "$out/main-job.png"
+fi
+
 if [ -f "$data/aneurism/aneurism.raw.gz" ]; then
   "$cli" render --volume "$data/aneurism/aneurism.raw.gz" --raw-dims 256x256x256 --raw-type uint8 \
     --tf iv/tf/aneurism_vessels.iv --size 384x384 --view 30,20 --shading -o "$out/render-aneurism-shaded.png"
@@ -33,6 +51,11 @@ fi
 if [ -f "$data/totalseg/ct_cropped.nii.gz" ]; then
   "$cli" render --volume "$data/totalseg/ct_cropped.nii.gz" --tf iv/tf/cta_01.iv --size 384x384 --view 20,10 \
     --shading -o "$out/render-totalseg-cta01.png"
+  # Patient orientation from the sform: anterior (face, patient's left on screen right) and left views.
+  for v in anterior left superior; do
+    "$cli" render --volume "$data/totalseg/ct_cropped.nii.gz" --tf iv/tf/cta_01.iv --size 256x256 --view "$v" \
+      --shading -o "$out/render-totalseg-$v.png"
+  done
 else
   echo "make-render-images: no TotalSegmentator CTA in $data, skipped" >&2
 fi
