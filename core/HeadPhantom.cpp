@@ -350,7 +350,8 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
   vol.voxels.resize(n);
   for (std::size_t at = 0; at < n; ++at) {
     int v = static_cast<int>(std::lround(hu[at]));
-    if (options.noise && v != static_cast<int>(kAirHu)) v += noiseAt(at, options.seed);
+    // Noise on tissue only, and air stays the floor: the values never go below -1000 HU.
+    if (options.noise && v != static_cast<int>(kAirHu)) v = std::max(v + noiseAt(at, options.seed), static_cast<int>(kAirHu));
     vol.voxels[at] = static_cast<std::uint16_t>(std::clamp(v + kOffset, 0, 4095));
   }
   const auto [mn, mx] = std::minmax_element(vol.voxels.begin(), vol.voxels.end());

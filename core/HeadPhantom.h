@@ -29,7 +29,8 @@
 /// values over its cubic footprint (partial volume: the exact fraction of the voxel cube on each
 /// side of the locally planar head, skull and brain surfaces, and a 4 x 4 x 4 supersampling of
 /// the voxels that a vessel touches), then a Gaussian point-spread function of 1 voxel FWHM, then
-/// integer noise in [-kHeadPhantomNoise, +kHeadPhantomNoise] HU on every voxel not exactly -1000.
+/// integer noise in [-kHeadPhantomNoise, +kHeadPhantomNoise] HU on every voxel not exactly -1000
+/// (never below -1000 HU: air is the floor).
 /// Coverage: a clinical aneurysm CTA's scan range, from below the skull base to z = +5 mm (35 mm
 /// above the circle of Willis; kHeadPhantomCtaTop): above it every voxel is -1000 HU (outside the
 /// scan), so the skull is open at the top and the vessels are seen from above. FULL_HEAD keeps the
