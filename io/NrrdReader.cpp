@@ -167,25 +167,31 @@ std::array<float, 3> parseSpacing(const Header& h, const std::string& file, int 
 }
 
 // Patient orientation from "space directions" and "space origin" of a 3D volume, converted from
-// the named "space" to LPS (RAS and LAS change sign; a space without anatomical names, such as
-// scanner-xyz or 3D-right-handed, is taken as LPS).
+// the named "space" to LPS: RAS and LAS change sign; 3D-left-handed mirrors z (a left-handed world
+// as LPS with the slices running inferior); other spaces without anatomical names (scanner-xyz,
+// 3D-right-handed) are taken as LPS. A left-handed space without directions (as VTK's headsq)
+// means the identity in that space.
 void parseOrientation(const Header& h, const std::string& file, int dimension, Volume& vol) {
-  const auto dir = h.fields.find("spacedirections");
-  if (dimension != 3 || dir == h.fields.end()) return;
-  const auto vectors = parseVectors(file, "space directions", dir->second);
-  if (static_cast<int>(vectors.size()) != dimension)
-    throw Error(file + ": \"space directions\" has " + std::to_string(vectors.size()) + " vectors for dimension 3");
+  if (dimension != 3) return;
   std::array<double, 3> sign{{1.0, 1.0, 1.0}};
-  if (const auto sp = h.fields.find("space"); sp != h.fields.end()) {
-    const std::string name = lower(sp->second);
-    if (name == "right-anterior-superior" || name == "ras") sign = {{-1.0, -1.0, 1.0}};
-    else if (name == "left-anterior-superior" || name == "las") sign = {{1.0, -1.0, 1.0}};
+  std::string name;
+  if (const auto sp = h.fields.find("space"); sp != h.fields.end()) name = lower(sp->second);
+  if (name == "right-anterior-superior" || name == "ras") sign = {{-1.0, -1.0, 1.0}};
+  else if (name == "left-anterior-superior" || name == "las") sign = {{1.0, -1.0, 1.0}};
+  else if (name == "3d-left-handed" || name == "3d-left-handed-time") sign = {{1.0, 1.0, -1.0}};
+  std::vector<std::optional<std::vector<double>>> vectors(3);
+  if (const auto dir = h.fields.find("spacedirections"); dir != h.fields.end()) {
+    vectors = parseVectors(file, "space directions", dir->second);
+    if (static_cast<int>(vectors.size()) != dimension)
+      throw Error(file + ": \"space directions\" has " + std::to_string(vectors.size()) + " vectors for dimension 3");
+    for (const auto& v : vectors)
+      if (v && v->size() != 3) throw Error(file + ": \"space directions\" needs vectors of 3 values: \"" + dir->second + "\"");
+  } else if (sign[2] > 0.0) {
+    return; // no directions, nothing to turn
   }
-  for (const auto& v : vectors)
-    if (v && v->size() != 3) throw Error(file + ": \"space directions\" needs vectors of 3 values: \"" + dir->second + "\"");
   std::array<std::array<double, 3>, 3> axes{};
   for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c) axes[a][c] = vectors[a] ? (*vectors[a])[c] * sign[c] : (a == c ? 1.0 : 0.0);
+    for (int c = 0; c < 3; ++c) axes[a][c] = (vectors[a] ? (*vectors[a])[c] : (a == c ? 1.0 : 0.0)) * sign[c];
   std::array<double, 3> origin{};
   if (const auto o = h.fields.find("spaceorigin"); o != h.fields.end()) {
     const auto v = parseVectors(file, "space origin", o->second);

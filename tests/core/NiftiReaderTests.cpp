@@ -146,3 +146,47 @@ TEST_CASE("nifti: bad files are refused with the field named", "[nifti][errors]"
   CHECK_THROWS_WITH(readNiftiVolume(dir + "/tiny.nii"), Catch::Contains("tiny.nii") && Catch::Contains("348"));
   CHECK_THROWS_WITH(readNiftiVolume(dir + "/none.nii"), Catch::Contains("none.nii") && Catch::Contains("no such file"));
 }
+
+TEST_CASE("nifti: the sform, else the qform, gives the LPS orientation; a degenerate one is refused", "[nifti]") {
+  const std::string dir = test::makeTempDir("nifti-orientation");
+  const std::string data = bytesOf(kValues);
+  // sform: i towards the patient's right (RAS +x), j towards superior, k towards posterior; its
+  // column lengths (2, 3, 4) are not the spacing, pixdim is.
+  std::string s = niftiHeader(NiftiSpec{});
+  put<std::int16_t>(s, 254, 1, false);
+  const float srow[3][4] = {{2, 0, 0, 10}, {0, 0, -4, 20}, {0, 3, 0, 30}};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) put(s, 280 + 16 * r + 4 * c, srow[r][c], false);
+  // A qform that the sform overrides.
+  put<std::int16_t>(s, 252, 1, false);
+  put(s, 264, 1.0f, false);
+  test::writeBytes(dir + "/sform.nii", s + data);
+  const Volume v = readNiftiVolume(dir + "/sform.nii");
+  const std::array<std::array<float, 3>, 3> lps{{{{-1, 0, 0}}, {{0, 0, 1}}, {{0, 1, 0}}}};
+  CHECK(v.direction == lps);
+  CHECK(v.origin == std::array<float, 3>{{-10, -20, 30}});
+  CHECK(v.spacing == std::array<float, 3>{{0.9f, 1.1f, 3.0f}});
+
+  // qform only: quaternion (b, c, d) = (0, 0, 1), 180 degrees about z in RAS (i towards left, j
+  // towards posterior: the LPS identity), and qfac -1 mirrors k (towards inferior).
+  std::string q = niftiHeader(NiftiSpec{});
+  put<std::int16_t>(q, 252, 2, false);
+  put(q, 264, 1.0f, false);
+  put(q, 76, -1.0f, false);
+  put(q, 268, 5.0f, false);
+  test::writeBytes(dir + "/qform.nii", q + data);
+  const Volume w = readNiftiVolume(dir + "/qform.nii");
+  const std::array<std::array<float, 3>, 3> mirrored{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, -1}}}};
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) CHECK(w.direction[a][c] == Approx(mirrored[a][c]).margin(1e-6));
+  CHECK(w.origin[0] == -5.0f);
+
+  // Neither: the identity.
+  test::writeBytes(dir + "/none.nii", niftiHeader(NiftiSpec{}) + data);
+  CHECK(readNiftiVolume(dir + "/none.nii").direction == Volume{}.direction);
+
+  std::string bad = niftiHeader(NiftiSpec{});
+  put<std::int16_t>(bad, 254, 1, false); // an sform of zeros
+  test::writeBytes(dir + "/bad.nii", bad + data);
+  CHECK_THROWS_WITH(readNiftiVolume(dir + "/bad.nii"), Catch::Contains("bad.nii: sform") && Catch::Contains("zero"));
+}

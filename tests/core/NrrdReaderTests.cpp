@@ -127,3 +127,28 @@ TEST_CASE("nrrd: bad headers are refused with the field named", "[nrrd][errors]"
   refuse("line.nrrd", "NRRD0004\ntype", "malformed header line");
   CHECK_THROWS_WITH(readNrrdVolume(dir + "/missing.nrrd"), Catch::Contains("missing.nrrd") && Catch::Contains("no such file"));
 }
+
+TEST_CASE("nrrd: space directions and origin give the LPS orientation, from RAS and left-handed spaces too", "[nrrd]") {
+  const std::string dir = test::makeTempDir("nrrd-orientation");
+  const std::string body = "endian: little\nencoding: raw\n\n" + bytesOf(kValues);
+  const auto file = [&](const std::string& name, const std::string& fields) {
+    test::writeBytes(dir + "/" + name, "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 4 5\n" + fields + body);
+    return readNrrdVolume(dir + "/" + name);
+  };
+  using Frame = std::array<std::array<float, 3>, 3>;
+  const Volume ras = file("ras.nrrd", "space: right-anterior-superior\nspace directions: (0,0.5,0) (-0.6,0,0) (0,0,2.5)\n"
+                                      "space origin: (1,2,3)\n");
+  CHECK(ras.direction == Frame{{{{0, -1, 0}}, {{1, 0, 0}}, {{0, 0, 1}}}});
+  CHECK(ras.origin == std::array<float, 3>{{-1, -2, 3}});
+  CHECK(ras.spacing == std::array<float, 3>{{0.5f, 0.6f, 2.5f}});
+  const Volume lps = file("lps.nrrd", "space: LPS\nspace directions: (0.5,0,0) (0,0,-0.6) (0,2.5,0)\n");
+  CHECK(lps.direction == Frame{{{{1, 0, 0}}, {{0, 0, -1}}, {{0, 1, 0}}}});
+  // A left-handed space without directions (VTK's headsq): slices towards inferior.
+  const Volume left = file("left.nrrd", "space: 3D-left-handed\nspacings: 0.5 0.6 2.5\n");
+  CHECK(left.direction == Frame{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, -1}}}});
+  CHECK(file("plain.nrrd", "spacings: 0.5 0.6 2.5\n").direction == Volume{}.direction);
+  CHECK_THROWS_WITH(file("flat.nrrd", "space: LPS\nspace directions: (1,0,0) (0,1,0) (1,1,0)\n"),
+                    Catch::Contains("flat.nrrd: space directions") && Catch::Contains("coplanar"));
+  CHECK_THROWS_WITH(file("origin.nrrd", "space: LPS\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (1,2)\n"),
+                    Catch::Contains("space origin"));
+}
