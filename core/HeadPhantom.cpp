@@ -3,6 +3,7 @@
 #include <ShapeTF/core/Error.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -21,6 +22,13 @@ constexpr int kOffset = 1024;
 constexpr int kVesselSubsamples = 4;
 // Half the diagonal of a unit cube: beyond this distance from a plane the voxel is on one side.
 constexpr float kHalfDiagonal = 0.8661f;
+
+// Until the final rounding the image is kept in the output's own 16 bits as fixed point, 1/16 HU
+// over -1024..3071 HU: one buffer instead of a float copy (the cost of a big phantom is mostly
+// touching memory), at most 1/32 HU off per step.
+using Fixed = std::uint16_t;
+Fixed toFixed(float hu) { return static_cast<Fixed>(std::clamp(std::lround((hu + 1024.0f) * 16.0f), 0l, 65535l)); }
+float fromFixed(Fixed f) { return static_cast<float>(f) / 16.0f - 1024.0f; }
 
 struct Vec {
   float x, y, z;
@@ -103,13 +111,15 @@ Layers makeLayers(float spacing) {
 struct Shells {
   float head, skull, brain;
   float boneHu;
+  HeadPhantomLabel centre; // the tissue at the voxel centre
 };
 
 Shells shellsAt(Vec p, const Layers& l, float voxel, bool pv) {
-  const Coverage h = ellipsoidCoverage(p, l.outer, voxel, pv);
-  if (h.inside == 0.0f) return {0.0f, 0.0f, 0.0f, 1800.0f};
-  const Coverage o = ellipsoidCoverage(p, l.skullOuter, voxel, pv);
   const Coverage i = ellipsoidCoverage(p, l.skullInner, voxel, pv);
+  if (i.inside == 1.0f) return {1.0f, 1.0f, 1.0f, 1800.0f, HeadPhantomLabel::BRAIN}; // the nested shells too
+  const Coverage h = ellipsoidCoverage(p, l.outer, voxel, pv);
+  if (h.inside == 0.0f) return {0.0f, 0.0f, 0.0f, 1800.0f, HeadPhantomLabel::AIR};
+  const Coverage o = ellipsoidCoverage(p, l.skullOuter, voxel, pv);
   Shells s;
   s.head = h.inside;
   s.skull = std::min(o.inside, s.head);
@@ -118,6 +128,10 @@ Shells shellsAt(Vec p, const Layers& l, float voxel, bool pv) {
   const float den = (1.0f - o.radius) + (i.radius - 1.0f);
   const float t = den > 0.0f ? std::clamp((1.0f - o.radius) / den, 0.0f, 1.0f) : 0.0f;
   s.boneHu = 1000.0f + 800.0f * std::fabs(std::cos(kPi * t));
+  s.centre = i.radius <= 1.0f ? HeadPhantomLabel::BRAIN
+           : o.radius <= 1.0f ? HeadPhantomLabel::BONE
+           : h.radius <= 1.0f ? HeadPhantomLabel::SCALP
+                              : HeadPhantomLabel::AIR;
   return s;
 }
 
@@ -198,8 +212,37 @@ bool vesselHu(Vec p, const std::vector<Capsule>& all, const std::pair<std::size_
   return found;
 }
 
-// Separable Gaussian blur of a size^3 field in place, edges replicated.
-void blur(std::vector<float>& field, int size, float fwhmVoxels) {
+// Blurs `len` rows of `inner` contiguous values, `stride` apart, along the row index in place,
+// edges replicated. The original values of the last radius + 1 rows are kept in a ring, so that
+// every pass reads contiguous rows.
+void blurRows(Fixed* d, int len, std::size_t inner, std::size_t stride, const std::vector<float>& w, int radius,
+              std::vector<float>& ring, std::vector<float>& out) {
+  const std::size_t slots = static_cast<std::size_t>(radius) + 1;
+  ring.resize(slots * inner);
+  out.resize(inner);
+  for (int k = 0; k < len; ++k) {
+    Fixed* row = d + static_cast<std::size_t>(k) * stride;
+    std::transform(row, row + inner, ring.data() + (static_cast<std::size_t>(k) % slots) * inner, fromFixed);
+    std::fill(out.begin(), out.end(), 0.0f);
+    for (int t = -radius; t <= radius; ++t) {
+      const int q = std::clamp(k + t, 0, len - 1);
+      const float wt = w[static_cast<std::size_t>(t + radius)];
+      if (q <= k) {
+        const float* src = ring.data() + (static_cast<std::size_t>(q) % slots) * inner;
+        for (std::size_t i = 0; i < inner; ++i) out[i] += wt * src[i];
+      } else {
+        const Fixed* src = d + static_cast<std::size_t>(q) * stride;
+        for (std::size_t i = 0; i < inner; ++i) out[i] += wt * fromFixed(src[i]);
+      }
+    }
+    std::transform(out.begin(), out.end(), row, toFixed);
+  }
+}
+
+// Separable Gaussian blur in place of the box lo..hi (inclusive) of a size^3 field, edges
+// replicated. Outside the box the field is air, which the blur leaves as it is: the box is the
+// tissue's extent plus the kernel radius.
+void blur(std::vector<Fixed>& field, int size, float fwhmVoxels, std::array<int, 3> lo, std::array<int, 3> hi) {
   const double sigma = fwhmVoxels / 2.3548200450309493;
   const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
   std::vector<float> w(static_cast<std::size_t>(2 * radius + 1));
@@ -207,24 +250,29 @@ void blur(std::vector<float>& field, int size, float fwhmVoxels) {
   for (int i = -radius; i <= radius; ++i) sum += std::exp(-0.5 * i * i / (sigma * sigma));
   for (int i = -radius; i <= radius; ++i)
     w[static_cast<std::size_t>(i + radius)] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)) / sum);
-  std::vector<float> line(static_cast<std::size_t>(size));
-  const std::size_t n = static_cast<std::size_t>(size);
-  const std::size_t strides[3] = {1, n, n * n};
-  for (int axis = 0; axis < 3; ++axis) {
-    const std::size_t step = strides[axis];
-    const std::size_t a = strides[(axis + 1) % 3], b = strides[(axis + 2) % 3];
-    for (std::size_t u = 0; u < n; ++u)
-      for (std::size_t v = 0; v < n; ++v) {
-        const std::size_t base = u * a + v * b;
-        for (std::size_t i = 0; i < n; ++i) line[i] = field[base + i * step];
-        for (int i = 0; i < size; ++i) {
-          float acc = 0.0f;
-          for (int k = -radius; k <= radius; ++k)
-            acc += w[static_cast<std::size_t>(k + radius)] * line[static_cast<std::size_t>(std::clamp(i + k, 0, size - 1))];
-          field[base + static_cast<std::size_t>(i) * step] = acc;
-        }
-      }
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::max(0, lo[d] - radius);
+    hi[d] = std::min(size - 1, hi[d] + radius);
+    if (lo[d] > hi[d]) return;
   }
+  const std::size_t n = static_cast<std::size_t>(size);
+  const int len[3] = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
+  const std::size_t width = static_cast<std::size_t>(len[0]);
+  const auto at = [&](int i, int j, int k) { return field.data() + (static_cast<std::size_t>(k) * n + j) * n + i; };
+  std::vector<float> line(width), ring, out;
+  for (int k = lo[2]; k <= hi[2]; ++k) // x: each line is contiguous
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      Fixed* d = at(lo[0], j, k);
+      std::transform(d, d + width, line.begin(), fromFixed);
+      for (int i = 0; i < len[0]; ++i) {
+        float acc = 0.0f;
+        for (int t = -radius; t <= radius; ++t)
+          acc += w[static_cast<std::size_t>(t + radius)] * line[static_cast<std::size_t>(std::clamp(i + t, 0, len[0] - 1))];
+        d[i] = toFixed(acc);
+      }
+    }
+  for (int k = lo[2]; k <= hi[2]; ++k) blurRows(at(lo[0], lo[1], k), len[1], width, n, w, radius, ring, out);     // y
+  for (int j = lo[1]; j <= hi[1]; ++j) blurRows(at(lo[0], j, lo[2]), len[2], width, n * n, w, radius, ring, out); // z
 }
 
 } // namespace
@@ -257,7 +305,8 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
   vol.bitsUsed = 12;
   vol.unit = "HU";
   const std::size_t n = vol.voxelCount();
-  std::vector<float> hu(n, kAirHu);
+  std::vector<Fixed>& hu = vol.voxels;
+  hu.assign(n, toFixed(kAirHu));
   out.labels.assign(n, static_cast<std::uint8_t>(HeadPhantomLabel::AIR));
 
   const auto pos = [&](int i) { return (static_cast<float>(i) + 0.5f - 0.5f * static_cast<float>(size)) * s; };
@@ -270,6 +319,7 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
     return pv ? std::clamp(0.5f - (z - kHeadPhantomCtaTop) / s, 0.0f, 1.0f) : (z <= kHeadPhantomCtaTop ? 1.0f : 0.0f);
   };
   const Layers layers = makeLayers(s);
+  std::array<int, 3> lo{{size, size, size}}, hi{{-1, -1, -1}}; // extent of the tissue
 
   for (int k = 0; k < size; ++k) {
     const float inScan = scanned(pos(k));
@@ -279,15 +329,15 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
         const Vec p{pos(i), pos(j), pos(k)};
         const Shells sh = shellsAt(p, layers, s, pv);
         if (sh.head == 0.0f) continue;
+        const int idx[3] = {i, j, k};
+        for (int d = 0; d < 3; ++d) {
+          lo[d] = std::min(lo[d], idx[d]);
+          hi[d] = std::max(hi[d], idx[d]);
+        }
         const float tissue = kScalpHu * (sh.head - sh.skull) + sh.boneHu * (sh.skull - sh.brain) + kBrainHu * sh.brain;
         const std::size_t at = index(i, j, k);
-        hu[at] = kAirHu + inScan * (tissue - kAirHu * sh.head);
-        const Shells centre = pv ? shellsAt(p, layers, s, false) : sh;
-        if (!cta || pos(k) <= kHeadPhantomCtaTop)
-          out.labels[at] = static_cast<std::uint8_t>(centre.brain > 0.0f ? HeadPhantomLabel::BRAIN
-                                                     : centre.skull > 0.0f ? HeadPhantomLabel::BONE
-                                                     : centre.head > 0.0f  ? HeadPhantomLabel::SCALP
-                                                                           : HeadPhantomLabel::AIR);
+        hu[at] = toFixed(kAirHu + inScan * (tissue - kAirHu * sh.head));
+        if (!cta || pos(k) <= kHeadPhantomCtaTop) out.labels[at] = static_cast<std::uint8_t>(sh.centre);
       }
   }
 
@@ -335,7 +385,7 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
             }
           }
       const float fraction = std::min(static_cast<float>(count) / static_cast<float>(sub * sub * sub), sh.brain);
-      if (count > 0) hu[at] += inScan * fraction * (sum / static_cast<float>(count) - kBrainHu);
+      if (count > 0) hu[at] = toFixed(fromFixed(hu[at]) + inScan * fraction * (sum / static_cast<float>(count) - kBrainHu));
       float centreHu = 0.0f;
       bool sac = false;
       if (out.labels[at] == static_cast<std::uint8_t>(HeadPhantomLabel::BRAIN) &&
@@ -345,11 +395,10 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
     first = last;
   }
 
-  if (options.psfFwhmVoxels > 0.0f) blur(hu, size, options.psfFwhmVoxels);
+  if (options.psfFwhmVoxels > 0.0f) blur(hu, size, options.psfFwhmVoxels, lo, hi);
 
-  vol.voxels.resize(n);
   for (std::size_t at = 0; at < n; ++at) {
-    int v = static_cast<int>(std::lround(hu[at]));
+    int v = static_cast<int>(std::lround(fromFixed(hu[at])));
     // Noise on tissue only, and air stays the floor: the values never go below -1000 HU.
     if (options.noise && v != static_cast<int>(kAirHu)) v = std::max(v + noiseAt(at, options.seed), static_cast<int>(kAirHu));
     vol.voxels[at] = static_cast<std::uint16_t>(std::clamp(v + kOffset, 0, 4095));

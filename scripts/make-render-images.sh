@@ -59,4 +59,24 @@ if [ -f "$data/totalseg/ct_cropped.nii.gz" ]; then
 else
   echo "make-render-images: no TotalSegmentator CTA in $data, skipped" >&2
 fi
+if [ -f "$data/headsq/quarter.nhdr" ]; then
+  # headsq is not in HU (skin about 500, bone above 1150): a bone TF over its own 0..4095 range.
+  cat > "$tmp/headsq-bone.iv" <<'EOF_TF'
+#Inventor V2.1 ascii
+SoTFParams1D {
+  trapezoids [
+    SoTrapezoid { lowerLeft 0.28 lowerRight 1 upperLeft 0.36 upperRight 1 height 1 isSimple TRUE
+                  colors [ 0 0 0, 0.5 0.5 0.5, 1 1 1, 1 1 1, 1 1 1, 1 1 1 ] }
+  ]
+  dataRange 0 4095
+  bitsUsed 12
+}
+EOF_TF
+  for v in anterior left superior; do
+    "$cli" render --volume "$data/headsq/quarter.nhdr" --tf "$tmp/headsq-bone.iv" --size 256x256 --view "$v" \
+      --shading -o "$out/render-headsq-$v.png"
+  done
+else
+  echo "make-render-images: no headsq in $data, skipped" >&2
+fi
 echo "make-render-images: wrote $(ls "$out"/render-*.png | wc -l) images to $out"
