@@ -103,6 +103,12 @@ SbBool SoLoadRaw::readInstance(SoInput* in, unsigned short flags) {
   return ok;
 }
 
+void SoLoadRaw::copyContents(const SoFieldContainer* from, SbBool copyConnections) {
+  SoNode::copyContents(from, copyConnections);
+  // A relative fileName of the copy resolves from the same .iv file's folder.
+  if (from && from->isOfType(SoLoadRaw::getClassTypeId())) baseDir_ = static_cast<const SoLoadRaw*>(from)->baseDir_;
+}
+
 std::string SoLoadRaw::resolvedFileName() const {
   const std::string name = fileName.getValue().getString();
   std::error_code ec;

@@ -165,6 +165,9 @@ public:
   void pick(SoPickAction* action) override;
   void notify(SoNotList* list) override;
   SbBool readInstance(SoInput* in, unsigned short flags) override;
+  /// copy() keeps the folder of the .iv file the original was read from, so that a relative
+  /// fileName still finds its file from the copy.
+  void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 protected:
   ~SoLoadRaw() override;

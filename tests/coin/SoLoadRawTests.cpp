@@ -357,3 +357,29 @@ TEST_CASE("SoLoadRaw: phantomCoverage and the orientation outputs", "[SoLoadRaw]
   CHECK(first[1] == Approx(1.0f));
   CHECK(first[2] == Approx(7.0f));
 }
+
+TEST_CASE("SoLoadRaw: a copy of a network read from another folder still finds its relative file", "[SoLoadRaw]") {
+  const std::string dir = shapetf::test::makeTempDir("soloadraw-copy");
+  writeRaw(dir + "/v.raw", std::vector<std::uint16_t>(8, 43));
+  {
+    std::ofstream iv(dir + "/scene.iv");
+    iv << "#Inventor V2.1 ascii\nSeparator { SoLoadRaw { fileName \"v.raw\" dimensions 2 2 2 } }\n";
+  }
+  std::string error;
+  SoSeparator* root = ShapeTF::readIvFile(dir + "/scene.iv", &error);
+  REQUIRE(root);
+  Ref keep(root);
+  auto* copy = static_cast<SoSeparator*>(root->copy());
+  Ref keepCopy(copy);
+  auto* n = static_cast<SoLoadRaw*>(ShapeTF::findFirstNode(copy, SoLoadRaw::getClassTypeId()));
+  REQUIRE(n);
+  CHECK(n != ShapeTF::findFirstNode(root, SoLoadRaw::getClassTypeId()));
+  // A traversal of the copy loads the file: the bounding box action reaches the node.
+  SoGetBoundingBoxAction bbox(SbViewportRegion(64, 64));
+  bbox.apply(copy);
+  INFO(n->errorMessage.getValue().getString());
+  CHECK(n->status.getValue() == "LOADED");
+  const auto v = n->getVolume();
+  REQUIRE(v);
+  CHECK(v->valueAt(1, 1, 1) == 43.0f);
+}
