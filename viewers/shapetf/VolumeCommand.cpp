@@ -19,7 +19,8 @@ const char* kVolumeHelp =
     "                      [--voxel X,Y,Z]...\n"
     "\n"
     "Loads a volume as SoLoadRaw does and prints its format, dimensions, spacing (mm), value range,\n"
-    "unit, 16-bit storage mapping and load time. FILE is a RAW/raw.gz, NRRD (.nrrd/.nhdr), NIfTI-1\n"
+    "unit, 16-bit storage mapping, patient orientation (LPS unit vectors of the i, j, k axes and the\n"
+    "position of voxel 0 0 0) and load time. FILE is a RAW/raw.gz, NRRD (.nrrd/.nhdr), NIfTI-1\n"
     "(.nii/.nii.gz) file or a DICOM file or directory; --phantom SIZE builds the CTA head phantom.\n"
     "  --format F        auto (default), raw, nrrd, nifti, dicom\n"
     "  --type T          raw voxel type: uint8, int8, uint16 (default), int16, int32, float\n"
@@ -136,6 +137,10 @@ int runVolume(const std::vector<std::string>& args) {
               v.spacing[1], v.spacing[2]);
   std::printf("values: %.9g .. %.9g%s%s\n", v.minValue, v.maxValue, v.unit.empty() ? "" : " ", v.unit.c_str());
   std::printf("storage: value = %.9g + %.9g * stored, bitsUsed %d\n", v.valueOffset, v.valueScale, v.bitsUsed);
+  const auto& d = v.direction;
+  std::printf("orientation (LPS): i %.6g %.6g %.6g, j %.6g %.6g %.6g, k %.6g %.6g %.6g; origin %.9g %.9g %.9g mm\n",
+              d[0][0] + 0.0f, d[0][1] + 0.0f, d[0][2] + 0.0f, d[1][0] + 0.0f, d[1][1] + 0.0f, d[1][2] + 0.0f,
+              d[2][0] + 0.0f, d[2][1] + 0.0f, d[2][2] + 0.0f, v.origin[0] + 0.0f, v.origin[1] + 0.0f, v.origin[2] + 0.0f); // no "-0"
   std::printf("load time: %.1f ms\n", ms);
   for (const auto& p : voxels) {
     const int x = static_cast<int>(p[0]), y = static_cast<int>(p[1]), z = static_cast<int>(p[2]);
