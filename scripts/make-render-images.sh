@@ -12,15 +12,15 @@ mkdir -p "$out"
 [ -x "$cli" ] || { echo "make-render-images: $cli not built" >&2; exit 1; }
 
 # The phantom through the example network (vessels, faint skull, shading).
-"$cli" render --network iv/networks/phantom_slicer.iv --size 384x384 --view 200,20 -o "$out/render-phantom-network.png"
-# The phantom with the thesis CTA_1 (its bone ramp hides the inside); MIP of the network's TF and AIP of
+"$cli" render --network iv/networks/phantom_slicer.iv --size 384x384 --view 180,60 -o "$out/render-phantom-network.png"
+# The phantom (open at the top, seen from above and behind) with the thesis CTA_1; MIP of the network's TF and AIP of
 # CTA_1 from the same view.
 # 400 slices: more than one per voxel, against the wood-grain pattern of a hard bone surface.
-"$cli" render --phantom --size 256x256 --view 30,20 --slices 400 -o "$out/render-phantom-cta01.png"
-"$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 30,20 --mode mip -o "$out/render-phantom-mip.png"
-"$cli" render --phantom --size 256x256 --view 30,20 --mode aip -o "$out/render-phantom-aip.png"
+"$cli" render --phantom --size 256x256 --view 180,60 --slices 400 -o "$out/render-phantom-cta01.png"
+"$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 180,60 --mode mip -o "$out/render-phantom-mip.png"
+"$cli" render --phantom --size 256x256 --view 180,60 --mode aip -o "$out/render-phantom-aip.png"
 # 2D multi-texture path of the same network, no shading (the 2D path has none).
-"$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 30,20 --texture 2d -o "$out/render-phantom-2d.png"
+"$cli" render --network iv/networks/phantom_slicer.iv --size 256x256 --view 180,60 --texture 2d -o "$out/render-phantom-2d.png"
 
 # The PCA slider on the CTA phantom, seen from above into the open skull (the default view of
 # `shapetf render --phantom`): the TF at slider 0, 0.5 and 1 of the model of the twelve CTA TFs.
