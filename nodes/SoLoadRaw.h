@@ -3,7 +3,7 @@
 /// SoLoadRaw: loads a volume (thesis 6.4, SoRadLoadRaw) and hands it to the volume nodes after it.
 ///
 /// With an empty fileName it provides the built-in CT-angiography head phantom
-/// (shapetf::makeHeadPhantom(phantomSize)); otherwise it reads fileName with shapetf::loadVolume():
+/// (shapetf::makeHeadPhantom with phantomSize and phantomCoverage); otherwise it reads fileName with shapetf::loadVolume():
 /// RAW/raw.gz, NRRD (.nrrd, .nhdr, multi-file), NIfTI-1 (.nii, .nii.gz) or a DICOM series (a
 /// directory or a file), see docs/volumes.md. The voxels exist once: every renderer shares the
 /// node's `std::shared_ptr<const shapetf::Volume>`.
