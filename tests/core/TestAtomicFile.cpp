@@ -7,6 +7,7 @@
 #include <ShapeTF/core/Error.h>
 
 #include <csignal>
+#include <chrono>
 #include <filesystem>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -92,11 +93,17 @@ TEST_CASE("a writer killed midway leaves the old file intact", "[core][file]") {
   if (writer == 0) {
     for (;;) shapetf::writeFileAtomically(path, std::string(256 << 20, 'z'));
   }
+  // The temporary can be renamed between listing and size query, and a loaded machine can take
+  // seconds to start the child: error codes instead of exceptions, and up to 30 s of waiting.
   bool sawTemporary = false;
-  for (int i = 0; i < 2000 && !sawTemporary; ++i) {
-    for (const auto& e : std::filesystem::directory_iterator(dir)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("tf.iv.tmp-", 0) == 0 && std::filesystem::file_size(e.path()) > 0) sawTemporary = true;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!sawTemporary && std::chrono::steady_clock::now() < deadline) {
+    std::error_code error;
+    for (std::filesystem::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+      const std::string name = it->path().filename().string();
+      std::error_code sizeError;
+      const auto size = std::filesystem::file_size(it->path(), sizeError);
+      if (name.rfind("tf.iv.tmp-", 0) == 0 && !sizeError && size > 0) sawTemporary = true;
     }
     usleep(1000);
   }
