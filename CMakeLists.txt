@@ -79,6 +79,14 @@ foreach(iv IN LISTS dragger_geometry)
     COMMENT "Embedding dragger geometry ${iv_name}.iv" VERBATIM)
   list(APPEND SHAPETF_SOURCES "${ivh}")
 endforeach()
+# The tissue vocabulary of TF commands (iv/tissues.vocab), compiled in the same way as the
+# built-in default of core/TissueVocabulary.cpp.
+add_custom_command(OUTPUT "${SHAPETF_GEOMETRY_DIR}/tissues.vocab.h"
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/iv/tissues.vocab -DOUTPUT=${SHAPETF_GEOMETRY_DIR}/tissues.vocab.h
+          -P "${CMAKE_SOURCE_DIR}/cmake/EmbedIv.cmake"
+  DEPENDS "${CMAKE_SOURCE_DIR}/iv/tissues.vocab" "${CMAKE_SOURCE_DIR}/cmake/EmbedIv.cmake"
+  COMMENT "Embedding the tissue vocabulary" VERBATIM)
+list(APPEND SHAPETF_SOURCES "${SHAPETF_GEOMETRY_DIR}/tissues.vocab.h")
 
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
 # The LUT sampler runs on every TF edit; its inner loops are written to vectorize.

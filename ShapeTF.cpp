@@ -12,6 +12,7 @@
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoPCA.h>
+#include <ShapeTF/nodes/SoTFCommand.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 #include <ShapeTF/nodes/SoTFExaminer.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
@@ -55,6 +56,7 @@ void init() {
   SoTFEditorGUI::initClass();
   SoTFExaminer::initClass();
   SoLoadRaw::initClass();
+  SoTFCommand::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

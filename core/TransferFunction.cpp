@@ -2,6 +2,7 @@
 
 #include <ShapeTF/core/Error.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -36,6 +37,27 @@ void setParameterVector(TransferFunction& tf, const std::vector<float>& params) 
     t.upperRight = p[3];
     t.height = p[4];
   }
+}
+
+std::vector<std::string> tissueNames(const TransferFunction& tf) {
+  std::vector<std::string> out;
+  for (const auto& t : tf.trapezoids)
+    if (!t.tissue.empty() && std::find(out.begin(), out.end(), t.tissue) == out.end()) out.push_back(t.tissue);
+  return out;
+}
+
+std::vector<std::string> trapezoidTissues(const TransferFunction& tf) {
+  std::vector<std::string> out;
+  for (const auto& t : tf.trapezoids) out.push_back(t.tissue);
+  return out;
+}
+
+std::vector<int> trapezoidsOfTissue(const TransferFunction& tf, const std::string& tissue) {
+  std::vector<int> out;
+  if (tissue.empty()) return out;
+  for (size_t i = 0; i < tf.trapezoids.size(); ++i)
+    if (tf.trapezoids[i].tissue == tissue) out.push_back(static_cast<int>(i));
+  return out;
 }
 
 } // namespace shapetf

@@ -4,12 +4,14 @@
 /// the data range they are normalized against. SoTFParams1D is its Coin form.
 ///
 /// The parameter vector (thesis 6.2, 7.2) has five numbers per trapezoid, in list order:
-/// [lowerLeft, lowerRight, upperLeft, upperRight, height]. Flags and colours are not part of it.
+/// [lowerLeft, lowerRight, upperLeft, upperRight, height]. Flags, colours and tissue names are not
+/// part of it.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/ColorBar.h>
 #include <ShapeTF/core/Trapezoid.h>
 
+#include <string>
 #include <vector>
 
 namespace shapetf {
@@ -35,5 +37,14 @@ SHAPETF_EXPORT std::vector<float> parameterVector(const TransferFunction& tf);
 /// Writes `params` into the trapezoids of `tf` (flags and colours stay). Throws shapetf::Error,
 /// leaving `tf` untouched, when params.size() != 5 * tf.trapezoids.size() or an entry is not finite.
 SHAPETF_EXPORT void setParameterVector(TransferFunction& tf, const std::vector<float>& params);
+
+/// The distinct non-empty tissue names of `tf`'s trapezoids, in order of first appearance.
+SHAPETF_EXPORT std::vector<std::string> tissueNames(const TransferFunction& tf);
+
+/// The tissue name of each trapezoid, in list order (empty strings for unnamed ones).
+SHAPETF_EXPORT std::vector<std::string> trapezoidTissues(const TransferFunction& tf);
+
+/// Indices of the trapezoids named `tissue` (none for an empty name).
+SHAPETF_EXPORT std::vector<int> trapezoidsOfTissue(const TransferFunction& tf, const std::string& tissue);
 
 } // namespace shapetf

@@ -16,11 +16,16 @@
 /// middle of the right slope and lowerRight; between anchors the colour is linear, left of the first
 /// anchor it is the first colour, right of the last the last colour. At a zero-width slope (a step)
 /// the point belongs to the plateau and takes the plateau's colour, as it takes its opacity.
+///
+/// `tissue` names what the primitive shows ("bone", "vessels"; empty when unnamed). It is a label,
+/// not a parameter: the parameter vector and the opacity ignore it. Commands (core/TfCommand.h)
+/// and the per-tissue PCA models (core/TissuePca.h) find primitives by it.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Rgb.h>
 
 #include <array>
+#include <string>
 
 namespace shapetf {
 
@@ -39,6 +44,7 @@ struct Trapezoid {
   bool active = true;
   bool useGlobalColors = false;
   std::array<Rgb, kColorCount> colors{{{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}};
+  std::string tissue;
 
   /// The anchor positions of `colors`, in order.
   std::array<float, kColorCount> colorAnchors() const {
@@ -49,7 +55,8 @@ struct Trapezoid {
   friend bool operator==(const Trapezoid& a, const Trapezoid& b) {
     return a.lowerLeft == b.lowerLeft && a.lowerRight == b.lowerRight && a.upperLeft == b.upperLeft &&
            a.upperRight == b.upperRight && a.height == b.height && a.isSimple == b.isSimple &&
-           a.active == b.active && a.useGlobalColors == b.useGlobalColors && a.colors == b.colors;
+           a.active == b.active && a.useGlobalColors == b.useGlobalColors && a.colors == b.colors &&
+           a.tissue == b.tissue;
   }
   friend bool operator!=(const Trapezoid& a, const Trapezoid& b) { return !(a == b); }
 };

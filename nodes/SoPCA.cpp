@@ -16,20 +16,6 @@
 
 SO_NODE_SOURCE(SoPCA);
 
-// Marks the node as writing its own fields (or the connected description) for its lifetime, so
-// that the notifications those writes send back are not taken as user actions.
-class SoPCA::Busy {
-public:
-  explicit Busy(SoPCA* node) : node_(node), previous_(node->busy_) { node_->busy_ = true; }
-  ~Busy() { node_->busy_ = previous_; }
-  Busy(const Busy&) = delete;
-  Busy& operator=(const Busy&) = delete;
-
-private:
-  SoPCA* node_;
-  bool previous_;
-};
-
 namespace {
 
 void setFloats(SoMFFloat& field, const std::vector<double>& values) {
@@ -98,12 +84,21 @@ SoPCA::SoPCA() {
   SO_NODE_ADD_FIELD(selected, (0));
   SO_NODE_ADD_FIELD(newName, (""));
   SO_NODE_ADD_FIELD(status, (""));
+  SO_NODE_ADD_FIELD(primitiveTissues, (""));
+  SO_NODE_ADD_FIELD(perTissue, (FALSE));
+  SO_NODE_ADD_FIELD(tissues, (""));
+  SO_NODE_ADD_FIELD(tissuePercentages, (0.0f));
+  SO_NODE_ADD_FIELD(tissueSliders, (0.0f));
+  SO_NODE_ADD_FIELD(tissueStatus, (""));
   for (SoMFFloat* f : {&percentages, &data, &mean, &dataAdjust, &eigenvalues, &eigenvectors, &featureVector,
-                       &finalDataMins, &finalDataMaxs, &finalDataAdjust, &sliders}) {
+                       &finalDataMins, &finalDataMaxs, &finalDataAdjust, &sliders, &tissuePercentages,
+                       &tissueSliders}) {
     makeEmptyDefault(*f);
   }
-  tfNames.setNum(0);
-  tfNames.setDefault(TRUE);
+  for (SoMFString* f : {&tfNames, &primitiveTissues, &tissues}) {
+    f->setNum(0);
+    f->setDefault(TRUE);
+  }
 }
 
 SoPCA::~SoPCA() = default;
@@ -195,6 +190,7 @@ void SoPCA::refit(bool keepSliders, bool warnOnProblem) {
   if (!fits) setFloats(sliders, shapetf::meanSliders(model_));
   writeCoefficients();
   status.setValue(model_.status.c_str());
+  refitTissues(keepSliders);
 }
 
 void SoPCA::reselect() {
@@ -208,6 +204,7 @@ void SoPCA::reselect() {
   setFloats(sliders, shapetf::meanSliders(model_));
   writeCoefficients();
   status.setValue(model_.status.c_str());
+  refitTissues(false);
 }
 
 void SoPCA::doSave() {
@@ -257,6 +254,7 @@ void SoPCA::doSave() {
   }
   {
     Busy busy(this);
+    appendTissuesOf(tf, n, count / 5);
     data.setValues(n * count, count, vec.data());
     tfNames.set1Value(n, SbString(name.c_str()));
     numParamsPerTF.setValue(count);
@@ -272,6 +270,7 @@ void SoPCA::doClearAll() {
     Busy busy(this);
     data.setNum(0);
     tfNames.setNum(0);
+    primitiveTissues.setNum(0);
     numTFs.setValue(0);
     numParamsPerTF.setValue(0);
   }
@@ -289,6 +288,7 @@ void SoPCA::doRemove() {
   {
     Busy busy(this);
     const int p = numParamsPerTF.getValue();
+    removeTissuesOf(i, n, p / 5);
     data.deleteValues(i * p, p);
     tfNames.deleteValues(i, 1);
     numTFs.setValue(n - 1);
@@ -361,6 +361,8 @@ void SoPCA::notify(SoNotList* list) {
     if (model_.numEigenvectors > 0) writeOutput();
   } else if (f == &informationPercentage) reselect();
   else if (f == &data || f == &numTFs || f == &numParamsPerTF || f == &tfNames) refit(true, false);
+  else if (f == &tissueSliders) writeTissueOutput();
+  else if (f == &perTissue || f == &primitiveTissues) refitTissues(true);
 }
 
 SbBool SoPCA::readInstance(SoInput* in, unsigned short flags) {

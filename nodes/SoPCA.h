@@ -59,6 +59,25 @@
 ///   - selected (SoSFInt32): index (0-based) of the stored TF for remove/rename/applySaved.
 ///     Default 0.
 ///   - newName (SoSFString): the name `rename` gives. Default "".
+/// Per-tissue models (core/TissuePca.h; the global model above is unaffected by them):
+///   - primitiveTissues (SoMFString): input, the tissue name (SoTrapezoid::tissue) of each trapezoid
+///     of each stored TF, n * p / 5 names, TF after TF; `save` appends the saved description's
+///     names, `remove` and `clearAll` drop them. Empty (files written before it existed) means no
+///     names: TFs saved later pad the older ones with "". Default [ ].
+///   - perTissue (SoSFBool): also fit one model per tissue name over that tissue's parameters.
+///     Refused, with the reason in tissueStatus, when the stored TFs do not name their trapezoids
+///     consistently (or name none). Default FALSE.
+///   - tissues (SoMFString): output, the tissues whose model has at least one component, in order
+///     of their first trapezoid. Empty with perTissue off.
+///   - tissuePercentages (SoMFFloat): output, per entry of `tissues`, the share of that tissue's
+///     variance its first component keeps, in percent.
+///   - tissueSliders (SoMFFloat): one value in [0, 1] per entry of `tissues`, moving that tissue's
+///     first component over the stored range (its other components at the mean). Set to the mean's
+///     projection whenever the tissue models are refitted; a change writes only the tissues whose
+///     value changed, into their own trapezoids of `params`. A count other than tissues' or a value
+///     outside [0, 1] writes nothing and says so in tissueStatus.
+///   - tissueStatus (SoSFString): output, the per-tissue summary ("vessels: 2 of 5 components keep
+///     ...; bone: constant in the stored TFs, no slider") or why there are no tissue models.
 ///
 /// Reading a file refits the model from the stored set and keeps the file's sliders when they fit
 /// it, so the same file gives the same output TF. A stored set that does not fit together (data
@@ -90,14 +109,22 @@
 ///   selected 0
 ///   newName ""
 ///   status ""
+///   primitiveTissues [ ]
+///   perTissue FALSE
+///   tissues [ ]
+///   tissuePercentages [ ]
+///   tissueSliders [ ]
+///   tissueStatus ""
 /// }
 /// \endcode
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/PcaModel.h>
+#include <ShapeTF/core/TissuePca.h>
 
 #include <Inventor/fields/SoMFFloat.h>
 #include <Inventor/fields/SoMFString.h>
+#include <Inventor/fields/SoSFBool.h>
 #include <Inventor/fields/SoSFFloat.h>
 #include <Inventor/fields/SoSFInt32.h>
 #include <Inventor/fields/SoSFNode.h>
@@ -110,6 +137,9 @@
 #include <vector>
 
 class SoTFParams1D;
+namespace shapetf {
+struct TransferFunction;
+}
 
 class SHAPETF_EXPORT SoPCA : public SoNode {
   SO_NODE_HEADER(SoPCA);
@@ -148,9 +178,21 @@ public:
   SoSFInt32 selected;
   SoSFString newName;
   SoSFString status;
+  SoMFString primitiveTissues;
+  SoSFBool perTissue;
+  SoMFString tissues;
+  SoMFFloat tissuePercentages;
+  SoMFFloat tissueSliders;
+  SoSFString tissueStatus;
 
   /// The fitted model in double precision (what the output fields hold as floats).
   const shapetf::PcaModel& getModel() const { return model_; }
+
+  /// The per-tissue models (empty with perTissue off or when refused), all tissues including those
+  /// without a component.
+  const std::vector<shapetf::TissueModel>& getTissueModels() const { return tissueModels_; }
+  /// The model behind tissues[index] (NULL when out of range).
+  const shapetf::TissueModel* getTissueModel(int index) const;
 
   /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
   std::vector<float> getStoredTF(int index) const;
@@ -166,7 +208,19 @@ protected:
   void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 private:
-  class Busy;
+  // Marks the node as writing its own fields (or the connected description) for its lifetime, so
+  // that the notifications those writes send back are not taken as user actions.
+  class Busy {
+  public:
+    explicit Busy(SoPCA* node) : node_(node), previous_(node->busy_) { node_->busy_ = true; }
+    ~Busy() { node_->busy_ = previous_; }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+
+  private:
+    SoPCA* node_;
+    bool previous_;
+  };
 
   SoTFParams1D* connectedParams() const;
   void refuse(const std::string& message);
@@ -183,7 +237,15 @@ private:
   void writeModelFields();
   void writeCoefficients();
   std::string storedSetProblem() const;
+  // Per-tissue models (SoPCATissues.cpp).
+  void refitTissues(bool keepSliders);
+  void writeTissueOutput();
+  void appendTissuesOf(const shapetf::TransferFunction& tf, int storedBefore, int trapezoidCount);
+  void removeTissuesOf(int index, int storedBefore, int trapezoidCount);
 
   shapetf::PcaModel model_;
+  std::vector<shapetf::TissueModel> tissueModels_;
+  std::vector<int> sliderTissues_;      // index into tissueModels_ of each entry of `tissues`
+  std::vector<float> appliedTissueSliders_; // the tissueSliders last written or set by a refit
   bool busy_ = false;
 };

@@ -26,6 +26,7 @@ SoTrapezoid::SoTrapezoid() {
   SO_NODE_ADD_FIELD(active, (d.active ? TRUE : FALSE));
   SO_NODE_ADD_FIELD(colors, (SbColor(1, 1, 1)));
   SO_NODE_ADD_FIELD(useGlobalColors, (d.useGlobalColors ? TRUE : FALSE));
+  SO_NODE_ADD_FIELD(tissue, (""));
   colors.setNum(shapetf::Trapezoid::kColorCount);
   for (int i = 0; i < shapetf::Trapezoid::kColorCount; ++i) colors.set1Value(i, SbColor(1, 1, 1));
   colors.setDefault(TRUE);
@@ -43,6 +44,7 @@ shapetf::Trapezoid SoTrapezoid::toModel() const {
   t.isSimple = isSimple.getValue() != FALSE;
   t.active = active.getValue() != FALSE;
   t.useGlobalColors = useGlobalColors.getValue() != FALSE;
+  t.tissue = tissue.getValue().getString();
   const int n = colors.getNum();
   for (int i = 0; i < shapetf::Trapezoid::kColorCount; ++i) {
     if (n == 0) {
@@ -64,6 +66,7 @@ void SoTrapezoid::setFromModel(const shapetf::Trapezoid& t) {
   setIfChanged(isSimple, SbBool(t.isSimple ? TRUE : FALSE));
   setIfChanged(active, SbBool(t.active ? TRUE : FALSE));
   setIfChanged(useGlobalColors, SbBool(t.useGlobalColors ? TRUE : FALSE));
+  setIfChanged(tissue, SbString(t.tissue.c_str()));
   SbColor wanted[shapetf::Trapezoid::kColorCount];
   bool same = colors.getNum() == shapetf::Trapezoid::kColorCount;
   for (int i = 0; i < shapetf::Trapezoid::kColorCount; ++i) {

@@ -15,6 +15,9 @@
 ///     upperRight, the middle of the right slope, lowerRight. Default six times white. With fewer
 ///     than six the last one is repeated (black when empty); extra ones are ignored.
 ///   - useGlobalColors (SoSFBool): take colours from SoTFParams1D::globalLUT instead. Default FALSE.
+///   - tissue (SoSFString): what the primitive shows, e.g. "bone" or "vessels" (lower case by
+///     convention; synonyms are resolved by SoTFCommand's vocabulary, not here). A label, not a PCA
+///     parameter. Default "" (unnamed), so files written before the field existed read unchanged.
 ///
 /// Invalid values are not clamped on write: the LUT and editors repair them (with a warning), and
 /// `shapetf check` lists them.
@@ -31,6 +34,7 @@
 ///   active TRUE
 ///   colors [ 1 1 1, 1 1 1, 1 1 1, 1 1 1, 1 1 1, 1 1 1 ]
 ///   useGlobalColors FALSE
+///   tissue ""
 /// }
 /// \endcode
 
@@ -40,6 +44,7 @@
 #include <Inventor/fields/SoMFColor.h>
 #include <Inventor/fields/SoSFBool.h>
 #include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/fields/SoSFString.h>
 #include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
@@ -59,6 +64,7 @@ public:
   SoSFBool active;
   SoMFColor colors;
   SoSFBool useGlobalColors;
+  SoSFString tissue;
 
   /// The fields as a plain value (colours completed to six as documented above).
   shapetf::Trapezoid toModel() const;

@@ -3,7 +3,9 @@
 
 Each holds the bone ramp [0.4662, 1, 0.5451, 1, 1] (black to white along its left slope) and the
 vessel trapezoid of Table 7.2 for that data set (black to red along both slopes), in the
-parameter order [lowerLeft, lowerRight, upperLeft, upperRight, height].
+parameter order [lowerLeft, lowerRight, upperLeft, upperRight, height]. The primitives are named
+by tissue ("bone", "vessels"; SoTrapezoid.tissue), which the per-tissue PCA models and the TF
+commands (docs/semantic.md) use; the name is no PCA parameter.
 """
 import os
 
@@ -26,13 +28,14 @@ BONE_COLORS = "0 0 0, 0.5 0.5 0.5, 1 1 1, 1 1 1, 1 1 1, 1 1 1"
 VESSEL_COLORS = "0 0 0, 0.5 0 0, 1 0 0, 1 0 0, 0.5 0 0, 0 0 0"
 
 
-def trapezoid(params, colors, simple):
+def trapezoid(params, colors, simple, tissue):
     ll, lr, ul, ur, h = params
     return (f"    SoTrapezoid {{\n"
             f"      lowerLeft {ll:g}\n      lowerRight {lr:g}\n"
             f"      upperLeft {ul:g}\n      upperRight {ur:g}\n      height {h:g}\n"
             f"      isSimple {'TRUE' if simple else 'FALSE'}\n"
-            f"      colors [ {colors} ]\n    }}")
+            f"      colors [ {colors} ]\n"
+            f"      tissue \"{tissue}\"\n    }}")
 
 
 def main():
@@ -42,8 +45,8 @@ def main():
         text = (f"#Inventor V2.1 ascii\n\n"
                 f"# CTA_{i} of the thesis (Table 7.2): bone ramp and vessel trapezoid, 12-bit CT in HU.\n"
                 f"SoTFParams1D {{\n  trapezoids [\n"
-                f"{trapezoid(BONE, BONE_COLORS, True)},\n"
-                f"{trapezoid(vessel, VESSEL_COLORS, False)}\n  ]\n"
+                f"{trapezoid(BONE, BONE_COLORS, True, 'bone')},\n"
+                f"{trapezoid(vessel, VESSEL_COLORS, False, 'vessels')}\n  ]\n"
                 f"  dataRange -1024 3072\n  bitsUsed 12\n  units HOUNSFIELD\n}}\n")
         with open(os.path.join(out_dir, f"cta_{i:02d}.iv"), "w") as f:
             f.write(text)

@@ -37,5 +37,6 @@ int runCheck(const std::vector<std::string>& args);
 int runPca(const std::vector<std::string>& args);
 int runVolume(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
+int runTf(const std::vector<std::string>& args);
 
 } // namespace shapetf::cli

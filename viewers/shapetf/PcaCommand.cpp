@@ -2,6 +2,8 @@
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/LeaveOneOut.h>
+#include <ShapeTF/core/TissuePca.h>
+#include <ShapeTF/core/TransferFunction.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
@@ -10,6 +12,7 @@
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,15 +22,15 @@ namespace shapetf::cli {
 namespace {
 
 const char* kPcaHelp =
-    "usage: shapetf pca train TF.iv... [--keep F] -o MODEL.iv [--json]\n"
-    "       shapetf pca apply MODEL.iv --slider S [--slider S ...] -o TF.iv\n"
-    "       shapetf pca loo TF.iv...\n"
+    "usage: shapetf pca train TF.iv... [--keep F] [--per-tissue] -o MODEL.iv [--json]\n"
+    "       shapetf pca apply MODEL.iv [--slider S ...] [--tissue NAME=S ...] -o TF.iv\n"
+    "       shapetf pca loo TF.iv... [--per-tissue]\n"
     "\n"
     "The statistical TF model (SoPCA): `train` learns it from expert TFs, `apply` turns slider\n"
     "positions into a TF, `loo` validates it leave-one-out. `shapetf pca SUBCOMMAND --help` for each.\n";
 
 const char* kTrainHelp =
-    "usage: shapetf pca train TF.iv... [--keep F] -o MODEL.iv [--json]\n"
+    "usage: shapetf pca train TF.iv... [--keep F] [--per-tissue] -o MODEL.iv [--json]\n"
     "\n"
     "Stores the parameter vector of the first SoTFParams1D of each file in an SoPCA node (at least\n"
     "two files, all with the same number of trapezoids, valid, no two identical), fits the PCA model\n"
@@ -35,23 +38,31 @@ const char* kTrainHelp =
     "to the mean's projection. Prints each component's eigenvalue, percentage of the variance and\n"
     "cumulated percentage, and how many are kept.\n"
     "  --keep F   informationPercentage, the fraction of the variance to keep, in (0, 1] (default 0.95)\n"
+    "  --per-tissue  also fit one model per tissue name (SoPCA.perTissue; the files must name their\n"
+    "             trapezoids consistently) and print each tissue's model\n"
     "  -o FILE    the model file to write (required)\n"
     "  --json     print the figures as JSON instead of a table\n";
 
 const char* kApplyHelp =
-    "usage: shapetf pca apply MODEL.iv --slider S [--slider S ...] -o TF.iv\n"
+    "usage: shapetf pca apply MODEL.iv [--slider S ...] [--tissue NAME=S ...] -o TF.iv\n"
     "\n"
     "Reads the SoPCA in MODEL.iv, sets its sliders (one --slider per kept component, each in [0, 1],\n"
     "in order) and writes the output TF t = M + P v (heights limited to the stored range, trapezoids\n"
-    "repaired to valid ones; each such change is printed) to TF.iv as an SoTFParams1D.\n";
+    "repaired to valid ones; each such change is printed) to TF.iv as an SoTFParams1D.\n"
+    "  --tissue NAME=S  then move tissue NAME's own slider (a model trained with --per-tissue) to S\n"
+    "                   in [0, 1]; only that tissue's trapezoids change. Without --slider the\n"
+    "                   model file's output TF is the start.\n";
 
 const char* kLooHelp =
-    "usage: shapetf pca loo TF.iv...\n"
+    "usage: shapetf pca loo TF.iv... [--per-tissue]\n"
     "\n"
     "Leave-one-out validation (at least three files): for each TF, a model is trained on the others\n"
     "and the TF is reconstructed from its projection onto k = 0 (the mean) .. K components. Prints,\n"
     "per held-out TF and k, the largest edge-point error in data units (the first file's dataRange,\n"
-    "HU for CT) and the largest height error (opacity), then a summary per k (mean and max).\n";
+    "HU for CT) and the largest height error (opacity), then a summary per k (mean and max).\n"
+    "  --per-tissue  validate per-tissue models instead (each tissue reconstructed from min(k, its\n"
+    "                rank) components of its own model) and print the global summary beside it;\n"
+    "                every trapezoid must be named, the same in every file\n";
 
 // Swallows SoDebugError messages (the node's refusals) while alive; the command reports them itself.
 class QuietCoin {
@@ -129,9 +140,11 @@ int runTrain(const std::vector<std::string>& args) {
   std::string output;
   double keep = 0.95;
   bool json = false;
+  bool perTissue = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--keep") keep = parseNumber("--keep", optionValue(args, i));
+    if (a == "--per-tissue") perTissue = true;
+    else if (a == "--keep") keep = parseNumber("--keep", optionValue(args, i));
     else if (a == "-o") output = optionValue(args, i);
     else if (a == "--json") json = true;
     else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option \"" + a + "\" (see shapetf pca train --help)"};
@@ -171,6 +184,10 @@ int runTrain(const std::vector<std::string>& args) {
     }
     pca->selected.setValue(0);
     pca->newName.setValue("");
+    if (failure.empty() && perTissue) {
+      pca->perTissue.setValue(TRUE);
+      if (pca->tissues.getNum() == 0) failure = "--per-tissue: " + std::string(pca->tissueStatus.getValue().getString());
+    }
     if (failure.empty()) {
       pca->params.setValue(tfs.front());
       pca->perform.touch();
@@ -202,7 +219,9 @@ int runTrain(const std::vector<std::string>& args) {
       std::printf("%-10zu %14.6e %10.4f %10.4f%s\n", c + 1, m.eigenvalues[c], m.percentages[c], cumulated[c],
                   static_cast<int>(c) < m.numEigenvectors ? "  kept" : "");
     }
-    std::printf("%s\nwrote %s\n", m.status.c_str(), output.c_str());
+    std::printf("%s\n", m.status.c_str());
+    if (perTissue) std::printf("per-tissue models: %s\n", pca->tissueStatus.getValue().getString());
+    std::printf("wrote %s\n", output.c_str());
   }
   release();
   return kExitOk;
@@ -213,9 +232,17 @@ int runApply(const std::vector<std::string>& args) {
   std::string model;
   std::string output;
   std::vector<float> sliders;
+  std::vector<std::pair<std::string, float>> tissueSliders;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--slider") {
+    if (a == "--tissue") {
+      const std::string& v = optionValue(args, i);
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0) throw UsageError{"--tissue \"" + v + "\" is not NAME=S"};
+      const double s = parseNumber("--tissue " + v.substr(0, eq), v.substr(eq + 1));
+      if (!(s >= 0.0 && s <= 1.0)) throw UsageError{"--tissue " + v + ": the slider is outside [0, 1]"};
+      tissueSliders.emplace_back(v.substr(0, eq), static_cast<float>(s));
+    } else if (a == "--slider") {
       const double s = parseNumber("--slider", optionValue(args, i));
       if (!(s >= 0.0 && s <= 1.0)) throw UsageError{"--slider " + args[i] + " is outside [0, 1]"};
       sliders.push_back(static_cast<float>(s));
@@ -231,7 +258,7 @@ int runApply(const std::vector<std::string>& args) {
   }
   if (model.empty()) throw UsageError{"no model file given (see shapetf pca apply --help)"};
   if (output.empty()) throw UsageError{"no output file given (-o TF.iv)"};
-  if (sliders.empty()) throw UsageError{"no --slider given"};
+  if (sliders.empty() && tissueSliders.empty()) throw UsageError{"no --slider or --tissue given"};
   std::string error;
   std::vector<std::string> warnings;
   SoSeparator* root = ShapeTF::readIvFile(model, &error, &warnings);
@@ -246,17 +273,34 @@ int runApply(const std::vector<std::string>& args) {
   if (pca->numEigenvectors.getValue() <= 0) fail("holds no usable model (" + std::string(pca->status.getValue().getString()) + ")");
   auto* params = dynamic_cast<SoTFParams1D*>(pca->params.getValue());
   if (!params) fail("the SoPCA has no SoTFParams1D in params to write the output into");
-  if (static_cast<int>(sliders.size()) != pca->numEigenvectors.getValue()) {
+  if (!sliders.empty() && static_cast<int>(sliders.size()) != pca->numEigenvectors.getValue()) {
     fail("the model keeps " + std::to_string(pca->numEigenvectors.getValue()) + " components, got " +
          std::to_string(sliders.size()) + " --slider values");
   }
-  {
+  std::string status = "output of the model file";
+  if (!sliders.empty()) {
     QuietCoin quiet;
     pca->sliders.setValues(0, static_cast<int>(sliders.size()), sliders.data());
     pca->perform.touch();
+    status = pca->status.getValue().getString();
+    if (status.rfind("output written", 0) != 0) fail(status);
   }
-  const std::string status = pca->status.getValue().getString();
-  if (status.rfind("output written", 0) != 0) fail(status);
+  for (const auto& [name, value] : tissueSliders) {
+    int index = -1;
+    for (int t = 0; t < pca->tissues.getNum(); ++t)
+      if (name == pca->tissues[t].getString()) index = t;
+    if (index < 0) {
+      std::string known;
+      for (int t = 0; t < pca->tissues.getNum(); ++t) known += (t ? ", " : "") + std::string(pca->tissues[t].getString());
+      fail("--tissue " + name + ": the model has no slider for that tissue (tissues with a slider: " +
+           (known.empty() ? "none; " + std::string(pca->tissueStatus.getValue().getString()) : known) + ")");
+    }
+    QuietCoin quiet;
+    pca->tissueSliders.set1Value(index, value);
+    const std::string tissueStatus = pca->tissueStatus.getValue().getString();
+    if (tissueStatus.rfind("moved", 0) != 0 && tissueStatus != "tissue sliders unchanged") fail(tissueStatus);
+    status += "; " + tissueStatus;
+  }
   params->ref();
   root->unref();
   const bool ok = ShapeTF::writeIvFile(output, params, &error);
@@ -266,12 +310,74 @@ int runApply(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
+// Leave-one-out of the per-tissue models beside the global one (docs/pca.md).
+int runLooPerTissue(const std::vector<std::string>& files) {
+  std::vector<SoTFParams1D*> tfs = loadAll(files);
+  std::vector<std::vector<float>> vectors;
+  std::vector<std::vector<std::string>> names;
+  for (auto* p : tfs) {
+    vectors.push_back(p->getParameterVector());
+    names.push_back(shapetf::trapezoidTissues(p->toModel()));
+  }
+  const std::vector<bool> ramps = rampsOf(tfs.front());
+  const shapetf::TransferFunction first = tfs.front()->toModel();
+  for (auto* p : tfs) p->unref();
+  for (size_t f = 1; f < files.size(); ++f) {
+    for (size_t i = 0; i < names[f].size(); ++i) {
+      if (names[f][i] != names[0][i]) {
+        throw UsageError{"--per-tissue: " + files[f] + " names trapezoid " + std::to_string(i) + " \"" + names[f][i] +
+                         "\", " + files[0] + " \"" + names[0][i] + "\" (the files must name their trapezoids alike)"};
+      }
+    }
+  }
+  shapetf::LooReport global, tissue;
+  try {
+    global = shapetf::leaveOneOut(vectors, ramps, first.dataMin, first.dataMax);
+    tissue = shapetf::leaveOneOutPerTissue(vectors, ramps, names[0], first.dataMin, first.dataMax);
+  } catch (const shapetf::Error& e) {
+    throw UsageError{std::string("--per-tissue: ") + e.what()};
+  }
+  std::string tissueList;
+  for (const auto& n : names[0]) tissueList += (tissueList.empty() ? "" : ", ") + n;
+  std::printf("per-tissue leave-one-out on %zu TFs of %zu parameters (trapezoids: %s); edge errors in data units "
+              "of [%g, %g], height errors in opacity\n%-24s %3s %12s %12s\n", files.size(), vectors.front().size(),
+              tissueList.c_str(), first.dataMin, first.dataMax, "held-out TF", "k", "edge error", "height error");
+  for (const auto& fold : tissue.folds)
+    for (const auto& e : fold.errors)
+      std::printf("%-24s %3d %12.4f %12.4f\n", files[fold.heldOut].c_str(), e.components, e.edgeError, e.heightError);
+  std::printf("\nsummary over held-out TFs: global model | per-tissue models (k components each, at most the "
+              "tissue's rank)\n%3s %6s %10s %10s %10s %10s | %6s %10s %10s %10s %10s\n", "k", "folds", "mean edge",
+              "max edge", "mean h", "max h", "folds", "mean edge", "max edge", "mean h", "max h");
+  const size_t rows = std::max(global.summary.size(), tissue.summary.size());
+  for (size_t k = 0; k < rows; ++k) {
+    std::printf("%3zu", k);
+    for (const auto* report : {&global, &tissue}) {
+      if (k < report->summary.size()) {
+        const auto& r = report->summary[k];
+        std::printf(" %s%6d %10.4f %10.4f %10.4f %10.4f", report == &tissue ? "| " : "", r.folds, r.meanEdgeError,
+                    r.maxEdgeError, r.meanHeightError, r.maxHeightError);
+      } else {
+        std::printf(" %s%6s %10s %10s %10s %10s", report == &tissue ? "| " : "", "-", "-", "-", "-", "-");
+      }
+    }
+    std::printf("\n");
+  }
+  return kExitOk;
+}
+
 int runLoo(const std::vector<std::string>& args) {
   if (wantsHelp(args)) return std::fputs(kLooHelp, stdout), kExitOk;
-  for (const auto& a : args)
-    if (!a.empty() && a[0] == '-') throw UsageError{"unknown option \"" + a + "\" (see shapetf pca loo --help)"};
-  if (args.size() < 3) throw UsageError{"needs at least three TF files, got " + std::to_string(args.size())};
-  std::vector<SoTFParams1D*> tfs = loadAll(args);
+  bool perTissue = false;
+  std::vector<std::string> files;
+  for (const auto& a : args) {
+    if (a == "--per-tissue") perTissue = true;
+    else if (!a.empty() && a[0] == '-') throw UsageError{"unknown option \"" + a + "\" (see shapetf pca loo --help)"};
+    else files.push_back(a);
+  }
+  if (files.size() < 3) throw UsageError{"needs at least three TF files, got " + std::to_string(files.size())};
+  if (perTissue) return runLooPerTissue(files);
+  const std::vector<std::string>& args_ = files;
+  std::vector<SoTFParams1D*> tfs = loadAll(args_);
   std::vector<std::vector<float>> vectors;
   for (auto* p : tfs) vectors.push_back(p->getParameterVector());
   const std::vector<bool> ramps = rampsOf(tfs.front());
@@ -284,11 +390,11 @@ int runLoo(const std::vector<std::string>& args) {
     throw UsageError{e.what()};
   }
   std::printf("leave-one-out on %zu TFs of %zu parameters; edge errors in data units of [%g, %g], height errors "
-              "in opacity\n%-24s %3s %12s %12s\n", args.size(), vectors.front().size(), first.dataMin, first.dataMax,
+              "in opacity\n%-24s %3s %12s %12s\n", args_.size(), vectors.front().size(), first.dataMin, first.dataMax,
               "held-out TF", "k", "edge error", "height error");
   for (const auto& fold : report.folds) {
     for (const auto& e : fold.errors) {
-      std::printf("%-24s %3d %12.4f %12.4f\n", args[fold.heldOut].c_str(), e.components, e.edgeError, e.heightError);
+      std::printf("%-24s %3d %12.4f %12.4f\n", args_[fold.heldOut].c_str(), e.components, e.edgeError, e.heightError);
     }
   }
   std::printf("\nsummary over held-out TFs (k = 0 is the mean alone)\n%3s %6s %12s %12s %12s %12s\n", "k", "folds",

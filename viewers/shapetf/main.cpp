@@ -16,6 +16,7 @@ const Command kCommands[] = {
     {"pca", "train, apply and validate the statistical TF model (SoPCA)", shapetf::cli::runPca},
     {"volume", "load a volume file or the phantom and describe it", shapetf::cli::runVolume},
     {"render", "render a volume offscreen to a PNG", shapetf::cli::runRender},
+    {"tf", "apply English commands to a TF's tissues (\"sharpen the vessels\")", shapetf::cli::runTf},
 };
 
 void printUsage(std::FILE* out) {
