@@ -347,9 +347,11 @@ void SoPCA::writeOutput() {
 }
 
 void SoPCA::notify(SoNotList* list) {
+  // Read the changed field first: passing the notification on to a single auditor (a node whose
+  // SoSFNode field holds this one) appends that auditor's field to the same list.
+  const SoField* f = list ? list->getLastField() : nullptr;
   SoNode::notify(list);
   if (busy_) return;
-  const SoField* f = list ? list->getLastField() : nullptr;
   if (!f) return;
   if (f == &save) doSave();
   else if (f == &clearAll) doClearAll();

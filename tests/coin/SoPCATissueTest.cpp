@@ -117,3 +117,18 @@ TEST_CASE("SoPCA per tissue: a written model re-reads to the same tissue sliders
   root->unref();
   pca->unref();
 }
+
+TEST_CASE("SoPCA: sliders still write the output when another node holds the SoPCA in a field", "[coin][pca][semantic]") {
+  SoPCA* pca = trained(false);
+  // One auditor (an SoSFNode field) receives the notification list itself and appends to it.
+  auto* holder = new SoPCA;
+  holder->ref();
+  holder->params.setValue(pca);
+  auto* tf = static_cast<SoTFParams1D*>(pca->params.getValue());
+  pca->sliders.set1Value(0, 0.1f);
+  const std::vector<float> a = tf->getParameterVector();
+  pca->sliders.set1Value(0, 0.9f);
+  CHECK(tf->getParameterVector() != a);
+  holder->unref();
+  pca->unref();
+}

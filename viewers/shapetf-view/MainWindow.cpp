@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "EditorPanel.h"
+#include "CommandPanel.h"
 #include "PcaPanel.h"
 
 #include <ShapeTF/nodes/SoLoadRaw.h>
@@ -52,6 +53,9 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
   scroll->setFrameShape(QFrame::NoFrame);
   tabs_->addTab(scroll, tr("Editor"));
   tabs_->addTab(pcaPanel_, tr("PCA"));
+  commandPanel_ = new CommandPanel;
+  tabs_->addTab(commandPanel_, tr("Commands"));
+  connect(commandPanel_, &CommandPanel::message, this, &MainWindow::showMessage);
   auto* dock = new QDockWidget(tr("Transfer function"));
   dock->setObjectName("panels");
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -156,6 +160,7 @@ void MainWindow::bindNetwork() {
   area_->setSceneGraph(network_.root());
   editorPanel_->bind(network_.gui());
   pcaPanel_->bind(network_.pca());
+  commandPanel_->bind(network_.description(), network_.pca());
   if (SoLoadRaw* loader = network_.loader()) {
     const std::string file = loader->fileName.getValue().getString();
     volumeLabel_->setText(file.empty() ? tr("Volume: built-in phantom") : tr("Volume: %1").arg(QFileInfo(QString::fromStdString(file)).fileName()));

@@ -23,6 +23,7 @@ class SoQtRenderArea;
 
 namespace shapetf::view {
 
+class CommandPanel;
 class EditorPanel;
 class PcaPanel;
 
@@ -52,6 +53,7 @@ public:
 
   Network& network() { return network_; }
   PcaPanel* pcaPanel() { return pcaPanel_; }
+  CommandPanel* commandPanel() { return commandPanel_; }
   EditorPanel* editorPanel() { return editorPanel_; }
   QTabWidget* tabs() { return tabs_; }
   /// The render area's GL widget (events sent to it reach the scene as the user's would).
@@ -78,6 +80,7 @@ private:
   SoQtRenderArea* area_ = nullptr;
   EditorPanel* editorPanel_ = nullptr;
   PcaPanel* pcaPanel_ = nullptr;
+  CommandPanel* commandPanel_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* volumeLabel_ = nullptr;
