@@ -45,6 +45,17 @@ std::string joinSentences(const std::vector<std::string>& parts) {
   return out;
 }
 
+void markOutputsDefault(SoPCA& n) {
+  // A default field is not written (as SoLoadRaw does with its outputs): files keep the inputs,
+  // and reading refits the rest from `data`.
+  for (SoField* f : std::initializer_list<SoField*>{
+             &n.percentages, &n.numEigenvectors, &n.minHeight, &n.maxHeight, &n.mean, &n.dataAdjust, &n.eigenvalues, &n.eigenvectors,
+             &n.featureVector, &n.finalDataMins, &n.finalDataMaxs, &n.finalDataAdjust, &n.status, &n.tissues, &n.tissuePercentages,
+             &n.tissueStatus}) {
+    f->setDefault(TRUE);
+  }
+}
+
 } // namespace
 
 void SoPCA::initClass() {
@@ -351,8 +362,12 @@ void SoPCA::notify(SoNotList* list) {
   // SoSFNode field holds this one) appends that auditor's field to the same list.
   const SoField* f = list ? list->getLastField() : nullptr;
   SoNode::notify(list);
-  if (busy_) return;
-  if (!f) return;
+  if (busy_ || !f) return;
+  react(f);
+  markOutputsDefault(*this);
+}
+
+void SoPCA::react(const SoField* f) {
   if (f == &save) doSave();
   else if (f == &clearAll) doClearAll();
   else if (f == &remove) doRemove();
@@ -374,7 +389,13 @@ SbBool SoPCA::readInstance(SoInput* in, unsigned short flags) {
     ok = SoNode::readInstance(in, flags);
   }
   refit(true, true);
+  markOutputsDefault(*this);
   return ok;
+}
+
+void SoPCA::writeInstance(SoOutput* out) {
+  markOutputsDefault(*this);
+  SoNode::writeInstance(out);
 }
 
 void SoPCA::copyContents(const SoFieldContainer* from, SbBool copyConnections) {
@@ -383,4 +404,5 @@ void SoPCA::copyContents(const SoFieldContainer* from, SbBool copyConnections) {
     SoNode::copyContents(from, copyConnections);
   }
   refit(true, false);
+  markOutputsDefault(*this);
 }

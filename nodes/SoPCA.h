@@ -24,7 +24,8 @@
 ///   - tfNames (SoMFString): n unique names, one per stored TF. Default [ ].
 ///   - informationPercentage (SoSFFloat): fraction of the variance to keep, in (0, 1]; decides k.
 ///     Outside that range no components are kept (status says why). Default 0.95.
-/// Output fields (derived; recomputed by the node, edits by others are overwritten):
+/// Output fields (derived; recomputed by the node, edits by others are overwritten; not written to
+/// files by SoWriteAction, since reading refits them from the stored set):
 ///   - percentages (SoMFFloat): r values, each eigenvalue's share of the total variance in percent,
 ///     descending.
 ///   - numEigenvectors (SoSFInt32): k, the smallest count whose cumulated percentage reaches
@@ -67,16 +68,16 @@
 ///   - perTissue (SoSFBool): also fit one model per tissue name over that tissue's parameters.
 ///     Refused, with the reason in tissueStatus, when the stored TFs do not name their trapezoids
 ///     consistently (or name none). Default FALSE.
-///   - tissues (SoMFString): output, the tissues whose model has at least one component, in order
+///   - tissues (SoMFString): output (not written to files), the tissues whose model has at least one component, in order
 ///     of their first trapezoid. Empty with perTissue off.
-///   - tissuePercentages (SoMFFloat): output, per entry of `tissues`, the share of that tissue's
+///   - tissuePercentages (SoMFFloat): output (not written to files), per entry of `tissues`, the share of that tissue's
 ///     variance its first component keeps, in percent.
 ///   - tissueSliders (SoMFFloat): one value in [0, 1] per entry of `tissues`, moving that tissue's
 ///     first component over the stored range (its other components at the mean). Set to the mean's
 ///     projection whenever the tissue models are refitted; a change writes only the tissues whose
 ///     value changed, into their own trapezoids of `params`. A count other than tissues' or a value
 ///     outside [0, 1] writes nothing and says so in tissueStatus.
-///   - tissueStatus (SoSFString): output, the per-tissue summary ("vessels: 2 of 5 components keep
+///   - tissueStatus (SoSFString): output (not written to files), the per-tissue summary ("vessels: 2 of 5 components keep
 ///     ...; bone: constant in the stored TFs, no slider") or why there are no tissue models.
 ///
 /// Reading a file refits the model from the stored set and keeps the file's sliders when they fit
@@ -198,13 +199,17 @@ public:
   std::vector<float> getStoredTF(int index) const;
 
   /// Passes the notification on (SoNode::notify), then runs the action of the field that changed
-  /// (SoNotList::getLastField()): a trigger, `sliders`, `informationPercentage` or the stored set.
-  /// Notifications caused by the node's own writes are ignored.
+  /// (SoNotList::getLastField(), read before passing it on): a trigger, `sliders`,
+  /// `informationPercentage`, the stored set or a per-tissue field. Notifications caused by the
+  /// node's own writes are ignored.
   void notify(SoNotList* list) override;
 
 protected:
   ~SoPCA() override;
   SbBool readInstance(SoInput* in, unsigned short flags) override;
+  /// Writes the inputs only: the derived output fields are marked default first (a written model
+  /// re-reads to the same state, refitted from `data`).
+  void writeInstance(SoOutput* out) override;
   void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 private:
@@ -222,6 +227,7 @@ private:
     bool previous_;
   };
 
+  void react(const SoField* field);
   SoTFParams1D* connectedParams() const;
   void refuse(const std::string& message);
   void doSave();

@@ -132,3 +132,32 @@ TEST_CASE("SoPCA: sliders still write the output when another node holds the SoP
   holder->unref();
   pca->unref();
 }
+
+TEST_CASE("SoPCA: derived outputs are not written, the file re-reads to the same model", "[coin][pca][semantic]") {
+  SoPCA* pca = trained(true);
+  pca->sliders.set1Value(0, 0.7f);
+  const std::string text = ShapeTF::writeIvString(pca);
+  for (const char* derived : {"\n  eigenvectors ", "\n  dataAdjust ", "\n  featureVector ", "\n  mean ", "\n  status ",
+                              "\n  percentages ", "\n  tissueStatus ", "\n  numEigenvectors "}) {
+    INFO(derived);
+    CHECK(text.find(derived) == std::string::npos);
+  }
+  for (const char* input : {"\n  data ", "\n  tfNames ", "\n  sliders ", "\n  primitiveTissues ", "\n  perTissue "}) {
+    INFO(input);
+    CHECK(text.find(input) != std::string::npos);
+  }
+  std::string error;
+  SoSeparator* root = ShapeTF::readIvString(text, "lean.iv", &error);
+  REQUIRE(root);
+  root->ref();
+  auto* again = static_cast<SoPCA*>(ShapeTF::findFirstNode(root, SoPCA::getClassTypeId()));
+  REQUIRE(again);
+  auto floats = [](const SoMFFloat& f) { return std::vector<float>(f.getValues(0), f.getValues(0) + f.getNum()); };
+  CHECK(floats(again->eigenvectors) == floats(pca->eigenvectors));
+  CHECK(floats(again->finalDataAdjust) == floats(pca->finalDataAdjust));
+  CHECK(again->numEigenvectors.getValue() == pca->numEigenvectors.getValue());
+  // The node still has its outputs after writing.
+  CHECK(pca->eigenvectors.getNum() == 10 * pca->numParamsPerTF.getValue());
+  root->unref();
+  pca->unref();
+}
