@@ -23,6 +23,7 @@ class SoQtRenderArea;
 
 namespace shapetf::view {
 
+class CommandPanel;
 class EditorPanel;
 class PcaPanel;
 class PresetMenu;
@@ -53,6 +54,7 @@ public:
 
   Network& network() { return network_; }
   PcaPanel* pcaPanel() { return pcaPanel_; }
+  CommandPanel* commandPanel() { return commandPanel_; }
   EditorPanel* editorPanel() { return editorPanel_; }
   QTabWidget* tabs() { return tabs_; }
   /// The Presets menu's actions (import, apply, export; docs/interop.md).
@@ -85,6 +87,7 @@ private:
   SoQtRenderArea* area_ = nullptr;
   EditorPanel* editorPanel_ = nullptr;
   PcaPanel* pcaPanel_ = nullptr;
+  CommandPanel* commandPanel_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* volumeLabel_ = nullptr;

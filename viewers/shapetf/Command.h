@@ -39,5 +39,6 @@ int runVolume(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runImport(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
+int runTf(const std::vector<std::string>& args);
 
 } // namespace shapetf::cli

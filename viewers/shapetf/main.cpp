@@ -18,6 +18,7 @@ const Command kCommands[] = {
     {"render", "render a volume offscreen to a PNG", shapetf::cli::runRender},
     {"import", "turn Slicer/ParaView presets into TF files", shapetf::cli::runImport},
     {"export", "write a TF file as a Slicer, ParaView or VTK preset", shapetf::cli::runExport},
+    {"tf", "apply English commands to a TF's tissues (\"sharpen the vessels\")", shapetf::cli::runTf},
 };
 
 void printUsage(std::FILE* out) {
