@@ -83,6 +83,8 @@ endforeach()
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
 # The LUT sampler runs on every TF edit; its inner loops are written to vectorize.
 set_source_files_properties(core/LutSampler.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+# The CPU ray caster's sample loop is the frame time of machines without a GPU.
+set_source_files_properties(core/RayCaster.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
 generate_export_header(ShapeTF BASE_NAME SHAPETF
   EXPORT_FILE_NAME "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h")

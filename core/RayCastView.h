@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The ray-casting definition shared by the fast CPU ray caster (core/RayCaster.h), the CPU
+/// reference (core/ReferenceRayCaster.h) and the GLSL ray caster: which rays, which samples.
+///
+/// Rays. Pixel (x, y) of a width x height image (y from the bottom row) has the normalized device
+/// coordinates u = 2 (x + 0.5) / width - 1, v = 2 (y + 0.5) / height - 1. Its ray starts on the near
+/// plane, at ndcToObject applied to (u, v, -1), and runs towards (u, v, +1) (the far plane), in the
+/// volume's object space (the space of volumeBox(), millimetres). ndcToObject is the inverse of
+/// model * view * projection in Coin's layout (row vectors, p' = p M, translation in row 3),
+/// followed by the division by w; orthographic and perspective cameras work alike.
+///
+/// Segment. The ray's part inside the volume box, the near/far planes, every clip plane
+/// (half-space a x + b y + c z + d >= 0 in object space, the form glClipPlane keeps) and, where a
+/// depth image is given, before the opaque geometry: the depth image holds the window depth
+/// z in [0, 1] of the pixel (glDepthRange 0..1), the ray ends at the object point of (u, v, 2 z - 1).
+/// Distances t are millimetres along the unit ray direction from the near-plane point.
+///
+/// Samples. With h = sampleDistance * (smallest voxel spacing) the samples lie at
+/// t_k = t0 + (k + j) h, k = 0, 1, ... while t_k <= t1, where [t0, t1] is the segment and j = 0,
+/// or with jitter j = jitterOffset(x, y) in [0, 1), a fixed per-pixel hash (the same every frame,
+/// so still images are reproducible; the noise replaces the wood-grain rings of a fixed lattice).
+/// Each sample is trilinear with GL texture conventions, post-classified (core/Classification.h),
+/// optionally shaded (core/Compositing.h), its opacity corrected to thickness h:
+/// a' = 1 - (1 - a)^(h / smallest spacing). Compositing, front to back:
+///   - ALPHA: C += (1 - A) c a', A += (1 - A) a'; the fast caster stops once A >= terminationThreshold;
+///   - MIP: per-channel maximum of (c a, a) (table alpha, as the slicer);
+///   - AIP: sum of (c a, a) h / D, D the extent of the box along the ray direction (so, as for the
+///     slicer's planes, the mean over the whole depth of the box; outside samples count as zero).
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/Compositing.h>
+#include <ShapeTF/core/Vec3.h>
+#include <ShapeTF/core/VolumeGeometry.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace shapetf {
+
+/// The half-space a x + b y + c z + d >= 0 (object space) is kept.
+struct ClipPlane {
+  float a = 0.0f, b = 0.0f, c = 1.0f, d = 0.0f;
+};
+
+struct RayCastView {
+  int width = 0;
+  int height = 0;
+  Matrix4 ndcToObject{};
+  /// Empty, or width * height window depths (rows bottom to top) of opaque geometry.
+  std::vector<float> depth;
+  std::vector<ClipPlane> clipPlanes;
+};
+
+struct RayCastParameters {
+  CompositingMode mode = CompositingMode::Alpha;
+  ShadingParameters shading;
+  /// Distance between samples in units of the smallest voxel spacing, > 0.
+  float sampleDistance = 1.0f;
+  /// ALPHA only: a ray stops once its opacity reaches this (1 or more: never).
+  float terminationThreshold = 0.99f;
+  /// Leap over cells of the occupancy grid that the table makes fully transparent.
+  bool skipEmptySpace = true;
+  bool jitter = false;
+};
+
+/// One pixel's ray and the samples it takes.
+struct RaySegment {
+  Vec3 origin;        ///< the near-plane point, object space
+  Vec3 direction;     ///< unit
+  float first = 0.0f; ///< t of sample 0 (t0 + j h)
+  float step = 0.0f;  ///< h
+  int count = 0;      ///< samples; 0 when the ray misses
+  float aipWeight = 0.0f; ///< h / D
+};
+
+/// p (u, v, z) through ndcToObject, divided by w.
+SHAPETF_EXPORT Vec3 unprojectNdc(const Matrix4& ndcToObject, float u, float v, float z);
+
+/// The fixed per-pixel jitter in [0, 1): an integer hash of (x, y) (the GLSL ray caster computes
+/// the same hash).
+SHAPETF_EXPORT float jitterOffset(int x, int y);
+
+/// Pixel (x, y)'s segment through `box` for the definition above; `voxel` is the smallest spacing.
+SHAPETF_EXPORT RaySegment raySegment(const RayCastView& view, const Box& box, float voxel, const RayCastParameters& p,
+                                     int x, int y);
+
+/// Inverse of a 4x4 matrix (Coin layout); false when it is singular.
+SHAPETF_EXPORT bool invertMatrix(const Matrix4& m, Matrix4& inverse);
+/// a * b (Coin layout: p (a b) = (p a) b).
+SHAPETF_EXPORT Matrix4 multiplyMatrix(const Matrix4& a, const Matrix4& b);
+
+} // namespace shapetf

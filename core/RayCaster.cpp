@@ -1,0 +1,243 @@
+#include <ShapeTF/core/RayCaster.h>
+
+#include <ShapeTF/core/SliceGeometry.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace shapetf {
+namespace {
+
+constexpr int kTile = 16;
+constexpr int kPad = 2;
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Trilinear at padded voxel coordinate q = x + kPad - 0.5 (x: the position in voxels from the box
+// face), so q >= 1.5 and truncation is floor.
+inline float trilinear(const std::uint16_t* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
+  const int ix = static_cast<int>(qx), iy = static_cast<int>(qy), iz = static_cast<int>(qz);
+  const float fx = qx - static_cast<float>(ix), fy = qy - static_cast<float>(iy), fz = qz - static_cast<float>(iz);
+  const std::uint16_t* b = volume + ix + iy * sy + iz * sz;
+  const float v000 = b[0], v100 = b[1], v010 = b[sy], v110 = b[sy + 1];
+  const float v001 = b[sz], v101 = b[sz + 1], v011 = b[sz + sy], v111 = b[sz + sy + 1];
+  const float c00 = v000 + (v100 - v000) * fx, c10 = v010 + (v110 - v010) * fx;
+  const float c01 = v001 + (v101 - v001) * fx, c11 = v011 + (v111 - v011) * fx;
+  const float c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
+  return c0 + (c1 - c0) * fz;
+}
+
+inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
+
+} // namespace
+
+RayCaster::RayCaster(int threads) : pool_(threads) {}
+RayCaster::~RayCaster() = default;
+
+void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t revision) {
+  if (volume == volume_ && revision == volumeRevision_) return;
+  const auto start = Clock::now();
+  volume_ = std::move(volume);
+  volumeRevision_ = revision;
+  padded_.clear();
+  paddedDims_ = {{0, 0, 0}};
+  cells_ = BrickGrid();
+  tableReady_ = false;
+  if (volume_ && !volume_->empty()) {
+    const auto& d = volume_->dims;
+    for (std::size_t a = 0; a < 3; ++a) paddedDims_[a] = d[a] + 2 * kPad;
+    padded_.resize(static_cast<std::size_t>(paddedDims_[0]) * paddedDims_[1] * paddedDims_[2]);
+    std::size_t o = 0;
+    for (int z = 0; z < paddedDims_[2]; ++z) {
+      const int sz = std::clamp(z - kPad, 0, d[2] - 1);
+      for (int y = 0; y < paddedDims_[1]; ++y) {
+        const int sy = std::clamp(y - kPad, 0, d[1] - 1);
+        const std::uint16_t* row = &volume_->voxels[(static_cast<std::size_t>(sz) * d[1] + sy) * d[0]];
+        for (int x = 0; x < kPad; ++x) padded_[o++] = row[0];
+        std::copy(row, row + d[0], padded_.begin() + static_cast<std::ptrdiff_t>(o));
+        o += static_cast<std::size_t>(d[0]);
+        for (int x = 0; x < kPad; ++x) padded_[o++] = row[d[0] - 1];
+      }
+    }
+    cells_ = BrickGrid(*volume_, kCellSize);
+  }
+  statistics_.cells = static_cast<int>(cells_.bricks().size());
+  statistics_.volumeSeconds = since(start);
+  ++statistics_.volumePreparations;
+  prepareTable();
+}
+
+void RayCaster::setTable(std::shared_ptr<const Classification> table, std::uint64_t revision) {
+  if (table == table_ && revision == tableRevision_ && tableReady_) return;
+  table_ = std::move(table);
+  tableRevision_ = revision;
+  tableReady_ = false;
+  prepareTable();
+}
+
+void RayCaster::prepareTable() {
+  lut_.clear();
+  occupied_.clear();
+  statistics_.occupiedCells = 0;
+  if (!table_ || table_->empty() || !volume_ || volume_->empty()) return;
+  const auto start = Clock::now();
+  lut_.assign(table_->rgba.begin(), table_->rgba.end());
+  lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
+  map_ = lutIndexMap(*table_, *volume_);
+  cells_.visibility(*table_, *volume_, occupied_);
+  statistics_.occupiedCells = static_cast<int>(std::count(occupied_.begin(), occupied_.end(), 1));
+  statistics_.tableSeconds = since(start);
+  ++statistics_.tablePreparations;
+  tableReady_ = true;
+}
+
+void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std::vector<std::uint8_t>& rgba) {
+  const auto start = Clock::now();
+  const int w = std::max(0, view.width), h = std::max(0, view.height);
+  rgba.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
+  if (!tableReady_ || w == 0 || h == 0 || !(p.sampleDistance > 0.0f)) return;
+  const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
+  std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);
+  std::uint8_t* out = rgba.data();
+  pool_.run(tiles, [&](int t) { renderTile(view, p, t, out, samples[static_cast<std::size_t>(t)]); });
+  statistics_.samples = 0;
+  for (auto s : samples) statistics_.samples += s;
+  statistics_.frameSeconds = since(start);
+  ++statistics_.frames;
+}
+
+void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, int tile, std::uint8_t* rgba,
+                           std::uint64_t& samples) const {
+  const Volume& v = *volume_;
+  const Box box = volumeBox(v);
+  const float voxel = std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]));
+  const float inv[3] = {1.0f / v.spacing[0], 1.0f / v.spacing[1], 1.0f / v.spacing[2]};
+  const std::ptrdiff_t sy = paddedDims_[0], sz = static_cast<std::ptrdiff_t>(paddedDims_[0]) * paddedDims_[1];
+  const std::uint16_t* vol = padded_.data();
+  const float qmax[3] = {static_cast<float>(v.dims[0]) + (kPad - 0.5f), static_cast<float>(v.dims[1]) + (kPad - 0.5f),
+                         static_cast<float>(v.dims[2]) + (kPad - 0.5f)};
+  const float qmin = kPad - 0.5f;
+  const auto counts = cells_.counts();
+  const float invCell = 1.0f / static_cast<float>(kCellSize);
+  const char* occupied = occupied_.data();
+  const bool skip = p.skipEmptySpace && !occupied_.empty();
+  const float* lut = lut_.data();
+  const float lutLast = static_cast<float>(table_->size() - 1);
+  const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
+  const float ratio = p.sampleDistance;
+  const bool correct = ratio != 1.0f;
+  const bool alpha = p.mode == CompositingMode::Alpha, mip = p.mode == CompositingMode::Mip;
+  const bool shade = alpha && p.shading.enabled;
+  const float threshold = p.terminationThreshold;
+  const ShadingParameters& sh = p.shading;
+  const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
+
+  const int tilesX = (view.width + kTile - 1) / kTile;
+  const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+  const int x1 = std::min(view.width, x0 + kTile), y1 = std::min(view.height, y0 + kTile);
+  std::uint64_t taken = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const RaySegment s = raySegment(view, box, voxel, p, x, y);
+      if (s.count == 0) continue;
+      float q0[3], dq[3];
+      for (int a = 0; a < 3; ++a) {
+        q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
+        dq[a] = s.direction[a] * s.step * inv[a];
+      }
+      const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
+      float C0 = 0, C1 = 0, C2 = 0, A = 0;
+      for (int k = 0; k < s.count; ++k) {
+        const float kf = static_cast<float>(k);
+        const float qx = std::clamp(q0[0] + kf * dq[0], qmin, qmax[0]);
+        const float qy = std::clamp(q0[1] + kf * dq[1], qmin, qmax[1]);
+        const float qz = std::clamp(q0[2] + kf * dq[2], qmin, qmax[2]);
+        if (skip) {
+          // Box coordinates in voxels, then the cell.
+          const float bx = qx - qmin, by = qy - qmin, bz = qz - qmin;
+          const int cx = std::min(static_cast<int>(bx * invCell), counts[0] - 1);
+          const int cy = std::min(static_cast<int>(by * invCell), counts[1] - 1);
+          const int cz = std::min(static_cast<int>(bz * invCell), counts[2] - 1);
+          if (!occupied[(static_cast<std::ptrdiff_t>(cz) * counts[1] + cy) * counts[0] + cx]) {
+            // Steps to the cell's far face along the ray; the first sample at or beyond it is next.
+            float steps = 1e30f;
+            const float b[3] = {bx, by, bz};
+            const int c[3] = {cx, cy, cz};
+            for (int a = 0; a < 3; ++a) {
+              if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + 1) * kCellSize) - b[a]) / dq[a]);
+              else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>(c[a] * kCellSize) - b[a]) / dq[a]);
+            }
+            const float jump = std::ceil(steps);
+            if (jump > 1.0f) k += static_cast<int>(std::min(jump, 1e9f)) - 1;
+            continue;
+          }
+        }
+        ++taken;
+        const float value = trilinear(vol, sy, sz, qx, qy, qz);
+        const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
+        const int i = static_cast<int>(xl);
+        const float f = xl - static_cast<float>(i);
+        const float* e = lut + 4 * i;
+        float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
+        const float a = e[3] + (e[7] - e[3]) * f;
+        if (alpha) {
+          if (a <= 0.0f) continue;
+          if (shade) {
+            const float gx = (trilinear(vol, sy, sz, qx + 1, qy, qz) - trilinear(vol, sy, sz, qx - 1, qy, qz)) * gradientScale[0];
+            const float gy = (trilinear(vol, sy, sz, qx, qy + 1, qz) - trilinear(vol, sy, sz, qx, qy - 1, qz)) * gradientScale[1];
+            const float gz = (trilinear(vol, sy, sz, qx, qy, qz + 1) - trilinear(vol, sy, sz, qx, qy, qz - 1)) * gradientScale[2];
+            const float gl = std::sqrt(gx * gx + gy * gy + gz * gz);
+            if (gl >= sh.gradientThreshold) {
+              const float nl = std::fabs(gx * toEye[0] + gy * toEye[1] + gz * toEye[2]) / gl;
+              const float light = sh.ambient + sh.diffuse * nl;
+              const float spec = sh.specular * std::pow(nl, sh.shininess);
+              r = std::min(1.0f, r * light + spec);
+              g = std::min(1.0f, g * light + spec);
+              bl = std::min(1.0f, bl * light + spec);
+            }
+          }
+          const float ac = !correct ? a : (a >= 1.0f ? 1.0f : 1.0f - std::exp2(ratio * std::log2(1.0f - a)));
+          const float t = (1.0f - A) * ac;
+          C0 += t * r;
+          C1 += t * g;
+          C2 += t * bl;
+          A += t;
+          if (A >= threshold) break;
+        } else if (mip) {
+          C0 = std::max(C0, r * a);
+          C1 = std::max(C1, g * a);
+          C2 = std::max(C2, bl * a);
+          A = std::max(A, a);
+        } else {
+          C0 += r * a * s.aipWeight;
+          C1 += g * a * s.aipWeight;
+          C2 += bl * a * s.aipWeight;
+          A += a * s.aipWeight;
+        }
+      }
+      std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+      o[0] = toByte(C0);
+      o[1] = toByte(C1);
+      o[2] = toByte(C2);
+      o[3] = toByte(A);
+    }
+  }
+  samples = taken;
+}
+
+std::vector<std::uint8_t> overBackground(const std::vector<std::uint8_t>& rgba, Rgb background) {
+  std::vector<std::uint8_t> rgb(rgba.size() / 4 * 3);
+  const float bg[3] = {background.r, background.g, background.b};
+  for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i) {
+    const float rest = 1.0f - static_cast<float>(rgba[4 * i + 3]) / 255.0f;
+    for (int c = 0; c < 3; ++c) {
+      const float v = static_cast<float>(rgba[4 * i + static_cast<std::size_t>(c)]) / 255.0f + rest * bg[c];
+      rgb[3 * i + static_cast<std::size_t>(c)] = toByte(std::max(v, 0.0f));
+    }
+  }
+  return rgb;
+}
+
+} // namespace shapetf

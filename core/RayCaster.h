@@ -1,0 +1,94 @@
+#pragma once
+/// \file
+/// The fast CPU ray caster: one ray per pixel as core/RayCastView.h defines, on a persistent
+/// thread pool over 16 x 16 pixel tiles. Its shortcuts against the definition (and the CPU
+/// reference, core/ReferenceRayCaster.h):
+///   - early ray termination (ALPHA): a ray stops once its opacity reaches terminationThreshold;
+///   - empty-space leaping: the volume is cut into cells of kCellSize^3 voxels with the min/max of
+///     the voxels their samples can read (core/BrickGrid.h, one voxel of margin); after a table
+///     change one O(cells) pass marks the cells the table leaves fully transparent, and a ray that
+///     enters such a cell jumps to its first sample beyond the cell. Samples stay on the lattice
+///     t0 + (k + j) h, so leaping changes no sample that is taken (the image is the same).
+/// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
+/// per-sample clamping, gradients included); it is rebuilt only when the volume or its revision
+/// changes.
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/BrickGrid.h>
+#include <ShapeTF/core/Classification.h>
+#include <ShapeTF/core/RayCastView.h>
+#include <ShapeTF/core/Rgb.h>
+#include <ShapeTF/core/ThreadPool.h>
+#include <ShapeTF/core/Volume.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace shapetf {
+
+struct RayCasterStatistics {
+  /// Wall time of the last volume preparation (padded copy + cell min/max), seconds.
+  double volumeSeconds = 0.0;
+  /// Wall time of the last table preparation (table copy + cell occupancy), seconds.
+  double tableSeconds = 0.0;
+  /// Wall time of the last render(), seconds.
+  double frameSeconds = 0.0;
+  std::uint64_t volumePreparations = 0;
+  std::uint64_t tablePreparations = 0;
+  std::uint64_t frames = 0;
+  /// Samples classified in the last frame.
+  std::uint64_t samples = 0;
+  int cells = 0;
+  int occupiedCells = 0;
+};
+
+class SHAPETF_EXPORT RayCaster {
+public:
+  static constexpr int kCellSize = 8;
+
+  /// threads <= 0: std::thread::hardware_concurrency().
+  explicit RayCaster(int threads = 0);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  /// Keeps the volume; prepares it again only when the pointer or the revision differs.
+  void setVolume(std::shared_ptr<const Volume> volume, std::uint64_t revision);
+  /// Keeps the table; prepares it (and the occupancy of the cells) again only when it differs.
+  void setTable(std::shared_ptr<const Classification> table, std::uint64_t revision);
+
+  /// Renders the view into `rgba`: width * height * 4 bytes, premultiplied (C, A), rows bottom to
+  /// top. Without a volume or a table the image is transparent.
+  void render(const RayCastView& view, const RayCastParameters& parameters, std::vector<std::uint8_t>& rgba);
+
+  const RayCasterStatistics& statistics() const { return statistics_; }
+  int threadCount() const { return pool_.threadCount(); }
+
+private:
+  void prepareTable();
+  void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, std::uint8_t* rgba,
+                  std::uint64_t& samples) const;
+
+  ThreadPool pool_;
+  std::shared_ptr<const Volume> volume_;
+  std::uint64_t volumeRevision_ = 0;
+  std::shared_ptr<const Classification> table_;
+  std::uint64_t tableRevision_ = 0;
+  bool tableReady_ = false;
+  // The volume with 2 replicated voxels on every side.
+  std::vector<std::uint16_t> padded_;
+  std::array<int, 3> paddedDims_{{0, 0, 0}};
+  BrickGrid cells_;
+  std::vector<char> occupied_;
+  // (n + 1) entries of r, g, b, a: the last repeated so that entry i + 1 always exists.
+  std::vector<float> lut_;
+  LutIndexMap map_;
+  RayCasterStatistics statistics_;
+};
+
+/// RGB bytes of a premultiplied RGBA image over a background: C + (1 - A) background.
+SHAPETF_EXPORT std::vector<std::uint8_t> overBackground(const std::vector<std::uint8_t>& rgba, Rgb background);
+
+} // namespace shapetf

@@ -1,0 +1,77 @@
+#include <ShapeTF/core/ReferenceRayCaster.h>
+
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/SliceGeometry.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shapetf {
+
+Rgba shadeReference(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s) {
+  Vec3 g;
+  for (int a = 0; a < 3; ++a) {
+    Vec3 step;
+    step[a] = 1.0f / static_cast<float>(volume.dims[static_cast<std::size_t>(a)]);
+    g[a] = (sampleTrilinear(volume, t + step) - sampleTrilinear(volume, t - step)) /
+           (2.0f * volume.spacing[static_cast<std::size_t>(a)]);
+  }
+  // In normalized 16-bit units, as the slicer's texture holds them, so the threshold means the same.
+  g = g * (1.0f / 65535.0f);
+  if (length(g) < s.gradientThreshold) return c;
+  const float nl = std::fabs(dot(normalize(g), toEye));
+  const float light = s.ambient + s.diffuse * nl;
+  const float spec = s.specular * std::pow(nl, s.shininess);
+  return {std::min(1.0f, c.r * light + spec), std::min(1.0f, c.g * light + spec), std::min(1.0f, c.b * light + spec), c.a};
+}
+
+std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classification& table, const RayCastParameters& p,
+                                           const RayCastView& view, Rgb background) {
+  const int w = std::max(0, view.width), h = std::max(0, view.height);
+  std::vector<std::uint8_t> image(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+  const bool drawable = !volume.empty() && !table.empty();
+  const Box box = volumeBox(volume);
+  const LutIndexMap map = lutIndexMap(table, volume);
+  const float voxel = std::min(volume.spacing[0], std::min(volume.spacing[1], volume.spacing[2]));
+  const float ratio = p.sampleDistance;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      double C[4] = {0, 0, 0, 0};
+      const RaySegment s = drawable ? raySegment(view, box, voxel, p, x, y) : RaySegment{};
+      for (int k = 0; k < s.count; ++k) {
+        const Vec3 pos = s.origin + s.direction * (s.first + static_cast<float>(k) * s.step);
+        const Vec3 tc = textureCoordinate(box, pos);
+        Rgba c = classify(table, map(sampleTrilinear(volume, tc)));
+        if (p.mode == CompositingMode::Alpha) {
+          if (c.a <= 0.0f) continue;
+          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading);
+          const double a = correctOpacity(c.a, ratio);
+          const double t = (1.0 - C[3]) * a;
+          C[0] += t * c.r;
+          C[1] += t * c.g;
+          C[2] += t * c.b;
+          C[3] += t;
+        } else if (p.mode == CompositingMode::Mip) {
+          C[0] = std::max<double>(C[0], c.r * c.a);
+          C[1] = std::max<double>(C[1], c.g * c.a);
+          C[2] = std::max<double>(C[2], c.b * c.a);
+          C[3] = std::max<double>(C[3], c.a);
+        } else {
+          C[0] += static_cast<double>(c.r * c.a) * s.aipWeight;
+          C[1] += static_cast<double>(c.g * c.a) * s.aipWeight;
+          C[2] += static_cast<double>(c.b * c.a) * s.aipWeight;
+          C[3] += static_cast<double>(c.a) * s.aipWeight;
+        }
+      }
+      const double bg[3] = {background.r, background.g, background.b};
+      std::uint8_t* out = &image[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3];
+      for (int i = 0; i < 3; ++i) {
+        const double v = std::clamp(C[i] + (1.0 - std::min(C[3], 1.0)) * bg[i], 0.0, 1.0);
+        out[i] = static_cast<std::uint8_t>(std::lround(v * 255.0));
+      }
+    }
+  }
+  return image;
+}
+
+} // namespace shapetf

@@ -1,0 +1,250 @@
+// The ray-casting definition (core/RayCastView.h), its CPU reference and the fast multi-threaded
+// caster (core/RayCaster.h): the fast one must give the reference's image on every mode, and its
+// shortcuts (early termination, empty-space leaping) must save work without changing the image.
+#include <catch2/catch.hpp>
+
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/RayCaster.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/ReferenceRayCaster.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/core/ThreadPool.h>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+
+using namespace shapetf;
+
+namespace {
+
+constexpr int kSize = 96;
+
+const std::shared_ptr<const Volume>& phantom() {
+  static const auto v = std::make_shared<const Volume>(makeHeadPhantom(40));
+  return v;
+}
+
+// Vessels red, bone a faint white ramp, the rest transparent (12-bit CT, entry i = HU -1024 + i).
+Classification table(float vesselAlpha = 0.4f, float boneAlpha = 0.08f) {
+  std::vector<Rgb> colors(4096);
+  std::vector<float> alpha(4096, 0.0f);
+  for (int i = 0; i < 4096; ++i) {
+    const float hu = -1024.0f + static_cast<float>(i);
+    if (hu >= 150.0f && hu <= 500.0f) {
+      colors[static_cast<std::size_t>(i)] = {1.0f, 0.2f + (hu - 150.0f) / 700.0f, 0.1f};
+      alpha[static_cast<std::size_t>(i)] = vesselAlpha;
+    } else if (hu > 900.0f) {
+      colors[static_cast<std::size_t>(i)] = {0.9f, 0.9f, 0.8f};
+      alpha[static_cast<std::size_t>(i)] = std::min(boneAlpha, (hu - 900.0f) / 3000.0f);
+    }
+  }
+  return makeClassification(colors, alpha, -1024.0f, 3072.0f);
+}
+
+// An orthographic view of `box` along `dir` (row-vector layout, as Coin's inverse MVP).
+RayCastView orthoView(const Box& box, Vec3 dir, int w, int h) {
+  dir = normalize(dir);
+  Vec3 up{0, 0, 1};
+  if (std::fabs(dir.z) > 0.99f) up = {0, 1, 0};
+  const Vec3 right = normalize(cross(dir, up));
+  const Vec3 trueUp = cross(right, dir);
+  const float half = 0.5f * length(box.size());
+  const Vec3 c = box.center();
+  RayCastView v;
+  v.width = w;
+  v.height = h;
+  const float aspect = static_cast<float>(w) / static_cast<float>(h);
+  const Vec3 rows[3] = {right * (half * aspect), trueUp * half, dir * (2.0f * half)};
+  for (std::size_t r = 0; r < 3; ++r) v.ndcToObject[r] = {{rows[r].x, rows[r].y, rows[r].z, 0.0f}};
+  v.ndcToObject[3] = {{c.x, c.y, c.z, 1.0f}};
+  return v;
+}
+
+int lit(const std::vector<std::uint8_t>& rgb) {
+  int n = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
+  return n;
+}
+
+std::vector<std::uint8_t> fast(RayCaster& caster, const RayCastView& view, const RayCastParameters& p) {
+  std::vector<std::uint8_t> rgba;
+  caster.render(view, p, rgba);
+  return overBackground(rgba, {0, 0, 0});
+}
+
+double compare(const RayCastView& view, const RayCastParameters& p, const Classification& t, const char* what) {
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(t), 1);
+  const auto a = fast(caster, view, p);
+  const auto ref = rayCastReference(*phantom(), t, p, view, {0, 0, 0});
+  const double db = psnr(a, ref);
+  INFO(what << ": " << db << " dB, " << lit(ref) << " pixels lit");
+  CHECK(lit(ref) > kSize * kSize / 20);
+  CHECK(db >= 40.0);
+  return db;
+}
+
+} // namespace
+
+TEST_CASE("ray segments: box entry, sample lattice, clip planes, depth and jitter", "[raycast]") {
+  Box box{{-10, -10, -10}, {10, 10, 10}};
+  RayCastView view = orthoView(box, {0, 1, 0}, 4, 4);
+  RayCastParameters p;
+  p.sampleDistance = 0.5f;
+  const RaySegment s = raySegment(view, box, 1.0f, p, 1, 2);
+  // The centre pixels look along +y through the 20 mm box: samples at 0, 0.5, ..., 20 mm in.
+  CHECK(s.direction.y == Approx(1.0f));
+  CHECK(s.count == 41);
+  const Vec3 first = s.origin + s.direction * s.first;
+  CHECK(first.y == Approx(-10.0f).margin(1e-4));
+  CHECK(s.aipWeight == Approx(0.5f / 20.0f));
+  // Keep y >= 5 only: entry moves to y = 5, 11 samples.
+  view.clipPlanes.push_back({0, 1, 0, -5});
+  const RaySegment c = raySegment(view, box, 1.0f, p, 1, 2);
+  CHECK((c.origin + c.direction * c.first).y == Approx(5.0f).margin(1e-4));
+  CHECK(c.count == 11);
+  // A plane that keeps nothing of the box.
+  view.clipPlanes = {{0, 1, 0, -11}};
+  CHECK(raySegment(view, box, 1.0f, p, 1, 2).count == 0);
+  // Opaque geometry at the box centre: window depth 0.5 is the middle of near..far.
+  view.clipPlanes.clear();
+  view.depth.assign(16, 1.0f);
+  view.depth[2 * 4 + 1] = 0.5001f; // just behind the centre plane
+  const RaySegment d = raySegment(view, box, 1.0f, p, 1, 2);
+  CHECK((d.origin + d.direction * (d.first + (d.count - 1) * d.step)).y == Approx(0.0f).margin(1e-3)); // last sample on it
+  CHECK(d.count == 21);
+  view.depth.clear();
+  p.jitter = true;
+  const RaySegment j = raySegment(view, box, 1.0f, p, 1, 2);
+  CHECK(j.first - s.first == Approx(jitterOffset(1, 2) * 0.5f).margin(1e-5));
+  CHECK(jitterOffset(1, 2) == jitterOffset(1, 2));
+  float mean = 0.0f;
+  for (int i = 0; i < 1000; ++i) {
+    const float o = jitterOffset(i % 37, i / 37);
+    CHECK(o >= 0.0f);
+    CHECK(o < 1.0f);
+    mean += o / 1000.0f;
+  }
+  CHECK(mean == Approx(0.5f).margin(0.05f));
+}
+
+TEST_CASE("matrix inverse and product", "[raycast]") {
+  Matrix4 m{{{{2, 0, 0, 0}}, {{0, 0, 3, 0}}, {{0, -1, 0, 0}}, {{5, 6, 7, 1}}}};
+  Matrix4 inv{};
+  REQUIRE(invertMatrix(m, inv));
+  const Matrix4 id = multiplyMatrix(m, inv);
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t c = 0; c < 4; ++c) CHECK(id[r][c] == Approx(r == c ? 1.0f : 0.0f).margin(1e-6));
+  Matrix4 singular{};
+  CHECK_FALSE(invertMatrix(singular, inv));
+}
+
+TEST_CASE("the fast caster matches the reference for ALPHA, MIP and AIP", "[raycast]") {
+  const Box box = volumeBox(*phantom());
+  RayCastParameters p;
+  p.terminationThreshold = 1.0f; // the reference never stops early
+  compare(orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize), p, table(), "alpha");
+  p.mode = CompositingMode::Mip;
+  compare(orthoView(box, {-0.7f, 0.6f, 0.2f}, kSize, kSize), p, table(), "mip");
+  p.mode = CompositingMode::Aip;
+  compare(orthoView(box, {0.2f, -0.9f, 0.4f}, kSize, kSize), p, table(1.0f, 0.5f), "aip");
+}
+
+TEST_CASE("the fast caster matches the reference with shading, jitter, half steps and early termination", "[raycast]") {
+  const Box box = volumeBox(*phantom());
+  const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
+  RayCastParameters p;
+  p.shading.enabled = true;
+  compare(view, p, table(), "shaded, termination 0.99");
+  p.shading.enabled = false;
+  p.jitter = true;
+  p.sampleDistance = 0.5f;
+  compare(view, p, table(0.9f, 0.3f), "jittered, half voxel steps");
+  p.jitter = false;
+  p.sampleDistance = 2.0f;
+  compare(view, p, table(0.9f, 0.3f), "two voxel steps");
+}
+
+TEST_CASE("the fast caster matches the reference with clip planes and opaque geometry", "[raycast]") {
+  const Box box = volumeBox(*phantom());
+  RayCastView view = orthoView(box, {0.3f, 1.0f, -0.2f}, kSize, kSize);
+  view.clipPlanes.push_back({1.0f, 0.2f, 0.0f, 2.0f});
+  view.depth.assign(static_cast<std::size_t>(kSize) * kSize, 1.0f);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = kSize / 2; x < kSize; ++x) view.depth[static_cast<std::size_t>(y) * kSize + x] = 0.5f;
+  RayCastParameters p;
+  const double db = compare(view, p, table(), "clip + depth");
+  // Both really cut: each image differs from the uncut one.
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(table()), 1);
+  const auto cut = fast(caster, view, p);
+  RayCastView plain = view;
+  plain.clipPlanes.clear();
+  CHECK(fast(caster, plain, p) != cut);
+  plain = view;
+  plain.depth.clear();
+  CHECK(fast(caster, plain, p) != cut);
+  CHECK(db > 40.0);
+}
+
+TEST_CASE("empty-space leaping and early termination save samples, not image", "[raycast]") {
+  const Box box = volumeBox(*phantom());
+  const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(table(0.4f, 0.0f)), 1);
+  RayCastParameters p;
+  p.skipEmptySpace = false;
+  p.terminationThreshold = 1.0f;
+  const auto full = fast(caster, view, p);
+  const auto fullSamples = caster.statistics().samples;
+  p.skipEmptySpace = true;
+  const auto skipped = fast(caster, view, p);
+  const auto skippedSamples = caster.statistics().samples;
+  CHECK(skipped == full); // leaping takes the same samples or only transparent ones
+  CHECK(skippedSamples * 10 < fullSamples * 9); // 8^3 cells on a 40^3 phantom: coarse
+  CHECK(caster.statistics().occupiedCells < caster.statistics().cells);
+  caster.setTable(std::make_shared<const Classification>(table(1.0f, 0.0f)), 2);
+  const auto opaque = fast(caster, view, p);
+  const auto opaqueSamples = caster.statistics().samples;
+  p.terminationThreshold = 0.9f;
+  const auto terminated = fast(caster, view, p);
+  CHECK(caster.statistics().samples < opaqueSamples);
+  CHECK(psnr(terminated, opaque) >= 35.0);
+}
+
+TEST_CASE("a table change re-prepares only the table; an empty table draws nothing", "[raycast]") {
+  RayCaster caster(2);
+  const auto volume = phantom();
+  caster.setVolume(volume, 7);
+  auto t = std::make_shared<const Classification>(table());
+  caster.setTable(t, 1);
+  caster.setTable(t, 1);
+  CHECK(caster.statistics().volumePreparations == 1);
+  CHECK(caster.statistics().tablePreparations == 1);
+  caster.setTable(std::make_shared<const Classification>(table(0.8f)), 2);
+  CHECK(caster.statistics().volumePreparations == 1);
+  CHECK(caster.statistics().tablePreparations == 2);
+  caster.setVolume(volume, 8); // a new revision of the same volume is prepared again
+  CHECK(caster.statistics().volumePreparations == 2);
+  caster.setTable(std::make_shared<const Classification>(), 3);
+  std::vector<std::uint8_t> rgba;
+  caster.render(orthoView(volumeBox(*volume), {0, 1, 0}, 16, 16), {}, rgba);
+  REQUIRE(rgba.size() == 16u * 16u * 4u);
+  CHECK(std::all_of(rgba.begin(), rgba.end(), [](std::uint8_t b) { return b == 0; }));
+}
+
+TEST_CASE("the thread pool runs every index once, frame after frame", "[raycast]") {
+  ThreadPool pool(3);
+  CHECK(pool.threadCount() == 3);
+  for (int round = 0; round < 50; ++round) {
+    std::vector<std::atomic<int>> hits(257);
+    pool.run(257, [&](int i) { hits[static_cast<std::size_t>(i)].fetch_add(1); });
+    for (auto& h : hits) REQUIRE(h.load() == 1);
+  }
+  pool.run(0, [](int) { FAIL("no job for an empty run"); });
+  CHECK(ThreadPool(0).threadCount() >= 1);
+}
