@@ -19,6 +19,7 @@
 #include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/HeadlessGL.h>
 
 #include <Inventor/SoDB.h>
@@ -51,6 +52,7 @@ void init() {
   SoTransferEditor::initClass();
   SoLut::initClass();
   SoVolumeSlicer::initClass();
+  SoVolumeRaycaster::initClass();
   SoPCA::initClass();
   SoTFEditorGUI::initClass();
   SoTFExaminer::initClass();

@@ -78,6 +78,7 @@ void RayCaster::setTable(std::shared_ptr<const Classification> table, std::uint6
 }
 
 void RayCaster::prepareTable() {
+  ++occupancyGeneration_;
   lut_.clear();
   occupied_.clear();
   statistics_.occupiedCells = 0;

@@ -64,6 +64,12 @@ public:
   void render(const RayCastView& view, const RayCastParameters& parameters, std::vector<std::uint8_t>& rgba);
 
   const RayCasterStatistics& statistics() const { return statistics_; }
+  /// The occupancy cells (kCellSize^3 voxels, x fastest) and which of them the current table
+  /// leaves visible (empty without a volume or table), e.g. for a GPU occupancy texture;
+  /// occupancyGeneration() changes whenever they do.
+  const BrickGrid& cells() const { return cells_; }
+  const std::vector<char>& occupancy() const { return occupied_; }
+  std::uint64_t occupancyGeneration() const { return occupancyGeneration_; }
   int threadCount() const { return pool_.threadCount(); }
 
 private:
@@ -86,6 +92,7 @@ private:
   std::vector<float> lut_;
   LutIndexMap map_;
   RayCasterStatistics statistics_;
+  std::uint64_t occupancyGeneration_ = 0;
 };
 
 /// RGB bytes of a premultiplied RGBA image over a background: C + (1 - A) background.

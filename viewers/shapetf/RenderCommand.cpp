@@ -12,12 +12,16 @@
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
 #include <Inventor/actions/SoCallbackAction.h>
 #include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/actions/SoSearchAction.h>
+#include <Inventor/SoPath.h>
+#include <Inventor/nodes/SoGroup.h>
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
@@ -37,6 +41,7 @@ const char* kRenderHelp =
     "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
     "                      [--texture 3d|2d] [--shading] [--phantom-size N]\n"
     "                      [--raw-dims XxYxZ --raw-type TYPE [--raw-spacing SX,SY,SZ]]\n"
+    "                      [--renderer slices|raycast] [--sample-distance D] [--backend auto|gpu|cpu]\n"
     "\n"
     "Renders a volume offscreen (no display needed) with SoVolumeSlicer and writes a PNG.\n"
     "  --volume FILE     NRRD, NIfTI-1, a DICOM file or series directory (format detected), or a\n"
@@ -58,8 +63,12 @@ const char* kRenderHelp =
     "                    azimuth turns about z, elevation raises the camera)\n"
     "  --texture 3d|2d   3D-texture (default) or 2D multi-texture slicing\n"
     "  --shading         gradient Blinn-Phong shading (alpha mode, 3d only)\n"
+    "  --renderer R      slices (SoVolumeSlicer, the default) or raycast (SoVolumeRaycaster); with\n"
+    "                    --network it replaces the network's volume node when that is the other one\n"
+    "  --sample-distance D  raycast: distance between samples in voxels (default 1)\n"
+    "  --backend B       raycast: auto (CPU on a software GL such as llvmpipe), gpu or cpu\n"
     "With --network, --slices, --mode, --texture and --shading set its SoVolumeSlicer's fields\n"
-    "only when given.\n";
+    "only when given (--mode, --shading, --sample-distance, --backend those of an SoVolumeRaycaster).\n";
 
 // The thesis's CTA_1 (iv/tf/cta_01.iv), built in so that render works without a TF file.
 const char* kDefaultTf = R"(#Inventor V2.1 ascii
@@ -120,6 +129,9 @@ struct Options {
   bool shading = false;
   // Which slicer options were given (they override a --network's SoVolumeSlicer only then).
   bool slicesGiven = false, modeGiven = false, textureGiven = false;
+  std::string renderer = "slices", backend = "auto";
+  float sampleDistance = 1.0f;
+  bool rendererGiven = false, sampleDistanceGiven = false, backendGiven = false;
   std::array<std::int64_t, 3> rawDims{{0, 0, 0}};
   std::string rawType = "uint16";
   std::array<float, 3> rawSpacing{{1.0f, 1.0f, 1.0f}};
@@ -158,6 +170,24 @@ Options parse(const std::vector<std::string>& args) {
       o.textureGiven = true;
     }
     else if (a == "--shading") o.shading = true;
+    else if (a == "--renderer") {
+      o.renderer = value();
+      o.rendererGiven = true;
+    } else if (a == "--backend") {
+      o.backend = value();
+      o.backendGiven = true;
+    } else if (a == "--sample-distance") {
+      const std::string& text = value();
+      std::size_t used = 0;
+      try {
+        o.sampleDistance = std::stof(text, &used);
+      } catch (...) {
+        used = 0;
+      }
+      if (used != text.size() || !(o.sampleDistance >= 0.05f && o.sampleDistance <= 16.0f))
+        throw UsageError{"--sample-distance \"" + text + "\" is not a number of voxels in [0.05, 16]"};
+      o.sampleDistanceGiven = true;
+    }
     else if (a == "--raw-type") o.rawType = value();
     else if (a == "--raw-dims") {
       const auto parts = splitThree(a, value(), 'x');
@@ -207,6 +237,8 @@ Options parse(const std::vector<std::string>& args) {
   if (!o.tf.empty() && !o.network.empty()) throw UsageError{"--tf and --network exclude each other (put the TF in the network)"};
   if (o.mode != "alpha" && o.mode != "mip" && o.mode != "aip") throw UsageError{"--mode \"" + o.mode + "\" is not alpha, mip or aip"};
   if (o.texture != "3d" && o.texture != "2d") throw UsageError{"--texture \"" + o.texture + "\" is not 3d or 2d"};
+  if (o.renderer != "slices" && o.renderer != "raycast") throw UsageError{"--renderer \"" + o.renderer + "\" is not slices or raycast"};
+  if (o.backend != "auto" && o.backend != "gpu" && o.backend != "cpu") throw UsageError{"--backend \"" + o.backend + "\" is not auto, gpu or cpu"};
   return o;
 }
 
@@ -216,6 +248,51 @@ void applySlicerOptions(SoVolumeSlicer* slicer, const Options& o, bool all) {
     slicer->compositing = o.mode == "mip" ? SoVolumeSlicer::MIP : (o.mode == "aip" ? SoVolumeSlicer::AIP : SoVolumeSlicer::ALPHA);
   if (all || o.textureGiven) slicer->textureMode = o.texture == "2d" ? SoVolumeSlicer::TEXTURE_2D : SoVolumeSlicer::TEXTURE_3D;
   if (all || o.shading) slicer->shading = o.shading;
+}
+
+void applyRaycasterOptions(SoVolumeRaycaster* raycaster, const Options& o, bool all) {
+  if (all || o.modeGiven)
+    raycaster->compositing = o.mode == "mip" ? SoVolumeRaycaster::MIP : (o.mode == "aip" ? SoVolumeRaycaster::AIP : SoVolumeRaycaster::ALPHA);
+  if (all || o.shading) raycaster->shading = o.shading;
+  if (all || o.sampleDistanceGiven) raycaster->sampleDistance = o.sampleDistance;
+  if (all || o.backendGiven)
+    raycaster->backend = o.backend == "gpu" ? SoVolumeRaycaster::GPU : (o.backend == "cpu" ? SoVolumeRaycaster::CPU : SoVolumeRaycaster::AUTO);
+}
+
+SoNode* volumeNode(const Options& o) {
+  if (o.renderer == "raycast") {
+    auto* raycaster = new SoVolumeRaycaster;
+    applyRaycasterOptions(raycaster, o, true);
+    return raycaster;
+  }
+  auto* slicer = new SoVolumeSlicer;
+  applySlicerOptions(slicer, o, true);
+  return slicer;
+}
+
+// The network's first volume node (slicer or ray caster), replaced by the --renderer one when
+// that was asked for and differs; NULL when it has none.
+SoNode* networkVolumeNode(SoSeparator* network, const Options& o) {
+  SoSearchAction search;
+  search.setType(SoVolumeSlicer::getClassTypeId());
+  search.apply(network);
+  if (!search.getPath()) {
+    search.reset();
+    search.setType(SoVolumeRaycaster::getClassTypeId());
+    search.apply(network);
+  }
+  SoPath* path = search.getPath();
+  if (!path) return nullptr;
+  SoNode* node = path->getTail();
+  const bool isRaycaster = node->isOfType(SoVolumeRaycaster::getClassTypeId());
+  if (o.rendererGiven && isRaycaster != (o.renderer == "raycast") && path->getLength() >= 2) {
+    SoNode* replacement = volumeNode(o);
+    static_cast<SoGroup*>(path->getNodeFromTail(1))->replaceChild(node, replacement);
+    return replacement;
+  }
+  if (isRaycaster) applyRaycasterOptions(static_cast<SoVolumeRaycaster*>(node), o, false);
+  else applySlicerOptions(static_cast<SoVolumeSlicer*>(node), o, false);
+  return node;
 }
 
 // SoTFParams1D -> SoLUT1D -> SoLut -> SoVolumeSlicer, connected as in thesis Figure 4.4.
@@ -230,9 +307,7 @@ SoSeparator* tfNetwork(SoTFParams1D* params, const Options& o) {
   lut->bitsUsed.connectFrom(&params->bitsUsed);
   lut->dataRange.connectFrom(&params->dataRange);
   net->addChild(lut);
-  auto* slicer = new SoVolumeSlicer;
-  applySlicerOptions(slicer, o, true);
-  net->addChild(slicer);
+  net->addChild(volumeNode(o));
   return net;
 }
 
@@ -284,12 +359,10 @@ int runRender(const std::vector<std::string>& args) {
     network = ShapeTF::readIvFile(o.network, &error);
     if (!network) throw UsageError{error};
     network->ref();
-    auto* slicer = static_cast<SoVolumeSlicer*>(ShapeTF::findFirstNode(network, SoVolumeSlicer::getClassTypeId()));
-    if (!slicer) {
+    if (!networkVolumeNode(network, o)) {
       network->unref();
-      throw UsageError{o.network + ": holds no SoVolumeSlicer node"};
+      throw UsageError{o.network + ": holds no SoVolumeSlicer node (nor an SoVolumeRaycaster)"};
     }
-    applySlicerOptions(slicer, o, false);
   } else {
     SoTFParams1D* params = nullptr;
     if (!o.tf.empty()) {

@@ -1,0 +1,267 @@
+#include <ShapeTF/internal/RaycastShaders.h>
+
+namespace shapetf::internal {
+namespace {
+
+const char* kQuadVertex = R"(#version 130
+out vec2 uv;
+void main() {
+  uv = gl_Vertex.xy * 0.5 + 0.5;
+  gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0);
+}
+)";
+
+const char* kImageFragment = R"(#version 130
+uniform sampler2D image;
+in vec2 uv;
+void main() { gl_FragColor = texture(image, uv); }
+)";
+
+// Mirrors core/RayCastView.cpp (segment, lattice, jitter hash) and core/RayCaster.cpp (leaping,
+// classification, shading, compositing); see those for the reasons.
+const char* kRaycastFragment = R"(#version 130
+uniform mat4 ndcToObject;
+uniform vec4 viewport;
+uniform vec3 boxMin;
+uniform vec3 boxMax;
+uniform vec3 spacing;
+uniform vec3 dims;
+uniform float step;
+uniform float ratio;
+uniform bool jitter;
+uniform int mode;
+uniform float threshold;
+uniform sampler3D volume;
+uniform float texelRange;
+uniform sampler2D lut;
+uniform int lutSize;
+uniform int lutWidth;
+uniform float valueScale;
+uniform float valueOffset;
+uniform bool skip;
+uniform sampler3D occupancy;
+uniform ivec3 cellCounts;
+uniform float cellSize;
+uniform int clipCount;
+uniform vec4 clip[6];
+uniform bool useDepth;
+uniform sampler2D sceneDepth;
+uniform bool shading;
+uniform vec4 lighting;
+uniform float gradientThreshold;
+uniform vec3 gradientScale;
+
+vec3 unproject(vec3 ndc) {
+  vec4 p = ndcToObject * vec4(ndc, 1.0);
+  return p.xyz / p.w;
+}
+
+float jitterOffset(ivec2 p) {
+  uint h = uint(p.x) * 1973u + uint(p.y) * 9277u + 26699u;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return float(h >> 8) * (1.0 / 16777216.0);
+}
+
+vec4 lutEntry(int i) { return texelFetch(lut, ivec2(i % lutWidth, i / lutWidth), 0); }
+
+vec4 classify(float s) {
+  float x = clamp(valueScale * s + valueOffset, 0.0, float(lutSize - 1));
+  int i = int(x);
+  return mix(lutEntry(i), lutEntry(min(i + 1, lutSize - 1)), x - float(i));
+}
+
+float value(vec3 tc) { return texture(volume, tc).r * texelRange; }
+
+void main() {
+  vec2 pix = gl_FragCoord.xy - viewport.xy;
+  ivec2 ipix = ivec2(pix);
+  vec2 ndc = 2.0 * pix / viewport.zw - 1.0;
+  vec3 nearP = unproject(vec3(ndc, -1.0));
+  vec3 farP = unproject(vec3(ndc, 1.0));
+  vec3 d = farP - nearP;
+  float len = length(d);
+  if (!(len > 0.0)) discard;
+  vec3 dir = d / len;
+  float t0 = 0.0, t1 = len;
+  for (int a = 0; a < 3; ++a) {
+    if (dir[a] == 0.0) {
+      if (nearP[a] < boxMin[a] || nearP[a] > boxMax[a]) discard;
+      continue;
+    }
+    float inv = 1.0 / dir[a];
+    float ta = (boxMin[a] - nearP[a]) * inv, tb = (boxMax[a] - nearP[a]) * inv;
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb));
+  }
+  for (int i = 0; i < clipCount; ++i) {
+    float s0 = dot(clip[i].xyz, nearP) + clip[i].w;
+    float s1 = dot(clip[i].xyz, dir);
+    if (s1 == 0.0) {
+      if (s0 < 0.0) discard;
+    } else if (s1 > 0.0) {
+      t0 = max(t0, -s0 / s1);
+    } else {
+      t1 = min(t1, -s0 / s1);
+    }
+  }
+  if (useDepth) {
+    float z = texelFetch(sceneDepth, ipix, 0).r;
+    if (z < 1.0) t1 = min(t1, dot(unproject(vec3(ndc, 2.0 * max(z, 0.0) - 1.0)) - nearP, dir));
+  }
+  if (!(t1 >= t0)) discard;
+  float first = t0 + (jitter ? jitterOffset(ipix) * step : 0.0);
+  if (first > t1) discard;
+  int count = int(floor((t1 - first) / step)) + 1;
+  vec3 extent = boxMax - boxMin;
+  float aipWeight = step / dot(abs(dir), extent);
+  vec3 q0 = (nearP + dir * first - boxMin) / spacing;
+  vec3 dq = dir * step / spacing;
+  vec3 invDims = 1.0 / dims;
+  vec4 C = vec4(0.0);
+  for (int k = 0; k < count; ++k) {
+    vec3 b = clamp(q0 + float(k) * dq, vec3(0.0), dims);
+    if (skip) {
+      ivec3 c = min(ivec3(b / cellSize), cellCounts - 1);
+      if (texelFetch(occupancy, c, 0).r < 0.5) {
+        vec3 lo = vec3(c) * cellSize, hi = lo + cellSize;
+        float steps = 1e30;
+        for (int a = 0; a < 3; ++a) {
+          if (dq[a] > 0.0) steps = min(steps, (hi[a] - b[a]) / dq[a]);
+          else if (dq[a] < 0.0) steps = min(steps, (lo[a] - b[a]) / dq[a]);
+        }
+        float jump = ceil(steps);
+        if (jump > 1.0) k += int(min(jump, 1e9)) - 1;
+        continue;
+      }
+    }
+    vec3 tc = b * invDims;
+    vec4 c = classify(value(tc));
+    if (mode == 0) {
+      if (c.a <= 0.0) continue;
+      if (shading) {
+        vec3 g = vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
+                      value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
+                      value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z))) * gradientScale;
+        float gl = length(g);
+        if (gl >= gradientThreshold) {
+          float nl = abs(dot(g, -dir)) / gl;
+          float light = lighting.x + lighting.y * nl;
+          float spec = lighting.z * pow(nl, lighting.w);
+          c.rgb = min(c.rgb * light + vec3(spec), vec3(1.0));
+        }
+      }
+      float a = ratio == 1.0 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
+      float t = (1.0 - C.a) * a;
+      C += vec4(c.rgb * t, t);
+      if (C.a >= threshold) break;
+    } else if (mode == 1) {
+      C = max(C, vec4(c.rgb * c.a, c.a));
+    } else {
+      C += vec4(c.rgb * c.a, c.a) * aipWeight;
+    }
+  }
+  gl_FragColor = min(C, vec4(1.0));
+}
+)";
+
+GLuint compile(GLenum type, const char* source, std::string& error) {
+  GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error += std::string("GLSL compile error (ray caster): ") + log;
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+GLuint link(const char* vertex, const char* fragment, std::string& error) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
+  if (!vs || !fs) {
+    if (vs) glDeleteShader(vs);
+    if (fs) glDeleteShader(fs);
+    return 0;
+  }
+  GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    error += std::string("GLSL link error (ray caster): ") + log;
+    glDeleteProgram(program);
+    return 0;
+  }
+  return program;
+}
+
+} // namespace
+
+bool RaycastShaders::build(std::string& error) {
+  if (built()) return true;
+  raycast.program = link(kQuadVertex, kRaycastFragment, error);
+  image = link(kQuadVertex, kImageFragment, error);
+  if (!raycast.program || !image) {
+    release();
+    return false;
+  }
+  RaycastProgram& p = raycast;
+  const GLuint g = p.program;
+  auto at = [g](const char* name) { return glGetUniformLocation(g, name); };
+  p.ndcToObject = at("ndcToObject");
+  p.viewport = at("viewport");
+  p.boxMin = at("boxMin");
+  p.boxMax = at("boxMax");
+  p.spacing = at("spacing");
+  p.dims = at("dims");
+  p.step = at("step");
+  p.ratio = at("ratio");
+  p.jitter = at("jitter");
+  p.mode = at("mode");
+  p.threshold = at("threshold");
+  p.volume = at("volume");
+  p.texelRange = at("texelRange");
+  p.lut = at("lut");
+  p.lutSize = at("lutSize");
+  p.lutWidth = at("lutWidth");
+  p.valueScale = at("valueScale");
+  p.valueOffset = at("valueOffset");
+  p.skip = at("skip");
+  p.occupancy = at("occupancy");
+  p.cellCounts = at("cellCounts");
+  p.cellSize = at("cellSize");
+  p.clipCount = at("clipCount");
+  p.clip = at("clip");
+  p.useDepth = at("useDepth");
+  p.sceneDepth = at("sceneDepth");
+  p.shading = at("shading");
+  p.lighting = at("lighting");
+  p.gradientThreshold = at("gradientThreshold");
+  p.gradientScale = at("gradientScale");
+  imageTexture = glGetUniformLocation(image, "image");
+  return true;
+}
+
+void RaycastShaders::release() {
+  if (raycast.program) glDeleteProgram(raycast.program);
+  if (image) glDeleteProgram(image);
+  raycast = RaycastProgram{};
+  image = 0;
+}
+
+} // namespace shapetf::internal

@@ -1,0 +1,190 @@
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
+
+#include <ShapeTF/internal/RaycastContexts.h>
+#include <ShapeTF/internal/RaycastRenderer.h>
+
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/elements/SoLutElement.h>
+
+#include <Inventor/SbPlane.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/elements/SoCacheElement.h>
+#include <Inventor/elements/SoClipPlaneElement.h>
+#include <Inventor/elements/SoGLCacheContextElement.h>
+#include <Inventor/elements/SoModelMatrixElement.h>
+#include <Inventor/elements/SoProjectionMatrixElement.h>
+#include <Inventor/elements/SoViewingMatrixElement.h>
+#include <Inventor/elements/SoViewportRegionElement.h>
+#include <Inventor/errors/SoDebugError.h>
+
+#include <algorithm>
+#include <cmath>
+
+SO_NODE_SOURCE(SoVolumeRaycaster);
+
+namespace {
+
+// The largest single 3D texture of the GPU path (the slicer's default brick limit).
+constexpr std::size_t kMaxTextureBytes = std::size_t{512} << 20;
+
+shapetf::Matrix4 toMatrix4(const SbMatrix& m) {
+  shapetf::Matrix4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) r[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = m[i][j];
+  return r;
+}
+
+} // namespace
+
+void SoVolumeRaycaster::initClass() {
+  if (getClassTypeId() != SoType::badType()) return;
+  SoLoadedVolumeElement::initClass();
+  SoLutElement::initClass();
+  SO_NODE_INIT_CLASS(SoVolumeRaycaster, SoNode, "Node");
+  SO_ENABLE(SoGLRenderAction, SoLoadedVolumeElement);
+  SO_ENABLE(SoGLRenderAction, SoLutElement);
+  SO_ENABLE(SoGetBoundingBoxAction, SoLoadedVolumeElement);
+}
+
+SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::internal::RaycastContexts>()) {
+  SO_NODE_CONSTRUCTOR(SoVolumeRaycaster);
+  SO_NODE_ADD_FIELD(compositing, (ALPHA));
+  SO_NODE_ADD_FIELD(sampleDistance, (1.0f));
+  SO_NODE_ADD_FIELD(terminationThreshold, (0.99f));
+  SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
+  SO_NODE_ADD_FIELD(shading, (FALSE));
+  SO_NODE_ADD_FIELD(jitter, (FALSE));
+  SO_NODE_ADD_FIELD(interacting, (FALSE));
+  SO_NODE_ADD_FIELD(interactiveSampleDistance, (2.0f));
+  SO_NODE_ADD_FIELD(interactiveHalfResolution, (TRUE));
+  SO_NODE_ADD_FIELD(backend, (AUTO));
+  SO_NODE_DEFINE_ENUM_VALUE(Compositing, ALPHA);
+  SO_NODE_DEFINE_ENUM_VALUE(Compositing, MIP);
+  SO_NODE_DEFINE_ENUM_VALUE(Compositing, AIP);
+  SO_NODE_SET_SF_ENUM_TYPE(compositing, Compositing);
+  SO_NODE_DEFINE_ENUM_VALUE(Backend, AUTO);
+  SO_NODE_DEFINE_ENUM_VALUE(Backend, GPU);
+  SO_NODE_DEFINE_ENUM_VALUE(Backend, CPU);
+  SO_NODE_SET_SF_ENUM_TYPE(backend, Backend);
+}
+
+SoVolumeRaycaster::~SoVolumeRaycaster() = default;
+
+int SoVolumeRaycaster::getContextCount() const { return static_cast<int>(contexts_->contextCount()); }
+
+shapetf::RayCasterStatistics SoVolumeRaycaster::getCasterStatistics() const {
+  return caster_ ? caster_->statistics() : shapetf::RayCasterStatistics{};
+}
+
+void SoVolumeRaycaster::warn(const std::string& message) {
+  if (!message.empty()) frameWarnings_ += message + ". ";
+}
+
+void SoVolumeRaycaster::postFrameWarnings() {
+  if (frameWarnings_ != lastWarning_ && !frameWarnings_.empty())
+    SoDebugError::postWarning("SoVolumeRaycaster", "%s", frameWarnings_.c_str());
+  lastWarning_ = frameWarnings_;
+  frameWarnings_.clear();
+}
+
+float SoVolumeRaycaster::checkedField(const SoSFFloat& field, const char* name, float lo, float hi, float fallback) {
+  const float v = field.getValue();
+  const float used = std::isfinite(v) ? std::clamp(v, lo, hi) : fallback;
+  if (used != v)
+    warn(std::string(name) + " " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+         "]; using " + std::to_string(used));
+  return used;
+}
+
+void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
+  SoState* state = action->getState();
+  // View-dependent every frame: never let a separator cache this.
+  SoCacheElement::invalidate(state);
+  const auto volume = SoLoadedVolumeElement::getVolume(state);
+  const auto table = SoLutElement::getTable(state);
+  if (!volume || volume->empty() || !table || table->empty()) return;
+
+  shapetf::internal::RaycastRequest request;
+  request.volume = volume;
+  request.volumeRevision = SoLoadedVolumeElement::getRevision(state);
+  request.table = table;
+  request.tableRevision = SoLutElement::getRevision(state);
+  shapetf::RayCastParameters& p = request.parameters;
+  const int mode = compositing.getValue();
+  p.mode = mode == MIP ? shapetf::CompositingMode::Mip : (mode == AIP ? shapetf::CompositingMode::Aip : shapetf::CompositingMode::Alpha);
+  p.shading.enabled = shading.getValue() != FALSE;
+  p.skipEmptySpace = skipEmptySpace.getValue() != FALSE;
+  p.jitter = jitter.getValue() != FALSE;
+  p.terminationThreshold = checkedField(terminationThreshold, "terminationThreshold", 0.5f, 1.0f, 0.99f);
+  const bool moving = interacting.getValue() != FALSE;
+  p.sampleDistance = moving ? checkedField(interactiveSampleDistance, "interactiveSampleDistance", 0.05f, 16.0f, 2.0f)
+                            : checkedField(sampleDistance, "sampleDistance", 0.05f, 16.0f, 1.0f);
+
+  const SbViewportRegion& region = SoViewportRegionElement::get(state);
+  const SbVec2s origin = region.getViewportOriginPixels(), size = region.getViewportSizePixels();
+  request.viewport = {{origin[0], origin[1], size[0], size[1]}};
+  if (size[0] <= 0 || size[1] <= 0) return;
+  const SbMatrix& model = SoModelMatrixElement::get(state);
+  const SbMatrix mvp = model * SoViewingMatrixElement::get(state) * SoProjectionMatrixElement::get(state);
+  shapetf::RayCastView& view = request.view;
+  if (!shapetf::invertMatrix(toMatrix4(mvp), view.ndcToObject)) {
+    warn("the model-view-projection matrix is singular; nothing drawn");
+    postFrameWarnings();
+    return;
+  }
+  const SoClipPlaneElement* clips = SoClipPlaneElement::getInstance(state);
+  const SbMatrix worldToObject = model.inverse();
+  for (int i = 0; i < clips->getNum(); ++i) {
+    SbPlane plane = clips->get(i, TRUE);
+    plane.transform(worldToObject);
+    const SbVec3f n = plane.getNormal();
+    // SoClipPlane keeps the side its normal points to: n.p - distance >= 0.
+    view.clipPlanes.push_back({n[0], n[1], n[2], -plane.getDistanceFromOrigin()});
+  }
+
+  if (!caster_) caster_ = std::make_unique<shapetf::RayCaster>();
+  caster_->setVolume(volume, request.volumeRevision);
+  caster_->setTable(table, request.tableRevision);
+  request.caster = caster_.get();
+  request.maxTextureBytes = kMaxTextureBytes;
+  request.statistics = &statistics_;
+
+  auto& renderer = contexts_->renderer(SoGLCacheContextElement::get(state));
+  const int choice = backend.getValue();
+  lastRenderer_ = shapetf::internal::RaycastRenderer::rendererName();
+  bool gpu = choice == GPU || (choice == AUTO && !shapetf::internal::RaycastRenderer::softwareRenderer());
+  std::string error;
+  if (gpu) {
+    view.width = size[0];
+    view.height = size[1];
+    view.depth = renderer.readDepth(request.viewport, 1);
+    if (renderer.renderGpu(request, error)) {
+      lastBackend_ = GPU;
+    } else {
+      warn(error + "; drawing on the CPU");
+      gpu = false;
+    }
+  }
+  if (!gpu) {
+    const int factor = moving && interactiveHalfResolution.getValue() ? 2 : 1;
+    view.width = (size[0] + factor - 1) / factor;
+    view.height = (size[1] + factor - 1) / factor;
+    view.depth = renderer.readDepth(request.viewport, factor);
+    caster_->render(view, p, image_);
+    error.clear();
+    if (!renderer.drawImage(image_, view.width, view.height, error)) warn(error);
+    ++statistics_.frames;
+    lastBackend_ = CPU;
+  }
+  postFrameWarnings();
+}
+
+void SoVolumeRaycaster::getBoundingBox(SoGetBoundingBoxAction* action) {
+  const auto volume = SoLoadedVolumeElement::getVolume(action->getState());
+  if (!volume || volume->empty()) return;
+  const shapetf::Box box = shapetf::volumeBox(*volume);
+  action->extendBy(SbBox3f(box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z));
+  action->setCenter(SbVec3f(0, 0, 0), TRUE);
+}

@@ -1,0 +1,135 @@
+#pragma once
+/// \file
+/// SoVolumeRaycaster: direct volume rendering by ray casting, one ray per pixel, of the volume set
+/// by the loader above it (SoLoadedVolumeElement), classified by the SoLut above it
+/// (SoLutElement). A sibling of SoVolumeSlicer with the same inputs: a network switches renderer
+/// by replacing one node.
+///
+/// The volume is drawn in its box (centred on the origin, dims * spacing millimetres, see
+/// shapetf::volumeBox) under the current transformation: the rays come from Coin's model, viewing
+/// and projection matrices and the viewport, so a transform or an orientation matrix pushed before
+/// the node moves the volume. Each ray samples the box at a fixed distance (core/RayCastView.h),
+/// classifies after interpolation with the same table as the slicer (core/Classification.h),
+/// corrects opacity for the real step, composites front to back, stops early once opaque, and
+/// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
+/// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
+/// node ends them (its depth is read back), so the volume shows in front of and behind other
+/// geometry correctly. The result is blended "over" what is drawn; no depth is written.
+///
+/// Two backends give the same image (>= 40 dB apart; tests/image/TestVolumeRaycaster.cpp):
+///   - CPU: core/RayCaster on all cores, drawn as a textured quad over the viewport. Fast where GL
+///     is a software rasterizer;
+///   - GPU: the same rays in a GLSL fragment shader over the 3D texture, with an occupancy 3D
+///     texture for the leaping. Needs GLSL 1.30, float textures and the volume in one 3D texture
+///     (otherwise the frame falls back to the CPU with a warning).
+///
+/// Fields:
+///   - compositing (SoSFEnum Compositing): ALPHA (emission-absorption), MIP (maximum intensity),
+///     AIP (average intensity, the mean over the box's depth along the ray). Default ALPHA.
+///   - sampleDistance (SoSFFloat): distance between samples along a ray in voxels (the smallest
+///     spacing), in [0.05, 16]; outside: clamped with a warning. Default 1.
+///   - terminationThreshold (SoSFFloat): ALPHA rays stop once their opacity reaches this, in
+///     [0.5, 1] (1: only when fully opaque); outside: clamped with a warning. Default 0.99.
+///   - skipEmptySpace (SoSFBool): leap over transparent cells. Default TRUE.
+///   - shading (SoSFBool): gradient Blinn-Phong with a headlight, as the slicer (ALPHA only).
+///     Default FALSE.
+///   - jitter (SoSFBool): offset each ray's first sample by a fixed per-pixel fraction of a step
+///     (noise instead of the rings of a fixed lattice; the same every frame). Default FALSE.
+///   - interacting (SoSFBool): TRUE while the user drags: samples interactiveSampleDistance apart
+///     and, with interactiveHalfResolution, half the pixels along each axis, magnified (CPU only).
+///     Default FALSE.
+///   - interactiveSampleDistance (SoSFFloat): sample distance while interacting, voxels, in
+///     [0.05, 16] (clamped with a warning). Default 2.
+///   - interactiveHalfResolution (SoSFBool): see interacting. Default TRUE.
+///   - backend (SoSFEnum Backend): AUTO (the CPU where GL_RENDERER names a software rasterizer such
+///     as llvmpipe, otherwise the GPU), GPU, CPU. Default AUTO.
+///
+/// Without a volume, without a LUT or with an empty LUT it draws nothing.
+///
+/// File format / defaults:
+/// \code
+/// SoVolumeRaycaster {
+///   compositing ALPHA
+///   sampleDistance 1
+///   terminationThreshold 0.99
+///   skipEmptySpace TRUE
+///   shading FALSE
+///   jitter FALSE
+///   interacting FALSE
+///   interactiveSampleDistance 2
+///   interactiveHalfResolution TRUE
+///   backend AUTO
+/// }
+/// \endcode
+
+#include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/core/RayCaster.h>
+#include <ShapeTF/core/RenderStatistics.h>
+
+#include <Inventor/fields/SoSFBool.h>
+#include <Inventor/fields/SoSFEnum.h>
+#include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/nodes/SoNode.h>
+#include <Inventor/nodes/SoSubNode.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shapetf::internal {
+class RaycastContexts;
+}
+
+class SHAPETF_EXPORT SoVolumeRaycaster : public SoNode {
+  SO_NODE_HEADER(SoVolumeRaycaster);
+
+public:
+  enum Compositing { ALPHA, MIP, AIP };
+  enum Backend { AUTO, GPU, CPU };
+
+  static void initClass();
+  SoVolumeRaycaster();
+  SoVolumeRaycaster(const SoVolumeRaycaster&) = delete;
+  SoVolumeRaycaster& operator=(const SoVolumeRaycaster&) = delete;
+
+  SoSFEnum compositing;
+  SoSFFloat sampleDistance;
+  SoSFFloat terminationThreshold;
+  SoSFBool skipEmptySpace;
+  SoSFBool shading;
+  SoSFBool jitter;
+  SoSFBool interacting;
+  SoSFFloat interactiveSampleDistance;
+  SoSFBool interactiveHalfResolution;
+  SoSFEnum backend;
+
+  /// GPU uploads and frames (summed over contexts).
+  const shapetf::RenderStatistics& getStatistics() const { return statistics_; }
+  /// The CPU caster's preparation and frame times (its occupancy also feeds the GPU path).
+  shapetf::RayCasterStatistics getCasterStatistics() const;
+  /// The backend that drew the last frame (GPU or CPU; AUTO before the first frame).
+  Backend getLastBackend() const { return lastBackend_; }
+  /// GL_RENDERER of the context of the last frame (what AUTO decided on).
+  const std::string& getLastRendererName() const { return lastRenderer_; }
+  int getContextCount() const;
+
+  void GLRender(SoGLRenderAction* action) override;
+  void getBoundingBox(SoGetBoundingBoxAction* action) override;
+
+protected:
+  ~SoVolumeRaycaster() override;
+
+private:
+  float checkedField(const SoSFFloat& field, const char* name, float lo, float hi, float fallback);
+  void warn(const std::string& message);
+  void postFrameWarnings();
+
+  std::unique_ptr<shapetf::internal::RaycastContexts> contexts_;
+  std::unique_ptr<shapetf::RayCaster> caster_;
+  shapetf::RenderStatistics statistics_;
+  std::vector<std::uint8_t> image_;
+  Backend lastBackend_ = AUTO;
+  std::string lastRenderer_;
+  std::string frameWarnings_;
+  std::string lastWarning_;
+};

@@ -1,0 +1,274 @@
+// SoVolumeRaycaster rendered offscreen (EGL): both backends against the ray-cast CPU reference
+// and against each other, on every mode, with clip planes and opaque geometry.
+#include <catch2/catch.hpp>
+
+#include "SliceScene.h"
+#include "support/TestSupport.h"
+
+#include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/ReferenceRayCaster.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
+#include <ShapeTF/render/OffscreenImageRenderer.h>
+#include <ShapeTF/render/OrbitCamera.h>
+
+#include <Inventor/SbViewVolume.h>
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/actions/SoWriteAction.h>
+#include <Inventor/nodes/SoCallback.h>
+#include <Inventor/nodes/SoClipPlane.h>
+#include <Inventor/nodes/SoCube.h>
+#include <Inventor/nodes/SoMaterial.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
+#include <Inventor/nodes/SoSeparator.h>
+#include <Inventor/nodes/SoTranslation.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+constexpr int kSize = 128;
+
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
+  static const auto volume = shapetf::test::phantom(48);
+  return volume;
+}
+
+void setVolume(void* data, SoAction* action) {
+  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
+    return;
+  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(),
+                             *static_cast<std::shared_ptr<const shapetf::Volume>*>(data), 1);
+}
+
+// camera, [extra], volume source, SoLut, SoVolumeRaycaster: reuses SliceScene's table writer.
+struct RaycastScene {
+  explicit RaycastScene(float azimuth, float elevation, SoNode* extra = nullptr)
+      : slices(smallPhantom(), azimuth, elevation, kSize, kSize) {
+    slices.setTable(shapetf::test::phantomTable());
+    root = new SoSeparator;
+    root->ref();
+    camera = ShapeTF::makeOrbitCamera(shapetf::volumeBox(*volume), azimuth, elevation, kSize, kSize);
+    root->addChild(camera);
+    if (extra) root->addChild(extra);
+    auto* source = new SoCallback;
+    source->setCallback(setVolume, &volume);
+    root->addChild(source);
+    root->addChild(slices.lut);
+    raycaster = new SoVolumeRaycaster;
+    root->addChild(raycaster);
+  }
+  ~RaycastScene() { root->unref(); }
+
+  shapetf::RayCastView view() const {
+    const SbViewVolume vv = camera->getViewVolume(1.0f);
+    SbMatrix affine, projection;
+    vv.getMatrices(affine, projection);
+    const SbMatrix inverse = (affine * projection).inverse();
+    shapetf::RayCastView v;
+    v.width = v.height = kSize;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) v.ndcToObject[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = inverse[i][j];
+    return v;
+  }
+  shapetf::RayCastParameters parameters() const {
+    shapetf::RayCastParameters p;
+    const int m = raycaster->compositing.getValue();
+    p.mode = m == SoVolumeRaycaster::MIP ? shapetf::CompositingMode::Mip
+                                         : (m == SoVolumeRaycaster::AIP ? shapetf::CompositingMode::Aip : shapetf::CompositingMode::Alpha);
+    p.shading.enabled = raycaster->shading.getValue();
+    p.jitter = raycaster->jitter.getValue();
+    p.sampleDistance = raycaster->sampleDistance.getValue();
+    return p;
+  }
+  std::vector<std::uint8_t> reference(const shapetf::RayCastView& v) const {
+    return shapetf::rayCastReference(*volume, *slices.lut->getTable(), parameters(), v, {0, 0, 0});
+  }
+
+  shapetf::test::SliceScene slices; // owns the SoLut
+  std::shared_ptr<const shapetf::Volume> volume = smallPhantom();
+  SoSeparator* root = nullptr;
+  SoOrthographicCamera* camera = nullptr;
+  SoVolumeRaycaster* raycaster = nullptr;
+};
+
+int lit(const std::vector<std::uint8_t>& rgb) {
+  int n = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
+  return n;
+}
+
+void keep(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  const std::string dir = shapetf::test::makeTempDir("raycaster-" + name);
+  shapetf::writePng(dir + "/rendered.png", kSize, kSize, 3, a, true);
+  shapetf::writePng(dir + "/expected.png", kSize, kSize, 3, b, true);
+}
+
+// Renders with both backends; checks each against the reference and the two against each other.
+void checkBackends(RaycastScene& scene, const std::vector<std::uint8_t>& ref, const std::string& name) {
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  scene.raycaster->backend = SoVolumeRaycaster::CPU;
+  const auto cpu = renderer.render(scene.root);
+  CHECK(scene.raycaster->getLastBackend() == SoVolumeRaycaster::CPU);
+  scene.raycaster->backend = SoVolumeRaycaster::GPU;
+  const auto gpu = renderer.render(scene.root);
+  CHECK(scene.raycaster->getLastBackend() == SoVolumeRaycaster::GPU);
+  const double cpuRef = shapetf::psnr(cpu, ref), gpuRef = shapetf::psnr(gpu, ref), both = shapetf::psnr(cpu, gpu);
+  INFO(name << ": CPU/reference " << cpuRef << " dB, GPU/reference " << gpuRef << " dB, CPU/GPU " << both << " dB, "
+            << lit(ref) << " pixels lit");
+  if (cpuRef < 40.0 || gpuRef < 35.0 || both < 40.0) {
+    keep(name + "-cpu", cpu, ref);
+    keep(name + "-gpu", gpu, ref);
+  }
+  CHECK(lit(ref) > kSize * kSize / 20);
+  CHECK(cpuRef >= 40.0);
+  CHECK(gpuRef >= 35.0);
+  CHECK(both >= 40.0);
+}
+
+} // namespace
+
+TEST_CASE("defaults and enum names of SoVolumeRaycaster", "[image][raycaster]") {
+  auto* node = new SoVolumeRaycaster;
+  node->ref();
+  CHECK(node->compositing.getValue() == SoVolumeRaycaster::ALPHA);
+  CHECK(node->sampleDistance.getValue() == 1.0f);
+  CHECK(node->terminationThreshold.getValue() == Approx(0.99f));
+  CHECK(node->skipEmptySpace.getValue());
+  CHECK_FALSE(node->shading.getValue());
+  CHECK_FALSE(node->jitter.getValue());
+  CHECK_FALSE(node->interacting.getValue());
+  CHECK(node->interactiveSampleDistance.getValue() == 2.0f);
+  CHECK(node->interactiveHalfResolution.getValue());
+  CHECK(node->backend.getValue() == SoVolumeRaycaster::AUTO);
+  node->backend = SoVolumeRaycaster::CPU;
+  node->compositing = SoVolumeRaycaster::MIP;
+  SbString text;
+  node->get(text);
+  CHECK(std::string(text.getString()).find("backend CPU") != std::string::npos);
+  CHECK(std::string(text.getString()).find("compositing MIP") != std::string::npos);
+  node->unref();
+}
+
+TEST_CASE("ray casting matches the reference on both backends: ALPHA, MIP, AIP", "[image][raycaster]") {
+  {
+    RaycastScene scene(30.0f, 20.0f);
+    checkBackends(scene, scene.reference(scene.view()), "alpha");
+  }
+  {
+    RaycastScene scene(-50.0f, 10.0f);
+    scene.raycaster->compositing = SoVolumeRaycaster::MIP;
+    checkBackends(scene, scene.reference(scene.view()), "mip");
+  }
+  {
+    RaycastScene scene(120.0f, -25.0f);
+    scene.slices.setTable(shapetf::test::phantomTable(1.0f));
+    scene.raycaster->compositing = SoVolumeRaycaster::AIP;
+    checkBackends(scene, scene.reference(scene.view()), "aip");
+  }
+}
+
+TEST_CASE("ray casting matches the reference with shading, jitter and half-voxel steps", "[image][raycaster]") {
+  RaycastScene scene(30.0f, 20.0f);
+  scene.raycaster->shading = TRUE;
+  scene.raycaster->terminationThreshold = 1.0f;
+  checkBackends(scene, scene.reference(scene.view()), "shaded");
+  scene.raycaster->shading = FALSE;
+  scene.raycaster->jitter = TRUE;
+  scene.raycaster->sampleDistance = 0.5f;
+  checkBackends(scene, scene.reference(scene.view()), "jitter");
+}
+
+TEST_CASE("clip planes cut the rays on both backends", "[image][raycaster]") {
+  auto* clip = new SoClipPlane;
+  clip->plane.setValue(SbPlane(SbVec3f(1, 0.3f, 0), 2.0f)); // keeps x + 0.3 y >= 2 (times |n|)
+  RaycastScene scene(30.0f, 20.0f, clip);
+  shapetf::RayCastView v = scene.view();
+  const SbPlane plane = clip->plane.getValue();
+  v.clipPlanes.push_back({plane.getNormal()[0], plane.getNormal()[1], plane.getNormal()[2], -plane.getDistanceFromOrigin()});
+  const auto ref = scene.reference(v);
+  CHECK(ref != scene.reference(scene.view()));
+  checkBackends(scene, ref, "clip");
+}
+
+TEST_CASE("opaque geometry drawn before the volume ends the rays", "[image][raycaster]") {
+  // A black slab perpendicular to the view (looking along +y) over the right half of the image,
+  // at y = 0.3 mm: the volume behind it must vanish there.
+  auto* group = new SoSeparator;
+  auto* material = new SoMaterial;
+  material->diffuseColor.setValue(0, 0, 0);
+  material->ambientColor.setValue(0, 0, 0);
+  material->specularColor.setValue(0, 0, 0);
+  group->addChild(material);
+  auto* move = new SoTranslation;
+  move->translation.setValue(500.0f, 0.3f - 0.05f, 0.0f);
+  group->addChild(move);
+  auto* slab = new SoCube;
+  slab->width = 1000.0f;
+  slab->height = 0.1f;
+  slab->depth = 1000.0f;
+  group->addChild(slab);
+  RaycastScene scene(0.0f, 0.0f, group);
+  shapetf::RayCastView v = scene.view();
+  // Orbit camera: near = diagonal, far = 3 diagonals, eye 2 diagonals before the centre (y = 0).
+  const float diagonal = shapetf::length(shapetf::volumeBox(*scene.volume).size());
+  const float depth = (2.0f * diagonal + 0.25f - diagonal) / (2.0f * diagonal);
+  v.depth.assign(static_cast<std::size_t>(kSize) * kSize, 1.0f);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = kSize / 2; x < kSize; ++x) v.depth[static_cast<std::size_t>(y) * kSize + x] = depth;
+  const auto ref = scene.reference(v);
+  CHECK(ref != scene.reference(scene.view()));
+  checkBackends(scene, ref, "depth");
+}
+
+TEST_CASE("AUTO picks the CPU on a software rasterizer; interaction coarsens; a TF change re-prepares the table", "[image][raycaster]") {
+  RaycastScene scene(30.0f, 20.0f);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto still = renderer.render(scene.root);
+  const std::string gl = scene.raycaster->getLastRendererName();
+  INFO("GL_RENDERER " << gl);
+  const bool software = gl.find("llvmpipe") != std::string::npos || gl.find("softpipe") != std::string::npos;
+  CHECK(scene.raycaster->getLastBackend() == (software ? SoVolumeRaycaster::CPU : SoVolumeRaycaster::GPU));
+  scene.raycaster->backend = SoVolumeRaycaster::CPU;
+  renderer.render(scene.root);
+  const auto fullSamples = scene.raycaster->getCasterStatistics().samples;
+  scene.raycaster->interacting = TRUE;
+  const auto moving = renderer.render(scene.root);
+  CHECK(scene.raycaster->getCasterStatistics().samples * 4 < fullSamples);
+  CHECK(moving != still);
+  CHECK(shapetf::psnr(moving, still) >= 20.0); // the same picture, coarser
+  scene.raycaster->interacting = FALSE;
+  const auto stats = scene.raycaster->getCasterStatistics();
+  scene.slices.setTable(shapetf::test::phantomTable(0.9f));
+  const auto changed = renderer.render(scene.root);
+  CHECK(changed != still);
+  CHECK(scene.raycaster->getCasterStatistics().volumePreparations == stats.volumePreparations);
+  CHECK(scene.raycaster->getCasterStatistics().tablePreparations == stats.tablePreparations + 1);
+  CHECK(shapetf::psnr(changed, scene.reference(scene.view())) >= 40.0);
+}
+
+TEST_CASE("the raycaster without volume or LUT draws nothing; out-of-range fields warn", "[image][raycaster]") {
+  ShapeTF::OffscreenImageRenderer renderer(64, 64);
+  auto* root = new SoSeparator;
+  root->ref();
+  root->addChild(new SoLut);
+  auto* node = new SoVolumeRaycaster;
+  root->addChild(node);
+  CHECK(lit(renderer.render(root)) == 0);
+  CHECK(node->getLastBackend() == SoVolumeRaycaster::AUTO); // never drew
+  root->unref();
+  RaycastScene scene(30.0f, 20.0f);
+  scene.raycaster->sampleDistance = 100.0f;
+  scene.raycaster->backend = SoVolumeRaycaster::CPU;
+  shapetf::test::CoinMessages messages;
+  ShapeTF::OffscreenImageRenderer big(kSize, kSize);
+  const auto clamped = big.render(scene.root);
+  CHECK(messages.contains("sampleDistance"));
+  scene.raycaster->sampleDistance = 16.0f;
+  CHECK(big.render(scene.root) == clamped);
+}
