@@ -29,6 +29,36 @@ inline float trilinear(const std::uint16_t* volume, std::ptrdiff_t sy, std::ptrd
   return c0 + (c1 - c0) * fz;
 }
 
+// Exact chessboard distance transform by two chamfer sweeps over the 26-neighbourhood (all
+// weights 1): forward with the 13 neighbours already visited, then backward with the other 13.
+void chessboardDistance(const std::vector<char>& occupied, const std::array<int, 3>& n, std::vector<std::uint8_t>& d) {
+  d.assign(occupied.size(), 255);
+  for (std::size_t i = 0; i < occupied.size(); ++i)
+    if (occupied[i]) d[i] = 0;
+  auto sweep = [&](int dir) {
+    const int zs = dir > 0 ? 0 : n[2] - 1, ys = dir > 0 ? 0 : n[1] - 1, xs = dir > 0 ? 0 : n[0] - 1;
+    for (int z = zs; z >= 0 && z < n[2]; z += dir)
+      for (int y = ys; y >= 0 && y < n[1]; y += dir)
+        for (int x = xs; x >= 0 && x < n[0]; x += dir) {
+          const std::size_t i = (static_cast<std::size_t>(z) * n[1] + y) * n[0] + x;
+          int best = d[i];
+          if (best == 0) continue;
+          for (int dz = -1; dz <= 0; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                // The 13 neighbours before (x, y, z) in this sweep's order.
+                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
+                const int nx = x + dir * dx, ny = y + dir * dy, nz = z + dir * dz;
+                if (nx < 0 || ny < 0 || nz < 0 || nx >= n[0] || ny >= n[1] || nz >= n[2]) continue;
+                best = std::min(best, d[(static_cast<std::size_t>(nz) * n[1] + ny) * n[0] + nx] + 1);
+              }
+          d[i] = static_cast<std::uint8_t>(std::min(best, 255));
+        }
+  };
+  sweep(1);
+  sweep(-1);
+}
+
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
 
 } // namespace
@@ -81,6 +111,7 @@ void RayCaster::prepareTable() {
   ++occupancyGeneration_;
   lut_.clear();
   occupied_.clear();
+  distance_.clear();
   statistics_.occupiedCells = 0;
   if (!table_ || table_->empty() || !volume_ || volume_->empty()) return;
   const auto start = Clock::now();
@@ -88,6 +119,7 @@ void RayCaster::prepareTable() {
   lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
   map_ = lutIndexMap(*table_, *volume_);
   cells_.visibility(*table_, *volume_, occupied_);
+  chessboardDistance(occupied_, cells_.counts(), distance_);
   statistics_.occupiedCells = static_cast<int>(std::count(occupied_.begin(), occupied_.end(), 1));
   statistics_.tableSeconds = since(start);
   ++statistics_.tablePreparations;
@@ -122,8 +154,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float qmin = kPad - 0.5f;
   const auto counts = cells_.counts();
   const float invCell = 1.0f / static_cast<float>(kCellSize);
-  const char* occupied = occupied_.data();
-  const bool skip = p.skipEmptySpace && !occupied_.empty();
+  const std::uint8_t* distance = distance_.data();
+  const bool skip = p.skipEmptySpace && !distance_.empty();
   const float* lut = lut_.data();
   const float lutLast = static_cast<float>(table_->size() - 1);
   const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
@@ -148,6 +180,9 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
         dq[a] = s.direction[a] * s.step * inv[a];
       }
+      const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
+                            dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
+      int nextCheck = 0;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
       for (int k = 0; k < s.count; ++k) {
@@ -155,25 +190,27 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         const float qx = std::clamp(q0[0] + kf * dq[0], qmin, qmax[0]);
         const float qy = std::clamp(q0[1] + kf * dq[1], qmin, qmax[1]);
         const float qz = std::clamp(q0[2] + kf * dq[2], qmin, qmax[2]);
-        if (skip) {
+        if (skip && k >= nextCheck) {
           // Box coordinates in voxels, then the cell.
-          const float bx = qx - qmin, by = qy - qmin, bz = qz - qmin;
-          const int cx = std::min(static_cast<int>(bx * invCell), counts[0] - 1);
-          const int cy = std::min(static_cast<int>(by * invCell), counts[1] - 1);
-          const int cz = std::min(static_cast<int>(bz * invCell), counts[2] - 1);
-          if (!occupied[(static_cast<std::ptrdiff_t>(cz) * counts[1] + cy) * counts[0] + cx]) {
-            // Steps to the cell's far face along the ray; the first sample at or beyond it is next.
-            float steps = 1e30f;
-            const float b[3] = {bx, by, bz};
-            const int c[3] = {cx, cy, cz};
-            for (int a = 0; a < 3; ++a) {
-              if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + 1) * kCellSize) - b[a]) / dq[a]);
-              else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>(c[a] * kCellSize) - b[a]) / dq[a]);
-            }
-            const float jump = std::ceil(steps);
-            if (jump > 1.0f) k += static_cast<int>(std::min(jump, 1e9f)) - 1;
+          const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
+          int c[3];
+          for (int a = 0; a < 3; ++a) c[a] = std::min(static_cast<int>(b[a] * invCell), counts[static_cast<std::size_t>(a)] - 1);
+          const int empty = distance[(static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0]];
+          // An empty cell: the block of cells [c - (d - 1), c + d) is empty, leave it. A visible
+          // cell: sample it without further look-ups up to its far face. Either way the steps to
+          // that face along the ray give the next sample to look at.
+          const int below = empty ? empty - 1 : 0, above = empty ? empty : 1;
+          float steps = 1e30f;
+          for (int a = 0; a < 3; ++a) {
+            if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + above) * kCellSize) - b[a]) * idq[a]);
+            else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - below) * kCellSize) - b[a]) * idq[a]);
+          }
+          const int jump = static_cast<int>(std::min(std::ceil(steps), 1e9f));
+          if (empty) {
+            if (jump > 1) k += jump - 1;
             continue;
           }
+          nextCheck = k + std::max(jump, 1);
         }
         ++taken;
         const float value = trilinear(vol, sy, sz, qx, qy, qz);

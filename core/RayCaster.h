@@ -6,8 +6,10 @@
 ///   - early ray termination (ALPHA): a ray stops once its opacity reaches terminationThreshold;
 ///   - empty-space leaping: the volume is cut into cells of kCellSize^3 voxels with the min/max of
 ///     the voxels their samples can read (core/BrickGrid.h, one voxel of margin); after a table
-///     change one O(cells) pass marks the cells the table leaves fully transparent, and a ray that
-///     enters such a cell jumps to its first sample beyond the cell. Samples stay on the lattice
+///     change one O(cells) pass marks the cells the table leaves fully transparent, and a chamfer
+///     pass gives each transparent cell its chessboard distance d (in cells) to the nearest
+///     visible one: a ray in such a cell jumps out of the empty (2 d - 1)^3 block of cells around
+///     it, to its first sample beyond. Samples stay on the lattice
 ///     t0 + (k + j) h, so leaping changes no sample that is taken (the image is the same).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
 /// per-sample clamping, gradients included); it is rebuilt only when the volume or its revision
@@ -69,6 +71,9 @@ public:
   /// occupancyGeneration() changes whenever they do.
   const BrickGrid& cells() const { return cells_; }
   const std::vector<char>& occupancy() const { return occupied_; }
+  /// Per cell: 0 when visible, else the chessboard distance to the nearest visible cell (at most
+  /// 255; 255 also when no cell is visible).
+  const std::vector<std::uint8_t>& cellDistance() const { return distance_; }
   std::uint64_t occupancyGeneration() const { return occupancyGeneration_; }
   int threadCount() const { return pool_.threadCount(); }
 
@@ -88,6 +93,7 @@ private:
   std::array<int, 3> paddedDims_{{0, 0, 0}};
   BrickGrid cells_;
   std::vector<char> occupied_;
+  std::vector<std::uint8_t> distance_;
   // (n + 1) entries of r, g, b, a: the last repeated so that entry i + 1 always exists.
   std::vector<float> lut_;
   LutIndexMap map_;

@@ -118,8 +118,9 @@ bool RaycastRenderer::drawImage(const std::vector<std::uint8_t>& rgba, int width
 void RaycastRenderer::updateOccupancy(const RayCaster& caster) {
   if (occupancy_ && occupancyCaster_ == &caster && occupancyGeneration_ == caster.occupancyGeneration()) return;
   const auto counts = caster.cells().counts();
-  std::vector<std::uint8_t> texels(caster.occupancy().size());
-  for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = caster.occupancy()[i] ? 255 : 0;
+  // The chessboard distance to the nearest visible cell, 0 = visible (the shader leaps as the
+  // CPU caster does).
+  const std::vector<std::uint8_t>& texels = caster.cellDistance();
   if (!occupancy_) glGenTextures(1, &occupancy_);
   glBindTexture(GL_TEXTURE_3D, occupancy_);
   glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);

@@ -122,21 +122,25 @@ void main() {
   vec3 dq = dir * step / spacing;
   vec3 invDims = 1.0 / dims;
   vec4 C = vec4(0.0);
+  int nextCheck = 0;
   for (int k = 0; k < count; ++k) {
     vec3 b = clamp(q0 + float(k) * dq, vec3(0.0), dims);
-    if (skip) {
+    if (skip && k >= nextCheck) {
       ivec3 c = min(ivec3(b / cellSize), cellCounts - 1);
-      if (texelFetch(occupancy, c, 0).r < 0.5) {
-        vec3 lo = vec3(c) * cellSize, hi = lo + cellSize;
-        float steps = 1e30;
-        for (int a = 0; a < 3; ++a) {
-          if (dq[a] > 0.0) steps = min(steps, (hi[a] - b[a]) / dq[a]);
-          else if (dq[a] < 0.0) steps = min(steps, (lo[a] - b[a]) / dq[a]);
-        }
-        float jump = ceil(steps);
-        if (jump > 1.0) k += int(min(jump, 1e9)) - 1;
+      int empty = int(texelFetch(occupancy, c, 0).r * 255.0 + 0.5);
+      vec3 lo = vec3(c - (empty > 0 ? empty - 1 : 0)) * cellSize;
+      vec3 hi = vec3(c + (empty > 0 ? empty : 1)) * cellSize;
+      float steps = 1e30;
+      for (int a = 0; a < 3; ++a) {
+        if (dq[a] > 0.0) steps = min(steps, (hi[a] - b[a]) / dq[a]);
+        else if (dq[a] < 0.0) steps = min(steps, (lo[a] - b[a]) / dq[a]);
+      }
+      int jump = int(min(ceil(steps), 1e9));
+      if (empty > 0) {
+        if (jump > 1) k += jump - 1;
         continue;
       }
+      nextCheck = k + max(jump, 1);
     }
     vec3 tc = b * invDims;
     vec4 c = classify(value(tc));
