@@ -27,6 +27,10 @@ float jitterOffset(int x, int y) {
   return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
 }
 
+Vec3 viewAxis(const RayCastView& view) {
+  return normalize(unprojectNdc(view.ndcToObject, 0.0f, 0.0f, 1.0f) - unprojectNdc(view.ndcToObject, 0.0f, 0.0f, -1.0f));
+}
+
 RaySegment raySegment(const RayCastView& view, const Box& box, float voxel, const RayCastParameters& p, int x, int y) {
   RaySegment s;
   const float u = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(view.width) - 1.0f;
@@ -69,15 +73,28 @@ RaySegment raySegment(const RayCastView& view, const Box& box, float voxel, cons
       t1 = std::min(t1, dot(hit - nearPoint, s.direction));
     }
   }
+  // Samples lie on planes perpendicular to the view axis n, h apart, half a step inside the
+  // box's nearest corner plane along n: where the slicer puts its slices, for orthographic and
+  // perspective cameras alike (so both alias alike; samples anchored at each ray's entry would
+  // instead draw rings that follow the box faces). Along a ray at angle theta to n the step is
+  // h / cos theta, and the opacity is corrected for that real step.
   const float h = p.sampleDistance * voxel;
-  s.step = h;
+  const Vec3 axis = viewAxis(view);
+  const float cosine = dot(s.direction, axis);
   const Vec3 size = box.size();
-  const float extent = std::fabs(s.direction.x) * size.x + std::fabs(s.direction.y) * size.y + std::fabs(s.direction.z) * size.z;
-  s.aipWeight = extent > 0.0f ? h / extent : 0.0f;
-  if (!(h > 0.0f) || !(t1 >= t0)) return s;
-  s.first = t0 + (p.jitter ? jitterOffset(x, y) * h : 0.0f);
+  const float extent = std::fabs(axis.x) * size.x + std::fabs(axis.y) * size.y + std::fabs(axis.z) * size.z;
+  if (!(h > 0.0f) || !(cosine > 1e-4f) || !(extent > 0.0f) || !(t1 >= t0)) return s;
+  s.step = h / cosine;
+  s.opacityRatio = s.step / voxel;
+  s.aipWeight = h / extent;
+  const float j = p.jitter ? jitterOffset(x, y) : 0.0f;
+  const float nearest = dot(box.center(), axis) - 0.5f * extent;
+  const float planeOfEntry = dot(nearPoint, axis) + t0 * cosine; // distance along n of the entry point
+  const float m = std::ceil((planeOfEntry - nearest) / h - 0.5f - j);
+  s.first = (nearest + (m + 0.5f + j) * h - dot(nearPoint, axis)) / cosine;
+  if (s.first < t0) s.first += s.step; // rounding
   if (s.first > t1) return s;
-  const double n = std::floor(static_cast<double>(t1 - s.first) / static_cast<double>(h)) + 1.0;
+  const double n = std::floor(static_cast<double>(t1 - s.first) / static_cast<double>(s.step)) + 1.0;
   s.count = static_cast<int>(std::min(n, static_cast<double>(std::numeric_limits<int>::max() / 2)));
   return s;
 }

@@ -16,17 +16,20 @@
 /// z in [0, 1] of the pixel (glDepthRange 0..1), the ray ends at the object point of (u, v, 2 z - 1).
 /// Distances t are millimetres along the unit ray direction from the near-plane point.
 ///
-/// Samples. With h = sampleDistance * (smallest voxel spacing) the samples lie at
-/// t_k = t0 + (k + j) h, k = 0, 1, ... while t_k <= t1, where [t0, t1] is the segment and j = 0,
-/// or with jitter j = jitterOffset(x, y) in [0, 1), a fixed per-pixel hash (the same every frame,
-/// so still images are reproducible; the noise replaces the wood-grain rings of a fixed lattice).
+/// Samples. With h = sampleDistance * (smallest voxel spacing) and n the view axis (the ray through
+/// the image centre), the samples lie on the planes perpendicular to n at d = dNear + (m + 0.5 + j) h
+/// (m whole) along n, dNear the box's nearest corner along n: where the slicer puts its slices, so
+/// both renderers alias alike (entry-anchored samples would draw rings that follow the box faces).
+/// A ray at angle theta to n steps h / cos theta from its first plane inside the segment
+/// [t0, t1] to its last. j = 0, or with jitter j = jitterOffset(x, y) in [0, 1), a fixed per-pixel
+/// hash (the same every frame, so still images are reproducible; noise instead of rings).
 /// Each sample is trilinear with GL texture conventions, post-classified (core/Classification.h),
-/// optionally shaded (core/Compositing.h), its opacity corrected to thickness h:
-/// a' = 1 - (1 - a)^(h / smallest spacing). Compositing, front to back:
+/// optionally shaded (core/Compositing.h), its opacity corrected to the real step along the ray:
+/// a' = 1 - (1 - a)^(step / smallest spacing). Compositing, front to back:
 ///   - ALPHA: C += (1 - A) c a', A += (1 - A) a'; the fast caster stops once A >= terminationThreshold;
 ///   - MIP: per-channel maximum of (c a, a) (table alpha, as the slicer);
-///   - AIP: sum of (c a, a) h / D, D the extent of the box along the ray direction (so, as for the
-///     slicer's planes, the mean over the whole depth of the box; outside samples count as zero).
+///   - AIP: sum of (c a, a) h / D, D the extent of the box along n (so, as for the slicer's
+///     planes, the mean over all planes across the box; planes a ray misses count as zero).
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Compositing.h>
@@ -69,13 +72,18 @@ struct RaySegment {
   Vec3 origin;        ///< the near-plane point, object space
   Vec3 direction;     ///< unit
   float first = 0.0f; ///< t of sample 0 (t0 + j h)
-  float step = 0.0f;  ///< h
+  float step = 0.0f;  ///< along the ray: h / cos theta
+  float opacityRatio = 1.0f; ///< step / smallest spacing
   int count = 0;      ///< samples; 0 when the ray misses
   float aipWeight = 0.0f; ///< h / D
+
 };
 
 /// p (u, v, z) through ndcToObject, divided by w.
 SHAPETF_EXPORT Vec3 unprojectNdc(const Matrix4& ndcToObject, float u, float v, float z);
+
+/// The view axis n: the unit direction of the ray through the image centre.
+SHAPETF_EXPORT Vec3 viewAxis(const RayCastView& view);
 
 /// The fixed per-pixel jitter in [0, 1): an integer hash of (x, y) (the GLSL ray caster computes
 /// the same hash).

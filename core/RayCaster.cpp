@@ -159,8 +159,6 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float* lut = lut_.data();
   const float lutLast = static_cast<float>(table_->size() - 1);
   const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
-  const float ratio = p.sampleDistance;
-  const bool correct = ratio != 1.0f;
   const bool alpha = p.mode == CompositingMode::Alpha, mip = p.mode == CompositingMode::Mip;
   const bool shade = alpha && p.shading.enabled;
   const float threshold = p.terminationThreshold;
@@ -183,6 +181,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
                             dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
       int nextCheck = 0;
+      const float ratio = s.opacityRatio;
+      const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
       for (int k = 0; k < s.count; ++k) {

@@ -33,7 +33,6 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
   const Box box = volumeBox(volume);
   const LutIndexMap map = lutIndexMap(table, volume);
   const float voxel = std::min(volume.spacing[0], std::min(volume.spacing[1], volume.spacing[2]));
-  const float ratio = p.sampleDistance;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       double C[4] = {0, 0, 0, 0};
@@ -45,7 +44,7 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
         if (p.mode == CompositingMode::Alpha) {
           if (c.a <= 0.0f) continue;
           if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading);
-          const double a = correctOpacity(c.a, ratio);
+          const double a = correctOpacity(c.a, s.opacityRatio);
           const double t = (1.0 - C[3]) * a;
           C[0] += t * c.r;
           C[1] += t * c.g;

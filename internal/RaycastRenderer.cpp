@@ -187,8 +187,10 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     glUniform3f(p.dims, static_cast<float>(v.dims[0]), static_cast<float>(v.dims[1]), static_cast<float>(v.dims[2]));
     const RayCastParameters& q = r.parameters;
     const float voxel = std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]));
-    glUniform1f(p.step, q.sampleDistance * voxel);
-    glUniform1f(p.ratio, q.sampleDistance);
+    glUniform1f(p.planeStep, q.sampleDistance * voxel);
+    glUniform1f(p.voxel, voxel);
+    const Vec3 axis = viewAxis(view);
+    glUniform3f(p.axis, axis.x, axis.y, axis.z);
     glUniform1i(p.jitter, q.jitter ? 1 : 0);
     glUniform1i(p.mode, q.mode == CompositingMode::Alpha ? 0 : (q.mode == CompositingMode::Mip ? 1 : 2));
     glUniform1f(p.threshold, q.terminationThreshold);

@@ -26,8 +26,9 @@ uniform vec3 boxMin;
 uniform vec3 boxMax;
 uniform vec3 spacing;
 uniform vec3 dims;
-uniform float step;
-uniform float ratio;
+uniform float planeStep;
+uniform float voxel;
+uniform vec3 axis;
 uniform bool jitter;
 uniform int mode;
 uniform float threshold;
@@ -113,13 +114,24 @@ void main() {
     if (z < 1.0) t1 = min(t1, dot(unproject(vec3(ndc, 2.0 * max(z, 0.0) - 1.0)) - nearP, dir));
   }
   if (!(t1 >= t0)) discard;
-  float first = t0 + (jitter ? jitterOffset(ipix) * step : 0.0);
-  if (first > t1) discard;
-  int count = int(floor((t1 - first) / step)) + 1;
+  // Planes perpendicular to the view axis, as core/RayCastView.cpp.
+  float cosine = dot(dir, axis);
   vec3 extent = boxMax - boxMin;
-  float aipWeight = step / dot(abs(dir), extent);
+  float axisExtent = dot(abs(axis), extent);
+  if (!(cosine > 1e-4)) discard;
+  float rayStep = planeStep / cosine;
+  float ratio = rayStep / voxel;
+  float aipWeight = planeStep / axisExtent;
+  float j = jitter ? jitterOffset(ipix) : 0.0;
+  float nearest = dot(0.5 * (boxMin + boxMax), axis) - 0.5 * axisExtent;
+  float entryPlane = dot(nearP, axis) + t0 * cosine;
+  float m = ceil((entryPlane - nearest) / planeStep - 0.5 - j);
+  float first = (nearest + (m + 0.5 + j) * planeStep - dot(nearP, axis)) / cosine;
+  if (first < t0) first += rayStep;
+  if (first > t1) discard;
+  int count = int(floor((t1 - first) / rayStep)) + 1;
   vec3 q0 = (nearP + dir * first - boxMin) / spacing;
-  vec3 dq = dir * step / spacing;
+  vec3 dq = dir * rayStep / spacing;
   vec3 invDims = 1.0 / dims;
   vec4 C = vec4(0.0);
   int nextCheck = 0;
@@ -158,7 +170,7 @@ void main() {
           c.rgb = min(c.rgb * light + vec3(spec), vec3(1.0));
         }
       }
-      float a = ratio == 1.0 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
+      float a = abs(ratio - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
       float t = (1.0 - C.a) * a;
       C += vec4(c.rgb * t, t);
       if (C.a >= threshold) break;
@@ -233,8 +245,9 @@ bool RaycastShaders::build(std::string& error) {
   p.boxMax = at("boxMax");
   p.spacing = at("spacing");
   p.dims = at("dims");
-  p.step = at("step");
-  p.ratio = at("ratio");
+  p.planeStep = at("planeStep");
+  p.voxel = at("voxel");
+  p.axis = at("axis");
   p.jitter = at("jitter");
   p.mode = at("mode");
   p.threshold = at("threshold");

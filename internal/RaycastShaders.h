@@ -12,7 +12,7 @@ namespace shapetf::internal {
 struct RaycastProgram {
   GLuint program = 0;
   GLint ndcToObject = -1, viewport = -1, boxMin = -1, boxMax = -1, spacing = -1, dims = -1;
-  GLint step = -1, ratio = -1, jitter = -1, mode = -1, threshold = -1;
+  GLint planeStep = -1, voxel = -1, axis = -1, jitter = -1, mode = -1, threshold = -1;
   GLint volume = -1, texelRange = -1, lut = -1, lutSize = -1, lutWidth = -1, valueScale = -1, valueOffset = -1;
   GLint skip = -1, occupancy = -1, cellCounts = -1, cellSize = -1;
   GLint clipCount = -1, clip = -1, useDepth = -1, sceneDepth = -1;

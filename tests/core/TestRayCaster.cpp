@@ -94,27 +94,29 @@ TEST_CASE("ray segments: box entry, sample lattice, clip planes, depth and jitte
   RayCastParameters p;
   p.sampleDistance = 0.5f;
   const RaySegment s = raySegment(view, box, 1.0f, p, 1, 2);
-  // The centre pixels look along +y through the 20 mm box: samples at 0, 0.5, ..., 20 mm in.
+  // Looking along +y through the 20 mm box: the planes at -9.75, -9.25, ..., 9.75 (half a step in).
   CHECK(s.direction.y == Approx(1.0f));
-  CHECK(s.count == 41);
+  CHECK(s.count == 40);
   const Vec3 first = s.origin + s.direction * s.first;
-  CHECK(first.y == Approx(-10.0f).margin(1e-4));
+  CHECK(first.y == Approx(-9.75f).margin(1e-4));
+  CHECK(s.step == Approx(0.5f));
+  CHECK(s.opacityRatio == Approx(0.5f));
   CHECK(s.aipWeight == Approx(0.5f / 20.0f));
-  // Keep y >= 5 only: entry moves to y = 5, 11 samples.
+  // Keep y >= 5 only: the first plane inside is 5.25.
   view.clipPlanes.push_back({0, 1, 0, -5});
   const RaySegment c = raySegment(view, box, 1.0f, p, 1, 2);
-  CHECK((c.origin + c.direction * c.first).y == Approx(5.0f).margin(1e-4));
-  CHECK(c.count == 11);
+  CHECK((c.origin + c.direction * c.first).y == Approx(5.25f).margin(1e-4));
+  CHECK(c.count == 10);
   // A plane that keeps nothing of the box.
   view.clipPlanes = {{0, 1, 0, -11}};
   CHECK(raySegment(view, box, 1.0f, p, 1, 2).count == 0);
-  // Opaque geometry at the box centre: window depth 0.5 is the middle of near..far.
+  // Opaque geometry just behind the box centre (window depth 0.5 is the middle of near..far).
   view.clipPlanes.clear();
   view.depth.assign(16, 1.0f);
-  view.depth[2 * 4 + 1] = 0.5001f; // just behind the centre plane
+  view.depth[2 * 4 + 1] = 0.5001f;
   const RaySegment d = raySegment(view, box, 1.0f, p, 1, 2);
-  CHECK((d.origin + d.direction * (d.first + (d.count - 1) * d.step)).y == Approx(0.0f).margin(1e-3)); // last sample on it
-  CHECK(d.count == 21);
+  CHECK((d.origin + d.direction * (d.first + (d.count - 1) * d.step)).y == Approx(-0.25f).margin(1e-3));
+  CHECK(d.count == 20);
   view.depth.clear();
   p.jitter = true;
   const RaySegment j = raySegment(view, box, 1.0f, p, 1, 2);
@@ -128,6 +130,36 @@ TEST_CASE("ray segments: box entry, sample lattice, clip planes, depth and jitte
     mean += o / 1000.0f;
   }
   CHECK(mean == Approx(0.5f).margin(0.05f));
+}
+
+TEST_CASE("oblique perspective rays sample on the planes of the view axis", "[raycast]") {
+  Box box{{-10, -10, -10}, {10, 10, 10}};
+  // A perspective frustum looking along +y from y = -40: near plane at y = -30 (half size 6),
+  // far plane at y = 30 (half size 42).
+  RayCastView view;
+  view.width = view.height = 8;
+  Matrix4 objectToNdc{};
+  // Built as the inverse of ndc -> object, which for a frustum is projective: solve it directly.
+  // x_ndc = x / (0.2 (y + 40)), z_ndc likewise, y_ndc maps -30..30 to -1..1 projectively.
+  const float n = 10.0f, f = 70.0f; // distances from the eye
+  objectToNdc[0] = {{5.0f, 0.0f, 0.0f, 0.0f}};
+  objectToNdc[2] = {{0.0f, 0.0f, 0.0f, 0.0f}};
+  objectToNdc[1] = {{0.0f, 0.0f, (f + n) / (f - n), 1.0f}};
+  objectToNdc[3] = {{0.0f, 0.0f, 40.0f * (f + n) / (f - n) - 2.0f * f * n / (f - n), 40.0f}};
+  objectToNdc[2] = {{0.0f, 5.0f, 0.0f, 0.0f}};
+  REQUIRE(invertMatrix(objectToNdc, view.ndcToObject));
+  CHECK(viewAxis(view).y == Approx(1.0f));
+  RayCastParameters p;
+  const RaySegment s = raySegment(view, box, 1.0f, p, 7, 6);
+  REQUIRE(s.count > 0);
+  const float cosine = s.direction.y;
+  CHECK(cosine < 0.99f);
+  CHECK(s.step == Approx(1.0f / cosine));
+  CHECK(s.opacityRatio == Approx(1.0f / cosine));
+  for (int k = 0; k < s.count; k += 5) {
+    const float y = (s.origin + s.direction * (s.first + static_cast<float>(k) * s.step)).y;
+    CHECK(y - std::floor(y) == Approx(0.5f).margin(1e-3)); // on a plane y = m + 0.5
+  }
 }
 
 TEST_CASE("matrix inverse and product", "[raycast]") {
@@ -207,7 +239,7 @@ TEST_CASE("empty-space leaping and early termination save samples, not image", "
   CHECK(skipped == full); // leaping takes the same samples or only transparent ones
   CHECK(skippedSamples * 10 < fullSamples * 9); // 8^3 cells on a 40^3 phantom: coarse
   CHECK(caster.statistics().occupiedCells < caster.statistics().cells);
-  caster.setTable(std::make_shared<const Classification>(table(1.0f, 0.0f)), 2);
+  caster.setTable(std::make_shared<const Classification>(table(0.5f, 0.0f)), 2);
   const auto opaque = fast(caster, view, p);
   const auto opaqueSamples = caster.statistics().samples;
   p.terminationThreshold = 0.9f;

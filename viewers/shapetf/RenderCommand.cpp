@@ -287,6 +287,18 @@ SoNode* networkVolumeNode(SoSeparator* network, const Options& o) {
   const bool isRaycaster = node->isOfType(SoVolumeRaycaster::getClassTypeId());
   if (o.rendererGiven && isRaycaster != (o.renderer == "raycast") && path->getLength() >= 2) {
     SoNode* replacement = volumeNode(o);
+    // The network's own compositing and shading carry over unless the options set them.
+    if (isRaycaster) {
+      auto* from = static_cast<SoVolumeRaycaster*>(node);
+      auto* to = static_cast<SoVolumeSlicer*>(replacement);
+      if (!o.modeGiven) to->compositing = from->compositing.getValue();
+      if (!o.shading) to->shading = from->shading.getValue();
+    } else {
+      auto* from = static_cast<SoVolumeSlicer*>(node);
+      auto* to = static_cast<SoVolumeRaycaster*>(replacement);
+      if (!o.modeGiven) to->compositing = from->compositing.getValue();
+      if (!o.shading) to->shading = from->shading.getValue();
+    }
     static_cast<SoGroup*>(path->getNodeFromTail(1))->replaceChild(node, replacement);
     return replacement;
   }
