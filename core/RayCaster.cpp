@@ -17,10 +17,11 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 // Trilinear at padded voxel coordinate q = x + kPad - 0.5 (x: the position in voxels from the box
 // face), so q >= 1.5 and truncation is floor.
-inline float trilinear(const std::uint16_t* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
+template <typename T>
+inline float trilinear(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
   const int ix = static_cast<int>(qx), iy = static_cast<int>(qy), iz = static_cast<int>(qz);
   const float fx = qx - static_cast<float>(ix), fy = qy - static_cast<float>(iy), fz = qz - static_cast<float>(iz);
-  const std::uint16_t* b = volume + ix + iy * sy + iz * sz;
+  const T* b = volume + ix + iy * sy + iz * sz;
   const float v000 = b[0], v100 = b[1], v010 = b[sy], v110 = b[sy + 1];
   const float v001 = b[sz], v101 = b[sz + 1], v011 = b[sz + sy], v111 = b[sz + sy + 1];
   const float c00 = v000 + (v100 - v000) * fx, c10 = v010 + (v110 - v010) * fx;
@@ -72,6 +73,7 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
   volume_ = std::move(volume);
   volumeRevision_ = revision;
   padded_.clear();
+  padded8_.clear();
   paddedDims_ = {{0, 0, 0}};
   cells_ = BrickGrid();
   tableReady_ = false;
@@ -92,6 +94,11 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
       }
     }
     cells_ = BrickGrid(*volume_, kCellSize);
+    if (*std::max_element(volume_->voxels.begin(), volume_->voxels.end()) <= 255) {
+      padded8_.assign(padded_.begin(), padded_.end());
+      padded_.clear();
+      padded_.shrink_to_fit();
+    }
   }
   statistics_.cells = static_cast<int>(cells_.bricks().size());
   statistics_.volumeSeconds = since(start);
@@ -134,23 +141,25 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
   std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);
   std::uint8_t* out = rgba.data();
-  pool_.run(tiles, [&](int t) { renderTile(view, p, t, out, samples[static_cast<std::size_t>(t)]); });
+  if (!padded8_.empty()) {
+    pool_.run(tiles, [&](int t) { renderTile(view, p, t, padded8_.data(), out, samples[static_cast<std::size_t>(t)]); });
+  } else {
+    pool_.run(tiles, [&](int t) { renderTile(view, p, t, padded_.data(), out, samples[static_cast<std::size_t>(t)]); });
+  }
   statistics_.samples = 0;
   for (auto s : samples) statistics_.samples += s;
   statistics_.frameSeconds = since(start);
   ++statistics_.frames;
 }
 
-void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, int tile, std::uint8_t* rgba,
+template <typename T>
+void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* vol, std::uint8_t* rgba,
                            std::uint64_t& samples) const {
   const Volume& v = *volume_;
   const Box box = volumeBox(v);
   const float voxel = std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]));
   const float inv[3] = {1.0f / v.spacing[0], 1.0f / v.spacing[1], 1.0f / v.spacing[2]};
   const std::ptrdiff_t sy = paddedDims_[0], sz = static_cast<std::ptrdiff_t>(paddedDims_[0]) * paddedDims_[1];
-  const std::uint16_t* vol = padded_.data();
-  const float qmax[3] = {static_cast<float>(v.dims[0]) + (kPad - 0.5f), static_cast<float>(v.dims[1]) + (kPad - 0.5f),
-                         static_cast<float>(v.dims[2]) + (kPad - 0.5f)};
   const float qmin = kPad - 0.5f;
   const auto counts = cells_.counts();
   const float invCell = 1.0f / static_cast<float>(kCellSize);
@@ -186,15 +195,18 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
       for (int k = 0; k < s.count; ++k) {
+        // Inside the box by construction (the segment is); rounding stays well within the two
+        // padding voxels, so no clamping.
         const float kf = static_cast<float>(k);
-        const float qx = std::clamp(q0[0] + kf * dq[0], qmin, qmax[0]);
-        const float qy = std::clamp(q0[1] + kf * dq[1], qmin, qmax[1]);
-        const float qz = std::clamp(q0[2] + kf * dq[2], qmin, qmax[2]);
+        const float qx = q0[0] + kf * dq[0];
+        const float qy = q0[1] + kf * dq[1];
+        const float qz = q0[2] + kf * dq[2];
         if (skip && k >= nextCheck) {
           // Box coordinates in voxels, then the cell.
           const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
           int c[3];
-          for (int a = 0; a < 3; ++a) c[a] = std::min(static_cast<int>(b[a] * invCell), counts[static_cast<std::size_t>(a)] - 1);
+          for (int a = 0; a < 3; ++a)
+            c[a] = std::clamp(static_cast<int>(b[a] * invCell), 0, counts[static_cast<std::size_t>(a)] - 1);
           const int empty = distance[(static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0]];
           // An empty cell: the block of cells [c - (d - 1), c + d) is empty, leave it. A visible
           // cell: sample it without further look-ups up to its far face. Either way the steps to
@@ -218,10 +230,10 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         const int i = static_cast<int>(xl);
         const float f = xl - static_cast<float>(i);
         const float* e = lut + 4 * i;
-        float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
         const float a = e[3] + (e[7] - e[3]) * f;
+        if (alpha && a <= 0.0f) continue; // most samples: no colour needed
+        float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
         if (alpha) {
-          if (a <= 0.0f) continue;
           if (shade) {
             const float gx = (trilinear(vol, sy, sz, qx + 1, qy, qz) - trilinear(vol, sy, sz, qx - 1, qy, qz)) * gradientScale[0];
             const float gy = (trilinear(vol, sy, sz, qx, qy + 1, qz) - trilinear(vol, sy, sz, qx, qy - 1, qz)) * gradientScale[1];

@@ -12,8 +12,8 @@
 ///     it, to its first sample beyond. Samples stay on the lattice
 ///     t0 + (k + j) h, so leaping changes no sample that is taken (the image is the same).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
-/// per-sample clamping, gradients included); it is rebuilt only when the volume or its revision
-/// changes.
+/// per-sample clamping, gradients included), 8-bit when every value fits; it is rebuilt only when
+/// the volume or its revision changes.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>
@@ -79,7 +79,8 @@ public:
 
 private:
   void prepareTable();
-  void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, std::uint8_t* rgba,
+  template <typename T>
+  void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;
 
   ThreadPool pool_;
@@ -88,8 +89,10 @@ private:
   std::shared_ptr<const Classification> table_;
   std::uint64_t tableRevision_ = 0;
   bool tableReady_ = false;
-  // The volume with 2 replicated voxels on every side.
+  // The volume with 2 replicated voxels on every side; 8-bit when every value fits (half the
+  // memory traffic), else 16-bit.
   std::vector<std::uint16_t> padded_;
+  std::vector<std::uint8_t> padded8_;
   std::array<int, 3> paddedDims_{{0, 0, 0}};
   BrickGrid cells_;
   std::vector<char> occupied_;
