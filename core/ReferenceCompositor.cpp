@@ -1,6 +1,7 @@
 #include <ShapeTF/core/ReferenceCompositor.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/PreIntegratedTable.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,8 @@ namespace {
 
 float minSpacing(const Volume& v) { return std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2])); }
 
-// Blinn-Phong with a headlight as Compositing.h defines it; `toEye` is the unit vector to the viewer.
+// Blinn-Phong with a headlight as Compositing.h defines it, on a premultiplied colour; `toEye` is
+// the unit vector to the viewer.
 Rgba shade(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s) {
   Vec3 g;
   for (int a = 0; a < 3; ++a) {
@@ -25,8 +27,8 @@ Rgba shade(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParame
   if (length(g) < s.gradientThreshold) return c;
   const float nl = std::fabs(dot(normalize(g), toEye));
   const float light = s.ambient + s.diffuse * nl;
-  const float spec = s.specular * std::pow(nl, s.shininess);
-  return {std::min(1.0f, c.r * light + spec), std::min(1.0f, c.g * light + spec), std::min(1.0f, c.b * light + spec), c.a};
+  const float spec = s.specular * std::pow(nl, s.shininess) * c.a;
+  return {std::min(c.a, c.r * light + spec), std::min(c.a, c.g * light + spec), std::min(c.a, c.b * light + spec), c.a};
 }
 
 } // namespace
@@ -56,56 +58,93 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
                                              const SlicePlanes& planes, CompositingMode mode,
                                              const ShadingParameters& shading, const ReferenceView& view,
                                              Rgb background) {
-  std::vector<std::uint8_t> image(static_cast<std::size_t>(std::max(0, view.width)) * std::max(0, view.height) * 3);
+  return compositeReference(volume, table, planes, mode, shading, view, background, ReferenceOptions{});
+}
+
+std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classification& table,
+                                             const SlicePlanes& planes, CompositingMode mode,
+                                             const ShadingParameters& shading, const ReferenceView& view,
+                                             Rgb background, const ReferenceOptions& options) {
+  const std::size_t pixels = static_cast<std::size_t>(std::max(0, view.width)) * static_cast<std::size_t>(std::max(0, view.height));
+  if (options.backgroundImage && options.backgroundImage->size() != pixels * 3) {
+    throw Error("compositeReference: the background image has " + std::to_string(options.backgroundImage->size()) +
+                " bytes, the view needs " + std::to_string(pixels * 3));
+  }
+  std::vector<std::uint8_t> image(pixels * 3);
   const bool drawable = !volume.empty() && !table.empty() && !planes.distances.empty();
   const Box box = volumeBox(volume);
   const LutIndexMap map = lutIndexMap(table, volume);
-  const float reference = minSpacing(volume);
+  const float reference = options.referenceThickness > 0.0f ? options.referenceThickness : minSpacing(volume);
   const float planeCount = static_cast<float>(planes.distances.size());
   const Vec3 n = planes.normal;
+  const bool pre = mode == CompositingMode::Alpha && options.classification == ClassificationMode::PreIntegrated;
+  // Only the exact integrals are used (slab()), so the smallest grid will do.
+  const PreIntegratedTable integrals(pre ? table : Classification{}, 0.0, 1.0, PreIntegratedTable::kMinSize);
+  auto inside = [&box](Vec3 p) {
+    return !(p.x < box.min.x || p.x > box.max.x || p.y < box.min.y || p.y > box.max.y || p.z < box.min.z || p.z > box.max.z);
+  };
+  auto clipped = [&options](Vec3 p) {
+    for (const auto& c : options.clipPlanes)
+      if (c[0] * p.x + c[1] * p.y + c[2] * p.z + c[3] < 0.0f) return true;
+    return false;
+  };
   for (int y = 0; y < view.height; ++y) {
     for (int x = 0; x < view.width; ++x) {
       float C[4] = {0, 0, 0, 0};
       if (drawable) {
         const Ray ray = view.rayThroughPixel(x, y);
         const float cosine = dot(n, ray.direction);
+        const float limit = options.depthLimit ? options.depthLimit(x, y) : std::numeric_limits<float>::infinity();
         if (cosine != 0.0f) {
           const Vec3 unitDir = normalize(ray.direction);
-          const float ratio = planes.spacing / std::fabs(dot(n, unitDir)) / reference;
+          const float distance = planes.spacing / std::fabs(dot(n, unitDir));
+          const float ratio = distance / reference;
           for (float d : planes.distances) {
             const float t = (d - dot(n, ray.origin)) / cosine;
             const Vec3 p = ray.origin + ray.direction * t;
-            if (p.x < box.min.x || p.x > box.max.x || p.y < box.min.y || p.y > box.max.y || p.z < box.min.z ||
-                p.z > box.max.z)
-              continue;
+            if (!inside(p) || t >= limit || clipped(p)) continue;
             const Vec3 tc = textureCoordinate(box, p);
-            Rgba c = classify(table, map(sampleTrilinear(volume, tc)));
             if (mode == CompositingMode::Alpha) {
+              Rgba c;
+              if (pre) {
+                const Vec3 half = unitDir * (0.5f * distance);
+                const double front = map(sampleTrilinear(volume, textureCoordinate(box, p - half)));
+                const double back = map(sampleTrilinear(volume, textureCoordinate(box, p + half)));
+                c = integrals.slab(front, back, ratio);
+              } else {
+                const Rgba s = classify(table, map(sampleTrilinear(volume, tc)));
+                const float a = correctOpacity(s.a, ratio);
+                c = {s.r * a, s.g * a, s.b * a, a};
+              }
               if (shading.enabled && c.a > 0.0f) c = shade(volume, tc, c, unitDir * -1.0f, shading);
-              const float a = correctOpacity(c.a, ratio);
-              C[0] = c.r * a + (1 - a) * C[0];
-              C[1] = c.g * a + (1 - a) * C[1];
-              C[2] = c.b * a + (1 - a) * C[2];
-              C[3] = a + (1 - a) * C[3];
-            } else if (mode == CompositingMode::Mip) {
-              C[0] = std::max(C[0], c.r * c.a);
-              C[1] = std::max(C[1], c.g * c.a);
-              C[2] = std::max(C[2], c.b * c.a);
-              C[3] = std::max(C[3], c.a);
+              C[0] = c.r + (1 - c.a) * C[0];
+              C[1] = c.g + (1 - c.a) * C[1];
+              C[2] = c.b + (1 - c.a) * C[2];
+              C[3] = c.a + (1 - c.a) * C[3];
             } else {
-              C[0] += c.r * c.a / planeCount;
-              C[1] += c.g * c.a / planeCount;
-              C[2] += c.b * c.a / planeCount;
-              C[3] += c.a / planeCount;
+              const Rgba c = classify(table, map(sampleTrilinear(volume, tc)));
+              if (mode == CompositingMode::Mip) {
+                C[0] = std::max(C[0], c.r * c.a);
+                C[1] = std::max(C[1], c.g * c.a);
+                C[2] = std::max(C[2], c.b * c.a);
+                C[3] = std::max(C[3], c.a);
+              } else {
+                C[0] += c.r * c.a / planeCount;
+                C[1] += c.g * c.a / planeCount;
+                C[2] += c.b * c.a / planeCount;
+                C[3] += c.a / planeCount;
+              }
             }
           }
         }
       }
-      const float bg[3] = {background.r, background.g, background.b};
-      std::uint8_t* out = &image[(static_cast<std::size_t>(y) * view.width + x) * 3];
+      const std::size_t at = (static_cast<std::size_t>(y) * view.width + x) * 3;
+      float bg[3] = {background.r, background.g, background.b};
+      if (options.backgroundImage)
+        for (int i = 0; i < 3; ++i) bg[i] = (*options.backgroundImage)[at + static_cast<std::size_t>(i)] / 255.0f;
       for (int i = 0; i < 3; ++i) {
         const float v = std::clamp(C[i] + (1.0f - std::min(C[3], 1.0f)) * bg[i], 0.0f, 1.0f);
-        out[i] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
+        image[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
       }
     }
   }

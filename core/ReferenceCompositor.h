@@ -5,6 +5,10 @@
 /// (trilinear, with the texture conventions of GL: voxel centres at (i + 0.5) / dims, clamped at
 /// the faces), classifies through the same table with the same opacity correction and composites
 /// as core/Compositing.h defines. The image tests compare the GL image with it (PSNR).
+///
+/// Pre-integrated classification here evaluates each slab's integrals exactly at its two sample
+/// values (PreIntegratedTable::slab), where the GL looks them up in the bilinearly filtered grid;
+/// so a GL/reference comparison also measures the table's resolution.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Classification.h>
@@ -14,6 +18,7 @@
 #include <ShapeTF/core/Vec3.h>
 #include <ShapeTF/core/Volume.h>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -33,6 +38,21 @@ struct ReferenceView {
   std::function<Ray(int x, int y)> rayThroughPixel;
 };
 
+/// What a scene adds to the volume: everything optional.
+struct ReferenceOptions {
+  ClassificationMode classification = ClassificationMode::Post;
+  /// Thickness (mm) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
+  float referenceThickness = 0.0f;
+  /// Clip planes in object space, (a, b, c, d): samples with a x + b y + c z + d < 0 are dropped.
+  std::vector<std::array<float, 4>> clipPlanes;
+  /// Opaque geometry: for pixel (x, y) the ray parameter t (origin + t direction) of the nearest
+  /// opaque surface; samples at t >= it are hidden. Unset: nothing hides the volume.
+  std::function<float(int x, int y)> depthLimit;
+  /// The frame the volume is composited over (RGB bytes, the image's size and layout), instead
+  /// of the uniform background; NULL: the uniform background.
+  const std::vector<std::uint8_t>* backgroundImage = nullptr;
+};
+
 /// The image as RGB bytes, rows bottom to top (the layout of SoOffscreenRenderer::getBuffer()).
 /// The opacity reference thickness is the smallest voxel spacing. Sample positions are the
 /// planes' crossings; their thickness along a ray is planes.spacing / |cos(ray, normal)|.
@@ -40,6 +60,11 @@ SHAPETF_EXPORT std::vector<std::uint8_t> compositeReference(const Volume& volume
                                                             const SlicePlanes& planes, CompositingMode mode,
                                                             const ShadingParameters& shading, const ReferenceView& view,
                                                             Rgb background);
+/// The same with the scene's additions. Throws shapetf::Error when backgroundImage has the wrong size.
+SHAPETF_EXPORT std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classification& table,
+                                                            const SlicePlanes& planes, CompositingMode mode,
+                                                            const ShadingParameters& shading, const ReferenceView& view,
+                                                            Rgb background, const ReferenceOptions& options);
 
 /// Trilinear sample, in stored-value units, at texture coordinate t of the volume (GL conventions).
 SHAPETF_EXPORT float sampleTrilinear(const Volume& volume, Vec3 t);

@@ -12,6 +12,9 @@ struct RenderStatistics {
   std::uint64_t volumeUploads = 0;
   /// Times a lookup table was uploaded.
   std::uint64_t lutUploads = 0;
+  /// Times a pre-integrated table was uploaded (core/PreIntegratedTable.h), and its grid size.
+  std::uint64_t preIntegrationUploads = 0;
+  int preIntegrationSize = 0;
   /// Wall time of the last volume upload, in seconds (texture creation and transfer).
   double lastUploadSeconds = 0.0;
   /// Bytes of the volume textures now held (all bricks, borders included).

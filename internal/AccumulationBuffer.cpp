@@ -2,7 +2,7 @@
 
 namespace shapetf::internal {
 
-bool AccumulationBuffer::begin() {
+bool AccumulationBuffer::begin(bool sceneDepth) {
   GLint viewport[4] = {0, 0, 0, 0};
   glGetIntegerv(GL_VIEWPORT, viewport);
   const int w = viewport[0] + viewport[2], h = viewport[1] + viewport[3];
@@ -11,6 +11,12 @@ bool AccumulationBuffer::begin() {
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead_);
   if (!framebuffer_) glGenFramebuffers(1, &framebuffer_);
   if (!color_ || w != width_ || h != height_) {
+    if (!depth_) glGenTextures(1, &depth_);
+    glBindTexture(GL_TEXTURE_2D, depth_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, w, h, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     if (!color_) glGenTextures(1, &color_);
     glBindTexture(GL_TEXTURE_2D, color_);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -20,8 +26,21 @@ bool AccumulationBuffer::begin() {
     glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_, 0);
     width_ = w;
     height_ = h;
+  }
+  // The frame's depth (opaque geometry drawn before the volume) into the buffer's depth texture;
+  // a frame without a depth buffer leaves it cleared (nothing hides the volume).
+  GLint depthBits = 0;
+  if (sceneDepth) {
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previousDraw_));
+    glGetIntegerv(GL_DEPTH_BITS, &depthBits);
+    if (depthBits > 0) {
+      glBindTexture(GL_TEXTURE_2D, depth_);
+      glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, w, h);
+      glBindTexture(GL_TEXTURE_2D, 0);
+    }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -31,7 +50,13 @@ bool AccumulationBuffer::begin() {
   }
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
   glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);
+  if (depthBits > 0) {
+    glClear(GL_COLOR_BUFFER_BIT);
+  } else {
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
   return true;
 }
 
@@ -59,7 +84,8 @@ void AccumulationBuffer::compositeOver(GLuint program, GLint textureUniform) {
 void AccumulationBuffer::release() {
   if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
   if (color_) glDeleteTextures(1, &color_);
-  framebuffer_ = color_ = 0;
+  if (depth_) glDeleteTextures(1, &depth_);
+  framebuffer_ = color_ = depth_ = 0;
   width_ = height_ = 0;
 }
 

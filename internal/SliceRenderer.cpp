@@ -91,6 +91,11 @@ void SliceRenderer::countBricks(const SliceRequest& request) {
   request.statistics->bricksSkipped = skipped;
 }
 
+bool SliceRenderer::preIntegrating(const SliceRequest& request) {
+  return request.mode == CompositingMode::Alpha && request.classification == ClassificationMode::PreIntegrated &&
+         request.preIntegrated && !request.preIntegrated->empty();
+}
+
 void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest& request, const SlicePlanes& planes) {
   const Volume& v = *request.volume;
   const Vec3 dir = normalize(request.viewDirection);
@@ -101,14 +106,33 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   glUniform1f(p.valueScale, static_cast<float>(map.scale * textures_.texelRange()));
   glUniform1f(p.valueOffset, static_cast<float>(map.offset));
   glUniform1i(p.mode, request.mode == CompositingMode::Alpha ? 0 : (request.mode == CompositingMode::Mip ? 1 : 2));
-  const float cosine = std::fabs(dot(planes.normal, dir));
-  glUniform1f(p.alphaRatio, planes.spacing / std::max(cosine, 1e-6f) / minSpacing(v));
   glUniform1f(p.aipWeight, 1.0f / static_cast<float>(planes.distances.size()));
+  const bool pre = preIntegrating(request);
+  glUniform1i(p.preIntegrated, pre ? 1 : 0);
+  glUniform1i(p.preTable, 7);
+  if (pre) {
+    const PreIntegratedTable& t = *request.preIntegrated;
+    const double scale = (t.size() - 1) / (t.positionMax() - t.positionMin());
+    glUniform2f(p.preGrid, static_cast<float>(scale), static_cast<float>(-t.positionMin() * scale));
+    glUniform1f(p.preSize, static_cast<float>(t.size()));
+  }
+  glUniform1i(p.perspective, request.perspective ? 1 : 0);
+  glUniform3f(p.eye, request.eye.x, request.eye.y, request.eye.z);
+  glUniform3f(p.viewDirection, dir.x, dir.y, dir.z);
+  glUniform3f(p.planeNormal, planes.normal.x, planes.normal.y, planes.normal.z);
+  glUniform1f(p.planeSpacing, planes.spacing);
+  glUniform1f(p.referenceThickness, request.referenceThickness > 0.0f ? request.referenceThickness : minSpacing(v));
+  const int clips = std::min<int>(static_cast<int>(request.clipPlanes.size()), kMaxClipPlanes);
+  std::array<float, 4 * kMaxClipPlanes> clip{};
+  for (int i = 0; i < clips; ++i)
+    std::copy(request.clipPlanes[static_cast<std::size_t>(i)].begin(), request.clipPlanes[static_cast<std::size_t>(i)].end(),
+              clip.begin() + 4 * i);
+  glUniform1i(p.clipCount, clips);
+  glUniform4fv(p.clipPlanes, kMaxClipPlanes, clip.data());
   const bool shading = request.shading.enabled && request.path == TexturePath::Texture3D;
   glUniform1i(p.shading, shading ? 1 : 0);
   const float g = textures_.texelRange() / 65535.0f;
   glUniform3f(p.gradientScale, g / (2 * v.spacing[0]), g / (2 * v.spacing[1]), g / (2 * v.spacing[2]));
-  glUniform3f(p.toEye, -dir.x, -dir.y, -dir.z);
   glUniform4f(p.lighting, request.shading.ambient, request.shading.diffuse, request.shading.specular,
               request.shading.shininess);
   glUniform1f(p.gradientThreshold, request.shading.gradientThreshold);
@@ -179,11 +203,11 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
   glUniform3f(p.tcOffset, offset.x, offset.y, offset.z);
   const int layers = v.dims[static_cast<std::size_t>(axis)];
   const auto& stack = textures_.stack(axis);
-  for (float d : planes.distances) {
-    vertices_.clear();
-    appendPlane(drawBoxes_[0], request, planes.normal, d);
-    if (vertices_.empty()) continue;
-    // Position along the axis in voxel units, then the two neighbouring layers and the blend.
+  const bool pre = preIntegrating(request);
+  glUniform1i(p.slice2, 3);
+  glUniform1i(p.slice3, 4);
+  // The two voxel layers around a distance along the normal, and the blend between them.
+  auto bindLayers = [&](float d, GLenum unit0, GLenum unit1, GLint weightUniform) {
     const float coordinate = d / planes.normal[axis];
     const float k = (coordinate - box.min[axis]) / v.spacing[static_cast<std::size_t>(axis)] - 0.5f;
     const float k0f = std::floor(k);
@@ -191,13 +215,29 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
     float weight = k - k0f;
     if (k0 < 0) { k0 = k1 = 0; weight = 0.0f; }
     if (k1 > layers - 1) { k0 = k1 = layers - 1; weight = 0.0f; }
-    glUniform1f(p.sliceWeight, weight);
-    glActiveTexture(GL_TEXTURE0);
+    glUniform1f(weightUniform, weight);
+    glActiveTexture(unit0);
     glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(k0)]);
-    glActiveTexture(GL_TEXTURE2);
+    glActiveTexture(unit1);
     glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(k1)]);
+  };
+  for (float d : planes.distances) {
+    vertices_.clear();
+    appendPlane(drawBoxes_[0], request, planes.normal, d);
+    if (vertices_.empty()) continue;
+    if (pre) {
+      // The slab's ends are half a plane spacing in front of and behind the plane along every ray.
+      bindLayers(d - 0.5f * planes.spacing, GL_TEXTURE0, GL_TEXTURE2, p.sliceWeight);
+      bindLayers(d + 0.5f * planes.spacing, GL_TEXTURE3, GL_TEXTURE4, p.backWeight);
+    } else {
+      bindLayers(d, GL_TEXTURE0, GL_TEXTURE2, p.sliceWeight);
+    }
     glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
+  }
+  for (GLenum unit : {GL_TEXTURE4, GL_TEXTURE3}) {
+    glActiveTexture(unit);
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -222,19 +262,30 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
   }
   glActiveTexture(GL_TEXTURE0);
   lut_.update(*request.table, request.tableRevision, request.statistics);
+  if (preIntegrating(request)) preIntegrated_.update(*request.preIntegrated, request.preIntegratedRevision, request.statistics);
   updateDrawBoxes(request);
   countBricks(request);
   const SlicePlanes planes = request.path == TexturePath::Texture3D
                                  ? viewAlignedPlanes(volumeBox(v), request.viewDirection, request.slices)
                                  : objectAlignedPlanes(volumeBox(v), request.viewDirection, request.slices);
   bool ok = !planes.distances.empty();
-  if (ok && !accumulation_.begin()) {
+  if (ok && !accumulation_.begin(request.depthTest)) {
     error = "the float accumulation frame buffer is not complete on this GL";
     ok = false;
   }
   if (ok) {
-    glDisable(GL_DEPTH_TEST);
+    // Opaque geometry already drawn: the buffer holds the frame's depth, slices behind it fail.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
     glDepthMask(GL_FALSE);
+    const int clips = std::min<int>(static_cast<int>(request.clipPlanes.size()), kMaxClipPlanes);
+    for (int i = 0; i < kMaxClipPlanes; ++i) {
+      if (i < clips) {
+        glEnable(static_cast<GLenum>(GL_CLIP_DISTANCE0 + i));
+      } else {
+        glDisable(static_cast<GLenum>(GL_CLIP_DISTANCE0 + i));
+      }
+    }
     glDisable(GL_LIGHTING);
     glDisable(GL_CULL_FACE);
     glDisable(GL_ALPHA_TEST);
@@ -248,6 +299,8 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
       glBlendEquation(GL_FUNC_ADD);
       glBlendFunc(GL_ONE, request.mode == CompositingMode::Alpha ? GL_ONE_MINUS_SRC_ALPHA : GL_ONE);
     }
+    glActiveTexture(GL_TEXTURE7);
+    glBindTexture(GL_TEXTURE_2D, preIntegrating(request) ? preIntegrated_.texture() : 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, lut_.texture());
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -257,8 +310,12 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
       draw2D(request, planes);
     }
     glDisableClientState(GL_VERTEX_ARRAY);
+    glActiveTexture(GL_TEXTURE7);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_DEPTH_TEST);
+    for (int i = 0; i < kMaxClipPlanes; ++i) glDisable(static_cast<GLenum>(GL_CLIP_DISTANCE0 + i));
     accumulation_.compositeOver(shaders_.composite, shaders_.compositeTexture);
     if (request.statistics) {
       request.statistics->slices = static_cast<int>(planes.distances.size());
@@ -276,6 +333,7 @@ void SliceRenderer::release() {
   shaders_.release();
   textures_.release();
   lut_.release();
+  preIntegrated_.release();
   accumulation_.release();
   drawBoxesValid_ = false;
 }

@@ -6,6 +6,7 @@
 #include <ShapeTF/internal/AccumulationBuffer.h>
 #include <ShapeTF/internal/GLHeaders.h>
 #include <ShapeTF/internal/LutTexture.h>
+#include <ShapeTF/internal/PreIntegratedTexture.h>
 #include <ShapeTF/internal/SliceRequest.h>
 #include <ShapeTF/internal/SliceShaders.h>
 #include <ShapeTF/internal/VolumeTextures.h>
@@ -20,6 +21,7 @@ namespace shapetf::internal {
 
 class SliceRenderer {
 public:
+
   SliceRenderer() = default;
   SliceRenderer(const SliceRenderer&) = delete;
   SliceRenderer& operator=(const SliceRenderer&) = delete;
@@ -39,6 +41,7 @@ private:
     int brick = -1; // index into the request's BrickGrid, -1: always drawn
   };
 
+  static bool preIntegrating(const SliceRequest& request);
   void updateDrawBoxes(const SliceRequest& request);
   void setCommonUniforms(const SliceProgram& p, const SliceRequest& request, const SlicePlanes& planes);
   void draw3D(const SliceRequest& request, const SlicePlanes& planes);
@@ -50,6 +53,7 @@ private:
   SliceShaders shaders_;
   VolumeTextures textures_;
   LutTexture lut_;
+  PreIntegratedTexture preIntegrated_;
   AccumulationBuffer accumulation_;
   // drawBoxes_[t]: the boxes drawn with texture brick t (a single list on the 2D path).
   std::vector<std::vector<DrawBox>> drawBoxes_;

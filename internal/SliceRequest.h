@@ -4,10 +4,12 @@
 #include <ShapeTF/core/BrickGrid.h>
 #include <ShapeTF/core/Classification.h>
 #include <ShapeTF/core/Compositing.h>
+#include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RenderStatistics.h>
 #include <ShapeTF/core/Vec3.h>
 #include <ShapeTF/core/Volume.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -16,6 +18,9 @@
 namespace shapetf::internal {
 
 enum class TexturePath { Texture3D, Texture2D };
+
+/// User clip planes the shaders apply (GL guarantees at least 8 clip distances).
+constexpr int kMaxClipPlanes = 8;
 
 struct SliceRequest {
   std::shared_ptr<const Volume> volume;
@@ -29,11 +34,25 @@ struct SliceRequest {
   /// Changes whenever the node rebuilds its BrickGrid (e.g. a new brickSize).
   std::uint64_t bricksGeneration = 0;
   CompositingMode mode = CompositingMode::Alpha;
+  /// Pre-integrated needs `preIntegrated` (built from `table`); used in Alpha mode only.
+  ClassificationMode classification = ClassificationMode::Post;
+  std::shared_ptr<const PreIntegratedTable> preIntegrated;
+  std::uint64_t preIntegratedRevision = 0;
+  /// Thickness (mm, object space) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
+  float referenceThickness = 0.0f;
   TexturePath path = TexturePath::Texture3D;
   ShadingParameters shading;
   int slices = 0;
-  /// Viewing direction in the volume's object space (need not be unit length).
+  /// Viewing direction in the volume's object space (need not be unit length): the camera
+  /// axis, to which the slices are perpendicular.
   Vec3 viewDirection{0.0f, 0.0f, -1.0f};
+  /// Perspective camera: rays start at `eye` (object space); otherwise all go along viewDirection.
+  bool perspective = false;
+  Vec3 eye;
+  /// User clip planes in object space, (a, b, c, d): points with a x + b y + c z + d >= 0 stay.
+  std::vector<std::array<float, 4>> clipPlanes;
+  /// Slices stop at the depth already in the frame buffer (opaque geometry drawn before).
+  bool depthTest = true;
   /// Texture bricks are multiples of this many voxels (the empty-space brick size).
   int brickAlign = 1;
   /// Largest single 3D texture, bytes.

@@ -5,34 +5,53 @@
 namespace shapetf::internal {
 namespace {
 
-// Object-space vertices; the texture coordinate is an affine function of the position per brick.
+// Object-space vertices. User clip planes (object space, kept where dot >= 0) are applied by
+// the GL through gl_ClipDistance; unused entries stay 1 so that an enabled plane the renderer did
+// not set never clips.
 const char* kSliceVertex = R"(#version 130
-uniform vec3 tcScale;
-uniform vec3 tcOffset;
-out vec3 tc;
+uniform int clipCount;
+uniform vec4 clipPlanes[8];
+out vec3 objectPosition;
+out float gl_ClipDistance[8];
 void main() {
-  tc = gl_Vertex.xyz * tcScale + tcOffset;
+  objectPosition = gl_Vertex.xyz;
+  for (int i = 0; i < 8; ++i) gl_ClipDistance[i] = i < clipCount ? dot(clipPlanes[i], vec4(gl_Vertex.xyz, 1.0)) : 1.0;
   gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
 }
 )";
 
-// Classification, opacity correction, shading and compositing output; the sampling differs per
-// path and is prepended (sampleValue()). Mirrors core/Classification.h and core/Compositing.h.
+// Classification (post or pre-integrated), opacity correction with this fragment's own sample
+// distance, shading and compositing output; the sampling differs per path and is prepended
+// (sampleValue(), sampleFront(), sampleBack(), gradient()). Mirrors core/Classification.h,
+// core/PreIntegratedTable.h and core/Compositing.h.
 const char* kSliceFragmentCommon = R"(
+uniform vec3 tcScale;
+uniform vec3 tcOffset;
 uniform sampler2D lut;
 uniform int lutSize;
 uniform int lutWidth;
 uniform float valueScale;
 uniform float valueOffset;
 uniform int mode;
-uniform float alphaRatio;
 uniform float aipWeight;
+uniform bool preIntegrated;
+uniform sampler2D preTable;
+uniform vec2 preGrid;
+uniform float preSize;
+uniform bool perspective;
+uniform vec3 eye;
+uniform vec3 viewDirection;
+uniform vec3 planeNormal;
+uniform float planeSpacing;
+uniform float referenceThickness;
 uniform bool shading;
 uniform vec3 gradientScale;
-uniform vec3 toEye;
 uniform vec4 lighting;
 uniform float gradientThreshold;
-in vec3 tc;
+in vec3 objectPosition;
+
+vec3 toTexture(vec3 p) { return p * tcScale + tcOffset; }
+float lutPosition(float s) { return valueScale * s + valueOffset; }
 
 vec4 lutEntry(int i) { return texelFetch(lut, ivec2(i % lutWidth, i / lutWidth), 0); }
 
@@ -46,25 +65,53 @@ vec4 classify(float x) {
   return mix(lutEntry(i0), lutEntry(i1), w);
 }
 
+// The slab's premultiplied colour and opacity from the table's mean emission and extinction.
+vec4 slab(float front, float back, float ratio) {
+  vec2 g = clamp(vec2(front, back) * preGrid.x + preGrid.y, 0.0, preSize - 1.0);
+  vec4 m = texture(preTable, (g + 0.5) / preSize);
+  float tau = m.a * ratio;
+  float alpha, weight;
+  if (tau < 1e-3) {
+    weight = ratio * (1.0 - 0.5 * tau); // alpha / S without cancellation
+    alpha = m.a * weight;
+  } else {
+    alpha = 1.0 - exp(-tau);
+    weight = alpha / m.a;
+  }
+  return vec4(min(m.rgb * weight, vec3(alpha)), alpha);
+}
+
 void main() {
-  vec4 c = classify(valueScale * sampleValue(tc) + valueOffset);
+  vec3 dir = perspective ? normalize(objectPosition - eye) : viewDirection;
+  float distance = planeSpacing / max(abs(dot(planeNormal, dir)), 1e-6);
+  float ratio = distance / referenceThickness;
+  vec3 tc = toTexture(objectPosition);
+  vec4 result;
   if (mode == 0) {
-    if (shading && c.a > 0.0) {
+    if (preIntegrated) {
+      vec3 halfSlab = dir * (0.5 * distance);
+      result = slab(lutPosition(sampleFront(toTexture(objectPosition - halfSlab))),
+                    lutPosition(sampleBack(toTexture(objectPosition + halfSlab))), ratio);
+    } else {
+      vec4 c = classify(lutPosition(sampleValue(tc)));
+      float a = c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio);
+      result = vec4(c.rgb * a, a);
+    }
+    if (shading && result.a > 0.0) {
       vec3 g = gradient(tc) * gradientScale;
       if (length(g) >= gradientThreshold) {
-        float nl = abs(dot(normalize(g), toEye));
+        float nl = abs(dot(normalize(g), -dir));
         float light = lighting.x + lighting.y * nl;
         float spec = lighting.z * pow(nl, lighting.w);
-        c.rgb = min(c.rgb * light + vec3(spec), vec3(1.0));
+        result.rgb = min(result.rgb * light + vec3(spec * result.a), vec3(result.a));
       }
     }
-    float a = c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, alphaRatio);
-    gl_FragColor = vec4(c.rgb * a, a);
-  } else if (mode == 1) {
-    gl_FragColor = vec4(c.rgb * c.a, c.a);
   } else {
-    gl_FragColor = vec4(c.rgb * c.a, c.a) * aipWeight;
+    vec4 c = classify(lutPosition(sampleValue(tc)));
+    result = vec4(c.rgb * c.a, c.a);
+    if (mode == 2) result *= aipWeight;
   }
+  gl_FragColor = result;
 }
 )";
 
@@ -72,6 +119,8 @@ const char* kSample3D = R"(#version 130
 uniform sampler3D volume;
 uniform vec3 voxelStep;
 float sampleValue(vec3 t) { return texture(volume, t).r; }
+float sampleFront(vec3 t) { return texture(volume, t).r; }
+float sampleBack(vec3 t) { return texture(volume, t).r; }
 vec3 gradient(vec3 t) {
   return vec3(texture(volume, t + vec3(voxelStep.x, 0, 0)).r - texture(volume, t - vec3(voxelStep.x, 0, 0)).r,
               texture(volume, t + vec3(0, voxelStep.y, 0)).r - texture(volume, t - vec3(0, voxelStep.y, 0)).r,
@@ -79,18 +128,26 @@ vec3 gradient(vec3 t) {
 }
 )";
 
-// Rezk-Salama's intermediate slices: bilinear in the two neighbouring slices, blended between
-// them (thesis 2.2.2). Shading is not offered on this path (gradient() is never called).
+// Rezk-Salama's intermediate slices: bilinear in two neighbouring voxel layers, blended between
+// them (thesis 2.2.2). The renderer binds the layers around the slice (post) or around the slab's
+// front (slice0, slice1) and back (slice2, slice3) ends, whose distance along the stack axis is
+// the same for every fragment of a slice. Shading is not offered on this path.
 const char* kSample2D = R"(#version 130
 uniform sampler2D slice0;
 uniform sampler2D slice1;
+uniform sampler2D slice2;
+uniform sampler2D slice3;
 uniform float sliceWeight;
+uniform float backWeight;
 uniform vec3 planeU;
 uniform vec3 planeV;
-float sampleValue(vec3 t) {
+float layers(sampler2D a, sampler2D b, float w, vec3 t) {
   vec2 uv = vec2(dot(t, planeU), dot(t, planeV));
-  return mix(texture(slice0, uv).r, texture(slice1, uv).r, sliceWeight);
+  return mix(texture(a, uv).r, texture(b, uv).r, w);
 }
+float sampleValue(vec3 t) { return layers(slice0, slice1, sliceWeight, t); }
+float sampleFront(vec3 t) { return layers(slice0, slice1, sliceWeight, t); }
+float sampleBack(vec3 t) { return layers(slice2, slice3, backWeight, t); }
 vec3 gradient(vec3 t) { return vec3(0.0); }
 )";
 
@@ -153,7 +210,10 @@ void locate(SliceProgram& p) {
   p.volume = glGetUniformLocation(g, "volume");
   p.slice0 = glGetUniformLocation(g, "slice0");
   p.slice1 = glGetUniformLocation(g, "slice1");
+  p.slice2 = glGetUniformLocation(g, "slice2");
+  p.slice3 = glGetUniformLocation(g, "slice3");
   p.sliceWeight = glGetUniformLocation(g, "sliceWeight");
+  p.backWeight = glGetUniformLocation(g, "backWeight");
   p.planeU = glGetUniformLocation(g, "planeU");
   p.planeV = glGetUniformLocation(g, "planeV");
   p.lut = glGetUniformLocation(g, "lut");
@@ -162,12 +222,22 @@ void locate(SliceProgram& p) {
   p.valueScale = glGetUniformLocation(g, "valueScale");
   p.valueOffset = glGetUniformLocation(g, "valueOffset");
   p.mode = glGetUniformLocation(g, "mode");
-  p.alphaRatio = glGetUniformLocation(g, "alphaRatio");
   p.aipWeight = glGetUniformLocation(g, "aipWeight");
+  p.preIntegrated = glGetUniformLocation(g, "preIntegrated");
+  p.preTable = glGetUniformLocation(g, "preTable");
+  p.preGrid = glGetUniformLocation(g, "preGrid");
+  p.preSize = glGetUniformLocation(g, "preSize");
+  p.perspective = glGetUniformLocation(g, "perspective");
+  p.eye = glGetUniformLocation(g, "eye");
+  p.viewDirection = glGetUniformLocation(g, "viewDirection");
+  p.planeNormal = glGetUniformLocation(g, "planeNormal");
+  p.planeSpacing = glGetUniformLocation(g, "planeSpacing");
+  p.referenceThickness = glGetUniformLocation(g, "referenceThickness");
+  p.clipCount = glGetUniformLocation(g, "clipCount");
+  p.clipPlanes = glGetUniformLocation(g, "clipPlanes");
   p.shading = glGetUniformLocation(g, "shading");
   p.voxelStep = glGetUniformLocation(g, "voxelStep");
   p.gradientScale = glGetUniformLocation(g, "gradientScale");
-  p.toEye = glGetUniformLocation(g, "toEye");
   p.lighting = glGetUniformLocation(g, "lighting");
   p.gradientThreshold = glGetUniformLocation(g, "gradientThreshold");
 }

@@ -9,7 +9,9 @@
 #include <Inventor/SbViewVolume.h>
 #include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/SbPlane.h>
 #include <Inventor/elements/SoCacheElement.h>
+#include <Inventor/elements/SoClipPlaneElement.h>
 #include <Inventor/elements/SoComplexityElement.h>
 #include <Inventor/elements/SoGLCacheContextElement.h>
 #include <Inventor/elements/SoModelMatrixElement.h>
@@ -39,6 +41,8 @@ SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal:
   SO_NODE_ADD_FIELD(interacting, (FALSE));
   SO_NODE_ADD_FIELD(interactiveSlices, (64));
   SO_NODE_ADD_FIELD(shading, (FALSE));
+  SO_NODE_ADD_FIELD(classification, (PREINTEGRATED));
+  SO_NODE_ADD_FIELD(preIntegrationQuality, (0.5f));
   SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
   SO_NODE_ADD_FIELD(brickSize, (16));
   SO_NODE_ADD_FIELD(maxBrickMegabytes, (512.0f));
@@ -49,6 +53,9 @@ SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal:
   SO_NODE_DEFINE_ENUM_VALUE(TextureMode, TEXTURE_3D);
   SO_NODE_DEFINE_ENUM_VALUE(TextureMode, TEXTURE_2D);
   SO_NODE_SET_SF_ENUM_TYPE(textureMode, TextureMode);
+  SO_NODE_DEFINE_ENUM_VALUE(Classification, POST);
+  SO_NODE_DEFINE_ENUM_VALUE(Classification, PREINTEGRATED);
+  SO_NODE_SET_SF_ENUM_TYPE(classification, Classification);
 }
 
 SoVolumeSlicer::~SoVolumeSlicer() = default;
@@ -91,6 +98,33 @@ void SoVolumeSlicer::updateBricks(const std::shared_ptr<const shapetf::Volume>& 
   }
 }
 
+std::shared_ptr<const shapetf::PreIntegratedTable>
+SoVolumeSlicer::preIntegratedTable(const std::shared_ptr<const shapetf::Volume>& volume,
+                                   const std::shared_ptr<const shapetf::Classification>& table, std::uint64_t tableRevision) {
+  const float requested = preIntegrationQuality.getValue();
+  const float quality = std::isnan(requested) ? 0.5f : std::clamp(requested, 0.0f, 1.0f);
+  if (quality != requested) warn("preIntegrationQuality " + std::to_string(requested) + " is outside [0, 1]; using " + std::to_string(quality));
+  // The values present, from the bricks' ranges (already computed for empty-space skipping).
+  double lo = 65535.0, hi = 0.0;
+  for (const shapetf::Brick& b : grid_.bricks()) {
+    lo = std::min<double>(lo, b.minValue);
+    hi = std::max<double>(hi, b.maxValue);
+  }
+  if (lo > hi) lo = hi = 0.0;
+  const shapetf::PositionRange range = shapetf::storedValuePositions(*table, *volume, lo, hi);
+  const int size = shapetf::PreIntegratedTable::chooseSize(range.max - range.min, quality);
+  if (!preTable_ || preTableSource_ != table.get() || preTableSourceRevision_ != tableRevision ||
+      preTableGridGeneration_ != gridGeneration_ || preTableSize_ != size) {
+    preTable_ = std::make_shared<const shapetf::PreIntegratedTable>(*table, range.min, range.max, size);
+    preTableSource_ = table.get();
+    preTableSourceRevision_ = tableRevision;
+    preTableGridGeneration_ = gridGeneration_;
+    preTableSize_ = size;
+    ++preTableRevision_;
+  }
+  return preTable_;
+}
+
 void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   SoState* state = action->getState();
   // View-dependent every frame: never let a separator cache this.
@@ -118,6 +152,25 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   SoModelMatrixElement::get(state).inverse().multDirMatrix(worldDir, objectDir);
   request.viewDirection = {objectDir[0], objectDir[1], objectDir[2]};
   if (shapetf::length(request.viewDirection) == 0.0f) return;
+  const SbMatrix toObject = SoModelMatrixElement::get(state).inverse();
+  if (vv.getProjectionType() == SbViewVolume::PERSPECTIVE) {
+    SbVec3f eye;
+    toObject.multVecMatrix(vv.getProjectionPoint(), eye);
+    request.perspective = true;
+    request.eye = {eye[0], eye[1], eye[2]};
+  }
+  // Clip planes in object space, in GL's form (kept where a x + b y + c z + d >= 0).
+  const SoClipPlaneElement* clips = SoClipPlaneElement::getInstance(state);
+  const int clipCount = clips ? clips->getNum() : 0;
+  if (clipCount > shapetf::internal::kMaxClipPlanes)
+    warn(std::to_string(clipCount) + " clip planes are active; the volume is clipped by the first " +
+         std::to_string(shapetf::internal::kMaxClipPlanes));
+  for (int i = 0; i < std::min(clipCount, shapetf::internal::kMaxClipPlanes); ++i) {
+    SbPlane plane = clips->get(i, TRUE);
+    plane.transform(toObject);
+    const SbVec3f normal = plane.getNormal();
+    request.clipPlanes.push_back({{normal[0], normal[1], normal[2], -plane.getDistanceFromOrigin()}});
+  }
 
   if (numSlices.getValue() < 0 || numSlices.getValue() > 8192)
     warn("numSlices " + std::to_string(numSlices.getValue()) + " is outside [0, 8192]; using " +
@@ -151,6 +204,11 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
       request.bricks = &grid_;
       request.visible = &visible_;
     }
+  }
+  if (classification.getValue() == PREINTEGRATED && request.mode == shapetf::CompositingMode::Alpha) {
+    request.classification = shapetf::ClassificationMode::PreIntegrated;
+    request.preIntegrated = preIntegratedTable(volume, table, request.tableRevision);
+    request.preIntegratedRevision = preTableRevision_;
   }
   request.statistics = &statistics_;
 

@@ -11,13 +11,20 @@
 ///     viewing direction (switching at 45 degrees), each plane blended from its two neighbouring
 ///     voxel layers by multi-texturing (intermediate slices), for GL without 3D textures; the
 ///     volume is held three times; no shading on this path.
-/// Samples are classified after interpolation (post-classification, GLSL) with the LUT as a
-/// texture, so a TF change uploads only the LUT; data keeps its full precision (16-bit textures,
-/// 8-bit only for data whose values all fit in 8 bits). Opacities are corrected for the distance
-/// between slices along the ray (a LUT alpha is that of one voxel, the smallest spacing). Slices
-/// are accumulated in a float buffer and composited over what is already drawn; the volume does
-/// not depth-test against other geometry. See core/Compositing.h and core/Classification.h for the
-/// exact definitions, which the CPU reference (core/ReferenceCompositor.h) repeats.
+/// In ALPHA compositing each slice stands by default for the slab of the ray between the samples
+/// half a slice in front of and behind it, classified by pre-integration (Engel, Kraus, Ertl 2001;
+/// core/PreIntegratedTable.h): a 2D table of the TF's integrals between any two values, built on
+/// the CPU at each TF change, so steep TFs give no slice rings; or, with classification POST, from
+/// the one sample on the slice (the table as a texture, read after interpolation). MIP and AIP
+/// always classify post. A TF change uploads only the tables, never the volume; data keeps its full
+/// precision (16-bit textures, 8-bit only for data whose values all fit in 8 bits). Opacities are
+/// corrected for each fragment's own distance between slices along its ray (perspective cameras
+/// included; a LUT alpha is that of a layer opacityUnitDistance thick). Active SoClipPlanes clip the
+/// volume (the first 8); opaque geometry drawn before the volume hides what is behind it (slices
+/// stop at the frame's depth); the volume writes no depth, so geometry drawn after it is not hidden
+/// by it. Slices are accumulated in a float buffer and composited over what is already drawn. See
+/// core/Compositing.h, core/Classification.h and core/PreIntegratedTable.h for the exact
+/// definitions, which the CPU reference (core/ReferenceCompositor.h) repeats.
 ///
 /// Fields:
 ///   - compositing (SoSFEnum Compositing): ALPHA (emission-absorption, back to front), MIP
@@ -31,7 +38,13 @@
 ///   - interactiveSlices (SoSFInt32): slices while interacting; values below 1 are taken as 1.
 ///     Default 64.
 ///   - shading (SoSFBool): gradient-based Blinn-Phong shading with a headlight (ALPHA, TEXTURE_3D
-///     only). Default FALSE.
+///     only), at the slice's sample (the slab's centre). Default FALSE.
+///   - classification (SoSFEnum Classification): PREINTEGRATED (slabs, see above) or POST (one
+///     sample per slice); ALPHA only, MIP and AIP ignore it. Default PREINTEGRATED.
+///   - preIntegrationQuality (SoSFFloat): in [0, 1] (clamped, with a warning; NaN gives 0.5): the
+///     pre-integrated table has one grid point per LUT entry that the volume's values span, at
+///     least 256 and at most 256, 512, 1024 grid points for quality 0, 0.5, 1 (12- and 16-bit data;
+///     8-bit data always gets 256). Default 0.5.
 ///   - skipEmptySpace (SoSFBool): do not draw bricks whose value range the LUT maps to alpha 0
 ///     (updated on every LUT change from per-brick min/max); when over 90% of the bricks are
 ///     visible the whole box is drawn instead (same image, fewer triangles). Default TRUE.
@@ -52,6 +65,8 @@
 ///   interacting FALSE
 ///   interactiveSlices 64
 ///   shading FALSE
+///   classification PREINTEGRATED
+///   preIntegrationQuality 0.5
 ///   skipEmptySpace TRUE
 ///   brickSize 16
 ///   maxBrickMegabytes 512
@@ -60,6 +75,7 @@
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>
+#include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RenderStatistics.h>
 #include <ShapeTF/core/Volume.h>
 
@@ -85,6 +101,7 @@ class SHAPETF_EXPORT SoVolumeSlicer : public SoNode {
 public:
   enum Compositing { ALPHA, MIP, AIP };
   enum TextureMode { TEXTURE_3D, TEXTURE_2D };
+  enum Classification { POST, PREINTEGRATED };
 
   static void initClass();
   SoVolumeSlicer();
@@ -97,6 +114,8 @@ public:
   SoSFBool interacting;
   SoSFInt32 interactiveSlices;
   SoSFBool shading;
+  SoSFEnum classification;
+  SoSFFloat preIntegrationQuality;
   SoSFBool skipEmptySpace;
   SoSFInt32 brickSize;
   SoSFFloat maxBrickMegabytes;
@@ -116,6 +135,9 @@ protected:
 private:
   void updateBricks(const std::shared_ptr<const shapetf::Volume>& volume, std::uint64_t volumeRevision,
                     const std::shared_ptr<const shapetf::Classification>& table, std::uint64_t tableRevision);
+  std::shared_ptr<const shapetf::PreIntegratedTable> preIntegratedTable(const std::shared_ptr<const shapetf::Volume>& volume,
+                                                                       const std::shared_ptr<const shapetf::Classification>& table,
+                                                                       std::uint64_t tableRevision);
   void warn(const std::string& message);
   void postFrameWarnings();
 
@@ -129,6 +151,13 @@ private:
   std::uint64_t visibleTableRevision_ = 0;
   const shapetf::Classification* visibleTable_ = nullptr;
   std::vector<char> visible_;
+  // The pre-integrated table and what it was built from.
+  std::shared_ptr<const shapetf::PreIntegratedTable> preTable_;
+  const shapetf::Classification* preTableSource_ = nullptr;
+  std::uint64_t preTableSourceRevision_ = 0;
+  std::uint64_t preTableGridGeneration_ = 0;
+  int preTableSize_ = 0;
+  std::uint64_t preTableRevision_ = 0;
   std::string frameWarnings_;
   std::string lastWarning_;
 };

@@ -99,8 +99,10 @@ std::vector<std::uint8_t> SliceScene::reference() const {
       m == SoVolumeSlicer::MIP ? CompositingMode::Mip : (m == SoVolumeSlicer::AIP ? CompositingMode::Aip : CompositingMode::Alpha);
   ShadingParameters shading;
   shading.enabled = slicer->shading.getValue() && slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_3D;
+  ReferenceOptions options;
+  if (slicer->classification.getValue() == SoVolumeSlicer::PREINTEGRATED) options.classification = ClassificationMode::PreIntegrated;
   return compositeReference(*volume, table ? *table : Classification{}, planes, mode, shading,
-                            ShapeTF::referenceView(*camera, width, height), {0, 0, 0});
+                            ShapeTF::referenceView(*camera, width, height), {0, 0, 0}, options);
 }
 
 } // namespace shapetf::test
