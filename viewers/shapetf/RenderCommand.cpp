@@ -36,6 +36,7 @@ const char* kRenderHelp =
     "usage: shapetf render [--volume FILE | --phantom] [--tf TF.iv | --network NET.iv] -o OUT.png\n"
     "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
     "                      [--texture 3d|2d] [--shading] [--phantom-size N]\n"
+    "                      [--classification post|preintegrated]\n"
     "                      [--raw-dims XxYxZ --raw-type TYPE [--raw-spacing SX,SY,SZ]]\n"
     "\n"
     "Renders a volume offscreen (no display needed) with SoVolumeSlicer and writes a PNG.\n"
@@ -58,6 +59,8 @@ const char* kRenderHelp =
     "                    azimuth turns about z, elevation raises the camera)\n"
     "  --texture 3d|2d   3D-texture (default) or 2D multi-texture slicing\n"
     "  --shading         gradient Blinn-Phong shading (alpha mode, 3d only)\n"
+    "  --classification post|preintegrated\n"
+    "                    alpha mode: one sample per slice, or pre-integrated slabs (default)\n"
     "With --network, --slices, --mode, --texture and --shading set its SoVolumeSlicer's fields\n"
     "only when given.\n";
 
@@ -116,6 +119,8 @@ struct Options {
   int width = 512, height = 512;
   int slices = 0;
   std::string mode = "alpha", texture = "3d";
+  std::string classification = "preintegrated";
+  bool classificationGiven = false;
   float azimuth = 0, elevation = 0;
   bool shading = false;
   // Which slicer options were given (they override a --network's SoVolumeSlicer only then).
@@ -158,6 +163,10 @@ Options parse(const std::vector<std::string>& args) {
       o.textureGiven = true;
     }
     else if (a == "--shading") o.shading = true;
+    else if (a == "--classification") {
+      o.classification = value();
+      o.classificationGiven = true;
+    }
     else if (a == "--raw-type") o.rawType = value();
     else if (a == "--raw-dims") {
       const auto parts = splitThree(a, value(), 'x');
@@ -207,6 +216,8 @@ Options parse(const std::vector<std::string>& args) {
   if (!o.tf.empty() && !o.network.empty()) throw UsageError{"--tf and --network exclude each other (put the TF in the network)"};
   if (o.mode != "alpha" && o.mode != "mip" && o.mode != "aip") throw UsageError{"--mode \"" + o.mode + "\" is not alpha, mip or aip"};
   if (o.texture != "3d" && o.texture != "2d") throw UsageError{"--texture \"" + o.texture + "\" is not 3d or 2d"};
+  if (o.classification != "post" && o.classification != "preintegrated")
+    throw UsageError{"--classification \"" + o.classification + "\" is not post or preintegrated"};
   return o;
 }
 
@@ -216,6 +227,8 @@ void applySlicerOptions(SoVolumeSlicer* slicer, const Options& o, bool all) {
     slicer->compositing = o.mode == "mip" ? SoVolumeSlicer::MIP : (o.mode == "aip" ? SoVolumeSlicer::AIP : SoVolumeSlicer::ALPHA);
   if (all || o.textureGiven) slicer->textureMode = o.texture == "2d" ? SoVolumeSlicer::TEXTURE_2D : SoVolumeSlicer::TEXTURE_3D;
   if (all || o.shading) slicer->shading = o.shading;
+  if (all || o.classificationGiven)
+    slicer->classification = o.classification == "post" ? SoVolumeSlicer::POST : SoVolumeSlicer::PREINTEGRATED;
 }
 
 // SoTFParams1D -> SoLUT1D -> SoLut -> SoVolumeSlicer, connected as in thesis Figure 4.4.

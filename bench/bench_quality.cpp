@@ -1,0 +1,200 @@
+// bench_quality: image quality of texture slicing at the default slice count, and its cost (see
+// docs/rendering.md, "Quality").
+//
+// For the phantom (128^3) and the TotalSegmentator CTA with iv/tf/cta_01.iv and the aneurism with
+// iv/tf/aneurism_vessels.iv, at 384 x 384 from azimuth 30, elevation 20: for each texture path
+// and classification, the PSNR of the default render (numSlices 0) against the same renderer with
+// 8x the slices; then the frame time of POST and PREINTEGRATED at the default slice count,
+// alternating frame by frame while the camera turns 3 degrees a frame; then the pre-integrated
+// table's build (CPU) and a TF change to the finished frame for table sizes 256, 512, 1024.
+// Volumes that are missing are skipped with a note. Usage: bench_quality [FRAMES]
+
+#include <ShapeTF/ShapeTF.h>
+#include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/PreIntegratedTable.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/engines/SoLUT1D.h>
+#include <ShapeTF/io/VolumeLoader.h>
+#include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/OffscreenImageRenderer.h>
+#include <ShapeTF/render/OrbitCamera.h>
+
+#include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoGetBoundingBoxAction.h>
+#include <Inventor/errors/SoDebugError.h>
+#include <Inventor/nodes/SoCallback.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kSize = 384;
+
+struct Source {
+  std::shared_ptr<const shapetf::Volume> volume;
+};
+
+void setVolume(void* data, SoAction* action) {
+  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
+    return;
+  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
+}
+
+void quiet(const SoError* error, void*) {
+  const std::string text = error->getDebugString().getString();
+  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
+}
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+const char* pathName(int path) { return path == SoVolumeSlicer::TEXTURE_3D ? "3D" : "2D"; }
+const char* className(int c) { return c == SoVolumeSlicer::POST ? "post" : "pre-integrated"; }
+
+void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, int frames) {
+  Source source{std::move(volume)};
+  std::string error;
+  SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
+  if (!tfRoot) {
+    std::printf("%s: skipped, %s\n", name, error.c_str());
+    return;
+  }
+  tfRoot->ref();
+  auto* params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(tfRoot, SoTFParams1D::getClassTypeId()));
+  auto* engine = new SoLUT1D;
+  engine->ref();
+  engine->params.setValue(params);
+  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  auto* root = new SoSeparator;
+  root->ref();
+  const shapetf::Box box = shapetf::volumeBox(*source.volume);
+  root->addChild(ShapeTF::makeOrbitCamera(box, 30.0f, 20.0f, kSize, kSize));
+  auto* callback = new SoCallback;
+  callback->setCallback(setVolume, &source);
+  root->addChild(callback);
+  auto* lut = new SoLut;
+  lut->arrayColor.connectFrom(&engine->arrayColor);
+  lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
+  lut->bitsUsed.connectFrom(&params->bitsUsed);
+  lut->dataRange.connectFrom(&params->dataRange);
+  root->addChild(lut);
+  auto* slicer = new SoVolumeSlicer;
+  root->addChild(slicer);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto& stats = slicer->getStatistics();
+  const auto& v = *source.volume;
+  std::printf("%s: %dx%dx%d voxels, %s\n", name, v.dims[0], v.dims[1], v.dims[2], tfPath.substr(tfPath.rfind('/') + 1).c_str());
+
+  // Quality: default against 8x the slices of the same settings.
+  for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    for (int c : {SoVolumeSlicer::POST, SoVolumeSlicer::PREINTEGRATED}) {
+      slicer->textureMode = path;
+      slicer->classification = c;
+      slicer->numSlices = 0;
+      const auto image = renderer.render(root);
+      const int slices = stats.slices;
+      slicer->numSlices = std::min(8 * slices, 8192);
+      const auto reference = renderer.render(root);
+      std::printf("  %s %-15s %4d slices: PSNR %.1f dB against %d slices\n", pathName(path), className(c), slices,
+                  shapetf::psnr(image, reference), slicer->numSlices.getValue());
+    }
+  }
+  slicer->numSlices = 0;
+
+  // Frame time at the default slice count, the two settings alternating.
+  for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    slicer->textureMode = path;
+    double total[2] = {0, 0};
+    for (int c : {SoVolumeSlicer::POST, SoVolumeSlicer::PREINTEGRATED}) {
+      slicer->classification = c;
+      renderer.render(root); // uploads of this setting
+    }
+    for (int i = 0; i < frames; ++i) {
+      root->replaceChild(0, ShapeTF::makeOrbitCamera(box, 30.0f + 3.0f * i, 20.0f, kSize, kSize));
+      for (int c : {SoVolumeSlicer::POST, SoVolumeSlicer::PREINTEGRATED}) {
+        slicer->classification = c;
+        const auto s = Clock::now();
+        renderer.render(root);
+        total[c == SoVolumeSlicer::POST ? 0 : 1] += seconds(s, Clock::now());
+      }
+    }
+    std::printf("  %s frame: post %.3f s, pre-integrated %.3f s (%.2fx), %d slices\n", pathName(path), total[0] / frames,
+                total[1] / frames, total[1] / total[0], stats.slices);
+  }
+  root->replaceChild(0, ShapeTF::makeOrbitCamera(box, 30.0f, 20.0f, kSize, kSize));
+  slicer->textureMode = SoVolumeSlicer::TEXTURE_3D;
+  slicer->classification = SoVolumeSlicer::PREINTEGRATED;
+
+  // Table sizes: CPU build, and a TF change (LUT sampling, both table builds and uploads) to the
+  // finished frame against a frame without a change.
+  const auto table = lut->getTable();
+  const shapetf::PositionRange range = shapetf::storedValuePositions(*table, v);
+  for (float quality : {0.0f, 0.5f, 1.0f}) {
+    slicer->preIntegrationQuality = quality;
+    renderer.render(root);
+    const int size = stats.preIntegrationSize;
+    const auto b0 = Clock::now();
+    const shapetf::PreIntegratedTable built(*table, range.min, range.max, size);
+    const double build = seconds(b0, Clock::now());
+    const auto f0 = Clock::now();
+    renderer.render(root);
+    const double frame = seconds(f0, Clock::now());
+    SoTrapezoid* first = params->getTrapezoid(0);
+    const auto c0 = Clock::now();
+    first->height = first->height.getValue() * 0.9f;
+    renderer.render(root);
+    const double change = seconds(c0, Clock::now());
+    std::printf("  quality %.1f: table %d x %d, built in %.4f s; frame %.3f s, TF change to finished frame %.3f s\n",
+                quality, size, size, build, frame, change);
+  }
+  root->unref();
+  engine->unref();
+  tfRoot->unref();
+}
+
+std::shared_ptr<const shapetf::Volume> load(const shapetf::VolumeLoadOptions& options) {
+  if (!std::filesystem::exists(options.fileName)) return nullptr;
+  return std::make_shared<const shapetf::Volume>(shapetf::loadVolume(options));
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  ShapeTF::init();
+  SoDebugError::setHandlerCallback(quiet, nullptr);
+  const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 6;
+  const std::string data = SHAPETF_DATA_DIR, src = SHAPETF_SOURCE_DIR;
+  std::printf("bench_quality: %dx%d, azimuth 30, elevation 20, %d alternating frames per setting\n", kSize, kSize, frames);
+  try {
+    bench("phantom", std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), src + "/iv/tf/cta_01.iv", frames);
+    shapetf::VolumeLoadOptions cta;
+    cta.fileName = data + "/totalseg/ct_cropped.nii.gz";
+    if (auto v = load(cta)) bench("TotalSegmentator CTA", v, src + "/iv/tf/cta_01.iv", frames);
+    else std::printf("TotalSegmentator CTA: skipped, %s is not there\n", cta.fileName.c_str());
+    shapetf::VolumeLoadOptions aneurism;
+    aneurism.fileName = data + "/aneurism/aneurism.raw.gz";
+    aneurism.format = shapetf::VolumeFormat::RAW;
+    aneurism.voxelType = shapetf::VoxelType::UNSIGNED_BYTE;
+    aneurism.dimensions = {{256, 256, 256}};
+    if (auto v = load(aneurism)) bench("aneurism", v, src + "/iv/tf/aneurism_vessels.iv", frames);
+    else std::printf("aneurism: skipped, %s is not there\n", aneurism.fileName.c_str());
+  } catch (const shapetf::Error& e) {
+    std::fprintf(stderr, "bench_quality: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
