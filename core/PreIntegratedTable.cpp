@@ -61,7 +61,7 @@ PreIntegratedTable::PreIntegratedTable(const Classification& table, double posit
   }
 
   // The integral-function method: integrals at the grid points once (O(size)), then every
-  // entry is a difference quotient (O(size^2)); the table is symmetric.
+  // entry is a difference quotient (O(size^2)); the table is symmetric by construction.
   const int n = size_;
   const double step = (positionMax_ - positionMin_) / static_cast<double>(n - 1);
   std::vector<double> x(static_cast<std::size_t>(n)), integral(4 * static_cast<std::size_t>(n));
@@ -69,22 +69,24 @@ PreIntegratedTable::PreIntegratedTable(const Classification& table, double posit
     x[static_cast<std::size_t>(i)] = i == n - 1 ? positionMax_ : positionMin_ + step * i;
     integralAt(x[static_cast<std::size_t>(i)], &integral[4 * static_cast<std::size_t>(i)]);
   }
-  grid_.assign(4 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0.0f);
+  grid_.resize(4 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  // Row by row in memory order (a mirrored write per entry would stride through 16 MiB at 1024).
   for (int j = 0; j < n; ++j) {
     const auto uj = static_cast<std::size_t>(j);
-    double value[4];
-    valueAt(x[uj], value);
-    float* diagonal = &grid_[4 * (uj * n + uj)];
-    for (int k = 0; k < 4; ++k) diagonal[k] = static_cast<float>(value[k]);
-    for (int i = 0; i < j; ++i) {
+    const double* back = &integral[4 * uj];
+    float* row = &grid_[4 * uj * static_cast<std::size_t>(n)];
+    for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      const double inverse = 1.0 / (x[uj] - x[ui]);
-      float* a = &grid_[4 * (uj * n + ui)];
-      float* b = &grid_[4 * (ui * n + uj)];
-      for (int k = 0; k < 4; ++k) {
-        const auto uk = static_cast<std::size_t>(k);
-        a[k] = b[k] = static_cast<float>((integral[4 * uj + uk] - integral[4 * ui + uk]) * inverse);
+      float* out = row + 4 * ui;
+      if (i == j) {
+        double value[4];
+        valueAt(x[uj], value);
+        for (int k = 0; k < 4; ++k) out[k] = static_cast<float>(value[k]);
+        continue;
       }
+      const double* front = &integral[4 * ui];
+      const double inverse = 1.0 / (x[uj] - x[ui]);
+      for (int k = 0; k < 4; ++k) out[k] = static_cast<float>((back[k] - front[k]) * inverse);
     }
   }
 }

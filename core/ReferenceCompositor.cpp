@@ -99,22 +99,45 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
           const Vec3 unitDir = normalize(ray.direction);
           const float distance = planes.spacing / std::fabs(dot(n, unitDir));
           const float ratio = distance / reference;
+          // The ray's stretch inside the box, for clipping pre-integrated slabs.
+          float tIn = -std::numeric_limits<float>::infinity(), tOut = std::numeric_limits<float>::infinity();
+          for (int a = 0; a < 3; ++a) {
+            if (unitDir[a] == 0.0f) {
+              if (ray.origin[a] < box.min[a] || ray.origin[a] > box.max[a]) tOut = -std::numeric_limits<float>::infinity();
+              continue;
+            }
+            float u = (box.min[a] - ray.origin[a]) / unitDir[a], w = (box.max[a] - ray.origin[a]) / unitDir[a];
+            if (u > w) std::swap(u, w);
+            tIn = std::max(tIn, u);
+            tOut = std::min(tOut, w);
+          }
+          const Vec3 origin = ray.origin;
+          const float step = 1.0f / dot(n, unitDir);
           for (float d : planes.distances) {
             const float t = (d - dot(n, ray.origin)) / cosine;
             const Vec3 p = ray.origin + ray.direction * t;
-            if (!inside(p) || t >= limit || clipped(p)) continue;
+            // Pre-integrated: the slab [s - distance / 2, s + distance / 2] along the unit ray.
+            const float s = (d - dot(n, origin)) * step;
+            const float s0 = std::max(s - 0.5f * distance, tIn), s1 = std::min(s + 0.5f * distance, tOut);
+            if (pre ? !(s1 > s0) : !inside(p)) continue;
+            if (t >= limit || clipped(p)) continue;
             const Vec3 tc = textureCoordinate(box, p);
             if (mode == CompositingMode::Alpha) {
               Rgba c;
               if (pre) {
-                const Vec3 half = unitDir * (0.5f * distance);
-                const double front = map(sampleTrilinear(volume, textureCoordinate(box, p - half)));
-                const double back = map(sampleTrilinear(volume, textureCoordinate(box, p + half)));
-                c = integrals.slab(front, back, ratio);
+                const int m = std::max(1, options.subSlabs);
+                const float part = (s1 - s0) / static_cast<float>(m);
+                double previous = map(sampleTrilinear(volume, textureCoordinate(box, origin + unitDir * s0)));
+                for (int i = 1; i <= m; ++i) {
+                  const double next = map(sampleTrilinear(volume, textureCoordinate(box, origin + unitDir * (s0 + part * i))));
+                  const Rgba q = integrals.slab(previous, next, part / reference);
+                  c = {c.r + (1 - c.a) * q.r, c.g + (1 - c.a) * q.g, c.b + (1 - c.a) * q.b, c.a + (1 - c.a) * q.a};
+                  previous = next;
+                }
               } else {
-                const Rgba s = classify(table, map(sampleTrilinear(volume, tc)));
-                const float a = correctOpacity(s.a, ratio);
-                c = {s.r * a, s.g * a, s.b * a, a};
+                const Rgba sample = classify(table, map(sampleTrilinear(volume, tc)));
+                const float a = correctOpacity(sample.a, ratio);
+                c = {sample.r * a, sample.g * a, sample.b * a, a};
               }
               if (shading.enabled && c.a > 0.0f) c = shade(volume, tc, c, unitDir * -1.0f, shading);
               C[0] = c.r + (1 - c.a) * C[0];

@@ -8,7 +8,9 @@
 ///
 /// Pre-integrated classification here evaluates each slab's integrals exactly at its two sample
 /// values (PreIntegratedTable::slab), where the GL looks them up in the bilinearly filtered grid;
-/// so a GL/reference comparison also measures the table's resolution.
+/// so a GL/reference comparison also measures the table's resolution. A pre-integrated slab is the
+/// part of the ray within half a plane spacing of its plane, clipped to the volume box (planes
+/// just outside the box contribute their slab's inside part), as core/Compositing.h defines.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Classification.h>
@@ -41,6 +43,8 @@ struct ReferenceView {
 /// What a scene adds to the volume: everything optional.
 struct ReferenceOptions {
   ClassificationMode classification = ClassificationMode::Post;
+  /// Pre-integrated: each slab is classified as this many shorter slabs (at least 1).
+  int subSlabs = 1;
   /// Thickness (mm) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
   float referenceThickness = 0.0f;
   /// Clip planes in object space, (a, b, c, d): samples with a x + b y + c z + d < 0 are dropped.

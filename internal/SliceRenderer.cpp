@@ -61,13 +61,20 @@ void SliceRenderer::updateDrawBoxes(const SliceRequest& request) {
 
 void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d) {
   std::array<Vec3, 6> poly;
-  for (const DrawBox& b : boxes) {
-    if (b.brick >= 0 && request.visible && !(*request.visible)[static_cast<std::size_t>(b.brick)]) continue;
+  for (const DrawBox& db : boxes) {
+    if (db.brick >= 0 && request.visible && !(*request.visible)[static_cast<std::size_t>(db.brick)]) continue;
+    // Faces on the volume's surface grow by the margin (slabs reaching into the volume from a
+    // plane just outside it); the shader clips every slab to the volume box.
+    Box b = db.box;
+    for (int a = 0; a < 3; ++a) {
+      if (b.min[a] == volumeBox_.min[a]) b.min[a] -= margin_;
+      if (b.max[a] == volumeBox_.max[a]) b.max[a] += margin_;
+    }
     // Most planes miss most bricks: reject by the box's extent along n before cutting.
-    const Vec3 h = b.box.size() * 0.5f;
+    const Vec3 h = b.size() * 0.5f;
     const float reach = std::fabs(n.x) * h.x + std::fabs(n.y) * h.y + std::fabs(n.z) * h.z;
-    if (std::fabs(dot(n, b.box.center()) - d) > reach) continue;
-    const int count = slicePolygon(b.box, n, d, poly);
+    if (std::fabs(dot(n, b.center()) - d) > reach) continue;
+    const int count = slicePolygon(b, n, d, poly);
     for (int i = 1; i + 1 < count; ++i) {
       for (const Vec3& p : {poly[0], poly[static_cast<std::size_t>(i)], poly[static_cast<std::size_t>(i) + 1]}) {
         vertices_.push_back(p.x);
@@ -76,6 +83,22 @@ void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRe
       }
     }
   }
+}
+
+void SliceRenderer::updateMargin(const SliceRequest& request, const SlicePlanes& planes) {
+  volumeBox_ = volumeBox(*request.volume);
+  margin_ = 0.0f;
+  if (!preIntegrating(request)) return;
+  // A slab reaches half its length along its ray from the fragment: planes.spacing / (2 cos),
+  // cos the smallest over the rays through the box (the box corners for a perspective camera).
+  float cosine = std::fabs(dot(planes.normal, normalize(request.viewDirection)));
+  if (request.perspective) {
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 r = normalize(volumeBox_.corner(i) - request.eye);
+      cosine = std::min(cosine, std::fabs(dot(planes.normal, r)));
+    }
+  }
+  margin_ = 0.5f * planes.spacing / std::max(cosine, 0.05f);
 }
 
 void SliceRenderer::countBricks(const SliceRequest& request) {
@@ -110,6 +133,9 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   const bool pre = preIntegrating(request);
   glUniform1i(p.preIntegrated, pre ? 1 : 0);
   glUniform1i(p.preTable, 7);
+  glUniform1i(p.subSlabs, std::clamp(request.subSlabs, 1, 8));
+  glUniform3f(p.boxMin, volumeBox_.min.x, volumeBox_.min.y, volumeBox_.min.z);
+  glUniform3f(p.boxMax, volumeBox_.max.x, volumeBox_.max.y, volumeBox_.max.z);
   if (pre) {
     const PreIntegratedTable& t = *request.preIntegrated;
     const double scale = (t.size() - 1) / (t.positionMax() - t.positionMin());
@@ -206,31 +232,43 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
   const bool pre = preIntegrating(request);
   glUniform1i(p.slice2, 3);
   glUniform1i(p.slice3, 4);
-  // The two voxel layers around a distance along the normal, and the blend between them.
-  auto bindLayers = [&](float d, GLenum unit0, GLenum unit1, GLint weightUniform) {
-    const float coordinate = d / planes.normal[axis];
-    const float k = (coordinate - box.min[axis]) / v.spacing[static_cast<std::size_t>(axis)] - 0.5f;
-    const float k0f = std::floor(k);
-    int k0 = static_cast<int>(k0f), k1 = k0 + 1;
-    float weight = k - k0f;
-    if (k0 < 0) { k0 = k1 = 0; weight = 0.0f; }
-    if (k1 > layers - 1) { k0 = k1 = layers - 1; weight = 0.0f; }
-    glUniform1f(weightUniform, weight);
-    glActiveTexture(unit0);
-    glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(k0)]);
-    glActiveTexture(unit1);
-    glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(k1)]);
+  Vec3 stackAxis;
+  stackAxis[axis] = 1.0f;
+  glUniform3f(p.stackAxis, stackAxis.x, stackAxis.y, stackAxis.z);
+  glUniform1f(p.layerCount, static_cast<float>(layers));
+  const float layerSpacing = v.spacing[static_cast<std::size_t>(axis)];
+  // Layer coordinate (voxel centres at integers) of a distance along the normal.
+  auto layerAt = [&](float d) { return (d / planes.normal[axis] - box.min[axis]) / layerSpacing - 0.5f; };
+  auto bind = [&](GLenum unit, int layer) {
+    glActiveTexture(unit);
+    glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(std::clamp(layer, 0, layers - 1))]);
   };
+  // A slab spans planes.spacing along the axis: four layers hold it when that is at most two
+  // layers; coarser slices (interaction) take every stride-th layer.
+  const int stride = std::max(1, static_cast<int>(std::ceil(planes.spacing / layerSpacing / 2.0f - 1e-4f)));
+  glUniform1f(p.layerStride, static_cast<float>(stride));
   for (float d : planes.distances) {
     vertices_.clear();
     appendPlane(drawBoxes_[0], request, planes.normal, d);
     if (vertices_.empty()) continue;
     if (pre) {
-      // The slab's ends are half a plane spacing in front of and behind the plane along every ray.
-      bindLayers(d - 0.5f * planes.spacing, GL_TEXTURE0, GL_TEXTURE2, p.sliceWeight);
-      bindLayers(d + 0.5f * planes.spacing, GL_TEXTURE3, GL_TEXTURE4, p.backWeight);
+      const float k = std::min(layerAt(d - 0.5f * planes.spacing), layerAt(d + 0.5f * planes.spacing));
+      const int base = static_cast<int>(std::floor(k));
+      glUniform1f(p.layerBase, static_cast<float>(base));
+      bind(GL_TEXTURE0, base);
+      bind(GL_TEXTURE2, base + stride);
+      bind(GL_TEXTURE3, base + 2 * stride);
+      bind(GL_TEXTURE4, base + 3 * stride);
     } else {
-      bindLayers(d, GL_TEXTURE0, GL_TEXTURE2, p.sliceWeight);
+      const float k = layerAt(d);
+      const float k0f = std::floor(k);
+      int k0 = static_cast<int>(k0f), k1 = k0 + 1;
+      float weight = k - k0f;
+      if (k0 < 0) { k0 = k1 = 0; weight = 0.0f; }
+      if (k1 > layers - 1) { k0 = k1 = layers - 1; weight = 0.0f; }
+      glUniform1f(p.sliceWeight, weight);
+      bind(GL_TEXTURE0, k0);
+      bind(GL_TEXTURE2, k1);
     }
     glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
@@ -269,6 +307,7 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
                                  ? viewAlignedPlanes(volumeBox(v), request.viewDirection, request.slices)
                                  : objectAlignedPlanes(volumeBox(v), request.viewDirection, request.slices);
   bool ok = !planes.distances.empty();
+  if (ok) updateMargin(request, planes);
   if (ok && !accumulation_.begin(request.depthTest)) {
     error = "the float accumulation frame buffer is not complete on this GL";
     ok = false;

@@ -49,6 +49,7 @@ private:
   // Appends the triangles of plane d through the visible boxes of `boxes`.
   void appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d);
   void countBricks(const SliceRequest& request);
+  void updateMargin(const SliceRequest& request, const SlicePlanes& planes);
 
   SliceShaders shaders_;
   VolumeTextures textures_;
@@ -63,6 +64,9 @@ private:
   std::size_t drawBoxesBricks_ = 0;
   bool drawBoxesValid_ = false;
   std::vector<float> vertices_;
+  // This frame's volume box and how far its surface faces grow (pre-integrated slabs).
+  Box volumeBox_;
+  float margin_ = 0.0f;
 };
 
 } // namespace shapetf::internal

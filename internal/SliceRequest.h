@@ -38,6 +38,8 @@ struct SliceRequest {
   ClassificationMode classification = ClassificationMode::Post;
   std::shared_ptr<const PreIntegratedTable> preIntegrated;
   std::uint64_t preIntegratedRevision = 0;
+  /// Pre-integrated slabs are classified as this many shorter slabs (subSlabs + 1 samples).
+  int subSlabs = 1;
   /// Thickness (mm, object space) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
   float referenceThickness = 0.0f;
   TexturePath path = TexturePath::Texture3D;

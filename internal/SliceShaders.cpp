@@ -22,7 +22,7 @@ void main() {
 
 // Classification (post or pre-integrated), opacity correction with this fragment's own sample
 // distance, shading and compositing output; the sampling differs per path and is prepended
-// (sampleValue(), sampleFront(), sampleBack(), gradient()). Mirrors core/Classification.h,
+// (sampleValue() on the slice, sampleAt() anywhere in the slab, gradient()). Mirrors core/Classification.h,
 // core/PreIntegratedTable.h and core/Compositing.h.
 const char* kSliceFragmentCommon = R"(
 uniform vec3 tcScale;
@@ -35,6 +35,9 @@ uniform float valueOffset;
 uniform int mode;
 uniform float aipWeight;
 uniform bool preIntegrated;
+uniform int subSlabs;
+uniform vec3 boxMin;
+uniform vec3 boxMax;
 uniform sampler2D preTable;
 uniform vec2 preGrid;
 uniform float preSize;
@@ -89,9 +92,24 @@ void main() {
   vec4 result;
   if (mode == 0) {
     if (preIntegrated) {
-      vec3 halfSlab = dir * (0.5 * distance);
-      result = slab(lutPosition(sampleFront(toTexture(objectPosition - halfSlab))),
-                    lutPosition(sampleBack(toTexture(objectPosition + halfSlab))), ratio);
+      // The slab [-distance / 2, distance / 2] along the ray, clipped to the volume box, as
+      // subSlabs shorter slabs each from its own pair of samples, composited front to back here.
+      vec3 safe = dir + vec3(equal(dir, vec3(0.0))) * 1e-20;
+      vec3 a = (boxMin - objectPosition) / safe, b = (boxMax - objectPosition) / safe;
+      vec3 lo = min(a, b), hi = max(a, b);
+      float s0 = max(max(lo.x, lo.y), max(lo.z, -0.5 * distance));
+      float s1 = min(min(hi.x, hi.y), min(hi.z, 0.5 * distance));
+      if (s1 <= s0) discard;
+      float part = (s1 - s0) / float(subSlabs);
+      vec3 p = objectPosition + dir * s0;
+      float previous = lutPosition(sampleAt(toTexture(p)));
+      result = vec4(0.0);
+      for (int i = 1; i <= subSlabs; ++i) {
+        p = objectPosition + dir * (s0 + part * float(i));
+        float next = lutPosition(sampleAt(toTexture(p)));
+        result += (1.0 - result.a) * slab(previous, next, part / referenceThickness);
+        previous = next;
+      }
     } else {
       vec4 c = classify(lutPosition(sampleValue(tc)));
       float a = c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio);
@@ -119,8 +137,7 @@ const char* kSample3D = R"(#version 130
 uniform sampler3D volume;
 uniform vec3 voxelStep;
 float sampleValue(vec3 t) { return texture(volume, t).r; }
-float sampleFront(vec3 t) { return texture(volume, t).r; }
-float sampleBack(vec3 t) { return texture(volume, t).r; }
+float sampleAt(vec3 t) { return texture(volume, t).r; }
 vec3 gradient(vec3 t) {
   return vec3(texture(volume, t + vec3(voxelStep.x, 0, 0)).r - texture(volume, t - vec3(voxelStep.x, 0, 0)).r,
               texture(volume, t + vec3(0, voxelStep.y, 0)).r - texture(volume, t - vec3(0, voxelStep.y, 0)).r,
@@ -129,25 +146,35 @@ vec3 gradient(vec3 t) {
 )";
 
 // Rezk-Salama's intermediate slices: bilinear in two neighbouring voxel layers, blended between
-// them (thesis 2.2.2). The renderer binds the layers around the slice (post) or around the slab's
-// front (slice0, slice1) and back (slice2, slice3) ends, whose distance along the stack axis is
-// the same for every fragment of a slice. Shading is not offered on this path.
+// them (thesis 2.2.2). Post: the renderer binds the two layers around the slice (slice0, slice1).
+// Pre-integrated: a run of four layers (slice0..3 = layers layerBase + layerStride * j, clamped
+// to the volume) around the slab, and each sample finds its two layers by its own coordinate
+// along the stack axis (clipped slab ends differ per fragment). Shading is not offered here.
 const char* kSample2D = R"(#version 130
 uniform sampler2D slice0;
 uniform sampler2D slice1;
 uniform sampler2D slice2;
 uniform sampler2D slice3;
 uniform float sliceWeight;
-uniform float backWeight;
 uniform vec3 planeU;
 uniform vec3 planeV;
-float layers(sampler2D a, sampler2D b, float w, vec3 t) {
+uniform vec3 stackAxis;
+uniform float layerCount;
+uniform float layerBase;
+uniform float layerStride;
+float sampleValue(vec3 t) {
   vec2 uv = vec2(dot(t, planeU), dot(t, planeV));
-  return mix(texture(a, uv).r, texture(b, uv).r, w);
+  return mix(texture(slice0, uv).r, texture(slice1, uv).r, sliceWeight);
 }
-float sampleValue(vec3 t) { return layers(slice0, slice1, sliceWeight, t); }
-float sampleFront(vec3 t) { return layers(slice0, slice1, sliceWeight, t); }
-float sampleBack(vec3 t) { return layers(slice2, slice3, backWeight, t); }
+float sampleAt(vec3 t) {
+  vec2 uv = vec2(dot(t, planeU), dot(t, planeV));
+  float r = clamp((dot(t, stackAxis) * layerCount - 0.5 - layerBase) / layerStride, 0.0, 3.0);
+  int i = int(min(floor(r), 2.0));
+  float w = r - float(i);
+  if (i == 0) return mix(textureLod(slice0, uv, 0.0).r, textureLod(slice1, uv, 0.0).r, w);
+  if (i == 1) return mix(textureLod(slice1, uv, 0.0).r, textureLod(slice2, uv, 0.0).r, w);
+  return mix(textureLod(slice2, uv, 0.0).r, textureLod(slice3, uv, 0.0).r, w);
+}
 vec3 gradient(vec3 t) { return vec3(0.0); }
 )";
 
@@ -213,7 +240,6 @@ void locate(SliceProgram& p) {
   p.slice2 = glGetUniformLocation(g, "slice2");
   p.slice3 = glGetUniformLocation(g, "slice3");
   p.sliceWeight = glGetUniformLocation(g, "sliceWeight");
-  p.backWeight = glGetUniformLocation(g, "backWeight");
   p.planeU = glGetUniformLocation(g, "planeU");
   p.planeV = glGetUniformLocation(g, "planeV");
   p.lut = glGetUniformLocation(g, "lut");
@@ -225,6 +251,13 @@ void locate(SliceProgram& p) {
   p.aipWeight = glGetUniformLocation(g, "aipWeight");
   p.preIntegrated = glGetUniformLocation(g, "preIntegrated");
   p.preTable = glGetUniformLocation(g, "preTable");
+  p.subSlabs = glGetUniformLocation(g, "subSlabs");
+  p.boxMin = glGetUniformLocation(g, "boxMin");
+  p.boxMax = glGetUniformLocation(g, "boxMax");
+  p.stackAxis = glGetUniformLocation(g, "stackAxis");
+  p.layerCount = glGetUniformLocation(g, "layerCount");
+  p.layerBase = glGetUniformLocation(g, "layerBase");
+  p.layerStride = glGetUniformLocation(g, "layerStride");
   p.preGrid = glGetUniformLocation(g, "preGrid");
   p.preSize = glGetUniformLocation(g, "preSize");
   p.perspective = glGetUniformLocation(g, "perspective");

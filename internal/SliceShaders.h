@@ -11,11 +11,12 @@ namespace shapetf::internal {
 struct SliceProgram {
   GLuint program = 0;
   GLint tcScale = -1, tcOffset = -1;
-  GLint volume = -1, slice0 = -1, slice1 = -1, slice2 = -1, slice3 = -1, sliceWeight = -1, backWeight = -1;
+  GLint volume = -1, slice0 = -1, slice1 = -1, slice2 = -1, slice3 = -1, sliceWeight = -1;
+  GLint stackAxis = -1, layerCount = -1, layerBase = -1, layerStride = -1;
   GLint planeU = -1, planeV = -1;
   GLint lut = -1, lutSize = -1, lutWidth = -1, valueScale = -1, valueOffset = -1;
   GLint mode = -1, aipWeight = -1;
-  GLint preIntegrated = -1, preTable = -1, preGrid = -1, preSize = -1;
+  GLint preIntegrated = -1, subSlabs = -1, boxMin = -1, boxMax = -1, preTable = -1, preGrid = -1, preSize = -1;
   GLint perspective = -1, eye = -1, viewDirection = -1, planeNormal = -1, planeSpacing = -1, referenceThickness = -1;
   GLint clipCount = -1, clipPlanes = -1;
   GLint shading = -1, voxelStep = -1, gradientScale = -1, lighting = -1, gradientThreshold = -1;

@@ -43,6 +43,8 @@ SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal:
   SO_NODE_ADD_FIELD(shading, (FALSE));
   SO_NODE_ADD_FIELD(classification, (PREINTEGRATED));
   SO_NODE_ADD_FIELD(preIntegrationQuality, (0.5f));
+  SO_NODE_ADD_FIELD(slabSamples, (3));
+  SO_NODE_ADD_FIELD(opacityUnitDistance, (0.0f));
   SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
   SO_NODE_ADD_FIELD(brickSize, (16));
   SO_NODE_ADD_FIELD(maxBrickMegabytes, (512.0f));
@@ -144,6 +146,10 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   request.path = textureMode.getValue() == TEXTURE_2D ? shapetf::internal::TexturePath::Texture2D
                                                        : shapetf::internal::TexturePath::Texture3D;
   request.shading.enabled = shading.getValue() != FALSE;
+  const float unit = opacityUnitDistance.getValue();
+  if (!(unit >= 0.0f) || !std::isfinite(unit))
+    warn("opacityUnitDistance " + std::to_string(unit) + " is not a finite value >= 0; using 0 (the smallest voxel spacing)");
+  request.referenceThickness = unit > 0.0f && std::isfinite(unit) ? unit : 0.0f;
 
   // Viewing direction in the volume's object space.
   const SbViewVolume& vv = SoViewVolumeElement::get(state);
@@ -209,6 +215,9 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
     request.classification = shapetf::ClassificationMode::PreIntegrated;
     request.preIntegrated = preIntegratedTable(volume, table, request.tableRevision);
     request.preIntegratedRevision = preTableRevision_;
+    request.subSlabs = std::clamp(slabSamples.getValue(), 1, 8);
+    if (request.subSlabs != slabSamples.getValue())
+      warn("slabSamples " + std::to_string(slabSamples.getValue()) + " is outside [1, 8]; using " + std::to_string(request.subSlabs));
   }
   request.statistics = &statistics_;
 

@@ -45,6 +45,16 @@
 ///     pre-integrated table has one grid point per LUT entry that the volume's values span, at
 ///     least 256 and at most 256, 512, 1024 grid points for quality 0, 0.5, 1 (12- and 16-bit data;
 ///     8-bit data always gets 256). Default 0.5.
+///   - slabSamples (SoSFInt32): pre-integrated slabs are classified as this many shorter slabs,
+///     from slabSamples + 1 samples along the ray (the ends and points between), composited front
+///     to back in the fragment: the data's deviation from a straight line inside the slab is then
+///     sampled too, at the cost of the extra samples and table reads (no extra fragments). In
+///     [1, 8] (clamped with a warning). Default 3.
+///   - opacityUnitDistance (SoSFFloat): millimetres (object space) of material that a LUT alpha
+///     stands for: a sample or slab of length t gets 1 - (1 - alpha)^(t / opacityUnitDistance), as
+///     VTK's ScalarOpacityUnitDistance. 0 = the smallest voxel spacing (one voxel), so a TF keeps
+///     its look across volumes of different resolution only when it is set. Values below 0, infinite or
+///     NaN are taken as 0 with a warning. Default 0.
 ///   - skipEmptySpace (SoSFBool): do not draw bricks whose value range the LUT maps to alpha 0
 ///     (updated on every LUT change from per-brick min/max); when over 90% of the bricks are
 ///     visible the whole box is drawn instead (same image, fewer triangles). Default TRUE.
@@ -67,6 +77,8 @@
 ///   shading FALSE
 ///   classification PREINTEGRATED
 ///   preIntegrationQuality 0.5
+///   slabSamples 3
+///   opacityUnitDistance 0
 ///   skipEmptySpace TRUE
 ///   brickSize 16
 ///   maxBrickMegabytes 512
@@ -116,6 +128,8 @@ public:
   SoSFBool shading;
   SoSFEnum classification;
   SoSFFloat preIntegrationQuality;
+  SoSFInt32 slabSamples;
+  SoSFFloat opacityUnitDistance;
   SoSFBool skipEmptySpace;
   SoSFInt32 brickSize;
   SoSFFloat maxBrickMegabytes;

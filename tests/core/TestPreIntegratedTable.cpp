@@ -5,6 +5,8 @@
 
 #include <ShapeTF/core/Classification.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/SliceGeometry.h>
 
 #include <algorithm>
 #include <cmath>
@@ -258,4 +260,47 @@ TEST_CASE("stored-value positions span the volume's values through the LUT", "[c
   const PreIntegratedTable inverted(t, 30.0, 10.0, 16);
   CHECK(inverted.positionMin() == 10.0);
   CHECK(inverted.positionMax() == 30.0);
+}
+
+TEST_CASE("the pre-integrated reference tiles each ray inside the box exactly", "[core][preintegration]") {
+  // A constant TF: whatever the planes, a ray's opacity must be that of its chord through the box.
+  Volume v;
+  v.dims = {{6, 7, 8}};
+  v.spacing = {{1.0f, 1.5f, 2.0f}};
+  v.voxels.assign(v.voxelCount(), 3);
+  const Classification t = makeClassification(std::vector<Rgb>(16, {1, 1, 1}), std::vector<float>(16, 0.05f), 0.0f, 16.0f);
+  const Box box = volumeBox(v);
+  const Vec3 dir = normalize(Vec3{0.3f, 0.4f, 0.87f});
+  ReferenceView view;
+  view.width = 9;
+  view.height = 9;
+  view.rayThroughPixel = [&](int x, int y) {
+    const Vec3 target{(x - 4) * 0.9f, (y - 4) * 1.2f, 0.5f};
+    return Ray{target - dir * 50.0f, dir};
+  };
+  for (int count : {3, 7, 20}) {
+    for (int parts : {1, 3}) {
+      ReferenceOptions options;
+      options.classification = ClassificationMode::PreIntegrated;
+      options.subSlabs = parts;
+      const auto image = compositeReference(v, t, viewAlignedPlanes(box, dir, count), CompositingMode::Alpha, {}, view,
+                                            {0, 0, 0}, options);
+      for (int y = 0; y < 9; ++y) {
+        for (int x = 0; x < 9; ++x) {
+          const Ray r = view.rayThroughPixel(x, y);
+          float t0 = -1e30f, t1 = 1e30f;
+          for (int a = 0; a < 3; ++a) {
+            float u = (box.min[a] - r.origin[a]) / dir[a], w = (box.max[a] - r.origin[a]) / dir[a];
+            if (u > w) std::swap(u, w);
+            t0 = std::max(t0, u);
+            t1 = std::min(t1, w);
+          }
+          const double chord = std::max(0.0f, t1 - t0);
+          const double alpha = 1.0 - std::pow(0.95, chord / 1.0);
+          INFO("planes " << count << ", parts " << parts << ", pixel " << x << "," << y << ", chord " << chord);
+          CHECK(std::abs(image[(static_cast<std::size_t>(y) * 9 + x) * 3] - alpha * 255.0) <= 0.6);
+        }
+      }
+    }
+  }
 }

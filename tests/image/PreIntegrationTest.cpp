@@ -191,3 +191,31 @@ TEST_CASE("MIP and AIP ignore the classification field", "[image][slicer][preint
     CHECK(scene.slicer->getStatistics().preIntegrationUploads == 0);
   }
 }
+
+TEST_CASE("the pre-integration fields: defaults, names in files, out-of-range warnings", "[image][slicer][preintegration]") {
+  SoVolumeSlicer* slicer = new SoVolumeSlicer;
+  slicer->ref();
+  CHECK(slicer->classification.getValue() == SoVolumeSlicer::PREINTEGRATED);
+  CHECK(slicer->preIntegrationQuality.getValue() == 0.5f);
+  CHECK(slicer->slabSamples.getValue() == 3);
+  CHECK(slicer->opacityUnitDistance.getValue() == 0.0f);
+  CHECK(slicer->classification.set("POST"));
+  CHECK(slicer->classification.getValue() == SoVolumeSlicer::POST);
+  CHECK_FALSE(slicer->classification.set("PREINTEGRATE"));
+  slicer->unref();
+
+  shapetf::test::CoinMessages messages;
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, 32, 32);
+  scene.setTable(shapetf::test::phantomTable());
+  scene.slicer->numSlices = 20;
+  scene.slicer->slabSamples = 12;
+  scene.slicer->preIntegrationQuality = 3.0f;
+  ShapeTF::OffscreenImageRenderer renderer(32, 32);
+  const auto clamped = renderer.render(scene.root);
+  CHECK(messages.contains("slabSamples 12"));
+  CHECK(messages.contains("preIntegrationQuality 3"));
+  CHECK(scene.slicer->getStatistics().preIntegrationSize == 1024);
+  scene.slicer->slabSamples = 8;
+  scene.slicer->preIntegrationQuality = 1.0f;
+  CHECK(renderer.render(scene.root) == clamped);
+}

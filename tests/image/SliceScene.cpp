@@ -86,10 +86,18 @@ void SliceScene::setTable(const Classification& table) {
   lut->bitsUsed = bits;
 }
 
-std::vector<std::uint8_t> SliceScene::reference() const {
+std::vector<std::uint8_t> SliceScene::reference() const { return reference({}, nullptr, nullptr); }
+
+std::vector<std::uint8_t> SliceScene::reference(ReferenceOptions options, const ReferenceView* view,
+                                                const Vec3* viewDirection) const {
   const auto table = lut->getTable();
-  const SbVec3f d = camera->getViewVolume(static_cast<float>(width) / static_cast<float>(height)).getProjectionDirection();
-  const Vec3 dir{d[0], d[1], d[2]};
+  Vec3 dir;
+  if (viewDirection) {
+    dir = *viewDirection;
+  } else {
+    const SbVec3f d = camera->getViewVolume(static_cast<float>(width) / static_cast<float>(height)).getProjectionDirection();
+    dir = {d[0], d[1], d[2]};
+  }
   const int slices = slicer->numSlices.getValue();
   const SlicePlanes planes = slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_2D
                                  ? objectAlignedPlanes(volumeBox(*volume), dir, slices)
@@ -99,10 +107,12 @@ std::vector<std::uint8_t> SliceScene::reference() const {
       m == SoVolumeSlicer::MIP ? CompositingMode::Mip : (m == SoVolumeSlicer::AIP ? CompositingMode::Aip : CompositingMode::Alpha);
   ShadingParameters shading;
   shading.enabled = slicer->shading.getValue() && slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_3D;
-  ReferenceOptions options;
-  if (slicer->classification.getValue() == SoVolumeSlicer::PREINTEGRATED) options.classification = ClassificationMode::PreIntegrated;
+  options.classification = slicer->classification.getValue() == SoVolumeSlicer::PREINTEGRATED ? ClassificationMode::PreIntegrated
+                                                                                               : ClassificationMode::Post;
+  options.referenceThickness = slicer->opacityUnitDistance.getValue();
+  options.subSlabs = slicer->slabSamples.getValue();
   return compositeReference(*volume, table ? *table : Classification{}, planes, mode, shading,
-                            ShapeTF::referenceView(*camera, width, height), {0, 0, 0}, options);
+                            view ? *view : ShapeTF::referenceView(*camera, width, height), {0, 0, 0}, options);
 }
 
 } // namespace shapetf::test

@@ -4,6 +4,7 @@
 
 #include <ShapeTF/core/Classification.h>
 #include <ShapeTF/core/Compositing.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/Volume.h>
 
 #include <cstdint>
@@ -32,8 +33,14 @@ public:
 
   /// Writes `table` into the SoLut's fields (as SoLUT1D's outputs would).
   void setTable(const Classification& table);
-  /// The CPU reference of the slicer's current settings (slices, mode, path, shading).
+  /// The CPU reference of the slicer's current settings (slices, mode, path, shading,
+  /// classification, opacityUnitDistance).
   std::vector<std::uint8_t> reference() const;
+  /// The same with a scene's additions (clip planes, depth, background; its classification and
+  /// reference thickness are taken from the slicer), seen through `view` (object-space rays;
+  /// NULL: the orthographic camera's) with slices perpendicular to `viewDirection` (object space;
+  /// NULL: the camera's; `camera` may then be NULL).
+  std::vector<std::uint8_t> reference(ReferenceOptions options, const ReferenceView* view, const Vec3* viewDirection) const;
 
   SoSeparator* root = nullptr;
   SoOrthographicCamera* camera = nullptr;

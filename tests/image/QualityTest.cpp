@@ -1,0 +1,80 @@
+// Image quality at the default slice count (issue 11): the default render against the same
+// renderer with 8x the slices, 384 x 384, on the phantom, the TotalSegmentator CTA and the
+// aneurism, both texture paths. Real-data cases skip without the data. bench/bench_quality
+// measures the same (and the post-classification figures) for docs/rendering.md.
+#include <catch2/catch.hpp>
+
+#include "SliceScene.h"
+#include "support/TestSupport.h"
+
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/engines/SoLUT1D.h>
+#include <ShapeTF/io/VolumeLoader.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/OffscreenImageRenderer.h>
+
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <algorithm>
+
+namespace {
+
+constexpr int kSize = 384;
+
+void checkQuality(std::shared_ptr<const shapetf::Volume> volume, const std::string& tfFile) {
+  std::string error;
+  SoTFParams1D* params = shapetf::test::loadTransferFunction(shapetf::test::sourcePath(tfFile), &error);
+  REQUIRE(params);
+  auto* engine = new SoLUT1D;
+  engine->ref();
+  engine->params.setValue(params);
+  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  shapetf::test::SliceScene scene(std::move(volume), 30.0f, 20.0f, kSize, kSize);
+  scene.lut->arrayColor.connectFrom(&engine->arrayColor);
+  scene.lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
+  scene.lut->bitsUsed.connectFrom(&params->bitsUsed);
+  scene.lut->dataRange.connectFrom(&params->dataRange);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    scene.slicer->textureMode = path;
+    scene.slicer->numSlices = 0; // the default: one slice per voxel along the view
+    const auto image = renderer.render(scene.root);
+    const int slices = scene.slicer->getStatistics().slices;
+    scene.slicer->numSlices = std::min(8 * slices, 8192);
+    const auto fine = renderer.render(scene.root);
+    const double p = shapetf::psnr(image, fine);
+    INFO(tfFile << (path == SoVolumeSlicer::TEXTURE_3D ? ", 3D: " : ", 2D: ") << slices << " slices, PSNR " << p
+                << " dB against " << 8 * slices);
+    CHECK(p >= 38.0);
+  }
+  engine->unref();
+  params->unref();
+}
+
+} // namespace
+
+TEST_CASE("quality: the phantom with cta_01 is within 38 dB of 8x the slices", "[image][quality]") {
+  checkQuality(std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), "iv/tf/cta_01.iv");
+}
+
+TEST_CASE("quality: the TotalSegmentator CTA with cta_01 is within 38 dB of 8x the slices", "[image][quality][data]") {
+  const std::string path = shapetf::test::dataPath("totalseg/ct_cropped.nii.gz");
+  shapetf::test::requireDataOrSkip(path);
+  shapetf::VolumeLoadOptions options;
+  options.fileName = path;
+  checkQuality(std::make_shared<const shapetf::Volume>(shapetf::loadVolume(options)), "iv/tf/cta_01.iv");
+}
+
+TEST_CASE("quality: the aneurism with aneurism_vessels is within 38 dB of 8x the slices", "[image][quality][data]") {
+  const std::string path = shapetf::test::dataPath("aneurism/aneurism.raw.gz");
+  shapetf::test::requireDataOrSkip(path);
+  shapetf::VolumeLoadOptions options;
+  options.fileName = path;
+  options.format = shapetf::VolumeFormat::RAW;
+  options.voxelType = shapetf::VoxelType::UNSIGNED_BYTE;
+  options.dimensions = {{256, 256, 256}};
+  checkQuality(std::make_shared<const shapetf::Volume>(shapetf::loadVolume(options)), "iv/tf/aneurism_vessels.iv");
+}
