@@ -9,7 +9,8 @@
 /// shapetf::volumeBox) under the current transformation: the rays come from Coin's model, viewing
 /// and projection matrices and the viewport, so a transform or an orientation matrix pushed before
 /// the node moves the volume. Each ray samples the box at a fixed distance (core/RayCastView.h),
-/// classifies after interpolation with the same table as the slicer (core/Classification.h),
+/// classifies after interpolation with the same table as the slicer (core/Classification.h; the
+/// slicer's PREINTEGRATED classification is not offered here yet: post-classification only),
 /// corrects opacity for the real step, composites front to back, stops early once opaque, and
 /// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
