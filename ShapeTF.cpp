@@ -20,6 +20,7 @@
 #include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/HeadlessGL.h>
 
 #include <Inventor/SoDB.h>
@@ -52,6 +53,7 @@ void init() {
   SoTransferEditor::initClass();
   SoLut::initClass();
   SoVolumeSlicer::initClass();
+  SoVolumeRaycaster::initClass();
   SoPCA::initClass();
   SoTFEditorGUI::initClass();
   SoTFExaminer::initClass();
