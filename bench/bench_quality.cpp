@@ -111,6 +111,16 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
       const auto reference = renderer.render(root);
       std::printf("  %s %-15s %4d slices: PSNR %.1f dB against %d slices\n", pathName(path), className(c), slices,
                   shapetf::psnr(image, reference), slicer->numSlices.getValue());
+      if (c == SoVolumeSlicer::PREINTEGRATED) {
+        // The test's cheaper reference: the default slices with 8x the slab samples.
+        slicer->numSlices = 0;
+        const int samples = slicer->slabSamples.getValue();
+        slicer->slabSamples = 8 * samples;
+        const auto dense = renderer.render(root);
+        slicer->slabSamples = samples;
+        std::printf("    %d slab samples: PSNR %.1f dB against the default, %.1f dB against %d slices\n", 8 * samples,
+                    shapetf::psnr(image, dense), shapetf::psnr(dense, reference), 8 * slices);
+      }
     }
   }
   slicer->numSlices = 0;

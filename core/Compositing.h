@@ -12,8 +12,11 @@
 /// The pixel is then C + (1 - A) * background.
 ///
 /// Pre-integrated Alpha: a slice at ray point p stands for the slab from p - L/2 to p + L/2 along
-/// the ray (L the distance between planes along this ray), classified from the samples at its two
-/// ends; neighbouring slabs abut, so the planes cover the same stretch of the ray as with Post.
+/// the ray (L the distance between planes along this ray), clipped to the volume box, so that the
+/// slabs of neighbouring planes abut and tile the ray inside the box exactly (a plane just outside
+/// the box contributes its slab's inside part). The slab is cut into m equal parts (m =
+/// SoVolumeSlicer::slabSamples), each classified from the samples at its two ends
+/// (core/PreIntegratedTable.h) and composited front to back.
 /// Shading multiplies the slab's premultiplied colour as it does a sample's, with the normal at p:
 /// rgb' = min(rgb * (ambient + diffuse |n.l|) + specular |n.h|^shininess * alpha, alpha).
 ///

@@ -133,7 +133,7 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   const bool pre = preIntegrating(request);
   glUniform1i(p.preIntegrated, pre ? 1 : 0);
   glUniform1i(p.preTable, 7);
-  glUniform1i(p.subSlabs, std::clamp(request.subSlabs, 1, 8));
+  glUniform1i(p.subSlabs, std::clamp(request.subSlabs, 1, 32));
   glUniform3f(p.boxMin, volumeBox_.min.x, volumeBox_.min.y, volumeBox_.min.z);
   glUniform3f(p.boxMax, volumeBox_.max.x, volumeBox_.max.y, volumeBox_.max.z);
   if (pre) {

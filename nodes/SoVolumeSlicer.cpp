@@ -215,9 +215,9 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
     request.classification = shapetf::ClassificationMode::PreIntegrated;
     request.preIntegrated = preIntegratedTable(volume, table, request.tableRevision);
     request.preIntegratedRevision = preTableRevision_;
-    request.subSlabs = std::clamp(slabSamples.getValue(), 1, 8);
+    request.subSlabs = std::clamp(slabSamples.getValue(), 1, 32);
     if (request.subSlabs != slabSamples.getValue())
-      warn("slabSamples " + std::to_string(slabSamples.getValue()) + " is outside [1, 8]; using " + std::to_string(request.subSlabs));
+      warn("slabSamples " + std::to_string(slabSamples.getValue()) + " is outside [1, 32]; using " + std::to_string(request.subSlabs));
   }
   request.statistics = &statistics_;
 

@@ -48,8 +48,9 @@
 ///   - slabSamples (SoSFInt32): pre-integrated slabs are classified as this many shorter slabs,
 ///     from slabSamples + 1 samples along the ray (the ends and points between), composited front
 ///     to back in the fragment: the data's deviation from a straight line inside the slab is then
-///     sampled too, at the cost of the extra samples and table reads (no extra fragments). In
-///     [1, 8] (clamped with a warning). Default 3.
+///     sampled too, at the cost of the extra samples and table reads (no extra fragments); k times
+///     the slab samples sample each ray where k times the slices would. In [1, 32] (clamped with a
+///     warning). Default 3.
 ///   - opacityUnitDistance (SoSFFloat): millimetres (object space) of material that a LUT alpha
 ///     stands for: a sample or slab of length t gets 1 - (1 - alpha)^(t / opacityUnitDistance), as
 ///     VTK's ScalarOpacityUnitDistance. 0 = the smallest voxel spacing (one voxel), so a TF keeps

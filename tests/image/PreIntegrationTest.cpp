@@ -208,14 +208,14 @@ TEST_CASE("the pre-integration fields: defaults, names in files, out-of-range wa
   SliceScene scene(smallPhantom(), 30.0f, 20.0f, 32, 32);
   scene.setTable(shapetf::test::phantomTable());
   scene.slicer->numSlices = 20;
-  scene.slicer->slabSamples = 12;
+  scene.slicer->slabSamples = 40;
   scene.slicer->preIntegrationQuality = 3.0f;
   ShapeTF::OffscreenImageRenderer renderer(32, 32);
   const auto clamped = renderer.render(scene.root);
-  CHECK(messages.contains("slabSamples 12"));
+  CHECK(messages.contains("slabSamples 40"));
   CHECK(messages.contains("preIntegrationQuality 3"));
   CHECK(scene.slicer->getStatistics().preIntegrationSize == 1024);
-  scene.slicer->slabSamples = 8;
+  scene.slicer->slabSamples = 32;
   scene.slicer->preIntegrationQuality = 1.0f;
   CHECK(renderer.render(scene.root) == clamped);
 }

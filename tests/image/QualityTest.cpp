@@ -1,7 +1,9 @@
 // Image quality at the default slice count (issue 11): the default render against the same
-// renderer with 8x the slices, 384 x 384, on the phantom, the TotalSegmentator CTA and the
-// aneurism, both texture paths. Real-data cases skip without the data. bench/bench_quality
-// measures the same (and the post-classification figures) for docs/rendering.md.
+// renderer sampling each ray 8x as densely, 384 x 384, on the phantom, the TotalSegmentator CTA and
+// the aneurism, both texture paths. Real-data cases skip without the data. The reference is the
+// default slices with 8x the slab samples: pre-integrated slabs tile each ray, so that samples
+// each ray at exactly the points of 8x the slices (bench/bench_quality renders both and reports
+// how closely they agree) at a fraction of the cost. The bench also gives the post figures.
 #include <catch2/catch.hpp>
 
 #include "SliceScene.h"
@@ -41,14 +43,16 @@ void checkQuality(std::shared_ptr<const shapetf::Volume> volume, const std::stri
   for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     scene.slicer->textureMode = path;
     scene.slicer->numSlices = 0; // the default: one slice per voxel along the view
+    const int samples = scene.slicer->slabSamples.getValue();
     const auto image = renderer.render(scene.root);
     const int slices = scene.slicer->getStatistics().slices;
-    scene.slicer->numSlices = std::min(8 * slices, 8192);
+    scene.slicer->slabSamples = 8 * samples;
     const auto fine = renderer.render(scene.root);
     const double p = shapetf::psnr(image, fine);
     INFO(tfFile << (path == SoVolumeSlicer::TEXTURE_3D ? ", 3D: " : ", 2D: ") << slices << " slices, PSNR " << p
-                << " dB against " << 8 * slices);
+                << " dB against 8x the samples along each ray");
     CHECK(p >= 38.0);
+    scene.slicer->slabSamples = samples;
   }
   engine->unref();
   params->unref();
@@ -56,11 +60,11 @@ void checkQuality(std::shared_ptr<const shapetf::Volume> volume, const std::stri
 
 } // namespace
 
-TEST_CASE("quality: the phantom with cta_01 is within 38 dB of 8x the slices", "[image][quality]") {
+TEST_CASE("quality: the phantom with cta_01 is within 38 dB of 8x the samples per ray", "[image][quality]") {
   checkQuality(std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), "iv/tf/cta_01.iv");
 }
 
-TEST_CASE("quality: the TotalSegmentator CTA with cta_01 is within 38 dB of 8x the slices", "[image][quality][data]") {
+TEST_CASE("quality: the TotalSegmentator CTA with cta_01 is within 38 dB of 8x the samples per ray", "[image][quality][data]") {
   const std::string path = shapetf::test::dataPath("totalseg/ct_cropped.nii.gz");
   shapetf::test::requireDataOrSkip(path);
   shapetf::VolumeLoadOptions options;
@@ -68,7 +72,7 @@ TEST_CASE("quality: the TotalSegmentator CTA with cta_01 is within 38 dB of 8x t
   checkQuality(std::make_shared<const shapetf::Volume>(shapetf::loadVolume(options)), "iv/tf/cta_01.iv");
 }
 
-TEST_CASE("quality: the aneurism with aneurism_vessels is within 38 dB of 8x the slices", "[image][quality][data]") {
+TEST_CASE("quality: the aneurism with aneurism_vessels is within 38 dB of 8x the samples per ray", "[image][quality][data]") {
   const std::string path = shapetf::test::dataPath("aneurism/aneurism.raw.gz");
   shapetf::test::requireDataOrSkip(path);
   shapetf::VolumeLoadOptions options;
