@@ -6,6 +6,7 @@
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/elements/SoLutElement.h>
+#include <ShapeTF/elements/SoVolumeOrientationScope.h>
 
 #include <Inventor/SbPlane.h>
 #include <Inventor/actions/SoGLRenderAction.h>
@@ -100,6 +101,7 @@ float SoVolumeRaycaster::checkedField(const SoSFFloat& field, const char* name, 
 
 void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
   SoState* state = action->getState();
+  const SoVolumeOrientationScope patientFrame(state, this); // the file's orientation (LPS), popped on return
   // View-dependent every frame: never let a separator cache this.
   SoCacheElement::invalidate(state);
   const auto volume = SoLoadedVolumeElement::getVolume(state);
@@ -182,6 +184,7 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
 }
 
 void SoVolumeRaycaster::getBoundingBox(SoGetBoundingBoxAction* action) {
+  const SoVolumeOrientationScope patientFrame(action->getState(), this);
   const auto volume = SoLoadedVolumeElement::getVolume(action->getState());
   if (!volume || volume->empty()) return;
   const shapetf::Box box = shapetf::volumeBox(*volume);
