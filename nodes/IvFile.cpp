@@ -4,6 +4,7 @@
 #include <ShapeTF/core/Error.h>
 
 #include <ShapeTF/internal/IvPreflight.h>
+#include <ShapeTF/internal/SceneFileSniffer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
@@ -14,15 +15,18 @@
 #include <Inventor/fields/SoField.h>
 #include <Inventor/fields/SoMFNode.h>
 #include <Inventor/fields/SoSFNode.h>
+#include <Inventor/lists/SbStringList.h>
 #include <Inventor/lists/SoFieldList.h>
 #include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -68,7 +72,7 @@ private:
 };
 
 // Coin says "Coin read error: WHAT\n\tOccurred at line N in FILE"; users read "FILE line N: WHAT".
-std::string formatReadError(const std::string& name, const std::string& coinText) {
+std::string formatReadError(const std::string& name, const std::string& coinText, int lineOffset) {
   std::string what = coinText;
   const std::string prefix = "Coin read error: ";
   if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
@@ -77,22 +81,22 @@ std::string formatReadError(const std::string& name, const std::string& coinText
   if (at != std::string::npos) {
     std::istringstream rest(what.substr(at + 16));
     int number = 0;
-    if (rest >> number) line = " line " + std::to_string(number);
+    if (rest >> number) line = " line " + std::to_string(std::max(1, number - lineOffset));
     what.erase(at);
   }
   while (!what.empty() && std::isspace(static_cast<unsigned char>(what.back()))) what.pop_back();
   return name + line + ": " + what;
 }
 
-std::string joinErrors(const std::string& name, const std::vector<std::string>& errors) {
+std::string joinErrors(const std::string& name, const std::vector<std::string>& errors, int lineOffset) {
   if (errors.empty()) return name + ": holds no readable scene";
   std::string text;
-  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + formatReadError(name, e);
+  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + formatReadError(name, e, lineOffset);
   return text;
 }
 
 SoSeparator* readFrom(SoInput& in, const std::string& name, std::string* error,
-                      std::vector<std::string>* warnings) {
+                      std::vector<std::string>* warnings, int lineOffset = 0) {
   Messages messages;
   messages.warnings = warnings;
   SoSeparator* root = nullptr;
@@ -105,10 +109,108 @@ SoSeparator* readFrom(SoInput& in, const std::string& name, std::string* error,
       root->ref();
       root->unref();
     }
-    if (error) *error = joinErrors(name, messages.errors);
+    if (error) *error = joinErrors(name, messages.errors, lineOffset);
     return nullptr;
   }
   return root;
+}
+
+// Larger scene files than this are refused before reading (ShapeTF's own are kilobytes).
+constexpr std::size_t kMaxSceneBytes = std::size_t(256) << 20;
+// How deep File / VRMLInline nodes may name further files.
+constexpr int kMaxFileDepth = 16;
+constexpr const char* kHeader = "#Inventor V2.1 ascii\n";
+
+bool readWholeFile(const std::string& path, std::string* bytes, std::string* error) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    *error = path + ": cannot open: " + std::strerror(errno);
+    return false;
+  }
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  if (file.bad()) {
+    *error = path + ": cannot read: " + std::strerror(errno);
+    return false;
+  }
+  *bytes = contents.str();
+  if (bytes->size() > kMaxSceneBytes) {
+    *error = path + ": " + std::to_string(bytes->size() >> 20) + " MiB, more than a scene file ShapeTF reads (" +
+             std::to_string(kMaxSceneBytes >> 20) + " MiB)";
+    return false;
+  }
+  return true;
+}
+
+// Where Coin may find a file that a File or VRMLInline node names: the folder of the file that
+// names it, SoInput's directory list, the working directory; with and without the name's folders.
+// Every candidate that exists is checked, so the order Coin tries them in does not matter.
+std::vector<std::string> candidatesFor(std::string name, const std::string& folder) {
+  if (name.compare(0, 7, "file://") == 0) name.erase(0, 7);
+  std::vector<std::string> out;
+  namespace fs = std::filesystem;
+  const fs::path p(name);
+  if (p.is_absolute()) return {name};
+  std::vector<std::string> folders;
+  if (!folder.empty()) folders.push_back(folder);
+  const SbStringList& dirs = SoInput::getDirectories();
+  for (int i = 0; i < dirs.getLength(); ++i) folders.emplace_back(dirs[i]->getString());
+  folders.emplace_back(".");
+  for (const auto& f : folders) {
+    out.push_back((fs::path(f) / p).string());
+    if (p.has_parent_path()) out.push_back((fs::path(f) / p.filename()).string());
+  }
+  return out;
+}
+
+// Checks one scene (a file's bytes, or a memory buffer when `memory`) before Coin reads it: the
+// format from the first bytes, the token preflight, and each file it makes Coin read. On success
+// `text` is the (inflated) Inventor text and `addedHeader` says whether a header line was put in
+// front (memory buffers may omit it; Coin takes a headerless buffer starting "MM" for 3D Studio).
+std::string checkScene(const std::string& bytes, const std::string& name, const std::string& folder, bool memory,
+                       std::vector<std::string>& chain, std::string* text, bool* addedHeader) {
+  using Sniffer = internal::SceneFileSniffer;
+  const Sniffer::Verdict verdict = Sniffer::sniff(bytes, memory ? std::string() : name);
+  const std::string refusal = Sniffer::refusal(verdict);
+  if (!refusal.empty()) return name + ": " + refusal;
+  if (verdict.kind == Sniffer::Kind::NO_HEADER && !memory)
+    return name + ": not an Inventor file (its first line is not \"#Inventor V2.1 ascii\")";
+  if (verdict.gzipped) {
+    bool complete = false;
+    if (!Sniffer::inflate(bytes, kMaxSceneBytes, text, &complete))
+      return name + (complete || text->size() < kMaxSceneBytes ? ": a damaged gzip file"
+                                                              : ": inflates to more than a scene file ShapeTF reads");
+  } else {
+    *text = bytes;
+  }
+  const internal::IvPreflight pre = internal::preflightIv(*text);
+  if (!pre.refusal.empty()) return name + " " + pre.refusal;
+  for (const auto& ref : pre.references) {
+    for (const auto& candidate : candidatesFor(ref.name, folder)) {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(candidate, ec)) continue;
+      const std::string where = name + " line " + std::to_string(ref.line) + ": " + ref.nodeType + " \"" + ref.name + "\"";
+      const std::string canonical = std::filesystem::weakly_canonical(candidate, ec).string();
+      if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+        return where + " names a file that is already being read (a cycle)";
+      if (static_cast<int>(chain.size()) >= kMaxFileDepth)
+        return where + ": files name files more than " + std::to_string(kMaxFileDepth) + " deep";
+      std::string sub, error, subText;
+      bool subHeader = false;
+      if (!readWholeFile(candidate, &sub, &error)) return where + ": " + error;
+      chain.push_back(canonical);
+      error = checkScene(sub, candidate, std::filesystem::path(candidate).parent_path().string(), false, chain,
+                         &subText, &subHeader);
+      chain.pop_back();
+      if (!error.empty()) return where + ": " + error;
+    }
+  }
+  *addedHeader = false;
+  if (verdict.kind == Sniffer::Kind::NO_HEADER) {
+    text->insert(0, kHeader);
+    *addedHeader = true;
+  }
+  return {};
 }
 
 SoNode* findIn(SoNode* node, const SoType& type, std::set<SoNode*>& visited) {
@@ -136,23 +238,26 @@ SoNode* findIn(SoNode* node, const SoType& type, std::set<SoNode*>& visited) {
 
 } // namespace
 
+bool checkIvFile(const std::string& path, std::string* error) {
+  std::string bytes, message, text;
+  bool addedHeader = false;
+  if (!readWholeFile(path, &bytes, &message)) {
+    if (error) *error = message;
+    return false;
+  }
+  std::error_code ec;
+  std::vector<std::string> chain{std::filesystem::weakly_canonical(path, ec).string()};
+  message = checkScene(bytes, path, std::filesystem::path(path).parent_path().string(), false, chain, &text,
+                       &addedHeader);
+  if (!message.empty()) {
+    if (error) *error = message;
+    return false;
+  }
+  return true;
+}
+
 SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector<std::string>* warnings) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    if (error) *error = path + ": cannot open: " + std::strerror(errno);
-    return nullptr;
-  }
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) {
-    if (error) *error = path + ": cannot read: " + std::strerror(errno);
-    return nullptr;
-  }
-  const std::string unsafe = internal::findUnsafeIvConstruct(contents.str());
-  if (!unsafe.empty()) {
-    if (error) *error = path + " " + unsafe;
-    return nullptr;
-  }
+  if (!checkIvFile(path, error)) return nullptr;
   // Coin reads the file itself, so that File nodes and textures resolve relative to its folder.
   SoInput in;
   if (!in.openFile(path.c_str(), TRUE)) {
@@ -164,14 +269,17 @@ SoSeparator* readIvFile(const std::string& path, std::string* error, std::vector
 
 SoSeparator* readIvString(const std::string& text, const std::string& name, std::string* error,
                           std::vector<std::string>* warnings) {
-  const std::string unsafe = internal::findUnsafeIvConstruct(text);
-  if (!unsafe.empty()) {
-    if (error) *error = name + " " + unsafe;
+  std::string checked;
+  bool addedHeader = false;
+  std::vector<std::string> chain;
+  const std::string refusal = checkScene(text, name, std::string(), true, chain, &checked, &addedHeader);
+  if (!refusal.empty()) {
+    if (error) *error = refusal;
     return nullptr;
   }
   SoInput in;
-  in.setBuffer(text.data(), text.size());
-  return readFrom(in, name, error, warnings);
+  in.setBuffer(checked.data(), checked.size());
+  return readFrom(in, name, error, warnings, addedHeader ? 1 : 0);
 }
 
 SoNode* findFirstNode(SoNode* root, const SoType& type) {
@@ -205,3 +313,13 @@ bool writeIvFile(const std::string& path, SoNode* root, std::string* error) {
 }
 
 } // namespace ShapeTF
+
+extern "C" int shapetf_check_iv_file(const char* path, char* error, int errorSize) {
+  std::string message;
+  const bool ok = path && ShapeTF::checkIvFile(path, &message);
+  if (!ok && error && errorSize > 0) {
+    if (!path) message = "no file name given";
+    std::snprintf(error, static_cast<size_t>(errorSize), "%s", message.c_str());
+  }
+  return ok ? 1 : 0;
+}

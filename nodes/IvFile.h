@@ -15,13 +15,21 @@ class SoType;
 
 namespace ShapeTF {
 
-/// Reads a whole .iv file. Returns the root (reference count 0, as SoDB::readAll) or NULL with
+/// Whether ShapeTF's readers take `path`, checked without letting Coin read it: Inventor ASCII
+/// (plain or gzip-compressed) only, refused with what it looks like otherwise ("FILE: a 3D Studio
+/// (.3ds) file, not an Inventor file ..."); then constructs Coin 4.0.0 crashes or hangs on, and
+/// every file a File or VRMLInline node in it names, the same way (docs/hardening.md).
+SHAPETF_EXPORT bool checkIvFile(const std::string& path, std::string* error);
+
+/// Reads a whole .iv file after checkIvFile(). Returns the root (reference count 0, as SoDB::readAll) or NULL with
 /// `error` set ("FILE: cannot open ...", "FILE line N: Unknown field ..."). Coin's warnings while
 /// reading (for example a type-mismatched field connection) go to `warnings` when given.
 SHAPETF_EXPORT SoSeparator* readIvFile(const std::string& path, std::string* error,
                                        std::vector<std::string>* warnings = nullptr);
 
-/// Reads .iv text from memory, with `name` standing for the file in messages.
+/// Reads .iv text from memory, with `name` standing for the file in messages. The same checks as
+/// checkIvFile() (gzip-compressed text is inflated here); the header line may be left out, then
+/// "#Inventor V2.1 ascii" is assumed and line numbers in messages still count from the text's start.
 SHAPETF_EXPORT SoSeparator* readIvString(const std::string& text, const std::string& name, std::string* error,
                                          std::vector<std::string>* warnings = nullptr);
 
@@ -36,3 +44,7 @@ SHAPETF_EXPORT std::string writeIvString(SoNode* root);
 SHAPETF_EXPORT bool writeIvFile(const std::string& path, SoNode* root, std::string* error);
 
 } // namespace ShapeTF
+
+/// checkIvFile() for C callers (the Python module): 1 when `path` may be read; 0 with the reason
+/// in `error` (truncated to `errorSize` bytes) when not.
+extern "C" SHAPETF_EXPORT int shapetf_check_iv_file(const char* path, char* error, int errorSize);

@@ -3,7 +3,9 @@
 #   1. builds ShapeTF and runs every test (ctest; real-data tests skip without ../shared/data);
 #   2. builds it again with clang, AddressSanitizer and UBSan and runs the whole suite there, with
 #      LeakSanitizer on (Coin's own one-time allocations suppressed in tests/sanitizers/lsan.supp);
-#   3. runs each fuzz harness for FUZZ_SECONDS (default 45) from that build.
+#   3. runs each fuzz harness from that build, deterministically: a fixed seed and a fixed number
+#      of runs over the kept corpus and regression inputs (scripts/run-fuzzers.sh; open-ended
+#      fuzzing is scripts/fuzz-long.sh, outside CI).
 # `--quick` runs stage 1 only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,5 +31,5 @@ cmake --build build-sanitize -j"$jobs"
 # most of the time budget.
 ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E "soak:|512 x 512 x 1000"
 
-echo "== stage 3: fuzzing"
-FUZZ_BUILD_DIR=build-sanitize FUZZ_SECONDS="${FUZZ_SECONDS:-45}" bash scripts/run-fuzzers.sh
+echo "== stage 3: fuzzing (deterministic)"
+FUZZ_BUILD_DIR=build-sanitize bash scripts/run-fuzzers.sh

@@ -1,5 +1,8 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
+# A time limit for every test that sets none itself, so that a hang fails one named test instead
+# of stopping the run. Far above the slowest test under ASan on a loaded 2-core machine.
+set(SHAPETF_TEST_TIMEOUT 900 CACHE STRING "Seconds a test may run unless it sets its own TIMEOUT")
 
 # One Catch2 runner (with Coin and ShapeTF initialized) shared by every test executable.
 add_library(shapetf_test_main OBJECT support/TestMain.cpp support/TestSupport.cpp)
@@ -27,7 +30,7 @@ function(shapetf_test_layer layer)
     add_dependencies(${target} shapetf)
   endif()
   catch_discover_tests(${target} TEST_PREFIX "${layer}: "
-    PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "SHAPETF_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "SHAPETF_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT ${SHAPETF_TEST_TIMEOUT})
 endfunction()
 
 shapetf_test_layer(core)
@@ -48,6 +51,10 @@ shapetf_test_layer(networks simage)
 add_test(NAME "python: pca_slider example" COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_pca_example.py")
 set_tests_properties("python: pca_slider example" PROPERTIES SKIP_RETURN_CODE 77
   ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
+add_test(NAME "python: read_iv refuses 3D Studio and other non-Inventor files"
+         COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_read_iv_formats.py")
+set_tests_properties("python: read_iv refuses 3D Studio and other non-Inventor files" PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
 
 # shapetf-view under a virtual X server, scripted through its GUI and PCA fields (--self-test).
 if(TARGET shapetf-view)
@@ -79,3 +86,12 @@ if(NOT SHAPETF_SANITIZE)
   add_subdirectory(consumer)
 endif()
 add_subdirectory(fuzz)
+# The default time limit for the tests added with add_test here that set none (the Catch2 layers
+# get it through catch_discover_tests above).
+get_property(shapetf_plain_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS shapetf_plain_tests)
+  get_test_property("${t}" TIMEOUT t_timeout)
+  if(NOT t_timeout)
+    set_tests_properties("${t}" PROPERTIES TIMEOUT ${SHAPETF_TEST_TIMEOUT})
+  endif()
+endforeach()

@@ -49,6 +49,8 @@ def load(library=None):
         lib.shapetf_init()
         lib.shapetf_enable_headless_rendering.restype = ctypes.c_int
         lib.shapetf_enable_headless_rendering.argtypes = [ctypes.c_char_p, ctypes.c_int]
+        lib.shapetf_check_iv_file.restype = ctypes.c_int
+        lib.shapetf_check_iv_file.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int]
         _library = lib
         return lib
     raise ImportError("cannot load libShapeTF: " + "; ".join(errors))
@@ -88,8 +90,15 @@ def find(root, type_name):
 
 
 def read_iv(path):
-    """Reads an .iv file (a network, a TF) and returns its root SoSeparator; raises IOError."""
-    load()
+    """Reads an .iv file (a network, a TF) and returns its root SoSeparator; raises IOError.
+
+    The file goes through the library's checks first (``ShapeTF::checkIvFile``): only Inventor
+    ASCII is read, so that a 3D Studio file or another format Coin would hang on is refused with
+    what it looks like."""
+    lib = load()
+    message = ctypes.create_string_buffer(2048)
+    if not lib.shapetf_check_iv_file(os.fsencode(path), message, len(message)):
+        raise IOError(message.value.decode(errors="replace"))
     inp = coin.SoInput()
     if not inp.openFile(path):
         raise IOError(path + ": cannot open")

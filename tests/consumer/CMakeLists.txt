@@ -7,3 +7,4 @@ add_test(NAME "install: outside consumer builds and runs against an installed Sh
     -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer-test
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunConsumer.cmake)
+set_tests_properties("install: outside consumer builds and runs against an installed ShapeTF" PROPERTIES TIMEOUT 600)
