@@ -34,6 +34,8 @@ set(SHAPETF_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 include(GNUInstallDirs)
 include(GenerateExportHeader)
 include(CMakePackageConfigHelpers)
+# Installed programs find the installed library next to them, in whatever prefix (issue 14).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Coin REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -122,8 +124,27 @@ endforeach()
 install(FILES ShapeTF.h "${SHAPETF_GENERATED_INCLUDE}/ShapeTF/ShapeTFExport.h"
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ShapeTF")
 install(DIRECTORY iv/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/iv")
-# The Python module (docs/python.md), where Debian's /usr/bin/python3 finds it under the prefix.
-install(DIRECTORY python/shapetf DESTINATION "lib/python3/dist-packages" PATTERN "__pycache__" EXCLUDE)
+# The Python module (docs/python.md), in the site directory of the Python that has Pivy (Debian's
+# /usr/bin/python3 unless Python3_EXECUTABLE says otherwise), relative to the prefix; or where
+# SHAPETF_PYTHON_INSTALL_DIR says. A generated _install.py tells the module where the library is.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+set(shapetf_python_default "lib/python3/dist-packages")
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sys; print(sys.prefix)"
+                  OUTPUT_VARIABLE shapetf_python_prefix OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(shapetf_python_prefix AND Python3_SITELIB)
+    file(RELATIVE_PATH shapetf_python_default "${shapetf_python_prefix}" "${Python3_SITELIB}")
+  endif()
+endif()
+set(SHAPETF_PYTHON_INSTALL_DIR "${shapetf_python_default}" CACHE STRING
+    "Where the Python module goes, relative to the install prefix")
+install(DIRECTORY python/shapetf DESTINATION "${SHAPETF_PYTHON_INSTALL_DIR}" PATTERN "__pycache__" EXCLUDE)
+file(RELATIVE_PATH shapetf_python_to_lib "/${SHAPETF_PYTHON_INSTALL_DIR}/shapetf" "/${CMAKE_INSTALL_LIBDIR}")
+configure_file(cmake/shapetf_install.py.in "${CMAKE_BINARY_DIR}/python/_install.py" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/python/_install.py" DESTINATION "${SHAPETF_PYTHON_INSTALL_DIR}/shapetf")
 install(DIRECTORY draggers/geometry/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ShapeTF/draggers")
 install(EXPORT ShapeTFTargets NAMESPACE ShapeTF:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF")
 configure_package_config_file(cmake/ShapeTFConfig.cmake.in
@@ -134,3 +155,11 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/ShapeTFConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/ShapeTFConfig.cmake" "${CMAKE_BINARY_DIR}/ShapeTFConfigVersion.cmake"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ShapeTF")
+# pkg-config, next to the CMake package (Coin has no .pc file on Debian: it is named in Libs).
+file(RELATIVE_PATH shapetf_pc_to_prefix "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" shapetf_pc_to_prefix "${shapetf_pc_to_prefix}")
+configure_file(cmake/shapetf.pc.in "${CMAKE_BINARY_DIR}/shapetf.pc" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/shapetf.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+
+# A Debian package of the install: `cpack -G DEB` in the build folder (docs/getting-started.md).
+include(cmake/ShapeTFPackaging.cmake)

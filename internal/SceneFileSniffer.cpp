@@ -137,10 +137,10 @@ SceneFileSniffer::Verdict SceneFileSniffer::sniff(const std::string& bytes, cons
 
 std::string SceneFileSniffer::refusal(const Verdict& verdict) {
   if (verdict.kind == Kind::INVENTOR_ASCII || verdict.kind == Kind::NO_HEADER) return {};
-  std::string why = verdict.looksLike + ", not an Inventor file";
   if (verdict.kind == Kind::INVENTOR_BINARY)
-    why = verdict.looksLike + ": ShapeTF reads Inventor ASCII only (Coin's binary reader can loop on a damaged file)";
-  return why + " (ShapeTF reads Inventor ASCII scenes, \"#Inventor V2.1 ascii\")";
+    return verdict.looksLike + ": ShapeTF reads Inventor ASCII scenes only (\"#Inventor V2.1 ascii\"; Coin's binary "
+                               "reader can loop on a damaged array count)";
+  return verdict.looksLike + ", not an Inventor file (ShapeTF reads Inventor ASCII scenes, \"#Inventor V2.1 ascii\")";
 }
 
 } // namespace ShapeTF::internal

@@ -323,3 +323,15 @@ extern "C" int shapetf_check_iv_file(const char* path, char* error, int errorSiz
   }
   return ok ? 1 : 0;
 }
+
+extern "C" int shapetf_read_iv_file_into(const char* path, void* sfNodeField, char* error, int errorSize) {
+  std::string message;
+  SoSeparator* root = (path && sfNodeField) ? ShapeTF::readIvFile(path, &message) : nullptr;
+  if (!root) {
+    if (!path || !sfNodeField) message = "no file name or field given";
+    if (error && errorSize > 0) std::snprintf(error, static_cast<size_t>(errorSize), "%s", message.c_str());
+    return 0;
+  }
+  static_cast<SoSFNode*>(sfNodeField)->setValue(root);
+  return 1;
+}

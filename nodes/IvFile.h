@@ -48,3 +48,8 @@ SHAPETF_EXPORT bool writeIvFile(const std::string& path, SoNode* root, std::stri
 /// checkIvFile() for C callers (the Python module): 1 when `path` may be read; 0 with the reason
 /// in `error` (truncated to `errorSize` bytes) when not.
 extern "C" SHAPETF_EXPORT int shapetf_check_iv_file(const char* path, char* error, int errorSize);
+
+/// readIvFile() for the Python module: reads `path` and stores the root in `sfNodeField`, an
+/// SoSFNode* (void* here so that this header names no Coin type). 1 on success; 0 with the
+/// message ("FILE line N: ...") in `error` (truncated to `errorSize` bytes).
+extern "C" SHAPETF_EXPORT int shapetf_read_iv_file_into(const char* path, void* sfNodeField, char* error, int errorSize);

@@ -5,8 +5,10 @@ Pivy's), registers every node with ``shapetf_init()`` and returns Pivy objects, 
 else is plain Pivy: ``node.getField("sliders")``, ``field.connectFrom(other)``, ``SoDB.readAll``.
 
 The library is searched, in this order: the ``library`` argument of :func:`load`, the
-``SHAPETF_LIBRARY`` environment variable, the build tree next to this package
-(``build/libShapeTF.so``), then the system's loader path (``libShapeTF.so.0``).
+``SHAPETF_LIBRARY`` environment variable, the installed library next to an installed module
+(``_install.py``, written by ``cmake --install``, names its folder relative to the module), the
+build tree next to this package (``build/libShapeTF.so``), then the system's loader path
+(``libShapeTF.so.0``).
 """
 
 import ctypes
@@ -26,6 +28,12 @@ def _candidates(library):
     if env:
         yield env
     here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        from . import _install
+    except ImportError:
+        _install = None
+    if _install is not None:
+        yield os.path.normpath(os.path.join(here, _install.LIBRARY_DIR, _install.LIBRARY_NAME))
     yield os.path.normpath(os.path.join(here, "..", "..", "build", "libShapeTF.so"))
     yield "libShapeTF.so.0"
 
@@ -49,8 +57,8 @@ def load(library=None):
         lib.shapetf_init()
         lib.shapetf_enable_headless_rendering.restype = ctypes.c_int
         lib.shapetf_enable_headless_rendering.argtypes = [ctypes.c_char_p, ctypes.c_int]
-        lib.shapetf_check_iv_file.restype = ctypes.c_int
-        lib.shapetf_check_iv_file.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int]
+        lib.shapetf_read_iv_file_into.restype = ctypes.c_int
+        lib.shapetf_read_iv_file_into.argtypes = [ctypes.c_char_p, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
         _library = lib
         return lib
     raise ImportError("cannot load libShapeTF: " + "; ".join(errors))
@@ -90,23 +98,23 @@ def find(root, type_name):
 
 
 def read_iv(path):
-    """Reads an .iv file (a network, a TF) and returns its root SoSeparator; raises IOError.
+    """Reads an .iv file (a network, a TF) and returns its root SoSeparator (reference count 0, as
+    ``SoDB.readAll``: ``ref()`` it); raises IOError with the library's message.
 
-    The file goes through the library's checks first (``ShapeTF::checkIvFile``): only Inventor
-    ASCII is read, so that a 3D Studio file or another format Coin would hang on is refused with
-    what it looks like."""
+    The file is read by ``ShapeTF::readIvFile``, so the message is Coin's with the file and line
+    ("FILE line N: Unknown field ..."), and only Inventor ASCII is read: a 3D Studio file or another
+    format Coin would hang on is refused with what it looks like."""
     lib = load()
-    message = ctypes.create_string_buffer(2048)
-    if not lib.shapetf_check_iv_file(os.fsencode(path), message, len(message)):
+    message = ctypes.create_string_buffer(4096)
+    holder = coin.SoSFNode()
+    if not lib.shapetf_read_iv_file_into(os.fsencode(path), ctypes.c_void_p(int(holder.this)), message,
+                                         len(message)):
         raise IOError(message.value.decode(errors="replace"))
-    inp = coin.SoInput()
-    if not inp.openFile(path):
-        raise IOError(path + ": cannot open")
-    root = coin.SoDB.readAll(inp)
-    inp.closeFile()
-    if root is None:
-        raise IOError(path + ": not a readable Inventor file")
-    return root
+    root = holder.getValue()
+    root.ref()
+    holder.setValue(None)
+    root.unrefNoDelete()
+    return coin.cast(root, "SoSeparator")
 
 
 def enable_headless_rendering():

@@ -47,6 +47,7 @@ for name, looks_like in [("3ds-magic-mm02.3ds", "a 3D Studio (.3ds) file, not an
           "read_iv(%s) refused: %r" % (name, message))
 
 root = shapetf.read_iv(os.path.join(SOURCE, "iv", "tf", "cta_01.iv"))
+root.ref()
 check(root is not None and shapetf.find(root, "SoTFParams1D") is not None, "read_iv reads iv/tf/cta_01.iv")
 
 print("%d failure(s)" % len(failures))

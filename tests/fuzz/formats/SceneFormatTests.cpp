@@ -73,7 +73,7 @@ TEST_CASE("longer, gzip- and bzip2-compressed 3D Studio inputs are refused", "[f
 }
 
 TEST_CASE("every other format Coin's SoDB::readAll would take is refused by name", "[fuzz][formats]") {
-  requireRefused(regression("binary-array-count-2g.iv"), "an Inventor binary file: ShapeTF reads Inventor ASCII only");
+  requireRefused(regression("binary-array-count-2g.iv"), "an Inventor binary file: ShapeTF reads Inventor ASCII scenes only");
   requireRefused(regression("stl-ascii.stl"), "an STL file");
   requireRefused(regression("vrml2-inline.wrl"), "a VRML 2.0 (VRML97) file");
   const std::string dir = shapetf::test::makeTempDir("formats-other");
