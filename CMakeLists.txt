@@ -163,3 +163,4 @@ install(FILES "${CMAKE_BINARY_DIR}/shapetf.pc" DESTINATION "${CMAKE_INSTALL_LIBD
 
 # A Debian package of the install: `cpack -G DEB` in the build folder (docs/getting-started.md).
 include(cmake/ShapeTFPackaging.cmake)
+include(cmake/ShapeTFDocs.cmake)

@@ -15,19 +15,25 @@
 #include <cstdint>
 #include <memory>
 
+/// The volume that renderers after a loader (SoLoadRaw) draw; see the file description.
 class SHAPETF_EXPORT SoLoadedVolumeElement : public SoReplacedElement {
   SO_ELEMENT_HEADER(SoLoadedVolumeElement);
 
 public:
+  /// Registers the element with Coin (ShapeTF::init() calls it).
   static void initClass();
 
+  /// Starts a traversal with no volume (NULL) and revision 0.
   void init(SoState* state) override;
+  /// Copies the volume and revision of the element below, so that a separator keeps them.
   void push(SoState* state) override;
 
+  /// Sets the volume (NULL for none) and its revision for what follows `node` in the traversal.
   static void set(SoState* state, SoNode* node, std::shared_ptr<const shapetf::Volume> volume,
                   std::uint64_t revision);
   /// The current volume, NULL when no loader set one.
   static std::shared_ptr<const shapetf::Volume> getVolume(SoState* state);
+  /// Changes whenever the current volume's voxels change; 0 without one.
   static std::uint64_t getRevision(SoState* state);
 
 protected:

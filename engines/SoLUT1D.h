@@ -41,17 +41,23 @@
 
 #include <string>
 
+/// Samples an SoTFParams1D into colour and opacity arrays (thesis Figure 4.4); see the file description.
 class SHAPETF_EXPORT SoLUT1D : public SoEngine {
   SO_ENGINE_HEADER(SoLUT1D);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoLUT1D();
 
+  /// The SoTFParams1D to sample. Default NULL.
   SoSFNode params;
+  /// Bits of the table: 2^bitsUsed entries, in [1, 16]. Default 12.
   SoSFInt32 bitsUsed;
 
+  /// Output (SoMFColor): the entry colours.
   SoEngineOutput arrayColor; // (SoMFColor)
+  /// Output (SoMFFloat): the entry opacities in [0,1].
   SoEngineOutput arrayAlpha; // (SoMFFloat)
 
   /// The table of the last evaluation (evaluates first if an input changed).

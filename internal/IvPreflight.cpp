@@ -19,6 +19,18 @@ struct Block {
   bool readsFile = false; // File, VRMLInline (or derived): Coin reads the named file at once
 };
 
+// Coin's reader separates names at any control byte, NUL included (found by the fuzzer:
+// `USE P\0\0...` is `USE P` to Coin), so every byte up to 0x20, and DEL, separates tokens here.
+bool isBlank(char c) { return static_cast<unsigned char>(c) <= 0x20 || c == 0x7f; }
+
+// The part of a name Coin compares: DEF and USE names read as identifiers (letters, digits, '_'),
+// so `USE P!` finds `DEF P`. Comparing these prefixes refuses at worst a file that would read.
+std::string identifierPrefix(const std::string& name) {
+  size_t n = 0;
+  while (n < name.size() && (std::isalnum(static_cast<unsigned char>(name[n])) || name[n] == '_')) ++n;
+  return name.substr(0, n);
+}
+
 class Tokenizer {
 public:
   explicit Tokenizer(const std::string& text) : text_(text) {}
@@ -31,7 +43,7 @@ public:
       if (c == '\n') {
         ++line_;
         ++pos_;
-      } else if (std::isspace(static_cast<unsigned char>(c))) {
+      } else if (isBlank(c)) {
         ++pos_;
       } else if (c == '#') {
         while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
@@ -52,7 +64,7 @@ public:
       } else {
         const size_t start = pos_;
         wordStart_ = start;
-        while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])) &&
+        while (pos_ < text_.size() && !isBlank(text_[pos_]) &&
                std::string("{}[],=.;\"#").find(text_[pos_]) == std::string::npos)
           ++pos_;
         return text_.substr(start, pos_ - start);
@@ -66,7 +78,7 @@ public:
   /// unquoted string as Coin reads it (`model.3ds`, which the tokens split at the dot).
   std::string rawWord(const char* stops) const {
     size_t end = wordStart_;
-    while (end < text_.size() && !std::isspace(static_cast<unsigned char>(text_[end])) &&
+    while (end < text_.size() && !isBlank(text_[end]) &&
            std::string(stops).find(text_[end]) == std::string::npos)
       ++end;
     return text_.substr(wordStart_, end - wordStart_);
@@ -119,8 +131,10 @@ IvPreflight preflightIv(const std::string& text) {
     } else if (t1 == "USE") {
       bool insideEngine = false;
       for (auto it = open.rbegin(); it != open.rend(); ++it) {
-        if (it->defName == token && insideEngine) {
-          return refuse(tokens.line(), "USE " + token + " inside an engine while " + token +
+        if (!it->defName.empty() && insideEngine && identifierPrefix(it->defName) == identifierPrefix(token) &&
+            !identifierPrefix(token).empty()) {
+          const std::string name = identifierPrefix(token);
+          return refuse(tokens.line(), "USE " + name + " inside an engine while " + name +
                                            " is still being read (a reference cycle that Coin 4.0.0 cannot read safely)");
         }
         insideEngine = insideEngine || it->isEngine;

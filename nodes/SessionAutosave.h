@@ -17,6 +17,7 @@ class SoTFParams1D;
 
 namespace ShapeTF {
 
+/// Autosave and crash recovery of the app's TF and PCA set (docs/hardening.md); see the file description.
 class SHAPETF_EXPORT SessionAutosave {
 public:
   /// Looks at `directory` (created if missing) for what an earlier session left.
@@ -27,6 +28,7 @@ public:
 
   /// True when an earlier session left an autosave without ending cleanly.
   bool hasRecovery() const { return recovery_; }
+  /// The autosave file: `directory`/autosave.iv.
   std::string autosavePath() const { return directory_ + "/autosave.iv"; }
 
   /// Reads the earlier session's autosave; the nodes come back referenced (unref them), either

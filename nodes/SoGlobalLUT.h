@@ -28,18 +28,23 @@
 #include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
+/// The global colourbar of a transfer function (thesis 4.2.2); see the file description.
 class SHAPETF_EXPORT SoGlobalLUT : public SoNode {
   SO_NODE_HEADER(SoGlobalLUT);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoGlobalLUT();
 
+  /// The colours. Default empty.
   SoMFColor colors;
+  /// One normalized position in [0,1] per colour, ascending. Default empty.
   SoMFFloat positions;
 
   /// The fields as a plain colourbar, exactly as stored (not repaired).
   shapetf::ColorBar toModel() const;
+  /// Sets the fields from a plain colourbar, as stored.
   void setFromModel(const shapetf::ColorBar& bar);
 
 protected:

@@ -58,19 +58,27 @@
 #include <memory>
 #include <string>
 
+/// The volume renderer's lookup table (thesis 4.3, SoRadLut); see the file description.
 class SHAPETF_EXPORT SoLut : public SoNode {
   SO_NODE_HEADER(SoLut);
 
 public:
+  /// Where the table comes from: ARRAY, arrayColor and arrayAlpha.
   enum InputMode { ARRAY };
 
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoLut();
 
+  /// Where the table comes from (InputMode). Default ARRAY.
   SoSFEnum inputMode;
+  /// Entry colours, components in [0,1] (clamped). Default empty.
   SoMFColor arrayColor;
+  /// Entry opacities in [0,1] for a layer one voxel thick (clamped; NaN counts as 0). Default empty.
   SoMFFloat arrayAlpha;
+  /// Bits of the data; the arrays should hold 2^bitsUsed entries. In [1, 16]. Default 12.
   SoSFInt32 bitsUsed;
+  /// Data values of entry 0 and of the end of the last entry; finite, min < max. Default -1024 3072.
   SoSFVec2f dataRange;
 
   /// The table the fields describe now (NULL when they describe none); rebuilt only after a change.
@@ -78,9 +86,13 @@ public:
   /// Changes whenever the table's contents may have changed.
   std::uint64_t getRevision();
 
+  /// Sets SoLutElement for the nodes that follow (every action that has the element).
   void doAction(SoAction* action) override;
+  /// As doAction().
   void GLRender(SoGLRenderAction* action) override;
+  /// As doAction().
   void callback(SoCallbackAction* action) override;
+  /// Marks the table for a rebuild when a field changed.
   void notify(SoNotList* list) override;
 
 protected:

@@ -55,21 +55,30 @@
 
 class SoCamera;
 
+/// Examiner-style camera control as a node (thesis 4.1.2); see the file description.
 class SHAPETF_EXPORT SoTFExaminer : public SoNode {
   SO_NODE_HEADER(SoTFExaminer);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoTFExaminer();
   SoTFExaminer(const SoTFExaminer&) = delete;
   SoTFExaminer& operator=(const SoTFExaminer&) = delete;
 
+  /// The SoCamera to move; NULL or another type lets events pass. Default NULL.
   SoSFNode camera;
+  /// Degrees per arrow-key press, finite. Default 10.
   SoSFFloat rotationStep;
+  /// Degrees per pixel of button-1 mouse motion, finite. Default 0.5.
   SoSFFloat rotationSpeed;
+  /// Zoom factor per key press or wheel step, > 1. Default 1.25.
   SoSFFloat zoomFactor;
+  /// Whether mouse events are used. Default TRUE.
   SoSFBool enableMouse;
+  /// Whether key events are used. Default TRUE.
   SoSFBool enableKeys;
+  /// Output: TRUE from a button-1 press to its release. Default FALSE.
   SoSFBool interacting;
 
   /// Turns the camera about its own up (yaw) and right (pitch) axes through the focal point,
@@ -78,6 +87,7 @@ public:
   /// Zooms in by `factor` (> 1 in, < 1 out) as described above.
   void zoom(float factor);
 
+  /// Orbits or zooms on the mouse and key events that reach it and marks them handled.
   void handleEvent(SoHandleEventAction* action) override;
 
 protected:

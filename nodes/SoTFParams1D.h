@@ -47,19 +47,27 @@
 
 class SoTrapezoid;
 
+/// A 1D transfer-function description: trapezoids and a global colourbar; see the file description.
 class SHAPETF_EXPORT SoTFParams1D : public SoNode {
   SO_NODE_HEADER(SoTFParams1D);
 
 public:
+  /// How editors show values: data units (HU), normalized 0..1, or scalars 0 .. 2^bitsUsed - 1.
   enum Units { HOUNSFIELD, NORMALIZED, SCALAR };
 
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoTFParams1D();
 
+  /// The SoTrapezoid nodes, in order; entries of another type are skipped with a warning. Default empty.
   SoMFNode trapezoids;
+  /// An SoGlobalLUT, the global colourbar; NULL means none (black). Default NULL.
   SoSFNode globalLUT;
+  /// Data values (HU for CT) at normalized positions 0 and 1; finite, min < max. Default -1024 3072.
   SoSFVec2f dataRange;
+  /// Bits of the data, in [1, 16]; LUTs from this description have 2^bitsUsed entries. Default 12.
   SoSFInt32 bitsUsed;
+  /// How editors show values (Units). Default HOUNSFIELD.
   SoSFEnum units;
 
   /// Number of entries in `trapezoids` that are SoTrapezoid nodes.

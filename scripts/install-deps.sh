@@ -13,6 +13,7 @@ packages=(
   python3 python3-pivy
   imagemagick
   clang libclang-rt-14-dev llvm
+  doxygen
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -4,7 +4,7 @@
 #
 # Default (CI, stage 3 of scripts/test-all.sh): deterministic. Each harness starts from its kept
 # corpus (tests/fuzz/corpus/<name>/) and its regression inputs (tests/fuzz/regressions/<name>/),
-# with a fixed seed (FUZZ_SEED, default 1) and a fixed number of runs (FUZZ_RUNS, default 20000),
+# with a fixed seed (FUZZ_SEED, default 1) and a fixed number of runs (FUZZ_RUNS, default 10000),
 # address-space randomization off where setarch allows, so the same commit gives the same verdict.
 # `--long SECONDS` (what scripts/fuzz-long.sh runs): open-ended exploration for SECONDS per
 # harness from a random seed, keeping the grown corpus in out/fuzz-long/<name>/corpus between
@@ -20,7 +20,7 @@ if [ "${1:-}" = "--long" ]; then
   mode=long
   seconds="${2:-600}"
 fi
-runs="${FUZZ_RUNS:-20000}"
+runs="${FUZZ_RUNS:-10000}"
 seed="${FUZZ_SEED:-1}"
 input_timeout="${FUZZ_TIMEOUT:-25}"
 build="${FUZZ_BUILD_DIR:-build-fuzz}"

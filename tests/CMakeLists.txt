@@ -51,6 +51,10 @@ shapetf_test_layer(networks simage)
 add_test(NAME "python: pca_slider example" COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_pca_example.py")
 set_tests_properties("python: pca_slider example" PROPERTIES SKIP_RETURN_CODE 77
   ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
+add_test(NAME "python: ShapeTF classes, enum constants, read_iv messages, one renderer"
+         COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_pivy_classes.py")
+set_tests_properties("python: ShapeTF classes, enum constants, read_iv messages, one renderer" PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
 add_test(NAME "python: read_iv refuses 3D Studio and other non-Inventor files"
          COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_read_iv_formats.py")
 set_tests_properties("python: read_iv refuses 3D Studio and other non-Inventor files" PROPERTIES

@@ -16,9 +16,38 @@ import os
 
 from pivy import coin
 
-__all__ = ["load", "create", "field", "find", "read_iv", "render_png", "enable_headless_rendering"]
+from . import _classes
+from ._version import __version__
+
+__all__ = ["load", "create", "field", "find", "read_iv", "render_png", "enable_headless_rendering", "classes",
+           "__version__"]
 
 _library = None
+_class_cache = {}
+_offscreen = None
+
+
+def __getattr__(name):
+    """``shapetf.SoTrapezoid`` and every other ShapeTF class (module attributes made on first use)."""
+    if name.startswith("So"):
+        load()
+        if name not in _class_cache:
+            so_type = coin.SoType.fromName(coin.SbName(name))
+            if so_type.isBad() or hasattr(coin, name) or name in _classes.COIN_UNWRAPPED:
+                raise AttributeError("shapetf has no class %s (Coin's own classes are in pivy.coin)" % name)
+            _class_cache[name] = _classes.make_class(name, so_type)
+        return _class_cache[name]
+    raise AttributeError("module 'shapetf' has no attribute " + repr(name))
+
+
+def classes():
+    """The names of ShapeTF's Coin classes (nodes, engines, draggers, kits), each ``shapetf.<name>``."""
+    load()
+    return _classes.library_type_names()
+
+
+def __dir__():
+    return sorted(set(globals()) | set(classes()))
 
 
 def _candidates(library):
@@ -72,9 +101,7 @@ def create(type_name):
         raise ValueError("no Coin type named " + repr(type_name) + " (is it a ShapeTF or Coin class?)")
     if not t.canCreateInstance():
         raise ValueError(type_name + " is abstract")
-    instance = t.createInstance()
-    base = "SoEngine" if t.isDerivedFrom(coin.SoEngine.getClassTypeId()) else "SoNode"
-    return coin.cast(instance, base)
+    return _classes.as_pivy(t.createInstance(), t)
 
 
 def field(container, name):
@@ -127,14 +154,20 @@ def enable_headless_rendering():
 
 def render_png(root, path, width=256, height=256, background=(0.0, 0.0, 0.0)):
     """Renders `root` offscreen to a PNG file of width x height; returns the RGB bytes (rows
-    bottom to top). Raises RuntimeError when rendering or writing fails."""
+    bottom to top). Raises RuntimeError when rendering or writing fails. Every call uses the same
+    SoOffscreenRenderer, so one GL context serves a whole script (and its textures stay there)."""
+    global _offscreen
     enable_headless_rendering()
-    renderer = coin.SoOffscreenRenderer(coin.SbViewportRegion(width, height))
-    renderer.setComponents(coin.SoOffscreenRenderer.RGB)
-    renderer.setBackgroundColor(coin.SbColor(*background))
-    if not renderer.render(root):
+    region = coin.SbViewportRegion(width, height)
+    if _offscreen is None:
+        _offscreen = coin.SoOffscreenRenderer(region)
+        _offscreen.setComponents(coin.SoOffscreenRenderer.RGB)
+    else:
+        _offscreen.setViewportRegion(region)
+    _offscreen.setBackgroundColor(coin.SbColor(*background))
+    if not _offscreen.render(root):
         raise RuntimeError("SoOffscreenRenderer could not render")
-    pixels = bytes(renderer.getBuffer())
-    if not renderer.writeToFile(coin.SbString(path), coin.SbName("png")):
+    pixels = bytes(_offscreen.getBuffer())
+    if not _offscreen.writeToFile(coin.SbString(path), coin.SbName("png")):
         raise RuntimeError(path + ": could not write the PNG (is libsimage available?)")
     return pixels

@@ -180,6 +180,22 @@ TEST_CASE("blocks nested deeper than Coin's stack allows are refused, 500 levels
   root->unref();
 }
 
+TEST_CASE("a USE of the node being read from inside an engine is refused, also with bytes after the name",
+          "[fuzz][formats]") {
+  // Found by the deterministic fuzz run: NUL bytes after `USE P` ended the name for Coin, not for
+  // the preflight, and Coin's reader crashed in SoField::read.
+  const std::string found = shapetf::test::readTextFile(regression("engine-use-cycle-nul-after-name.iv"));
+  std::string error;
+  CHECK(ShapeTF::readIvString(found, "found.iv", &error) == nullptr);
+  CHECK(error.rfind("found.iv line 2: USE P inside an engine while P is still being read", 0) == 0);
+  const std::string dir = shapetf::test::makeTempDir("formats-use-cycle");
+  writeFile(dir + "/found.iv", "#Inventor V2.1 ascii" + found);
+  requireRefused(dir + "/found.iv", "line 3: USE P inside an engine while P is still being read");
+  CHECK(ShapeTF::readIvString("#Inventor V2.1 ascii\nDEF P SoTFParams1D { trapezoids SoLUT1D { params USE P! } }\n",
+                              "bang.iv", &error) == nullptr);
+  CHECK(error.find("USE P inside an engine") != std::string::npos);
+}
+
 TEST_CASE("checkIvFile and its C form say why, without reading", "[fuzz][formats]") {
   std::string error;
   CHECK_FALSE(ShapeTF::checkIvFile(regression("3ds-magic-mm02.3ds"), &error));

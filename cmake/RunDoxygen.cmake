@@ -1,0 +1,38 @@
+# cmake -P script: runs doxygen on the Doxyfile of SOURCE_DIR with OUTPUT_DIR. MODE reference: the
+# whole public API (warnings shown, not fatal). MODE check: only HEADERS (comma-separated), with
+# WARN_AS_ERROR = FAIL_ON_WARNINGS, so an undocumented public member fails.
+if(NOT DOXYGEN)
+  message("doxygen not found: install it (scripts/install-deps.sh) for the API reference")
+  if(MODE STREQUAL "reference")
+    message(FATAL_ERROR "no doxygen")
+  endif()
+  return()
+endif()
+file(READ "${SOURCE_DIR}/Doxyfile" config)
+string(APPEND config "\nOUTPUT_DIRECTORY = ${OUTPUT_DIR}\nSTRIP_FROM_PATH = ${SOURCE_DIR}\n")
+# The generated export header holds SHAPETF_EXPORT; the predefinition in Doxyfile stands for it.
+if(MODE STREQUAL "check")
+  string(REPLACE "," " " inputs "${HEADERS}")
+  string(APPEND config "INPUT = ${inputs}\nUSE_MDFILE_AS_MAINPAGE =\nGENERATE_HTML = NO\nGENERATE_XML = YES\n"
+                       "WARN_AS_ERROR = FAIL_ON_WARNINGS\nWARN_LOGFILE = ${OUTPUT_DIR}/warnings.txt\n")
+endif()
+file(MAKE_DIRECTORY "${OUTPUT_DIR}")
+file(WRITE "${OUTPUT_DIR}/Doxyfile" "${config}")
+execute_process(COMMAND "${DOXYGEN}" "${OUTPUT_DIR}/Doxyfile" WORKING_DIRECTORY "${SOURCE_DIR}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(MODE STREQUAL "check" AND EXISTS "${OUTPUT_DIR}/warnings.txt")
+  file(READ "${OUTPUT_DIR}/warnings.txt" warnings)
+  string(APPEND err "${warnings}")
+endif()
+message("${out}${err}")
+if(rc)
+  message(FATAL_ERROR "doxygen reported warnings (see above) or failed: ${rc}")
+endif()
+if(MODE STREQUAL "check")
+  if(NOT err STREQUAL "")
+    message(FATAL_ERROR "doxygen printed warnings for the documented headers")
+  endif()
+  message("doxygen: no warnings in ${HEADERS}")
+else()
+  message("API reference: ${OUTPUT_DIR}/html/index.html")
+endif()
