@@ -190,7 +190,7 @@ TEST_CASE("a USE of the node being read from inside an engine is refused, also w
   CHECK(error.rfind("found.iv line 2: USE P inside an engine while P is still being read", 0) == 0);
   const std::string dir = shapetf::test::makeTempDir("formats-use-cycle");
   writeFile(dir + "/found.iv", "#Inventor V2.1 ascii" + found);
-  requireRefused(dir + "/found.iv", "line 3: USE P inside an engine while P is still being read");
+  requireRefused(dir + "/found.iv", "line 2: USE P inside an engine while P is still being read");
   CHECK(ShapeTF::readIvString("#Inventor V2.1 ascii\nDEF P SoTFParams1D { trapezoids SoLUT1D { params USE P! } }\n",
                               "bang.iv", &error) == nullptr);
   CHECK(error.find("USE P inside an engine") != std::string::npos);
