@@ -14,6 +14,7 @@ packages=(
   imagemagick
   clang libclang-rt-14-dev llvm
   libtinyxml2-dev nlohmann-json3-dev
+  doxygen
 )
 missing=()
 for p in "${packages[@]}"; do
