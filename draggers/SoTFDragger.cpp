@@ -1,5 +1,7 @@
 #include <ShapeTF/draggers/SoTFDragger.h>
 
+#include <ShapeTF/nodes/IvFile.h>
+
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
 #include <Inventor/actions/SoSearchAction.h>
@@ -8,6 +10,7 @@
 #include <Inventor/nodes/SoSwitch.h>
 
 #include <cstring>
+#include <string>
 #include <Inventor/sensors/SoFieldSensor.h>
 
 SO_KIT_ABSTRACT_SOURCE(SoTFDragger);
@@ -76,12 +79,16 @@ SoNode* SoTFDragger::readGeometry(const char* fileName, const char* compiledIn, 
   };
   SoInput file;
   if (file.openFile(fileName, TRUE)) {
-    SoSeparator* root = SoDB::readAll(&file);
+    // Found on the search path; read through ShapeTF's checked reader, so that a file that is not
+    // Inventor ASCII (a 3D Studio file would hang Coin's importer) is refused, not read.
+    const std::string path = file.getCurFileName();
+    file.closeFile();
+    std::string error;
+    SoSeparator* root = ShapeTF::readIvFile(path, &error);
     if (root) root->ref();
     if (root && complete(root)) return root;
-    SoDebugError::postWarning("SoTFDragger::readGeometry",
-                              "%s: %s, using the compiled-in geometry", file.getCurFileName(),
-                              root ? "does not DEF every part the dragger needs" : "could not be read");
+    SoDebugError::postWarning("SoTFDragger::readGeometry", "%s: %s, using the compiled-in geometry", path.c_str(),
+                              root ? "does not DEF every part the dragger needs" : error.c_str());
     if (root) root->unref();
   }
   SoInput buffer;

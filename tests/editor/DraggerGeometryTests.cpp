@@ -130,3 +130,25 @@ TEST_CASE("dragger geometry is replaced from a directory on the SoInput search p
   const std::string run = "\"" + std::string(self) + "\" \"replacement geometry child\" > /dev/null 2>&1";
   CHECK(std::system(run.c_str()) == 0);
 }
+
+// Run in a child process by the next test: a 3D Studio file where the geometry file is looked for
+// would hang Coin's importer; the checked reader refuses it and the compiled-in geometry is used.
+TEST_CASE("refused geometry child", "[.geometry-child]") {
+  const std::string dir = shapetf::test::makeTempDir("dragger-geometry-3ds");
+  shapetf::writeFileAtomically(dir + "/SoTFPointDragger.iv", std::string("MM\x02\x00\x00\x00\x4d\x4d", 9));
+  SoInput::addDirectoryFirst(dir.c_str());
+  auto* p = new SoTFPointDragger;
+  p->ref();
+  CHECK(SoNode::getByName("SoTFPointDraggerHandle") != nullptr);
+  p->unref();
+}
+
+TEST_CASE("a 3D Studio file in place of dragger geometry is refused, not read", "[editor][dragger][class]") {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  REQUIRE(n > 0);
+  self[n] = '\0';
+  // timeout: a hang fails this test instead of the whole run.
+  const std::string run = "timeout 60 \"" + std::string(self) + "\" \"refused geometry child\" > /dev/null 2>&1";
+  CHECK(std::system(run.c_str()) == 0);
+}
