@@ -7,3 +7,8 @@ foreach(source IN LISTS bench_sources)
   target_compile_definitions(${name} PRIVATE SHAPETF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              SHAPETF_DATA_DIR="${SHAPETF_DATA_DIR}")
 endforeach()
+
+# The ShapeTF side of the peer benchmark against VTK (bench/peers/run_peers.py; docs/peers.md).
+add_executable(peer_shapetf peers/peer_shapetf.cpp peers/PeerScene.cpp)
+target_link_libraries(peer_shapetf PRIVATE ShapeTF::ShapeTF OpenGL::GL)
+target_compile_options(peer_shapetf PRIVATE -Wall -Wextra)

@@ -1,0 +1,85 @@
+#pragma once
+// The scene of peer_shapetf: a loaded volume, a TF file through SoLUT1D and SoLut (thesis Figure
+// 4.4, as `shapetf render` builds it), an orbit camera, and one ShapeTF volume renderer chosen by
+// name. The renderer table is the only place that knows the nodes: "slicer" is SoVolumeSlicer with
+// one view-aligned slice per sample distance; "raycast" is SoVolumeRaycaster where this build has it.
+
+#include <ShapeTF/core/Volume.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+class SoAction;
+class SoCallback;
+class SoLUT1D;
+class SoNode;
+class SoSeparator;
+class SoTFParams1D;
+
+#if __has_include(<ShapeTF/nodes/SoVolumeRaycaster.h>)
+#define PEER_HAVE_RAYCASTER 1
+#define PEER_RENDERER_NAMES "slicer, raycast"
+#else
+#define PEER_HAVE_RAYCASTER 0
+#define PEER_RENDERER_NAMES "slicer (SoVolumeRaycaster is not in this build)"
+#endif
+
+namespace peers {
+
+struct SceneOptions {
+  std::string volume;  // a file for shapetf::loadVolume, or empty with phantomSize > 0
+  int phantomSize = 0;
+  std::array<std::int64_t, 3> rawDims{{0, 0, 0}};
+  std::string rawType = "uint16";
+  std::array<float, 3> rawSpacing{{1.0f, 1.0f, 1.0f}};
+  bool valueOffsetGiven = false;
+  float valueOffset = 0.0f;
+  std::string tf;
+  std::string renderer = "slicer";
+  float sampleDistance = 1.0f;  // voxels of the smallest spacing
+  bool shading = false;
+};
+
+bool knownRenderer(const std::string& name);
+
+class PeerScene {
+public:
+  /// Loads the volume and the TF and builds the scene; throws shapetf::Error naming the file.
+  explicit PeerScene(const SceneOptions& options);
+  ~PeerScene();
+  PeerScene(const PeerScene&) = delete;
+  PeerScene& operator=(const PeerScene&) = delete;
+
+  SoNode* root() const;
+  const shapetf::Volume& volume() const { return *volume_; }
+  double loadMilliseconds() const { return loadMs_; }
+  /// Puts the orbit camera at azimuth/elevation and sets the renderer's sampling for that view.
+  void setView(float azimuthDegrees, float elevationDegrees, int width, int height);
+  /// Samples along the current view (slices for the slicer, steps across the box for a ray caster).
+  int samplesAlongView() const { return samples_; }
+  /// The benchmark's TF edit: the first trapezoid's height times 0.8.
+  void changeTf();
+  /// The TF description as an .iv file (for `shapetf lut` on the VTK side).
+  std::string writeTf() const;
+  std::string nodeName() const;
+  /// GL_RENDERER of the context of the last frame ("" before the first frame).
+  const std::string& glRenderer() const { return glRenderer_; }
+
+private:
+  static void perFrame(void* data, SoAction* action);
+
+  SceneOptions options_;
+  std::shared_ptr<const shapetf::Volume> volume_;
+  double loadMs_ = 0.0;
+  SoSeparator* root_ = nullptr;
+  SoSeparator* tfRoot_ = nullptr;
+  SoTFParams1D* params_ = nullptr;
+  SoLUT1D* engine_ = nullptr;
+  SoNode* renderer_ = nullptr;
+  int samples_ = 0;
+  std::string glRenderer_;
+};
+
+} // namespace peers
