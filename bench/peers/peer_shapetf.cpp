@@ -36,6 +36,7 @@ const char* kHelp =
     "                    [--azimuth DEG] [--azimuth-step DEG] [--elevation DEG] [--first-frame I] [--frames N]\n"
     "                    [--shading] [--tf-change] [--png FILE]\n"
     "       peer_shapetf ... --export VOXELS.raw --changed-tf CHANGED.iv\n"
+    "       peer_shapetf --list-renderers\n"
     "\n"
     "Prints JSON: per-frame milliseconds of render() + getBuffer(), after an untimed warm-up frame.\n"
     "  --renderer NAME        " PEER_RENDERER_NAMES " (default slicer)\n"
@@ -226,6 +227,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
       std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (!std::strcmp(argv[i], "--list-renderers")) {
+      for (const char* name : {"slicer", "raycast"})
+        if (peers::knownRenderer(name)) std::printf("%s\n", name);
       return 0;
     }
   }
