@@ -76,9 +76,12 @@ SoNode* makeRenderer(const SceneOptions& o) {
     return slicer;
   }
 #if PEER_HAVE_RAYCASTER
-  if (o.renderer == "raycast") {
+  if (o.renderer.rfind("raycast", 0) == 0) {
     auto* caster = new SoVolumeRaycaster;
     caster->shading = o.shading ? TRUE : FALSE;
+    caster->sampleDistance = o.sampleDistance;
+    if (o.renderer == "raycast-cpu") caster->backend = SoVolumeRaycaster::CPU;
+    if (o.renderer == "raycast-gpu") caster->backend = SoVolumeRaycaster::GPU;
     return caster;
   }
 #endif
@@ -87,7 +90,9 @@ SoNode* makeRenderer(const SceneOptions& o) {
 
 } // namespace
 
-bool knownRenderer(const std::string& name) { return name == "slicer" || (PEER_HAVE_RAYCASTER && name == "raycast"); }
+bool knownRenderer(const std::string& name) {
+  return name == "slicer" || (PEER_HAVE_RAYCASTER && (name == "raycast" || name == "raycast-cpu" || name == "raycast-gpu"));
+}
 
 PeerScene::PeerScene(const SceneOptions& options) : options_(options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -174,6 +179,15 @@ std::string PeerScene::writeTf() const {
   return text;
 }
 
-std::string PeerScene::nodeName() const { return renderer_->getTypeId().getName().getString(); }
+std::string PeerScene::nodeName() const {
+  std::string name = renderer_->getTypeId().getName().getString();
+#if PEER_HAVE_RAYCASTER
+  if (renderer_->isOfType(SoVolumeRaycaster::getClassTypeId())) {
+    const auto backend = static_cast<SoVolumeRaycaster*>(renderer_)->getLastBackend();
+    name += backend == SoVolumeRaycaster::CPU ? " (CPU backend)" : backend == SoVolumeRaycaster::GPU ? " (GPU backend)" : "";
+  }
+#endif
+  return name;
+}
 
 } // namespace peers

@@ -2,7 +2,8 @@
 // The scene of peer_shapetf: a loaded volume, a TF file through SoLUT1D and SoLut (thesis Figure
 // 4.4, as `shapetf render` builds it), an orbit camera, and one ShapeTF volume renderer chosen by
 // name. The renderer table is the only place that knows the nodes: "slicer" is SoVolumeSlicer with
-// one view-aligned slice per sample distance; "raycast" is SoVolumeRaycaster where this build has it.
+// one view-aligned slice per sample distance; "raycast" is SoVolumeRaycaster (backend AUTO) where this
+// build has it, "raycast-cpu" and "raycast-gpu" the same node with its backend forced.
 
 #include <ShapeTF/core/Volume.h>
 
@@ -20,7 +21,7 @@ class SoTFParams1D;
 
 #if __has_include(<ShapeTF/nodes/SoVolumeRaycaster.h>)
 #define PEER_HAVE_RAYCASTER 1
-#define PEER_RENDERER_NAMES "slicer, raycast"
+#define PEER_RENDERER_NAMES "slicer, raycast, raycast-cpu, raycast-gpu"
 #else
 #define PEER_HAVE_RAYCASTER 0
 #define PEER_RENDERER_NAMES "slicer (SoVolumeRaycaster is not in this build)"
@@ -63,6 +64,7 @@ public:
   void changeTf();
   /// The TF description as an .iv file (for `shapetf lut` on the VTK side).
   std::string writeTf() const;
+  /// The node's class, and for the ray caster the backend that drew the last frame.
   std::string nodeName() const;
   /// GL_RENDERER of the context of the last frame ("" before the first frame).
   const std::string& glRenderer() const { return glRenderer_; }

@@ -29,7 +29,9 @@ SOURCE = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import peers_common  # noqa: E402
 
-SHAPETF_RENDERERS = ("slicer", "raycast")
+SHAPETF_RENDERERS = ("slicer", "raycast", "raycast-cpu", "raycast-gpu")
+# "auto" measures these of them (raycast is the node's AUTO backend: the CPU one on llvmpipe).
+AUTO_SHAPETF = ("slicer", "raycast")
 VTK_RENDERERS = ("vtk-gpu", "vtk-cpu")
 
 
@@ -83,7 +85,7 @@ def parse(argv):
 def available_renderers(peer_exe):
     found = []
     names = subprocess.run([peer_exe, "--list-renderers"], capture_output=True, text=True, check=True).stdout.split()
-    found += [r for r in SHAPETF_RENDERERS if r in names]
+    found += [r for r in AUTO_SHAPETF if r in names]
     if "raycast" not in found:
         print("run_peers: this build has no SoVolumeRaycaster; measuring the slicer only on the ShapeTF side", file=sys.stderr)
     try:
