@@ -161,3 +161,27 @@ def read_lut_csv(path):
     if not np.array_equal(table[:, 0], np.arange(len(table))):
         raise ValueError(f"{path}: the index column is not 0, 1, 2, ...")
     return table[:, 1].copy(), table[:, 2:5].copy(), table[:, 5].copy()
+
+
+def format_side_by_side(rows):
+    """One line per volume and shading: each renderer's median frame ms (and its PSNR against its own
+    8x image), and how many times faster ShapeTF's fastest renderer is than VTK's fastest."""
+    renderers = list(dict.fromkeys(r["renderer"] for r in rows))
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["volume"], r["shading"]), {})[r["renderer"]] = r
+    head = "| volume, TF | shading | " + " | ".join(f"{name} ms (dB)" for name in renderers) + " | fastest ShapeTF / fastest VTK |"
+    lines = [head, "|" + "---|" * (len(renderers) + 3)]
+    for (volume, shading), by_name in groups.items():
+        cells = []
+        for name in renderers:
+            r = by_name.get(name)
+            cells.append("n/a" if r is None else f"{_fmt(r['stats']['median'])} ({_fmt(r.get('psnr'), 1)})")
+        ours = [r["stats"]["median"] for n, r in by_name.items() if not n.startswith("vtk")]
+        theirs = [r["stats"]["median"] for n, r in by_name.items() if n.startswith("vtk")]
+        ratio = "n/a"
+        if ours and theirs:
+            speedup = min(theirs) / min(ours)
+            ratio = f"{speedup:.2f}x faster" if speedup >= 1 else f"{1 / speedup:.2f}x slower"
+        lines.append(f"| {volume} | {'on' if shading else 'off'} | " + " | ".join(cells) + f" | {ratio} |")
+    return "\n".join(lines)

@@ -232,7 +232,7 @@ class Bench:
                   "seconds": time.time() - started, "renderers": self.renderers, "rows": rows}
         with open(os.path.join(a.out, "results.json"), "w") as f:
             json.dump(result, f, indent=1)
-        table = peers_common.format_table(rows)
+        table = peers_common.format_table(rows) + "\n\n" + peers_common.format_side_by_side(rows)
         with open(os.path.join(a.out, "table.md"), "w") as f:
             f.write(table + "\n")
         print(f"{result['date']}  {result['machine']}\n{result['command']}\n"

@@ -201,6 +201,15 @@ def driver_side(peer, cli, work):
         check(True, "a frame measured twice is refused")
     table = pc.format_table([{"volume": "V", "shading": True, "renderer": "slicer", "stats": s, "psnr": 48.1308}])
     check("| V | on | slicer | 25 (10-1000) | 30 (1.20) | 48.1 | 10 |" in table, f"the table row ({table.splitlines()[-1]})")
+    fast = dict(s, median=10.0)
+    slow = dict(s, median=40.0)
+    side = pc.format_side_by_side([{"volume": "V", "shading": False, "renderer": "slicer", "stats": slow, "psnr": 30.0},
+                                   {"volume": "V", "shading": False, "renderer": "vtk-cpu", "stats": fast, "psnr": 31.0},
+                                   {"volume": "V", "shading": False, "renderer": "raycast", "stats": dict(s, median=5.0), "psnr": 33.0}])
+    check("| V | off | 40 (30.0) | 10 (31.0) | 5 (33.0) | 2.00x faster |" in side, f"the side-by-side row ({side.splitlines()[-1]})")
+    side = pc.format_side_by_side([{"volume": "V", "shading": True, "renderer": "slicer", "stats": slow, "psnr": 30.0},
+                                   {"volume": "V", "shading": True, "renderer": "vtk-gpu", "stats": fast, "psnr": 31.0}])
+    check("| 4.00x slower |" in side, f"a slower ShapeTF is shown as slower ({side.splitlines()[-1]})")
     csv = os.path.join(work, "lut.csv")
     with open(csv, "w") as f:
         f.write("index,value,r,g,b,a\n0,-1024,0,0,0,0\n1,0,1,0.5,0,0.25\n")
