@@ -19,11 +19,14 @@ class SoNode;
 class SoSeparator;
 class SoTFParams1D;
 
-#if __has_include(<ShapeTF/nodes/SoVolumeRaycaster.h>)
-#define PEER_HAVE_RAYCASTER 1
+// bench/CMakeLists.txt sets PEER_HAVE_RAYCASTER=1 where nodes/SoVolumeRaycaster.h exists (a compile
+// definition rather than __has_include, so that a compiler cache notices when the node appears).
+#ifndef PEER_HAVE_RAYCASTER
+#define PEER_HAVE_RAYCASTER 0
+#endif
+#if PEER_HAVE_RAYCASTER
 #define PEER_RENDERER_NAMES "slicer, raycast, raycast-cpu, raycast-gpu"
 #else
-#define PEER_HAVE_RAYCASTER 0
 #define PEER_RENDERER_NAMES "slicer (SoVolumeRaycaster is not in this build)"
 #endif
 

@@ -56,6 +56,12 @@ struct UsageError {
   std::string message;
 };
 
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 double parseNumber(const std::string& option, const std::string& text, double lo, double hi) {
   std::size_t used = 0;
   double v = 0.0;
@@ -65,7 +71,7 @@ double parseNumber(const std::string& option, const std::string& text, double lo
     used = 0;
   }
   if (used != text.size() || !std::isfinite(v) || v < lo || v > hi)
-    throw UsageError{option + " \"" + text + "\" is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+    throw UsageError{option + " \"" + text + "\" is not a number in [" + shortNumber(lo) + ", " + shortNumber(hi) + "]"};
   return v;
 }
 

@@ -105,6 +105,15 @@ def shapetf_side(peer, cli, work):
         check(got == orbit_samples(dims, spacing, 10, 15, 0.5), f"sample distance 0.5 gives twice the slices ({got})")
     else:
         check(False, f"--sample-distance 0.5 renders ({fine.stderr.strip()})")
+    names = run([peer, "--list-renderers"]).stdout.split()
+    check(names[:1] == ["slicer"], f"--list-renderers names the slicer first ({names})")
+    if "raycast" in names:
+        done = run(base + ["--renderer", "raycast", "--frames", "2", "--sample-distance", "0.5", "--tf-change"])
+        got = json.loads(done.stdout) if done.returncode == 0 else {"node": done.stderr.strip(), "frames": []}
+        check(got["node"].startswith("SoVolumeRaycaster") and got["sample_distance_voxels"] == 0.5 and len(got["frames"]) == 2
+              and got["tf_change_ms"] > 0, f"--renderer raycast is SoVolumeRaycaster at the sample distance ({got['node']})")
+    else:
+        print("note: this build has no SoVolumeRaycaster; the raycast renderer is not checked")
     for bad, named in ((["--renderer", "nonsense"], "nonsense"), (["--frames", "0"], "--frames"), (["--size", "64"], "--size")):
         done = run(base + bad)
         check(done.returncode == 2 and named in done.stderr, f"{' '.join(bad)} is refused naming {named!r} ({done.stderr.strip()})")
