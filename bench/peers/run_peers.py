@@ -206,11 +206,25 @@ class Bench:
                          "reference_ms": references[r]["frames"][0]["ms"], "blocks": blocks[r]})
         return rows
 
+    def write(self, rows, complete):
+        """results.json and table.md, after every volume and shading, so that a cut run keeps its rows."""
+        a = self.a
+        result = {"date": self.date, "command": shlex.join([sys.executable, *sys.argv]), "machine": machine(),
+                  "load_average_before": self.load_before, "load_average_after": os.getloadavg(),
+                  "seconds": time.time() - self.started, "complete": complete, "renderers": self.renderers, "rows": rows}
+        with open(os.path.join(a.out, "results.json"), "w") as f:
+            json.dump(result, f, indent=1)
+        table = peers_common.format_table(rows) + "\n\n" + peers_common.format_side_by_side(rows)
+        with open(os.path.join(a.out, "table.md"), "w") as f:
+            f.write(table + "\n")
+        return result, table
+
     def run(self):
         a = self.a
         self.display = Display(*(int(v) for v in a.size.split("x"))) if any(r in VTK_RENDERERS for r in self.renderers) else None
-        started = time.time()
-        load_before = os.getloadavg()
+        self.started = time.time()
+        self.date = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+        self.load_before = os.getloadavg()
         rows = []
         try:
             known = volumes(a.data, a.phantom_size)
@@ -222,21 +236,14 @@ class Bench:
                 inputs = self.export(key, volume_args, os.path.join(SOURCE, tf))
                 for shading in a.shading_list:
                     rows += self.measure(key, label, inputs, shading)
-                    print(peers_common.format_table(rows[-len(self.renderers):]), file=sys.stderr)
+                    print(peers_common.format_table(rows[-len(self.renderers):]), file=sys.stderr, flush=True)
+                    self.write(rows, False)
         finally:
             if self.display:
                 self.display.close()
-        result = {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                  "command": shlex.join([sys.executable, *sys.argv]), "machine": machine(),
-                  "load_average_before": load_before, "load_average_after": os.getloadavg(),
-                  "seconds": time.time() - started, "renderers": self.renderers, "rows": rows}
-        with open(os.path.join(a.out, "results.json"), "w") as f:
-            json.dump(result, f, indent=1)
-        table = peers_common.format_table(rows) + "\n\n" + peers_common.format_side_by_side(rows)
-        with open(os.path.join(a.out, "table.md"), "w") as f:
-            f.write(table + "\n")
+        result, table = self.write(rows, True)
         print(f"{result['date']}  {result['machine']}\n{result['command']}\n"
-              f"load average before {load_before[0]:.1f}, after {result['load_average_after'][0]:.1f}\n")
+              f"load average before {self.load_before[0]:.1f}, after {result['load_average_after'][0]:.1f}\n")
         print(table)
         return result
 
