@@ -40,6 +40,7 @@ const char* kRenderHelp =
     "usage: shapetf render [--volume FILE | --phantom] [--tf TF.iv | --network NET.iv] -o OUT.png\n"
     "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
     "                      [--texture 3d|2d] [--shading] [--phantom-size N]\n"
+    "                      [--classification post|preintegrated]\n"
     "                      [--raw-dims XxYxZ --raw-type TYPE [--raw-spacing SX,SY,SZ]]\n"
     "                      [--renderer slices|raycast] [--sample-distance D] [--backend auto|gpu|cpu]\n"
     "\n"
@@ -67,6 +68,8 @@ const char* kRenderHelp =
     "                    --network it replaces the network's volume node when that is the other one\n"
     "  --sample-distance D  raycast: distance between samples in voxels (default 1)\n"
     "  --backend B       raycast: auto (CPU on a software GL such as llvmpipe), gpu or cpu\n"
+    "  --classification post|preintegrated\n"
+    "                    alpha mode: one sample per slice, or pre-integrated slabs (default)\n"
     "With --network, --slices, --mode, --texture and --shading set its SoVolumeSlicer's fields\n"
     "only when given (--mode, --shading, --sample-distance, --backend those of an SoVolumeRaycaster).\n";
 
@@ -125,6 +128,8 @@ struct Options {
   int width = 512, height = 512;
   int slices = 0;
   std::string mode = "alpha", texture = "3d";
+  std::string classification = "preintegrated";
+  bool classificationGiven = false;
   float azimuth = 0, elevation = 0;
   bool shading = false;
   // Which slicer options were given (they override a --network's SoVolumeSlicer only then).
@@ -188,6 +193,10 @@ Options parse(const std::vector<std::string>& args) {
         throw UsageError{"--sample-distance \"" + text + "\" is not a number of voxels in [0.05, 16]"};
       o.sampleDistanceGiven = true;
     }
+    else if (a == "--classification") {
+      o.classification = value();
+      o.classificationGiven = true;
+    }
     else if (a == "--raw-type") o.rawType = value();
     else if (a == "--raw-dims") {
       const auto parts = splitThree(a, value(), 'x');
@@ -239,6 +248,8 @@ Options parse(const std::vector<std::string>& args) {
   if (o.texture != "3d" && o.texture != "2d") throw UsageError{"--texture \"" + o.texture + "\" is not 3d or 2d"};
   if (o.renderer != "slices" && o.renderer != "raycast") throw UsageError{"--renderer \"" + o.renderer + "\" is not slices or raycast"};
   if (o.backend != "auto" && o.backend != "gpu" && o.backend != "cpu") throw UsageError{"--backend \"" + o.backend + "\" is not auto, gpu or cpu"};
+  if (o.classification != "post" && o.classification != "preintegrated")
+    throw UsageError{"--classification \"" + o.classification + "\" is not post or preintegrated"};
   return o;
 }
 
@@ -248,6 +259,8 @@ void applySlicerOptions(SoVolumeSlicer* slicer, const Options& o, bool all) {
     slicer->compositing = o.mode == "mip" ? SoVolumeSlicer::MIP : (o.mode == "aip" ? SoVolumeSlicer::AIP : SoVolumeSlicer::ALPHA);
   if (all || o.textureGiven) slicer->textureMode = o.texture == "2d" ? SoVolumeSlicer::TEXTURE_2D : SoVolumeSlicer::TEXTURE_3D;
   if (all || o.shading) slicer->shading = o.shading;
+  if (all || o.classificationGiven)
+    slicer->classification = o.classification == "post" ? SoVolumeSlicer::POST : SoVolumeSlicer::PREINTEGRATED;
 }
 
 void applyRaycasterOptions(SoVolumeRaycaster* raycaster, const Options& o, bool all) {
@@ -287,6 +300,18 @@ SoNode* networkVolumeNode(SoSeparator* network, const Options& o) {
   const bool isRaycaster = node->isOfType(SoVolumeRaycaster::getClassTypeId());
   if (o.rendererGiven && isRaycaster != (o.renderer == "raycast") && path->getLength() >= 2) {
     SoNode* replacement = volumeNode(o);
+    // The network's own compositing and shading carry over unless the options set them.
+    if (isRaycaster) {
+      auto* from = static_cast<SoVolumeRaycaster*>(node);
+      auto* to = static_cast<SoVolumeSlicer*>(replacement);
+      if (!o.modeGiven) to->compositing = from->compositing.getValue();
+      if (!o.shading) to->shading = from->shading.getValue();
+    } else {
+      auto* from = static_cast<SoVolumeSlicer*>(node);
+      auto* to = static_cast<SoVolumeRaycaster*>(replacement);
+      if (!o.modeGiven) to->compositing = from->compositing.getValue();
+      if (!o.shading) to->shading = from->shading.getValue();
+    }
     static_cast<SoGroup*>(path->getNodeFromTail(1))->replaceChild(node, replacement);
     return replacement;
   }
