@@ -21,6 +21,7 @@
 #include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/actions/SoWriteAction.h>
+#include <Inventor/fields/SoField.h>
 #include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
@@ -70,9 +71,13 @@ int samplesAcross(const shapetf::Volume& v, shapetf::Vec3 n, float distance) {
 }
 
 SoNode* makeRenderer(const SceneOptions& o) {
-  if (o.renderer == "slicer") {
+  if (o.renderer == "slicer" || o.renderer == "slicer-post") {
     auto* slicer = new SoVolumeSlicer;
     slicer->shading = o.shading ? TRUE : FALSE;
+    // By name, so that the bench builds with and without the pre-integrated slicer; without that
+    // field the slicer only classifies after interpolation anyway.
+    if (o.renderer == "slicer-post")
+      if (SoField* classification = slicer->getField("classification")) classification->set("POST");
     return slicer;
   }
 #if PEER_HAVE_RAYCASTER
@@ -91,7 +96,7 @@ SoNode* makeRenderer(const SceneOptions& o) {
 } // namespace
 
 bool knownRenderer(const std::string& name) {
-  return name == "slicer" || (PEER_HAVE_RAYCASTER && (name == "raycast" || name == "raycast-cpu" || name == "raycast-gpu"));
+  return name == "slicer" || name == "slicer-post" || (PEER_HAVE_RAYCASTER && (name == "raycast" || name == "raycast-cpu" || name == "raycast-gpu"));
 }
 
 PeerScene::PeerScene(const SceneOptions& options) : options_(options) {
@@ -157,7 +162,7 @@ void PeerScene::setView(float azimuthDegrees, float elevationDegrees, int width,
   root_->replaceChild(0, ShapeTF::makeOrbitCamera(shapetf::volumeBox(*volume_), azimuthDegrees, elevationDegrees, width, height));
   // No transform above the volume: the world view direction is the object-space one.
   samples_ = samplesAcross(*volume_, ShapeTF::orbitDirection(azimuthDegrees, elevationDegrees), options_.sampleDistance);
-  if (options_.renderer == "slicer") static_cast<SoVolumeSlicer*>(renderer_)->numSlices = samples_;
+  if (options_.renderer.rfind("slicer", 0) == 0) static_cast<SoVolumeSlicer*>(renderer_)->numSlices = samples_;
 }
 
 void PeerScene::changeTf() {

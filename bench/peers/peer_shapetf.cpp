@@ -236,7 +236,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!std::strcmp(argv[i], "--list-renderers")) {
-      for (const char* name : {"slicer", "raycast", "raycast-cpu", "raycast-gpu"})
+      for (const char* name : {"slicer", "slicer-post", "raycast", "raycast-cpu", "raycast-gpu"})
         if (peers::knownRenderer(name)) std::printf("%s\n", name);
       return 0;
     }

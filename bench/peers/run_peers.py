@@ -29,7 +29,7 @@ SOURCE = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import peers_common  # noqa: E402
 
-SHAPETF_RENDERERS = ("slicer", "raycast", "raycast-cpu", "raycast-gpu")
+SHAPETF_RENDERERS = ("slicer", "slicer-post", "raycast", "raycast-cpu", "raycast-gpu")
 # "auto" measures these of them (raycast is the node's AUTO backend: the CPU one on llvmpipe).
 AUTO_SHAPETF = ("slicer", "raycast")
 VTK_RENDERERS = ("vtk-gpu", "vtk-cpu")
