@@ -10,7 +10,7 @@ packages=(
   libgdcm-dev libnifti-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   xvfb xauth x11-utils
-  python3 python3-pivy
+  python3 python3-pivy python3-numpy
   imagemagick
   clang libclang-rt-14-dev llvm
   libtinyxml2-dev nlohmann-json3-dev
