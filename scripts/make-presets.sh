@@ -12,7 +12,7 @@ shapetf="$build/viewers/shapetf"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 "$shapetf" import slicer "$xml" --all -o "$tmp/all" > "$tmp/report.md"
-rm -rf "$root/iv/presets"
+rm -f "$root"/iv/presets/*.iv   # README.md and the licence stay
 mkdir -p "$root/iv/presets"
 # The files' header names the source file only, so they do not depend on where it lay.
 cp "$tmp"/all/CT-*.iv "$tmp"/all/MR-*.iv "$root/iv/presets/"
