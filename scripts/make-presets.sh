@@ -11,7 +11,18 @@ shapetf="$build/viewers/shapetf"
 [ -f "$xml" ] || { echo "make-presets: no presets file $xml" >&2; exit 2; }
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-"$shapetf" import slicer "$xml" --all -o "$tmp/all" > "$tmp/report.md"
+# Tissue names where the preset's name says one tissue (curated here, not guessed from words:
+# CT-Soft-Tissue stays unnamed because the vocabulary's "soft tissue" means brain, and presets
+# that show several tissues, such as CT-AAA or CT-Cardiac, stay unnamed).
+tissues=(
+  CT-Bone=bone CT-Bones=bone CT-Cropped-Volume-Bone=bone
+  CT-Chest-Vessels=vessels CT-Coronary-Arteries=vessels CT-Coronary-Arteries-2=vessels
+  CT-Coronary-Arteries-3=vessels CT-Pulmonary-Arteries=vessels CT-Liver-Vasculature=vessels
+  MR-Angio=vessels CT-Fat=fat CT-Lung=lung CT-Muscle=muscle MR-T2-Brain=brain
+)
+tissue_args=()
+for t in "${tissues[@]}"; do tissue_args+=(--tissue "$t"); done
+"$shapetf" import slicer "$xml" --all -o "$tmp/all" "${tissue_args[@]}" > "$tmp/report.md"
 rm -f "$root"/iv/presets/*.iv   # README.md and the licence stay
 mkdir -p "$root/iv/presets"
 # The files' header names the source file only, so they do not depend on where it lay.
@@ -26,4 +37,4 @@ head, rest = text.split(begin, 1)
 _, tail = rest.split(end, 1)
 open(doc, "w").write(head + begin + "\n" + table + end + tail)
 PY
-echo "make-presets: $(ls "$root/iv/presets" | wc -l) presets in iv/presets"
+echo "make-presets: $(ls "$root"/iv/presets/*.iv | wc -l) presets in iv/presets"

@@ -70,6 +70,33 @@ TEST_CASE("shapetf import --all writes one file per preset; --list names them", 
   CHECK_THAT(shapetf::test::readTextFile(dir + "/out/MR-Ramp.iv"), Contains("shading FALSE"));
 }
 
+TEST_CASE("shapetf import --tissue names the primitives of the presets it names, refuses bad names", "[interop][cli]") {
+  const std::string dir = shapetf::test::makeTempDir("import-tissue");
+  const std::string in = writeFile(dir, "two.xml", kTwoPresets);
+  const auto r = runShapetf({"import", "slicer", in, "--all", "-o", dir + "/out", "--tissue", "CT-Box=bone"});
+  REQUIRE(r.exitCode == 0);
+  SoTFParams1D* box = shapetf::test::loadTransferFunction(dir + "/out/CT-Box.iv");
+  SoTFParams1D* ramp = shapetf::test::loadTransferFunction(dir + "/out/MR-Ramp.iv");
+  REQUIRE(box);
+  REQUIRE(ramp);
+  const auto boxTf = box->toModel();
+  const auto rampTf = ramp->toModel();
+  box->unref();
+  ramp->unref();
+  REQUIRE(boxTf.trapezoids.size() == 1);
+  CHECK(boxTf.trapezoids[0].tissue == "bone");
+  REQUIRE_FALSE(rampTf.trapezoids.empty());
+  for (const auto& t : rampTf.trapezoids) CHECK(t.tissue.empty());
+  // A preset that is not imported, or a name that is not a tissue word: nothing written.
+  for (const char* bad : {"CT-Nope=bone", "CT-Box=two words", "CT-Box=", "bone"}) {
+    INFO(bad);
+    const auto b = runShapetf({"import", "slicer", in, "--all", "-o", dir + "/bad", "--tissue", bad});
+    CHECK(b.exitCode == 2);
+    CHECK_THAT(b.err, Contains("--tissue"));
+    CHECK_FALSE(std::filesystem::exists(dir + "/bad"));
+  }
+}
+
 TEST_CASE("shapetf import refuses bad input, names file, preset and value, writes nothing", "[interop][cli][errors]") {
   const std::string dir = shapetf::test::makeTempDir("import-bad");
   struct Case {

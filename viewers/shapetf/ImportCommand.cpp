@@ -14,6 +14,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
+#include <map>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -24,6 +26,7 @@ namespace {
 const char* kImportHelp =
     "usage: shapetf import slicer|paraview FILE [--name NAME | --all | --list] -o OUT.iv|DIR\n"
     "                      [--tolerance T] [--max-primitives N] [--bits N] [--range MIN MAX]\n"
+    "                      [--tissue PRESET=NAME ...]\n"
     "\n"
     "Turns volume-rendering presets into TF files (an SoTFParams1D of trapezoids and ramps whose\n"
     "maximum fits the preset's opacity, docs/interop.md). FILE is 3D Slicer's presets XML (or any\n"
@@ -38,6 +41,8 @@ const char* kImportHelp =
     "  --bits N            bitsUsed of the TF and grid of the fit, in [1, 16] (default 12)\n"
     "  --range MIN MAX     data range of the TFs (default: each preset's own, from its first to its\n"
     "                      last point); presets are cut to it or extended by their end values\n"
+    "  --tissue PRESET=NAME  name every primitive of PRESET as tissue NAME (SoTrapezoid.tissue, letters,\n"
+    "                      digits, '-', '_'); repeatable; a PRESET that is not imported is an error\n"
     "Prints a table per preset: primitives (and a lower bound for the fit's candidates), whether the\n"
     "fit is exact, largest and mean opacity error\n"
     "and largest colour error of the 2^bits-entry LUT against the preset. The preset's `shade` sets\n"
@@ -135,6 +140,7 @@ int runImport(const std::vector<std::string>& args) {
   std::string format, file, name, out;
   bool all = false, list = false;
   shapetf::PresetImportOptions options;
+  std::map<std::string, std::string> tissues; // preset name -> tissue name, from --tissue
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -148,6 +154,19 @@ int runImport(const std::vector<std::string>& args) {
     else if (a == "--tolerance") options.fit.tolerance = parseDouble(a, value());
     else if (a == "--max-primitives") options.fit.maxPrimitives = parseInt(a, value(), 1, 256);
     else if (a == "--bits") options.bitsUsed = parseInt(a, value(), 1, 16);
+    else if (a == "--tissue") {
+      const std::string& pair = value();
+      const size_t eq = pair.find('=');
+      const std::string preset = eq == std::string::npos ? "" : pair.substr(0, eq);
+      const std::string tissue = eq == std::string::npos ? "" : pair.substr(eq + 1);
+      const bool validName = !tissue.empty() && std::all_of(tissue.begin(), tissue.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+      });
+      if (preset.empty() || !validName) {
+        throw UsageError{"--tissue \"" + pair + "\": expects PRESET=NAME, NAME of letters, digits, '-' or '_'"};
+      }
+      tissues[preset] = tissue;
+    }
     else if (a == "--range") {
       options.rangeMin = parseDouble(a, value());
       options.rangeMax = parseDouble(a, value());
@@ -188,6 +207,11 @@ int runImport(const std::vector<std::string>& args) {
     throw UsageError{e.what()};
   }
 
+  for (const auto& [preset, tissue] : tissues) {
+    const bool imported = std::any_of(chosen.begin(), chosen.end(), [&](const auto* p) { return p->name == preset; });
+    if (!imported) throw UsageError{file + ": --tissue names preset \"" + preset + "\", which is not imported"};
+  }
+
   // Fit everything before writing anything, so that bad input leaves no file behind.
   std::vector<std::pair<std::string, std::string>> files;
   bool allWithin = true;
@@ -199,6 +223,10 @@ int runImport(const std::vector<std::string>& args) {
       imported = shapetf::importPreset(*p, options);
     } catch (const shapetf::Error& e) {
       throw UsageError{file + ": " + e.what()};
+    }
+    const auto tissue = tissues.find(p->name);
+    if (tissue != tissues.end()) {
+      for (auto& t : imported.tf.trapezoids) t.tissue = tissue->second;
     }
     for (const auto& w : p->warnings) std::fprintf(stderr, "shapetf import: warning: %s\n", w.c_str());
     const auto& r = imported.report;
