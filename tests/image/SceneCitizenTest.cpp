@@ -104,7 +104,7 @@ TEST_CASE("SoClipPlane nodes above the volume clip it, one and two planes, under
     first->plane.setValue(SbPlane(SbVec3f(1, 0.3f, 0), 5.0f));
     first->ref(); // it is taken out of the graph and put back
     auto* second = new SoClipPlane;
-    second->plane.setValue(SbPlane(SbVec3f(0, -0.2f, -1), -30.0f));
+    second->plane.setValue(SbPlane(SbVec3f(0, -0.2f, -1), 12.0f)); // cuts through the CTA coverage (which ends 5 mm above the centre)
     auto* rotation = new SoRotation;
     rotation->rotation.setValue(SbVec3f(0, 0, 1), 0.4f);
     const int at = scene.root->findChild(scene.source);

@@ -11,6 +11,7 @@
 #include <ShapeTF/io/VtkScriptWriter.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 
 #include <Inventor/nodes/SoSeparator.h>
@@ -78,14 +79,21 @@ bool PresetMenu::isPresetFile(const QString& path) {
   return ext == "vp" || ext == "xml" || ext == "json" || ext == "mrml";
 }
 
+SoSFBool* PresetMenu::volumeShading(SoNode* root) {
+  if (SoVolumeSlicer* slicer = findSlicer(root)) return &slicer->shading;
+  auto* caster = root ? static_cast<SoVolumeRaycaster*>(ShapeTF::findFirstNode(root, SoVolumeRaycaster::getClassTypeId()))
+                      : nullptr;
+  return caster ? &caster->shading : nullptr;
+}
+
 bool PresetMenu::networkShading() const {
-  const SoVolumeSlicer* slicer = findSlicer(window_.network().root());
-  return slicer && slicer->shading.getValue();
+  const SoSFBool* shading = volumeShading(window_.network().root());
+  return shading && shading->getValue();
 }
 
 void PresetMenu::apply(const shapetf::TransferFunction& tf, bool shade, const QString& what) {
   window_.network().description()->setFromModel(tf);
-  if (SoVolumeSlicer* slicer = findSlicer(window_.network().root())) slicer->shading = shade;
+  if (SoSFBool* shading = volumeShading(window_.network().root())) shading->setValue(shade);
   window_.showMessage(what);
 }
 

@@ -14,6 +14,9 @@ struct TransferFunction;
 struct PresetShading;
 }
 
+class SoSFBool;
+class SoNode;
+
 namespace shapetf::view {
 
 class MainWindow;
@@ -28,7 +31,7 @@ public:
 
   /// Reads a Slicer or ParaView preset file (told by its contents: '[' or '{' first is ParaView
   /// JSON) and applies the preset `name`; with an empty name the file's only preset, or (when
-  /// interactive) the one the user picks. The preset's shade sets the network's SoVolumeSlicer.
+  /// interactive) the one the user picks. The preset's shade sets the network's volume node's shading.
   bool importFile(const QString& path, const QString& name = QString());
   /// Loads a TF file of iv/presets into the editor, with its SoVolumeSlicer's shading.
   bool applyPresetFile(const QString& path);
@@ -38,6 +41,9 @@ public:
 
   /// True for the file kinds a drop on the window imports as presets.
   static bool isPresetFile(const QString& path);
+  /// The `shading` field of the first volume node under `root` (SoVolumeSlicer, else
+  /// SoVolumeRaycaster: the networks use either); NULL when there is none.
+  static SoSFBool* volumeShading(SoNode* root);
   const QString& presetsDir() const { return presetsDir_; }
 
 private:

@@ -125,7 +125,7 @@ bool dropFile(MainWindow& window, const QString& path) {
 void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
   Network& net = window.network();
   SoTFParams1D* description = net.description();
-  auto* slicer = static_cast<SoVolumeSlicer*>(ShapeTF::findFirstNode(net.root(), SoVolumeSlicer::getClassTypeId()));
+  SoSFBool* shading = PresetMenu::volumeShading(net.root());
   QMenu* presets = nullptr;
   for (QAction* a : window.menuBar()->actions())
     if (a->menu() && a->text() == QObject::tr("&Presets")) presets = a->menu();
@@ -140,7 +140,7 @@ void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
   const SbVec2f range = description->dataRange.getValue();
   check(range[0] == -3024.0f && range[1] == 3071.0f && description->getNumTrapezoids() == 2,
         "Apply preset CT-Bone loads its 2 primitives over -3024 .. 3071 HU");
-  check(slicer && slicer->shading.getValue(), "CT-Bone's shade 1 turns the slicer's shading on");
+  check(shading && shading->getValue(), "CT-Bone's shade 1 turns the volume node's shading on");
   const double changed = meanDifference(before, window.grabView());
   check(changed > 0.5, "the applied preset changes the rendered image (mean difference " + std::to_string(changed) + ")");
   window.saveWindowShot(dir + "/preset-ct-bone.png");
@@ -153,7 +153,7 @@ void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
           " colorTransfer='4 0 0 0 0'/></MRML>\n");
   f.close();
   check(window.presets()->importFile(xml, "CT-Box") && description->getNumTrapezoids() == 1 &&
-            description->dataRange.getValue()[0] == -1000.0f && slicer && !slicer->shading.getValue(),
+            description->dataRange.getValue()[0] == -1000.0f && shading && !shading->getValue(),
         "Import from a Slicer file applies the preset CT-Box (1 primitive, -1000 .. 1000, shading off)");
   check(!window.presets()->importFile(xml) && description->getNumTrapezoids() == 1,
         "importing a file of two presets without a name is refused and changes nothing");
