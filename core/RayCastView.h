@@ -25,7 +25,12 @@
 /// hash (the same every frame, so still images are reproducible; noise instead of rings).
 /// Each sample is trilinear with GL texture conventions, post-classified (core/Classification.h),
 /// optionally shaded (core/Compositing.h), its opacity corrected to the real step along the ray:
-/// a' = 1 - (1 - a)^(step / smallest spacing). Compositing, front to back:
+/// a' = 1 - (1 - a)^(step / smallest spacing). With classification PreIntegrated (ALPHA only)
+/// sample k instead stands for the slab from sample k - 1 (front) to sample k (back), one step
+/// long: its premultiplied (c a, a) is the bilinear lookup of core/PreIntegratedTable.h for the two
+/// values at the ratio step / smallest spacing, the table spanning the values present in the volume
+/// at chooseSize(span, preIntegrationQuality); sample 0 has front = back. Shading multiplies the
+/// slab's colour at its back sample (core/Compositing.h). Compositing, front to back:
 ///   - ALPHA: C += (1 - A) c a', A += (1 - A) a'; the fast caster stops once A >= terminationThreshold;
 ///   - MIP: per-channel maximum of (c a, a) (table alpha, as the slicer);
 ///   - AIP: sum of (c a, a) h / D, D the extent of the box along n (so, as for the slicer's
@@ -65,6 +70,11 @@ struct RayCastParameters {
   /// Leap over cells of the occupancy grid that the table makes fully transparent.
   bool skipEmptySpace = true;
   bool jitter = false;
+  /// ALPHA only (MIP and AIP always classify post): one sample's LUT entry, or the slab between
+  /// consecutive samples.
+  ClassificationMode classification = ClassificationMode::Post;
+  /// Grid size of the pre-integrated table, in [0, 1] (PreIntegratedTable::chooseSize).
+  float preIntegrationQuality = 0.5f;
 };
 
 /// One pixel's ray and the samples it takes.

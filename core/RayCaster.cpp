@@ -116,6 +116,8 @@ void RayCaster::setTable(std::shared_ptr<const Classification> table, std::uint6
 
 void RayCaster::prepareTable() {
   ++occupancyGeneration_;
+  preReady_ = false;
+  pre_ = PreIntegratedTable();
   lut_.clear();
   occupied_.clear();
   distance_.clear();
@@ -133,11 +135,39 @@ void RayCaster::prepareTable() {
   tableReady_ = true;
 }
 
+const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
+  if (!tableReady_) {
+    pre_ = PreIntegratedTable();
+    preReady_ = false;
+    return pre_;
+  }
+  // The values present, from the cells' ranges (computed once per volume for the leaping).
+  double lo = 65535.0, hi = 0.0;
+  for (const Brick& b : cells_.bricks()) {
+    lo = std::min<double>(lo, b.minValue);
+    hi = std::max<double>(hi, b.maxValue);
+  }
+  if (lo > hi) lo = hi = 0.0;
+  const PositionRange range = storedValuePositions(*table_, *volume_, lo, hi);
+  const int size = PreIntegratedTable::chooseSize(range.max - range.min, quality);
+  if (preReady_ && size == preSize_) return pre_;
+  const auto start = Clock::now();
+  pre_ = PreIntegratedTable(*table_, range.min, range.max, size);
+  preReady_ = true;
+  preSize_ = size;
+  statistics_.preIntegrationSeconds = since(start);
+  statistics_.preIntegratedSize = pre_.size();
+  ++statistics_.preIntegrations;
+  return pre_;
+}
+
 void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std::vector<std::uint8_t>& rgba) {
   const auto start = Clock::now();
   const int w = std::max(0, view.width), h = std::max(0, view.height);
   rgba.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
   if (!tableReady_ || w == 0 || h == 0 || !(p.sampleDistance > 0.0f)) return;
+  if (p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated)
+    preIntegratedTable(p.preIntegrationQuality);
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
   std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);
   std::uint8_t* out = rgba.data();
@@ -173,6 +203,24 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float threshold = p.terminationThreshold;
   const ShadingParameters& sh = p.shading;
   const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
+  // Headlight factors at a sample; false where the gradient defines no normal.
+  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) {
+    const float gx = (trilinear(vol, sy, sz, qx + 1, qy, qz) - trilinear(vol, sy, sz, qx - 1, qy, qz)) * gradientScale[0];
+    const float gy = (trilinear(vol, sy, sz, qx, qy + 1, qz) - trilinear(vol, sy, sz, qx, qy - 1, qz)) * gradientScale[1];
+    const float gz = (trilinear(vol, sy, sz, qx, qy, qz + 1) - trilinear(vol, sy, sz, qx, qy, qz - 1)) * gradientScale[2];
+    const float gl = std::sqrt(gx * gx + gy * gy + gz * gz);
+    if (!(gl >= sh.gradientThreshold)) return false;
+    const float nl = std::fabs(gx * toEye[0] + gy * toEye[1] + gz * toEye[2]) / gl;
+    light = sh.ambient + sh.diffuse * nl;
+    spec = sh.specular * std::pow(nl, sh.shininess);
+    return true;
+  };
+  const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
+  const float* grid = pre ? pre_.grid().data() : nullptr;
+  const int gridSize = pre ? pre_.size() : 0;
+  const float gridLast = static_cast<float>(gridSize - 1);
+  const float gridMin = static_cast<float>(pre_.positionMin());
+  const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
 
   const int tilesX = (view.width + kTile - 1) / kTile;
   const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
@@ -194,6 +242,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
+      int previousK = -2;
+      float previous = 0.0f; // table position of sample previousK
       for (int k = 0; k < s.count; ++k) {
         // Inside the box by construction (the segment is); rounding stays well within the two
         // padding voxels, so no clamping.
@@ -226,6 +276,49 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         }
         ++taken;
         const float value = trilinear(vol, sy, sz, qx, qy, qz);
+        if (pre) {
+          const float back = mapScale * value + mapOffset;
+          float front = back;
+          if (k > 0 && previousK == k - 1) {
+            front = previous;
+          } else if (k > 0) {
+            // After a leap: the sample before, exactly as the lattice has it.
+            const float kb = static_cast<float>(k - 1);
+            front = mapScale * trilinear(vol, sy, sz, q0[0] + kb * dq[0], q0[1] + kb * dq[1], q0[2] + kb * dq[2]) + mapOffset;
+          }
+          previousK = k;
+          previous = back;
+          const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
+          const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
+          const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
+          const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
+          const float* g0 = grid + 4 * (static_cast<std::ptrdiff_t>(iy) * gridSize + ix);
+          const float* g1 = g0 + 4 * static_cast<std::ptrdiff_t>(gridSize);
+          float m[4];
+          for (int c = 0; c < 4; ++c) {
+            const float lo = g0[c] + (g0[4 + c] - g0[c]) * fx, hi = g1[c] + (g1[4 + c] - g1[c]) * fx;
+            m[c] = lo + (hi - lo) * fy;
+          }
+          if (!(m[3] > 0.0f)) continue;
+          // core/PreIntegratedTable.h slabFromMeans, in float.
+          const float tau = m[3] * ratio;
+          const float ac = -std::expm1(-tau);
+          const float weight = tau > 1e-12f ? ac / m[3] : ratio;
+          float r = std::min(m[0] * weight, ac), g = std::min(m[1] * weight, ac), bl = std::min(m[2] * weight, ac);
+          float light = 1.0f, spec = 0.0f;
+          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
+            r = std::min(ac, r * light + spec * ac);
+            g = std::min(ac, g * light + spec * ac);
+            bl = std::min(ac, bl * light + spec * ac);
+          }
+          const float t = 1.0f - A;
+          C0 += t * r;
+          C1 += t * g;
+          C2 += t * bl;
+          A += t * ac;
+          if (A >= threshold) break;
+          continue;
+        }
         const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
         const int i = static_cast<int>(xl);
         const float f = xl - static_cast<float>(i);
@@ -234,19 +327,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         if (alpha && a <= 0.0f) continue; // most samples: no colour needed
         float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
         if (alpha) {
-          if (shade) {
-            const float gx = (trilinear(vol, sy, sz, qx + 1, qy, qz) - trilinear(vol, sy, sz, qx - 1, qy, qz)) * gradientScale[0];
-            const float gy = (trilinear(vol, sy, sz, qx, qy + 1, qz) - trilinear(vol, sy, sz, qx, qy - 1, qz)) * gradientScale[1];
-            const float gz = (trilinear(vol, sy, sz, qx, qy, qz + 1) - trilinear(vol, sy, sz, qx, qy, qz - 1)) * gradientScale[2];
-            const float gl = std::sqrt(gx * gx + gy * gy + gz * gz);
-            if (gl >= sh.gradientThreshold) {
-              const float nl = std::fabs(gx * toEye[0] + gy * toEye[1] + gz * toEye[2]) / gl;
-              const float light = sh.ambient + sh.diffuse * nl;
-              const float spec = sh.specular * std::pow(nl, sh.shininess);
-              r = std::min(1.0f, r * light + spec);
-              g = std::min(1.0f, g * light + spec);
-              bl = std::min(1.0f, bl * light + spec);
-            }
+          float light = 1.0f, spec = 0.0f;
+          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
+            r = std::min(1.0f, r * light + spec);
+            g = std::min(1.0f, g * light + spec);
+            bl = std::min(1.0f, bl * light + spec);
           }
           const float ac = !correct ? a : (a >= 1.0f ? 1.0f : 1.0f - std::exp2(ratio * std::log2(1.0f - a)));
           const float t = (1.0f - A) * ac;

@@ -10,7 +10,9 @@
 ///     pass gives each transparent cell its chessboard distance d (in cells) to the nearest
 ///     visible one: a ray in such a cell jumps out of the empty (2 d - 1)^3 block of cells around
 ///     it, to its first sample beyond. Samples stay on the lattice
-///     t0 + (k + j) h, so leaping changes no sample that is taken (the image is the same).
+///     t0 + (k + j) h, so leaping changes no sample that is taken (the image is the same); with
+///     pre-integration the first sample after a leap also takes the one before it as its slab's
+///     front (the slab into a visible cell is not transparent even though its front sample is).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
 /// per-sample clamping, gradients included), 8-bit when every value fits; it is rebuilt only when
 /// the volume or its revision changes.
@@ -18,6 +20,7 @@
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>
 #include <ShapeTF/core/Classification.h>
+#include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RayCastView.h>
 #include <ShapeTF/core/Rgb.h>
 #include <ShapeTF/core/ThreadPool.h>
@@ -37,8 +40,14 @@ struct RayCasterStatistics {
   double tableSeconds = 0.0;
   /// Wall time of the last render(), seconds.
   double frameSeconds = 0.0;
+  /// Wall time of the last pre-integrated table build, seconds.
+  double preIntegrationSeconds = 0.0;
   std::uint64_t volumePreparations = 0;
   std::uint64_t tablePreparations = 0;
+  /// Pre-integrated tables built (once per table or quality change, on the first such frame).
+  std::uint64_t preIntegrations = 0;
+  /// Grid points per axis of the current pre-integrated table (0: none built).
+  int preIntegratedSize = 0;
   std::uint64_t frames = 0;
   /// Samples classified in the last frame.
   std::uint64_t samples = 0;
@@ -75,6 +84,9 @@ public:
   /// 255; 255 also when no cell is visible).
   const std::vector<std::uint8_t>& cellDistance() const { return distance_; }
   std::uint64_t occupancyGeneration() const { return occupancyGeneration_; }
+  /// The pre-integrated table of the current table for `quality` (built on first use after a
+  /// table change, over the values the cells hold); empty without a volume or table.
+  const PreIntegratedTable& preIntegratedTable(float quality);
   int threadCount() const { return pool_.threadCount(); }
 
 private:
@@ -100,6 +112,9 @@ private:
   // (n + 1) entries of r, g, b, a: the last repeated so that entry i + 1 always exists.
   std::vector<float> lut_;
   LutIndexMap map_;
+  PreIntegratedTable pre_;
+  bool preReady_ = false;
+  int preSize_ = 0;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
 };

@@ -1,5 +1,6 @@
 #include <ShapeTF/core/ReferenceRayCaster.h>
 
+#include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
@@ -33,14 +34,37 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
   const Box box = volumeBox(volume);
   const LutIndexMap map = lutIndexMap(table, volume);
   const float voxel = std::min(volume.spacing[0], std::min(volume.spacing[1], volume.spacing[2]));
+  const bool pre = drawable && p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated;
+  PreIntegratedTable integrals;
+  if (pre) {
+    const PositionRange range = storedValuePositions(table, volume);
+    integrals = PreIntegratedTable(table, range.min, range.max,
+                                   PreIntegratedTable::chooseSize(range.max - range.min, p.preIntegrationQuality));
+  }
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       double C[4] = {0, 0, 0, 0};
       const RaySegment s = drawable ? raySegment(view, box, voxel, p, x, y) : RaySegment{};
+      double previous = 0.0;
       for (int k = 0; k < s.count; ++k) {
         const Vec3 pos = s.origin + s.direction * (s.first + static_cast<float>(k) * s.step);
         const Vec3 tc = textureCoordinate(box, pos);
-        Rgba c = classify(table, map(sampleTrilinear(volume, tc)));
+        const double position = map(sampleTrilinear(volume, tc));
+        if (pre) {
+          // The slab from the previous sample (none before sample 0: front = back).
+          const Rgba q = integrals.lookup(k > 0 ? previous : position, position, s.opacityRatio);
+          previous = position;
+          if (!(q.a > 0.0f)) continue;
+          Rgba c{q.r / q.a, q.g / q.a, q.b / q.a, q.a};
+          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading);
+          const double t = 1.0 - C[3];
+          C[0] += t * c.r * q.a;
+          C[1] += t * c.g * q.a;
+          C[2] += t * c.b * q.a;
+          C[3] += t * q.a;
+          continue;
+        }
+        Rgba c = classify(table, position);
         if (p.mode == CompositingMode::Alpha) {
           if (c.a <= 0.0f) continue;
           if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading);

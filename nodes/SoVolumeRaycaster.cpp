@@ -56,6 +56,8 @@ SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::int
   SO_NODE_ADD_FIELD(terminationThreshold, (0.99f));
   SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
   SO_NODE_ADD_FIELD(shading, (FALSE));
+  SO_NODE_ADD_FIELD(classification, (PREINTEGRATED));
+  SO_NODE_ADD_FIELD(preIntegrationQuality, (0.5f));
   SO_NODE_ADD_FIELD(jitter, (FALSE));
   SO_NODE_ADD_FIELD(interacting, (FALSE));
   SO_NODE_ADD_FIELD(interactiveSampleDistance, (2.0f));
@@ -69,6 +71,9 @@ SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::int
   SO_NODE_DEFINE_ENUM_VALUE(Backend, GPU);
   SO_NODE_DEFINE_ENUM_VALUE(Backend, CPU);
   SO_NODE_SET_SF_ENUM_TYPE(backend, Backend);
+  SO_NODE_DEFINE_ENUM_VALUE(Classification, POST);
+  SO_NODE_DEFINE_ENUM_VALUE(Classification, PREINTEGRATED);
+  SO_NODE_SET_SF_ENUM_TYPE(classification, Classification);
 }
 
 SoVolumeRaycaster::~SoVolumeRaycaster() = default;
@@ -120,6 +125,14 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
   p.skipEmptySpace = skipEmptySpace.getValue() != FALSE;
   p.jitter = jitter.getValue() != FALSE;
   p.terminationThreshold = checkedField(terminationThreshold, "terminationThreshold", 0.5f, 1.0f, 0.99f);
+  if (classification.getValue() == PREINTEGRATED && p.mode == shapetf::CompositingMode::Alpha) {
+    p.classification = shapetf::ClassificationMode::PreIntegrated;
+    const float requested = preIntegrationQuality.getValue();
+    p.preIntegrationQuality = std::isnan(requested) ? 0.5f : std::clamp(requested, 0.0f, 1.0f);
+    if (p.preIntegrationQuality != requested)
+      warn("preIntegrationQuality " + std::to_string(requested) + " is outside [0, 1]; using " +
+           std::to_string(p.preIntegrationQuality));
+  }
   const bool moving = interacting.getValue() != FALSE;
   p.sampleDistance = moving ? checkedField(interactiveSampleDistance, "interactiveSampleDistance", 0.05f, 16.0f, 2.0f)
                             : checkedField(sampleDistance, "sampleDistance", 0.05f, 16.0f, 1.0f);
@@ -162,11 +175,21 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
     view.width = size[0];
     view.height = size[1];
     view.depth = renderer.readDepth(request.viewport, 1);
+    if (p.classification == shapetf::ClassificationMode::PreIntegrated) {
+      if (!warnedGpuPost_)
+        warn("classification PREINTEGRATED: the GPU backend has no pre-integrated table yet; drawing POST there "
+             "(backend CPU pre-integrates)");
+      warnedGpuPost_ = true;
+      request.parameters.classification = shapetf::ClassificationMode::Post;
+    }
     if (renderer.renderGpu(request, error)) {
       lastBackend_ = GPU;
     } else {
       warn(error + "; drawing on the CPU");
       gpu = false;
+      p.classification = classification.getValue() == PREINTEGRATED && p.mode == shapetf::CompositingMode::Alpha
+                             ? shapetf::ClassificationMode::PreIntegrated
+                             : shapetf::ClassificationMode::Post;
     }
   }
   if (!gpu) {

@@ -9,9 +9,10 @@
 /// shapetf::volumeBox) under the current transformation: the rays come from Coin's model, viewing
 /// and projection matrices and the viewport, so a transform or an orientation matrix pushed before
 /// the node moves the volume. Each ray samples the box at a fixed distance (core/RayCastView.h),
-/// classifies after interpolation with the same table as the slicer (core/Classification.h; the
-/// slicer's PREINTEGRATED classification is not offered here yet: post-classification only),
-/// corrects opacity for the real step, composites front to back, stops early once opaque, and
+/// classifies with the same LUT as the slicer: by default pre-integrated (the slab between two
+/// consecutive samples, core/PreIntegratedTable.h; a 2D table rebuilt on the CPU at a LUT change,
+/// so steep TFs give no sampling rings), or post-classified (core/Classification.h, the opacity
+/// corrected for the real step); it composites front to back, stops early once opaque, and
 /// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
 /// node ends them (its depth is read back), so the volume shows in front of and behind other
@@ -22,7 +23,9 @@
 ///     is a software rasterizer;
 ///   - GPU: the same rays in a GLSL fragment shader over the 3D texture, with an occupancy 3D
 ///     texture for the leaping. Needs GLSL 1.30, float textures and the volume in one 3D texture
-///     (otherwise the frame falls back to the CPU with a warning).
+///     (otherwise the frame falls back to the CPU with a warning). It classifies POST only: with
+///     classification PREINTEGRATED it draws POST and warns once per node (the shader has no
+///     pre-integrated table texture yet); choose backend CPU for pre-integration there.
 ///
 /// Fields:
 ///   - compositing (SoSFEnum Compositing): ALPHA (emission-absorption), MIP (maximum intensity),
@@ -34,6 +37,13 @@
 ///   - skipEmptySpace (SoSFBool): leap over transparent cells. Default TRUE.
 ///   - shading (SoSFBool): gradient Blinn-Phong with a headlight, as the slicer (ALPHA only).
 ///     Default FALSE.
+///   - classification (SoSFEnum Classification): PREINTEGRATED (slabs between consecutive
+///     samples, see above) or POST (one LUT entry per sample); ALPHA only, MIP and AIP ignore it;
+///     CPU backend only (see GPU above). Default PREINTEGRATED.
+///   - preIntegrationQuality (SoSFFloat): in [0, 1] (clamped, with a warning; NaN gives 0.5): the
+///     pre-integrated table has one grid point per LUT entry that the volume's values span, at
+///     least 256 and at most 256, 512, 1024 grid points for quality 0, 0.5, 1 (8-bit data always
+///     gets 256); as SoVolumeSlicer's. Default 0.5.
 ///   - jitter (SoSFBool): offset each ray's first sample by a fixed per-pixel fraction of a step
 ///     (noise instead of the rings of a fixed lattice; the same every frame). Default FALSE.
 ///   - interacting (SoSFBool): TRUE while the user drags: samples interactiveSampleDistance apart
@@ -55,6 +65,8 @@
 ///   terminationThreshold 0.99
 ///   skipEmptySpace TRUE
 ///   shading FALSE
+///   classification PREINTEGRATED
+///   preIntegrationQuality 0.5
 ///   jitter FALSE
 ///   interacting FALSE
 ///   interactiveSampleDistance 2
@@ -87,6 +99,7 @@ class SHAPETF_EXPORT SoVolumeRaycaster : public SoNode {
 public:
   enum Compositing { ALPHA, MIP, AIP };
   enum Backend { AUTO, GPU, CPU };
+  enum Classification { POST, PREINTEGRATED };
 
   static void initClass();
   SoVolumeRaycaster();
@@ -98,6 +111,8 @@ public:
   SoSFFloat terminationThreshold;
   SoSFBool skipEmptySpace;
   SoSFBool shading;
+  SoSFEnum classification;
+  SoSFFloat preIntegrationQuality;
   SoSFBool jitter;
   SoSFBool interacting;
   SoSFFloat interactiveSampleDistance;
@@ -133,4 +148,5 @@ private:
   std::string lastRenderer_;
   std::string frameWarnings_;
   std::string lastWarning_;
+  bool warnedGpuPost_ = false;
 };

@@ -303,3 +303,64 @@ TEST_CASE("cell distances are chessboard distances to the nearest visible cell",
       }
   CHECK(caster.statistics().occupiedCells == 1);
 }
+
+TEST_CASE("pre-integrated ALPHA: the fast caster matches the reference, with leaping, shading and jitter", "[raycast]") {
+  const Box box = volumeBox(*phantom());
+  const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
+  RayCastParameters p;
+  p.classification = ClassificationMode::PreIntegrated;
+  p.terminationThreshold = 1.0f;
+  compare(view, p, table(), "pre-integrated");
+  p.terminationThreshold = 0.99f;
+  p.shading.enabled = true;
+  compare(view, p, table(), "pre-integrated, shaded");
+  p.shading.enabled = false;
+  p.jitter = true;
+  p.sampleDistance = 2.0f;
+  compare(view, p, table(0.9f, 0.3f), "pre-integrated, jittered two voxel steps");
+  // The slab into a visible cell after a leap has a transparent front sample but is not
+  // transparent: leaping must not change the image.
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(table(0.4f, 0.0f)), 1);
+  p = RayCastParameters{};
+  p.classification = ClassificationMode::PreIntegrated;
+  p.terminationThreshold = 1.0f;
+  p.skipEmptySpace = false;
+  const auto full = fast(caster, view, p);
+  const auto fullSamples = caster.statistics().samples;
+  p.skipEmptySpace = true;
+  CHECK(psnr(fast(caster, view, p), full) >= 50.0);
+  CHECK(caster.statistics().samples < fullSamples);
+  // Pre-integration differs from post at the same samples (the slabs see the TF between them).
+  p.classification = ClassificationMode::Post;
+  CHECK(fast(caster, view, p) != full);
+}
+
+TEST_CASE("pre-integrated table: built once per table or quality, not per frame or volume pass", "[raycast]") {
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(table()), 1);
+  const RayCastView view = orthoView(volumeBox(*phantom()), {0, 1, 0}, 16, 16);
+  RayCastParameters p;
+  std::vector<std::uint8_t> rgba;
+  caster.render(view, p, rgba);
+  CHECK(caster.statistics().preIntegrations == 0); // POST needs none
+  p.classification = ClassificationMode::PreIntegrated;
+  caster.render(view, p, rgba);
+  caster.render(view, p, rgba);
+  CHECK(caster.statistics().preIntegrations == 1);
+  // 12-bit phantom: one grid point per spanned entry, capped at 512 for quality 0.5, 1024 for 1.
+  CHECK(caster.statistics().preIntegratedSize == 512);
+  p.preIntegrationQuality = 1.0f;
+  caster.render(view, p, rgba);
+  CHECK(caster.statistics().preIntegrations == 2);
+  CHECK(caster.statistics().preIntegratedSize > 512);
+  caster.setTable(std::make_shared<const Classification>(table(0.8f)), 2);
+  caster.render(view, p, rgba);
+  CHECK(caster.statistics().preIntegrations == 3);
+  CHECK(caster.statistics().volumePreparations == 1);
+  p.mode = CompositingMode::Mip; // MIP ignores the classification
+  caster.render(view, p, rgba);
+  CHECK(caster.statistics().preIntegrations == 3);
+}

@@ -10,6 +10,8 @@
 #include <ShapeTF/core/ReferenceRayCaster.h>
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/engines/SoLUT1D.h>
+#include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
@@ -48,8 +50,9 @@ void setVolume(void* data, SoAction* action) {
 
 // camera, [extra], volume source, SoLut, SoVolumeRaycaster: reuses SliceScene's table writer.
 struct RaycastScene {
-  explicit RaycastScene(float azimuth, float elevation, SoNode* extra = nullptr)
-      : slices(smallPhantom(), azimuth, elevation, kSize, kSize) {
+  explicit RaycastScene(float azimuth, float elevation, SoNode* extra = nullptr,
+                        std::shared_ptr<const shapetf::Volume> data = smallPhantom())
+      : slices(data, azimuth, elevation, kSize, kSize), volume(data) {
     slices.setTable(shapetf::test::phantomTable());
     root = new SoSeparator;
     root->ref();
@@ -61,6 +64,8 @@ struct RaycastScene {
     root->addChild(source);
     root->addChild(slices.lut);
     raycaster = new SoVolumeRaycaster;
+    // The backend comparisons below are POST (the GPU backend's only classification).
+    raycaster->classification = SoVolumeRaycaster::POST;
     root->addChild(raycaster);
   }
   ~RaycastScene() { root->unref(); }
@@ -84,6 +89,9 @@ struct RaycastScene {
     p.shading.enabled = raycaster->shading.getValue();
     p.jitter = raycaster->jitter.getValue();
     p.sampleDistance = raycaster->sampleDistance.getValue();
+    if (raycaster->classification.getValue() == SoVolumeRaycaster::PREINTEGRATED)
+      p.classification = shapetf::ClassificationMode::PreIntegrated;
+    p.preIntegrationQuality = raycaster->preIntegrationQuality.getValue();
     return p;
   }
   std::vector<std::uint8_t> reference(const shapetf::RayCastView& v) const {
@@ -91,7 +99,7 @@ struct RaycastScene {
   }
 
   shapetf::test::SliceScene slices; // owns the SoLut
-  std::shared_ptr<const shapetf::Volume> volume = smallPhantom();
+  std::shared_ptr<const shapetf::Volume> volume;
   SoSeparator* root = nullptr;
   SoOrthographicCamera* camera = nullptr;
   SoVolumeRaycaster* raycaster = nullptr;
@@ -146,12 +154,16 @@ TEST_CASE("defaults and enum names of SoVolumeRaycaster", "[image][raycaster]") 
   CHECK(node->interactiveSampleDistance.getValue() == 2.0f);
   CHECK(node->interactiveHalfResolution.getValue());
   CHECK(node->backend.getValue() == SoVolumeRaycaster::AUTO);
+  CHECK(node->classification.getValue() == SoVolumeRaycaster::PREINTEGRATED);
+  CHECK(node->preIntegrationQuality.getValue() == 0.5f);
   node->backend = SoVolumeRaycaster::CPU;
+  node->classification = SoVolumeRaycaster::POST;
   node->compositing = SoVolumeRaycaster::MIP;
   SbString text;
   node->get(text);
   CHECK(std::string(text.getString()).find("backend CPU") != std::string::npos);
   CHECK(std::string(text.getString()).find("compositing MIP") != std::string::npos);
+  CHECK(std::string(text.getString()).find("classification POST") != std::string::npos);
   node->unref();
 }
 
@@ -271,4 +283,93 @@ TEST_CASE("the raycaster without volume or LUT draws nothing; out-of-range field
   CHECK(messages.contains("sampleDistance"));
   scene.raycaster->sampleDistance = 16.0f;
   CHECK(big.render(scene.root) == clamped);
+}
+
+TEST_CASE("PREINTEGRATED: the CPU backend matches the reference; a TF change rebuilds only the table", "[image][raycaster]") {
+  RaycastScene scene(30.0f, 20.0f);
+  scene.raycaster->classification = SoVolumeRaycaster::PREINTEGRATED;
+  scene.raycaster->backend = SoVolumeRaycaster::CPU;
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto pre = renderer.render(scene.root);
+  const auto ref = scene.reference(scene.view());
+  INFO("CPU/reference " << shapetf::psnr(pre, ref) << " dB");
+  CHECK(lit(ref) > kSize * kSize / 20);
+  CHECK(shapetf::psnr(pre, ref) >= 40.0);
+  const auto stats = scene.raycaster->getCasterStatistics();
+  CHECK(stats.preIntegrations == 1);
+  scene.raycaster->classification = SoVolumeRaycaster::POST;
+  CHECK(renderer.render(scene.root) != pre);
+  scene.raycaster->classification = SoVolumeRaycaster::PREINTEGRATED;
+  scene.slices.setTable(shapetf::test::phantomTable(0.9f));
+  const auto changed = renderer.render(scene.root);
+  CHECK(changed != pre);
+  CHECK(scene.raycaster->getCasterStatistics().volumePreparations == stats.volumePreparations);
+  CHECK(scene.raycaster->getCasterStatistics().preIntegrations == stats.preIntegrations + 1);
+  CHECK(shapetf::psnr(changed, scene.reference(scene.view())) >= 40.0);
+  // Out of range: clamped with a warning naming the field.
+  shapetf::test::CoinMessages messages;
+  scene.raycaster->preIntegrationQuality = 3.0f;
+  renderer.render(scene.root);
+  CHECK(messages.contains("preIntegrationQuality"));
+}
+
+TEST_CASE("PREINTEGRATED on the GPU backend draws POST there and says so once", "[image][raycaster]") {
+  RaycastScene scene(30.0f, 20.0f);
+  scene.raycaster->classification = SoVolumeRaycaster::PREINTEGRATED;
+  scene.raycaster->backend = SoVolumeRaycaster::GPU;
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  shapetf::test::CoinMessages messages;
+  const auto gpu = renderer.render(scene.root);
+  REQUIRE(scene.raycaster->getLastBackend() == SoVolumeRaycaster::GPU);
+  CHECK(messages.contains("GPU backend has no pre-integrated table"));
+  messages.clear();
+  renderer.render(scene.root);
+  CHECK_FALSE(messages.contains("pre-integrated"));
+  scene.raycaster->classification = SoVolumeRaycaster::POST;
+  scene.raycaster->backend = SoVolumeRaycaster::CPU;
+  const auto cpuPost = renderer.render(scene.root);
+  INFO("GPU (fallen back) / CPU POST " << shapetf::psnr(gpu, cpuPost) << " dB");
+  CHECK(shapetf::psnr(gpu, cpuPost) >= 40.0);
+}
+
+TEST_CASE("quality: pre-integrated at one voxel is closer to 8x the samples than post on the phantom with cta_01", "[image][raycaster][quality]") {
+  std::string error;
+  SoTFParams1D* params = shapetf::test::loadTransferFunction(shapetf::test::sourcePath("iv/tf/cta_01.iv"), &error);
+  INFO(error);
+  REQUIRE(params);
+  auto* engine = new SoLUT1D;
+  engine->ref();
+  engine->params.setValue(params);
+  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  // 96^3: the phantom's skull then spans enough voxels for the rings to dominate the error.
+  RaycastScene scene(30.0f, 20.0f, nullptr, shapetf::test::phantom(96));
+  scene.slices.lut->arrayColor.connectFrom(&engine->arrayColor);
+  scene.slices.lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
+  scene.slices.lut->bitsUsed.connectFrom(&params->bitsUsed);
+  scene.slices.lut->dataRange.connectFrom(&params->dataRange);
+  scene.raycaster->backend = SoVolumeRaycaster::CPU;
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  auto render = [&](SoVolumeRaycaster::Classification c, float distance) {
+    scene.raycaster->classification = c;
+    scene.raycaster->sampleDistance = distance;
+    return renderer.render(scene.root);
+  };
+  const auto fine = render(SoVolumeRaycaster::PREINTEGRATED, 0.125f);
+  const auto finePost = render(SoVolumeRaycaster::POST, 0.125f);
+  const auto pre = render(SoVolumeRaycaster::PREINTEGRATED, 1.0f);
+  const auto post = render(SoVolumeRaycaster::POST, 1.0f);
+  const double preDb = shapetf::psnr(pre, fine), postDb = shapetf::psnr(post, fine);
+  const double preDbPost = shapetf::psnr(pre, finePost), postDbPost = shapetf::psnr(post, finePost);
+  INFO("against 8x pre-integrated: pre " << preDb << " dB, post " << postDb << " dB; against 8x post: pre " << preDbPost
+                                         << " dB, post " << postDbPost << " dB; fine pre/post " << shapetf::psnr(fine, finePost)
+                                         << " dB; " << lit(fine) << " pixels lit");
+  CHECK(lit(fine) > kSize * kSize / 20);
+  // Measured 32.0 against 28.8 dB. The rest of the error is first order in the step for both (the
+  // same at half the step: 37.8 against 35.1 dB): the data is not linear between samples one voxel
+  // apart across the phantom's sharp edges, and the slab colour neglects the attenuation inside.
+  CHECK(preDb >= postDb + 2.0);
+  CHECK(preDbPost >= postDbPost + 2.0);
+  keep("quality-cta01", pre, post);
+  engine->unref();
+  params->unref();
 }
