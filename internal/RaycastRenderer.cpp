@@ -160,6 +160,26 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     lut_.update(*r.table, r.tableRevision, r.statistics);
     glActiveTexture(GL_TEXTURE2);
     updateOccupancy(*r.caster);
+    const RayCastParameters& q0 = r.parameters;
+    const bool pre = q0.mode == CompositingMode::Alpha && q0.classification == ClassificationMode::PreIntegrated;
+    const PreIntegratedTable* table = pre ? &r.caster->preIntegratedTable(q0.preIntegrationQuality) : nullptr;
+    if (table && table->empty()) table = nullptr;
+    if (table) {
+      glActiveTexture(GL_TEXTURE4);
+      const std::uint64_t generation = r.caster->statistics().preIntegrations;
+      if (!preTable_ || preCaster_ != r.caster || preGeneration_ != generation) {
+        texture2D(preTable_, GL_NEAREST);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, table->size(), table->size(), 0, GL_RGBA, GL_FLOAT, table->grid().data());
+        preCaster_ = r.caster;
+        preGeneration_ = generation;
+        if (r.statistics) {
+          ++r.statistics->preIntegrationUploads;
+          r.statistics->preIntegrationSize = table->size();
+        }
+      }
+    }
     const bool useDepth = !view.depth.empty();
     if (useDepth) {
       glActiveTexture(GL_TEXTURE3);
@@ -175,6 +195,8 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     glBindTexture(GL_TEXTURE_2D, lut_.texture());
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_3D, occupancy_);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, table ? preTable_ : 0);
     const RaycastProgram& p = shaders_.raycast;
     glUseProgram(p.program);
     glUniformMatrix4fv(p.ndcToObject, 1, GL_FALSE, &view.ndcToObject[0][0]);
@@ -217,7 +239,14 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     glUniform1f(p.gradientThreshold, q.shading.gradientThreshold);
     glUniform3f(p.gradientScale, 1.0f / (2.0f * 65535.0f * v.spacing[0]), 1.0f / (2.0f * 65535.0f * v.spacing[1]),
                 1.0f / (2.0f * 65535.0f * v.spacing[2]));
+    glUniform1i(p.preIntegrated, table ? 1 : 0);
+    glUniform1i(p.preTable, 4);
+    glUniform1i(p.preSize, table ? table->size() : 2);
+    glUniform1f(p.preMin, table ? static_cast<float>(table->positionMin()) : 0.0f);
+    glUniform1f(p.preScale, table ? static_cast<float>((table->size() - 1) / (table->positionMax() - table->positionMin())) : 0.0f);
     drawQuad();
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, 0);
     for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE0}) {
       glActiveTexture(unit);
       glBindTexture(GL_TEXTURE_3D, 0);
@@ -239,12 +268,13 @@ void RaycastRenderer::release() {
   shaders_.release();
   textures_.release();
   lut_.release();
-  for (GLuint* t : {&image_, &occupancy_, &depth_}) {
+  for (GLuint* t : {&image_, &occupancy_, &depth_, &preTable_}) {
     if (*t) glDeleteTextures(1, t);
     *t = 0;
   }
   imageWidth_ = imageHeight_ = 0;
   occupancyCaster_ = nullptr;
+  preCaster_ = nullptr;
 }
 
 } // namespace shapetf::internal

@@ -50,6 +50,10 @@ private:
   std::uint64_t occupancyGeneration_ = 0;
   const RayCaster* occupancyCaster_ = nullptr;
   GLuint depth_ = 0;
+  // The caster's pre-integrated table as an RGBA32F size x size texture (front along s).
+  GLuint preTable_ = 0;
+  std::uint64_t preGeneration_ = 0;
+  const RayCaster* preCaster_ = nullptr;
   std::vector<float> depthPixels_;
 };
 

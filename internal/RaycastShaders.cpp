@@ -51,6 +51,22 @@ uniform bool shading;
 uniform vec4 lighting;
 uniform float gradientThreshold;
 uniform vec3 gradientScale;
+uniform bool preIntegrated;
+uniform sampler2D preTable;
+uniform int preSize;
+uniform float preMin;
+uniform float preScale;
+
+// The pre-integrated mean (E, S) of a slab: bilinear between the grid points, as
+// PreIntegratedTable::lookup (texelFetch: no filtering precision loss).
+vec4 preMeans(float front, float back) {
+  vec2 g = clamp((vec2(front, back) - preMin) * preScale, 0.0, float(preSize - 1));
+  ivec2 i = min(ivec2(g), ivec2(preSize - 2));
+  vec2 f = g - vec2(i);
+  vec4 lo = mix(texelFetch(preTable, i, 0), texelFetch(preTable, i + ivec2(1, 0), 0), f.x);
+  vec4 hi = mix(texelFetch(preTable, i + ivec2(0, 1), 0), texelFetch(preTable, i + ivec2(1, 1), 0), f.x);
+  return mix(lo, hi, f.y);
+}
 
 vec3 unproject(vec3 ndc) {
   vec4 p = ndcToObject * vec4(ndc, 1.0);
@@ -135,6 +151,8 @@ void main() {
   vec3 invDims = 1.0 / dims;
   vec4 C = vec4(0.0);
   int nextCheck = 0;
+  int previousK = -2;
+  float previous = 0.0;
   for (int k = 0; k < count; ++k) {
     vec3 b = clamp(q0 + float(k) * dq, vec3(0.0), dims);
     if (skip && k >= nextCheck) {
@@ -155,6 +173,39 @@ void main() {
       nextCheck = k + max(jump, 1);
     }
     vec3 tc = b * invDims;
+    if (mode == 0 && preIntegrated) {
+      float back = valueScale * value(tc) + valueOffset;
+      float front = back;
+      if (k > 0 && previousK == k - 1) {
+        front = previous;
+      } else if (k > 0) {
+        front = valueScale * value(clamp(q0 + float(k - 1) * dq, vec3(0.0), dims) * invDims) + valueOffset;
+      }
+      previousK = k;
+      previous = back;
+      vec4 m = preMeans(front, back);
+      if (!(m.a > 0.0)) continue;
+      float tau = m.a * ratio;
+      float a = 1.0 - exp(-tau);
+      float weight = tau > 1e-6 ? a / m.a : ratio;
+      vec3 rgb = min(m.rgb * weight, vec3(a));
+      if (shading) {
+        vec3 g = vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
+                      value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
+                      value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z))) * gradientScale;
+        float gl = length(g);
+        if (gl >= gradientThreshold) {
+          float nl = abs(dot(g, -dir)) / gl;
+          float light = lighting.x + lighting.y * nl;
+          float spec = lighting.z * pow(nl, lighting.w);
+          rgb = min(rgb * light + vec3(spec * a), vec3(a));
+        }
+      }
+      float t = 1.0 - C.a;
+      C += vec4(rgb * t, a * t);
+      if (C.a >= threshold) break;
+      continue;
+    }
     vec4 c = classify(value(tc));
     if (mode == 0) {
       if (c.a <= 0.0) continue;
@@ -270,6 +321,11 @@ bool RaycastShaders::build(std::string& error) {
   p.lighting = at("lighting");
   p.gradientThreshold = at("gradientThreshold");
   p.gradientScale = at("gradientScale");
+  p.preIntegrated = at("preIntegrated");
+  p.preTable = at("preTable");
+  p.preSize = at("preSize");
+  p.preMin = at("preMin");
+  p.preScale = at("preScale");
   imageTexture = glGetUniformLocation(image, "image");
   return true;
 }

@@ -175,21 +175,11 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
     view.width = size[0];
     view.height = size[1];
     view.depth = renderer.readDepth(request.viewport, 1);
-    if (p.classification == shapetf::ClassificationMode::PreIntegrated) {
-      if (!warnedGpuPost_)
-        warn("classification PREINTEGRATED: the GPU backend has no pre-integrated table yet; drawing POST there "
-             "(backend CPU pre-integrates)");
-      warnedGpuPost_ = true;
-      request.parameters.classification = shapetf::ClassificationMode::Post;
-    }
     if (renderer.renderGpu(request, error)) {
       lastBackend_ = GPU;
     } else {
       warn(error + "; drawing on the CPU");
       gpu = false;
-      p.classification = classification.getValue() == PREINTEGRATED && p.mode == shapetf::CompositingMode::Alpha
-                             ? shapetf::ClassificationMode::PreIntegrated
-                             : shapetf::ClassificationMode::Post;
     }
   }
   if (!gpu) {

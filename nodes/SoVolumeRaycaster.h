@@ -23,9 +23,8 @@
 ///     is a software rasterizer;
 ///   - GPU: the same rays in a GLSL fragment shader over the 3D texture, with an occupancy 3D
 ///     texture for the leaping. Needs GLSL 1.30, float textures and the volume in one 3D texture
-///     (otherwise the frame falls back to the CPU with a warning). It classifies POST only: with
-///     classification PREINTEGRATED it draws POST and warns once per node (the shader has no
-///     pre-integrated table texture yet); choose backend CPU for pre-integration there.
+///     (otherwise the frame falls back to the CPU with a warning). Pre-integration reads the
+///     CPU-built table as a 2D float texture (uploaded once per table).
 ///
 /// Fields:
 ///   - compositing (SoSFEnum Compositing): ALPHA (emission-absorption), MIP (maximum intensity),
@@ -38,8 +37,8 @@
 ///   - shading (SoSFBool): gradient Blinn-Phong with a headlight, as the slicer (ALPHA only).
 ///     Default FALSE.
 ///   - classification (SoSFEnum Classification): PREINTEGRATED (slabs between consecutive
-///     samples, see above) or POST (one LUT entry per sample); ALPHA only, MIP and AIP ignore it;
-///     CPU backend only (see GPU above). Default PREINTEGRATED.
+///     samples, see above) or POST (one LUT entry per sample); ALPHA only, MIP and AIP ignore it.
+///     Default PREINTEGRATED.
 ///   - preIntegrationQuality (SoSFFloat): in [0, 1] (clamped, with a warning; NaN gives 0.5): the
 ///     pre-integrated table has one grid point per LUT entry that the volume's values span, at
 ///     least 256 and at most 256, 512, 1024 grid points for quality 0, 0.5, 1 (8-bit data always
@@ -148,5 +147,4 @@ private:
   std::string lastRenderer_;
   std::string frameWarnings_;
   std::string lastWarning_;
-  bool warnedGpuPost_ = false;
 };

@@ -313,23 +313,25 @@ TEST_CASE("PREINTEGRATED: the CPU backend matches the reference; a TF change reb
   CHECK(messages.contains("preIntegrationQuality"));
 }
 
-TEST_CASE("PREINTEGRATED on the GPU backend draws POST there and says so once", "[image][raycaster]") {
+TEST_CASE("PREINTEGRATED matches the reference on both backends, plain and shaded", "[image][raycaster]") {
   RaycastScene scene(30.0f, 20.0f);
   scene.raycaster->classification = SoVolumeRaycaster::PREINTEGRATED;
-  scene.raycaster->backend = SoVolumeRaycaster::GPU;
+  checkBackends(scene, scene.reference(scene.view()), "preintegrated");
+  scene.raycaster->shading = TRUE;
+  scene.raycaster->jitter = TRUE;
+  checkBackends(scene, scene.reference(scene.view()), "preintegrated-shaded");
+  // Once per GL context (each checkBackends renders in its own), not per frame.
+  CHECK(scene.raycaster->getStatistics().preIntegrationUploads == 2);
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
-  shapetf::test::CoinMessages messages;
-  const auto gpu = renderer.render(scene.root);
-  REQUIRE(scene.raycaster->getLastBackend() == SoVolumeRaycaster::GPU);
-  CHECK(messages.contains("GPU backend has no pre-integrated table"));
-  messages.clear();
+  scene.raycaster->backend = SoVolumeRaycaster::GPU;
+  const auto gpuPre = renderer.render(scene.root);
   renderer.render(scene.root);
-  CHECK_FALSE(messages.contains("pre-integrated"));
+  CHECK(scene.raycaster->getStatistics().preIntegrationUploads == 3);
   scene.raycaster->classification = SoVolumeRaycaster::POST;
-  scene.raycaster->backend = SoVolumeRaycaster::CPU;
-  const auto cpuPost = renderer.render(scene.root);
-  INFO("GPU (fallen back) / CPU POST " << shapetf::psnr(gpu, cpuPost) << " dB");
-  CHECK(shapetf::psnr(gpu, cpuPost) >= 40.0);
+  const auto gpuPost = renderer.render(scene.root);
+  CHECK(scene.raycaster->getLastBackend() == SoVolumeRaycaster::GPU);
+  CHECK(gpuPre != gpuPost);
+  CHECK(shapetf::psnr(gpuPost, scene.reference(scene.view())) >= 35.0);
 }
 
 TEST_CASE("quality: pre-integrated at one voxel is closer to 8x the samples than post on the phantom with cta_01", "[image][raycaster][quality]") {
