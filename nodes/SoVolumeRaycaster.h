@@ -11,7 +11,7 @@
 /// the node moves the volume. Each ray samples the box at a fixed distance (core/RayCastView.h),
 /// classifies with the same LUT as the slicer: by default pre-integrated (the slab between two
 /// consecutive samples, core/PreIntegratedTable.h; a 2D table rebuilt on the CPU at a LUT change,
-/// so steep TFs give no sampling rings), or post-classified (core/Classification.h, the opacity
+/// so steep TFs give fewer sampling rings), or post-classified (core/Classification.h, the opacity
 /// corrected for the real step); it composites front to back, stops early once opaque, and
 /// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
