@@ -248,7 +248,7 @@ TEST_CASE("empty-space leaping and early termination save samples, not image", "
   CHECK(psnr(terminated, opaque) >= 35.0);
 }
 
-TEST_CASE("a table change re-prepares only the table; an empty table draws nothing", "[raycast]") {
+TEST_CASE("a table change re-prepares only the table, an empty table draws nothing", "[raycast]") {
   RayCaster caster(2);
   const auto volume = phantom();
   caster.setVolume(volume, 7);

@@ -238,7 +238,7 @@ TEST_CASE("opaque geometry drawn before the volume ends the rays", "[image][rayc
   checkBackends(scene, ref, "depth");
 }
 
-TEST_CASE("AUTO picks the CPU on a software rasterizer; interaction coarsens; a TF change re-prepares the table", "[image][raycaster]") {
+TEST_CASE("AUTO picks the CPU on a software rasterizer, interaction coarsens, a TF change re-prepares the table", "[image][raycaster]") {
   RaycastScene scene(30.0f, 20.0f);
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
   const auto still = renderer.render(scene.root);
@@ -264,7 +264,7 @@ TEST_CASE("AUTO picks the CPU on a software rasterizer; interaction coarsens; a 
   CHECK(shapetf::psnr(changed, scene.reference(scene.view())) >= 40.0);
 }
 
-TEST_CASE("the raycaster without volume or LUT draws nothing; out-of-range fields warn", "[image][raycaster]") {
+TEST_CASE("the raycaster without volume or LUT draws nothing, out-of-range fields warn", "[image][raycaster]") {
   ShapeTF::OffscreenImageRenderer renderer(64, 64);
   auto* root = new SoSeparator;
   root->ref();
@@ -285,7 +285,7 @@ TEST_CASE("the raycaster without volume or LUT draws nothing; out-of-range field
   CHECK(big.render(scene.root) == clamped);
 }
 
-TEST_CASE("PREINTEGRATED: the CPU backend matches the reference; a TF change rebuilds only the table", "[image][raycaster]") {
+TEST_CASE("PREINTEGRATED: the CPU backend matches the reference, a TF change rebuilds only the table", "[image][raycaster]") {
   RaycastScene scene(30.0f, 20.0f);
   scene.raycaster->classification = SoVolumeRaycaster::PREINTEGRATED;
   scene.raycaster->backend = SoVolumeRaycaster::CPU;
