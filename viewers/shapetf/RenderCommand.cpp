@@ -75,7 +75,8 @@ const char* kRenderHelp =
     "  --sample-distance D  raycast: distance between samples in voxels (default 1)\n"
     "  --backend B       raycast: auto (CPU on a software GL such as llvmpipe), gpu or cpu\n"
     "  --classification post|preintegrated\n"
-    "                    alpha mode: one sample per slice, or pre-integrated slabs (default)\n"
+    "                    alpha mode, both renderers: one sample per slice or step, or pre-integrated\n"
+    "                    slabs (default)\n"
     "With --network, --slices, --mode, --texture and --shading set its SoVolumeSlicer's fields\n"
     "only when given (--mode, --shading, --sample-distance, --backend those of an SoVolumeRaycaster).\n";
 
@@ -288,6 +289,8 @@ void applyRaycasterOptions(SoVolumeRaycaster* raycaster, const Options& o, bool 
     raycaster->compositing = o.mode == "mip" ? SoVolumeRaycaster::MIP : (o.mode == "aip" ? SoVolumeRaycaster::AIP : SoVolumeRaycaster::ALPHA);
   if (all || o.shading) raycaster->shading = o.shading;
   if (all || o.sampleDistanceGiven) raycaster->sampleDistance = o.sampleDistance;
+  if (all || o.classificationGiven)
+    raycaster->classification = o.classification == "post" ? SoVolumeRaycaster::POST : SoVolumeRaycaster::PREINTEGRATED;
   if (all || o.backendGiven)
     raycaster->backend = o.backend == "gpu" ? SoVolumeRaycaster::GPU : (o.backend == "cpu" ? SoVolumeRaycaster::CPU : SoVolumeRaycaster::AUTO);
 }
