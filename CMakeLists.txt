@@ -121,10 +121,6 @@ endif()
 if(SHAPETF_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(SHAPETF_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
 
 # Installation and the exported CMake package.
 install(TARGETS ShapeTF EXPORT ShapeTFTargets
@@ -174,6 +170,13 @@ file(RELATIVE_PATH shapetf_pc_to_prefix "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/"
 string(REGEX REPLACE "/$" "" shapetf_pc_to_prefix "${shapetf_pc_to_prefix}")
 configure_file(cmake/shapetf.pc.in "${CMAKE_BINARY_DIR}/shapetf.pc" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/shapetf.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+
+# After the install rules: the install tests read their variables (SHAPETF_PYTHON_INSTALL_DIR)
+# at configure time, and a first configure of a fresh clone has no cache to fall back on.
+if(SHAPETF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 
 # A Debian package of the install: `cpack -G DEB` in the build folder (docs/getting-started.md).
 include(cmake/ShapeTFPackaging.cmake)
