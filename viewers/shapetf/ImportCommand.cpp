@@ -207,7 +207,8 @@ int runImport(const std::vector<std::string>& args) {
     throw UsageError{e.what()};
   }
 
-  for (const auto& [preset, tissue] : tissues) {
+  for (const auto& entry : tissues) {
+    const std::string& preset = entry.first; // a plain name: C++17 lambdas cannot capture bindings
     const bool imported = std::any_of(chosen.begin(), chosen.end(), [&](const auto* p) { return p->name == preset; });
     if (!imported) throw UsageError{file + ": --tissue names preset \"" + preset + "\", which is not imported"};
   }
