@@ -4,7 +4,7 @@
 /// for the CPU reference compositor.
 ///
 /// Azimuth and elevation: with both 0 the camera looks along +y (from the -y side) with +z up;
-/// azimuth turns the camera about +z (counter-clockwise seen from above, 90 = looking along -x),
+/// azimuth turns the camera about +z (clockwise seen from above: 90 = looking along +x, from the -x side),
 /// elevation raises it towards +z (90 = looking straight down, then +y is up).
 
 #include <ShapeTF/ShapeTFExport.h>
