@@ -93,6 +93,8 @@ list(APPEND SHAPETF_SOURCES "${SHAPETF_GEOMETRY_DIR}/tissues.vocab.h")
 add_library(ShapeTF SHARED ${SHAPETF_SOURCES})
 # The LUT sampler runs on every TF edit; its inner loops are written to vectorize.
 set_source_files_properties(core/LutSampler.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+# The 2D LUT sampler (issue 16) runs the same loops once per gradient row.
+set_source_files_properties(core/LutSampler2D.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 # The CPU ray caster's sample loop is the frame time of machines without a GPU.
 set_source_files_properties(core/RayCaster.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)

@@ -74,28 +74,51 @@ void addPiece(int begin, int end, float invN, const Affine& alpha, const Affine*
   }
 }
 
-void addTrapezoid(const Trapezoid& t, int entries, const Rgb* global, Sums& sums, std::vector<float>& maxAlpha) {
+// A trapezoid cut into five pieces on which opacity and own colour are affine: entries
+// [bounds[k], bounds[k + 1]) (after the clamping in forEachPiece()) belong to piece k.
+struct Pieces {
+  int bounds[6];
+  Affine alphas[5];
+  Affine rgb[5][3];
+};
+
+Pieces piecesOf(const Trapezoid& t, int entries) {
   const float n = static_cast<float>(entries);
   const auto x = t.colorAnchors();
   const auto& c = t.colors;
   // Piece boundaries in entry indices: rising [LL, UL) split at the slope's middle, plateau
   // [UL, UR], falling (UR, LR] split at its middle (the comparisons of trapezoidAlpha()).
-  const int bounds[6] = {firstAtLeast(t.lowerLeft, n, entries), firstAtLeast(x[1], n, entries),
-                         firstAtLeast(t.upperLeft, n, entries), firstAbove(t.upperRight, n, entries),
-                         firstAbove(x[4], n, entries),          firstAbove(t.lowerRight, n, entries)};
-  const Affine alphas[5] = {through(t.lowerLeft, 0.0f, t.upperLeft, t.height),
-                            through(t.lowerLeft, 0.0f, t.upperLeft, t.height),
-                            {t.upperLeft, t.height, 0.0f},
-                            through(t.upperRight, t.height, t.lowerRight, 0.0f),
-                            through(t.upperRight, t.height, t.lowerRight, 0.0f)};
+  Pieces out{{firstAtLeast(t.lowerLeft, n, entries), firstAtLeast(x[1], n, entries),
+              firstAtLeast(t.upperLeft, n, entries), firstAbove(t.upperRight, n, entries),
+              firstAbove(x[4], n, entries), firstAbove(t.lowerRight, n, entries)},
+             {through(t.lowerLeft, 0.0f, t.upperLeft, t.height), through(t.lowerLeft, 0.0f, t.upperLeft, t.height),
+              {t.upperLeft, t.height, 0.0f}, through(t.upperRight, t.height, t.lowerRight, 0.0f),
+              through(t.upperRight, t.height, t.lowerRight, 0.0f)},
+             {}};
   for (int k = 0; k < 5; ++k) {
-    const int begin = std::max(bounds[k], k > 0 ? bounds[k - 1] : 0);
-    const int end = std::max(begin, bounds[k + 1]);
-    if (begin >= end) continue;
-    const Affine rgb[3] = {through(x[k], c[k].r, x[k + 1], c[k + 1].r), through(x[k], c[k].g, x[k + 1], c[k + 1].g),
-                           through(x[k], c[k].b, x[k + 1], c[k + 1].b)};
-    addPiece(begin, end, 1.0f / n, alphas[k], rgb, t.useGlobalColors ? global : nullptr, sums, maxAlpha);
+    out.rgb[k][0] = through(x[k], c[k].r, x[k + 1], c[k + 1].r);
+    out.rgb[k][1] = through(x[k], c[k].g, x[k + 1], c[k + 1].g);
+    out.rgb[k][2] = through(x[k], c[k].b, x[k + 1], c[k + 1].b);
   }
+  return out;
+}
+
+// Calls f(k, begin, end) for each non-empty piece k, in order.
+template <class F>
+void forEachPiece(const Pieces& pieces, F&& f) {
+  for (int k = 0; k < 5; ++k) {
+    const int begin = std::max(pieces.bounds[k], k > 0 ? pieces.bounds[k - 1] : 0);
+    const int end = std::max(begin, pieces.bounds[k + 1]);
+    if (begin < end) f(k, begin, end);
+  }
+}
+
+void addTrapezoid(const Trapezoid& t, int entries, const Rgb* global, Sums& sums, std::vector<float>& maxAlpha) {
+  const Pieces pieces = piecesOf(t, entries);
+  const float invN = 1.0f / static_cast<float>(entries);
+  forEachPiece(pieces, [&](int k, int begin, int end) {
+    addPiece(begin, end, invN, pieces.alphas[k], pieces.rgb[k], t.useGlobalColors ? global : nullptr, sums, maxAlpha);
+  });
 }
 
 // The colourbar at every entry, one affine segment at a time.
@@ -142,6 +165,59 @@ void sampleLut(const TransferFunction& tf, int entries, Lut& out) {
     const float inv = w > 0.0f ? 1.0f / w : 0.0f;
     out.colors[i] = w > 0.0f ? Rgb{sums.r[i] * inv, sums.g[i] * inv, sums.b[i] * inv} : globalTable[i];
   }
+}
+
+void sampleTrapezoid(const Trapezoid& t, int entries, const std::vector<Rgb>& globalTable, TrapezoidSamples& out) {
+  if (entries < 1 || entries > kMaxLutEntries) {
+    throw Error("LUT size " + std::to_string(entries) + " is outside [1, " + std::to_string(kMaxLutEntries) + "]");
+  }
+  const bool global = t.useGlobalColors;
+  if (global && static_cast<int>(globalTable.size()) != entries) {
+    throw Error("colourbar table has " + std::to_string(globalTable.size()) + " entries, the LUT " +
+                std::to_string(entries));
+  }
+  const Pieces pieces = piecesOf(t, entries);
+  out.begin = out.end = 0;
+  out.alpha.clear();
+  out.r.clear();
+  out.g.clear();
+  out.b.clear();
+  if (!(t.height > 0.0f)) return;
+  int begin = entries, end = 0;
+  forEachPiece(pieces, [&](int, int b, int e) {
+    begin = std::min(begin, b);
+    end = std::max(end, e);
+  });
+  if (begin >= end) return;
+  out.begin = begin;
+  out.end = end;
+  out.alpha.assign(end - begin, 0.0f);
+  out.r.assign(end - begin, 0.0f);
+  out.g.assign(end - begin, 0.0f);
+  out.b.assign(end - begin, 0.0f);
+  const float invN = 1.0f / static_cast<float>(entries);
+  // The same expressions as addPiece(), so that alpha * colour is the term sampleLut() adds.
+  forEachPiece(pieces, [&](int k, int b, int e) {
+    const Affine& alpha = pieces.alphas[k];
+    const Affine* rgb = pieces.rgb[k];
+    for (int i = b; i < e; ++i) {
+      const float p = static_cast<float>(i) * invN;
+      const int j = i - begin;
+      out.alpha[j] = std::max(alpha(p), 0.0f);
+      out.r[j] = global ? globalTable[i].r : rgb[0](p);
+      out.g[j] = global ? globalTable[i].g : rgb[1](p);
+      out.b[j] = global ? globalTable[i].b : rgb[2](p);
+    }
+  });
+}
+
+std::vector<Rgb> colorBarTable(const ColorBar& bar, int entries) {
+  if (entries < 1 || entries > kMaxLutEntries) {
+    throw Error("LUT size " + std::to_string(entries) + " is outside [1, " + std::to_string(kMaxLutEntries) + "]");
+  }
+  std::vector<Rgb> table;
+  fillColorBarTable(bar, entries, table);
+  return table;
 }
 
 Lut sampleLut(const TransferFunction& tf) {

@@ -39,4 +39,23 @@ SHAPETF_EXPORT void sampleLut(const TransferFunction& tf, int entries, Lut& out)
 /// Convenience form of sampleLut() with 2^tf.bitsUsed entries.
 SHAPETF_EXPORT Lut sampleLut(const TransferFunction& tf);
 
+/// One trapezoid's own samples, the terms sampleLut() adds for it: for entry i in [begin, end)
+/// (exactly the entries whose p = i / N it covers), alpha[i - begin] is its opacity at p and
+/// r, g, b[i - begin] its colour there (own anchors, or the colourbar table when
+/// useGlobalColors). sampleLut() adds alpha * colour and alpha per entry, so a sampler built on
+/// these samples (the 2D LUT, core/LutSampler2D.h) reproduces its values bit for bit.
+struct TrapezoidSamples {
+  int begin = 0, end = 0;
+  std::vector<float> alpha, r, g, b;
+};
+
+/// Fills `out` for trapezoid `t` (used as given: repair it first) and a table of `entries`
+/// entries; `globalTable` (entries colours, see colorBarTable()) serves useGlobalColors. Throws
+/// shapetf::Error when entries is outside [1, kMaxLutEntries].
+SHAPETF_EXPORT void sampleTrapezoid(const Trapezoid& t, int entries, const std::vector<Rgb>& globalTable,
+                                    TrapezoidSamples& out);
+
+/// The colourbar at every entry i (p = i / N), as sampleLut() uses it: black when it is empty.
+SHAPETF_EXPORT std::vector<Rgb> colorBarTable(const ColorBar& bar, int entries);
+
 } // namespace shapetf
