@@ -8,6 +8,7 @@
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/elements/SoLutElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
+#include <ShapeTF/engines/SoLUT2D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
@@ -16,9 +17,11 @@
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 #include <ShapeTF/nodes/SoTFExaminer.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoTrapezoid2D.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/HeadlessGL.h>
@@ -59,6 +62,10 @@ void init() {
   SoTFExaminer::initClass();
   SoLoadRaw::initClass();
   SoTFCommand::initClass();
+  // 2D transfer functions (issue 16).
+  SoTrapezoid2D::initClass();
+  SoTFParams2D::initClass();
+  SoLUT2D::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
