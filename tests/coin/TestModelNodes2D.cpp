@@ -201,7 +201,7 @@ TEST_CASE("SoLUT2D with NULL, foreign and empty descriptions gives black transpa
   engine->unref();
 }
 
-TEST_CASE("SoLUT2D follows its description and equals sampleLut2D; an invalid primitive is named", "[coin][engine2d][connection]") {
+TEST_CASE("SoLUT2D follows its description, equals sampleLut2D and names an invalid primitive", "[coin][engine2d][connection]") {
   shapetf::test::CoinMessages messages;
   SoTFParams2D* params = makeTwoPrimitives();
   params->bitsUsed = 8;

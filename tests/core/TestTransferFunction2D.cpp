@@ -117,7 +117,7 @@ TEST_CASE("2D: layout g * N + v, gradient entry g stands for q = (g + 0.5) / M",
   CHECK(tf.toGradientValue(shapetf::gradientBinPosition(0, 4)) == Approx(125.0f)); // default 0..1000 HU/mm
 }
 
-TEST_CASE("2D: opacity is height x value shape x gradient shape; a low-gradient band", "[core][lut2d]") {
+TEST_CASE("2D: opacity is height x value shape x gradient shape, a low-gradient band", "[core][lut2d]") {
   TransferFunction2D tf;
   Trapezoid2D vessel = shapetf::fullGradientRange(make(0.25f, 0.5f, 0.5f, 0.75f, 0.8f, {1, 0, 0}));
   setBand(vessel, 0.0f, 0.0f, 0.25f, 0.5f); // plateau at low gradients, falling to 0 at q = 0.5

@@ -41,7 +41,13 @@ const char* kTrainHelp =
     "  --per-tissue  also fit one model per tissue name (SoPCA.perTissue; the files must name their\n"
     "             trapezoids consistently) and print each tissue's model\n"
     "  -o FILE    the model file to write (required)\n"
-    "  --json     print the figures as JSON instead of a table\n";
+    "  --json     print the figures as JSON instead of a table\n"
+    "\n"
+    "2D files (SoTFParams2D, value x gradient magnitude; nine parameters per primitive) are read\n"
+    "too: all files must then be 2D with the same number of primitives (1D and 2D are not mixed).\n"
+    "The model is fitted and printed the same way, but SoPCA holds 1D descriptions only so far, so\n"
+    "-o gets the mean 2D TF (an SoTFParams2D: the first file's description with the mean parameter\n"
+    "vector, repaired on each axis), not an SoPCA; --per-tissue is 1D only.\n";
 
 const char* kApplyHelp =
     "usage: shapetf pca apply MODEL.iv [--slider S ...] [--tissue NAME=S ...] -o TF.iv\n"
@@ -113,6 +119,13 @@ std::vector<SoTFParams1D*> loadAll(const std::vector<std::string>& files) {
   std::vector<SoTFParams1D*> out;
   try {
     for (const auto& f : files) {
+      if (holds2DTransferFunction(f)) {
+        if (&f == &files.front()) {
+          throw UsageError{f + ": is a 2D TF (SoTFParams2D); only `pca train` reads 2D TFs so far"};
+        }
+        throw UsageError{f + ": is a 2D TF (SoTFParams2D, 9 parameters per primitive), " + files.front() +
+                         " a 1D one (SoTFParams1D, 5 per trapezoid): all inputs must have the same dimension"};
+      }
       out.push_back(loadTransferFunction(f));
       const size_t count = out.back()->getParameterVector().size();
       const size_t first = out.front()->getParameterVector().size();
@@ -155,6 +168,7 @@ int runTrain(const std::vector<std::string>& args) {
   if (files.size() < 2) {
     throw UsageError{"needs at least two TF files, got " + std::to_string(files.size()) + " (see shapetf pca train --help)"};
   }
+  if (holds2DTransferFunction(files.front())) return runPcaTrain2D(files, output, keep, json, perTissue);
   std::vector<SoTFParams1D*> tfs = loadAll(files);
   SoPCA* pca = new SoPCA;
   pca->ref();

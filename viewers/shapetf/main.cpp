@@ -19,6 +19,7 @@ const Command kCommands[] = {
     {"import", "turn Slicer/ParaView presets into TF files", shapetf::cli::runImport},
     {"export", "write a TF file as a Slicer, ParaView or VTK preset", shapetf::cli::runExport},
     {"tf", "apply English commands to a TF's tissues (\"sharpen the vessels\")", shapetf::cli::runTf},
+    {"convert", "convert a 1D TF file to a 2D (value x gradient) one", shapetf::cli::runConvert},
 };
 
 void printUsage(std::FILE* out) {
