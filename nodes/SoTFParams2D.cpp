@@ -153,6 +153,7 @@ void SoTFParams2D::setFromModel(const shapetf::TransferFunction2D& tf) {
 std::vector<std::string> SoTFParams2D::check() const {
   std::vector<std::string> out;
   const shapetf::TransferFunction2D tf = toModel(&out);
+  for (const auto& p : shapetf::checkColorBar(tf.globalColors)) out.push_back("SoTFParams2D.globalLUT: " + p);
   // Indices in messages are those of the trapezoids field (skipped entries counted).
   int primitive = 0;
   for (int i = 0; i < trapezoids.getNum(); ++i) {

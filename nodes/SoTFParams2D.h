@@ -105,7 +105,8 @@ public:
   /// when the count matches (sensors on them stay attached), otherwise the list is rebuilt.
   void setFromModel(const shapetf::TransferFunction2D& tf);
 
-  /// Every problem of toModel() and every broken restriction of each primitive on each axis, one
+  /// Every problem of toModel(), of the colourbar (checkColorBar()) and every broken restriction
+  /// of each primitive on each axis, one
   /// sentence each ("trapezoids[1] gradientUpperRight: gradientUpperLeft 0.6 > gradientUpperRight
   /// 0.4"); empty when the description is usable as it is.
   std::vector<std::string> check() const;

@@ -236,3 +236,19 @@ TEST_CASE("shapetf lut on a 2D file prints the 2D table in SoLUT2D's order", "[c
   CHECK(range.exitCode == 2);
   CHECK(range.err.find("--gradient-entries \"0\" is not a whole number in [1, 4096]") != std::string::npos);
 }
+
+TEST_CASE("shapetf check lists the violations of a 2D file on both axes", "[cli][tf2d]") {
+  const std::string dir = shapetf::test::makeTempDir("check-2d");
+  const std::string bad = dir + "/bad.iv";
+  std::ofstream(bad) << "#Inventor V2.1 ascii\nSoTFParams2D { trapezoids [ SoTrapezoid2D { height 1.5 gradientUpperLeft 0.6"
+                        " gradientUpperRight 0.4 } ] gradientRange 900 100 }\n";
+  auto r = runShapetf({"check", bad});
+  CHECK(r.exitCode == 1);
+  CHECK(r.out.find("SoTFParams2D.gradientRange: gradient range 900 .. 100 HU/mm is reversed") != std::string::npos);
+  CHECK(r.out.find("trapezoids[0] height: height 1.5 is outside [0, 1]") != std::string::npos);
+  CHECK(r.out.find("trapezoids[0] gradientUpperRight: gradientUpperLeft 0.6 > gradientUpperRight 0.4") !=
+        std::string::npos);
+  r = runShapetf({"check", shapetf::test::sourcePath("iv/tf/2d/cta_01_2d.iv")});
+  CHECK(r.exitCode == 0);
+  CHECK(r.out.find("valid (2 2D primitives)") != std::string::npos);
+}

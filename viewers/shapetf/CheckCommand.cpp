@@ -1,7 +1,11 @@
 #include "Command.h"
 
 #include <ShapeTF/core/TrapezoidValidity.h>
+#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
+
+#include <Inventor/nodes/SoSeparator.h>
 
 #include <cstdio>
 
@@ -15,7 +19,26 @@ const char* kCheckHelp =
     "0 <= lowerLeft <= upperLeft <= upperRight <= lowerRight <= 1, 0 <= height <= 1, a ramp\n"
     "(isSimple) has upperRight = lowerRight = 1, the global colourbar's positions ascend in [0, 1]\n"
     "with one colour each, dataRange is finite with min < max, bitsUsed is in [1, 16].\n"
-    "Prints each violation; exits 0 when there is none, 1 when there is one, 2 on bad input.\n";
+    "Prints each violation; exits 0 when there is none, 1 when there is one, 2 on bad input.\n"
+    "A 2D TF file (SoTFParams2D) is checked on both axes: the value axis as above, the gradient axis\n"
+    "0 <= gradientLowerLeft <= gradientUpperLeft <= gradientUpperRight <= gradientLowerRight <= 1\n"
+    "(a gradient ramp ends at 1), and gradientRange finite with 0 <= min < max.\n";
+
+// The 2D form: every problem SoTFParams2D::check() finds (the ones its readFile() refuses).
+int check2D(const std::string& file) {
+  std::string error;
+  SoSeparator* root = ShapeTF::readIvFile(file, &error);
+  if (!root) throw UsageError{error};
+  root->ref();
+  auto* params = static_cast<SoTFParams2D*>(ShapeTF::findFirstNode(root, SoTFParams2D::getClassTypeId()));
+  const std::vector<std::string> problems = params->check();
+  const int count = params->getNumTrapezoids();
+  root->unref();
+  for (const auto& p : problems) std::printf("%s: %s\n", file.c_str(), p.c_str());
+  if (!problems.empty()) return kExitFound;
+  std::printf("%s: valid (%d 2D primitives)\n", file.c_str(), count);
+  return kExitOk;
+}
 
 } // namespace
 
@@ -28,6 +51,7 @@ int runCheck(const std::vector<std::string>& args) {
     throw UsageError{"expects exactly one TF file (see shapetf check --help)"};
   }
   const std::string& file = args[0];
+  if (holds2DTransferFunction(file)) return check2D(file);
   SoTFParams1D* params = loadTransferFunction(file);
   std::vector<std::string> problems;
   const shapetf::TransferFunction tf = params->toModel(&problems);
