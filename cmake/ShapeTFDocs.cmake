@@ -7,6 +7,7 @@ set(SHAPETF_DOCUMENTED_HEADERS
     nodes/IvFile.h nodes/SessionAutosave.h nodes/SoGlobalLUT.h nodes/SoLut.h nodes/SoTFExaminer.h
     nodes/SoTFParams1D.h
     engines/SoLUT1D.h
+    nodes/SoTrapezoid2D.h nodes/SoTFParams2D.h engines/SoLUT2D.h
     elements/SoLoadedVolumeElement.h elements/SoLutElement.h)
 set(shapetf_doxygen_args
     -DDOXYGEN=${SHAPETF_DOXYGEN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
