@@ -7,6 +7,7 @@
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/LutSampler2D.h>
 #include <ShapeTF/core/TransferFunction2D.h>
+#include <ShapeTF/core/TrapezoidEditing.h>
 
 #include <algorithm>
 #include <cmath>
@@ -303,4 +304,25 @@ TEST_CASE("2D: conversion from 1D keeps everything and the value axis gives it b
   CHECK(back.globalColors.colors == tf1.globalColors.colors);
   CHECK(back.dataMin == tf1.dataMin);
   CHECK(shapetf::primitiveTissues(tf2) == std::vector<std::string>{"bone", ""});
+}
+
+TEST_CASE("2D: the 1D drag rules work on the gradient axis through gradientTrapezoid()", "[core][tf2d][editing]") {
+  Trapezoid2D t = shapetf::fullGradientRange(make(0.2f, 0.3f, 0.4f, 0.5f, 0.8f));
+  setBand(t, 0.0f, 0.0f, 0.25f, 0.4f);
+  // Drag the band's upper right point far right: it stops at gradientLowerRight (the limit of
+  // thesis 4.2.1), the value axis is untouched and the gradient height stays 1.
+  const Trapezoid dragged =
+      shapetf::projectPart(shapetf::gradientTrapezoid(t), shapetf::TrapezoidPart::UpperRight, 0.5f, 0.0f);
+  Trapezoid2D moved = t;
+  shapetf::setGradientTrapezoid(moved, dragged);
+  CHECK(moved.gradientUpperRight == Approx(0.4f));
+  CHECK(moved.gradientLowerRight == Approx(0.4f));
+  CHECK(moved.value == t.value);
+  CHECK(shapetf::isValid(moved));
+  CHECK(dragged.height == 1.0f);
+  // The whole band moved left stops at 0.
+  const Trapezoid shifted =
+      shapetf::projectPart(shapetf::gradientTrapezoid(t), shapetf::TrapezoidPart::Plateau, -0.3f, 0.0f);
+  CHECK(shifted.lowerLeft == 0.0f);
+  CHECK(shifted.lowerRight == Approx(0.4f));
 }
