@@ -92,6 +92,11 @@ int runConvert(const std::vector<std::string>& args) {
   out->ref();
   out->setFromModel(shapetf::toTransferFunction2D(tf, gradientMin, gradientMax));
   out->units.setValue(units);
+  // Written out even where they equal the defaults, so the file states its ranges itself.
+  out->dataRange.setValue(tf.dataMin, tf.dataMax);
+  out->bitsUsed.setValue(tf.bitsUsed);
+  out->gradientRange.setValue(gradientMin, gradientMax);
+  out->gradientUnits.setValue(SoTFParams2D::HOUNSFIELD_PER_MM);
   std::string error;
   const bool ok = ShapeTF::writeIvFile(output, out, &error);
   out->unref();
