@@ -1,37 +1,20 @@
 #pragma once
-// Builders of SoTransferEditor's non-interactive geometry (axis, histogram, colourbars): each
-// replaces the children of one separator from plain values. Internal, not installed.
+// Builders of SoTransferEditor's curve-area geometry (histogram, colourbars, the resulting curve,
+// inactive primitives): each replaces the children of one separator from plain values. The axis
+// and read-out are in EditorAxis.h, the tissue names in EditorTissueLabels.h. Internal, not
+// installed.
 
 #include <ShapeTF/core/EditorView.h>
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/TransferFunction.h>
+
+#include "EditorSceneNodes.h"
 
 #include <vector>
 
 class SoSeparator;
 
 namespace shapetf::internal {
-
-/// How the editor's world maps to the viewport's pixels (labels are placed in pixels).
-struct ScreenMetrics {
-  float pixelsPerUnit = 694.0f; ///< pixels per world unit (the same in x and y)
-  float visibleLeft = -0.1f, visibleRight = 1.04f, visibleBottom = -0.32f, visibleTop = 0.56f; ///< world
-};
-
-/// Font size for a label: `nominal` scaled by the pixels per unit, kept in [minimum, maximum].
-float labelFont(const ScreenMetrics& m, float nominal, float minimum, float maximum);
-/// A conservative estimate of a label's width in pixels (DejaVu Sans, `font` pixels).
-float labelWidth(const std::string& text, float font);
-
-/// Data axis with round ticks and labels in `units`, the opacity scale on the left, the zoom
-/// read-out and the units name, sized for `screen` so that no two labels overlap: as many ticks
-/// as their labels leave room for, fonts that shrink with the viewport.
-void buildAxis(SoSeparator* root, const TransferFunction& tf, AxisUnits units, const EditorView& view,
-               const ScreenMetrics& screen);
-
-/// The read-out line, right-aligned at the top right of the curve area, its font fitted so that
-/// it keeps clear of the "opacity" title. Empty text: nothing.
-void buildReadout(SoSeparator* root, const std::string& text, const ScreenMetrics& screen);
 
 /// Inactive trapezoids (they are not in the LUT's curve): a light translucent fill and a dashed
 /// 1-pixel outline (6 pixels on, 4 off, drawn as segments: GL line stipple is not reliable),

@@ -3,7 +3,7 @@
 // rectangle (core/EditorLayout.h) stays visible at any aspect, and the pixels per world unit that
 // the labels are sized by. Internal, not installed.
 
-#include "EditorScene.h"
+#include "EditorSceneNodes.h"
 
 #include <Inventor/SbLinear.h>
 #include <Inventor/SbViewVolume.h>

@@ -1,10 +1,9 @@
 #include "TransferEditorController.h"
+#include "EditorAxis.h"
 #include "EditorReadout.h"
 #include "EditorScene.h"
-#include <ShapeTF/core/ColorBarEditing.h>
+#include "EditorTissueLabels.h"
 #include <ShapeTF/core/EditorLayout.h>
-#include <ShapeTF/core/TrapezoidValidity.h>
-#include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
@@ -41,49 +40,13 @@ AxisUnits axisUnits(int units) {
 
 } // namespace
 
-TransferEditorController::TransferEditorController(SoTransferEditor* editor) : editor_(editor) {
+TransferEditorController::TransferEditorController(SoTransferEditor* editor)
+    : editor_(editor), doc_(editor), drag_(*this) {
   auto* root = static_cast<SoSeparator*>(editor_->getAnyPart("handleGroup", TRUE));
-  handles_ = std::make_unique<EditorHandles>(root, this);
+  handles_ = std::make_unique<EditorHandles>(root, &drag_);
 }
 
 TransferEditorController::~TransferEditorController() = default;
-
-SoTFParams1D* TransferEditorController::description() {
-  SoNode* node = editor_->params.getValue();
-  if (!node) return nullptr;
-  if (node->isOfType(SoTFParams1D::getClassTypeId())) return static_cast<SoTFParams1D*>(node);
-  if (reportedBadParams_ != node) {
-    reportedBadParams_ = node;
-    error(std::string("params holds an ") + node->getTypeId().getName().getString() +
-          ", not an SoTFParams1D: nothing to draw or edit");
-  }
-  return nullptr;
-}
-
-bool TransferEditorController::readModel(TransferFunction& raw, TransferFunction& repaired) {
-  SoTFParams1D* desc = description();
-  if (!desc) {
-    raw = TransferFunction{};
-    repaired = raw;
-    return false;
-  }
-  std::vector<std::string> problems;
-  raw = desc->toModel(&problems);
-  repaired = raw;
-  for (std::size_t i = 0; i < raw.trapezoids.size(); ++i) {
-    const auto violations = checkTrapezoid(raw.trapezoids[i]);
-    if (violations.empty()) continue;
-    repaired.trapezoids[i] = repairTrapezoid(raw.trapezoids[i]);
-    problems.push_back("trapezoid " + std::to_string(i) + " is invalid (" + describeViolations(violations) +
-                       "): drawn repaired; the first drag of it stores the repaired shape");
-  }
-  if (!checkColorBar(raw.globalColors).empty()) repaired.globalColors = repairColorBar(raw.globalColors);
-  std::string all;
-  for (const auto& p : problems) all += p + "\n";
-  if (all != lastWarnings_ && !all.empty()) warn(all.substr(0, all.size() - 1));
-  lastWarnings_ = all;
-  return true;
-}
 
 EditorView TransferEditorController::view() const {
   EditorView v;
@@ -92,22 +55,8 @@ EditorView TransferEditorController::view() const {
   return repairView(v);
 }
 
-void TransferEditorController::writeModel(const TransferFunction& tf) {
-  SoTFParams1D* desc = description();
-  if (!desc) return;
-  editing_ = true;
-  desc->setFromModel(tf);
-  editing_ = false;
-  stale_ = true;
-}
-
 void TransferEditorController::writeTrapezoid(int index, const Trapezoid& t) {
-  SoTFParams1D* desc = description();
-  SoTrapezoid* node = desc ? desc->getTrapezoid(index) : nullptr;
-  if (!node) return;
-  editing_ = true;
-  node->setFromModel(t);
-  editing_ = false;
+  doc_.writeTrapezoid(index, t);
   stale_ = true;
 }
 
@@ -121,7 +70,7 @@ void TransferEditorController::select(int index) {
 
 void TransferEditorController::syncSelectionFields() {
   TransferFunction raw, repaired;
-  readModel(raw, repaired);
+  doc_.read(raw, repaired);
   const int sel = editor_->selected.getValue();
   syncing_ = true;
   if (sel >= 0 && sel < static_cast<int>(raw.trapezoids.size())) {
@@ -148,16 +97,16 @@ void TransferEditorController::syncSelectionFields() {
 void TransferEditorController::refresh() {
   stale_ = false;
   TransferFunction raw, tf;
-  readModel(raw, tf);
+  doc_.read(raw, tf);
   const int n = static_cast<int>(tf.trapezoids.size());
-  if (!dragging_) handles_->rebuild(n, static_cast<int>(tf.globalColors.positions.size()));
+  if (!drag_.dragging()) handles_->rebuild(n, static_cast<int>(tf.globalColors.positions.size()));
   // Trapezoids removed elsewhere move the selection, which is not an error.
   if (editor_->selected.getValue() >= n) select(n - 1);
   const int sel = editor_->selected.getValue();
   const EditorView v = view();
   handles_->layout(tf, v, sel, static_cast<TrapezoidPart>(editor_->selectedPart.getValue()),
                    editor_->showGlobalBar.getValue() != FALSE);
-  SoTFParams1D* desc = description();
+  SoTFParams1D* desc = doc_.node();
   const AxisUnits units = desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
   if (decorStale_) {
     decorStale_ = false;
@@ -182,6 +131,8 @@ void TransferEditorController::refresh() {
   bars.showGlobalBar = editor_->showGlobalBar.getValue() != FALSE;
   bars.pixelsPerUnit = screen_.metrics().pixelsPerUnit;
   buildColorBars(static_cast<SoSeparator*>(editor_->getAnyPart("colorBarGroup", TRUE)), bars, v);
+  buildTissueLabels(static_cast<SoSeparator*>(editor_->getAnyPart("tissueLabelGroup", TRUE)), tf, v, sel,
+                    screen_.metrics());
   if (readoutStale_) {
     readoutStale_ = false;
     buildReadout(static_cast<SoSeparator*>(editor_->getAnyPart("readoutGroup", TRUE)), readoutShown_, screen_.metrics());
@@ -190,7 +141,7 @@ void TransferEditorController::refresh() {
 }
 
 AxisUnits TransferEditorController::units() {
-  SoTFParams1D* desc = description();
+  SoTFParams1D* desc = doc_.node();
   return desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
 }
 
@@ -219,7 +170,7 @@ void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
   editor_->pointerInside.setDefault(TRUE);
   if (!inside) return showReadout("");
   TransferFunction raw, tf;
-  readModel(raw, tf);
+  doc_.read(raw, tf);
   const float p = view().toPosition(world[0]);
   const float value = static_cast<float>(toAxisValue(tf, units(), p));
   const int n = lut_.size();
@@ -238,8 +189,9 @@ void TransferEditorController::beginPress(SoHandleEventAction* action, const SbV
 void TransferEditorController::endPress() { handles_->endPress(); }
 
 bool TransferEditorController::nudge(int entries, int heightSteps) {
+  doc_.flushOutsideChange();
   TransferFunction before, repaired;
-  readModel(before, repaired);
+  doc_.read(before, repaired);
   const int sel = editor_->selected.getValue();
   if (sel < 0 || sel >= static_cast<int>(repaired.trapezoids.size())) return false;
   const auto part = static_cast<TrapezoidPart>(editor_->selectedPart.getValue());
@@ -249,7 +201,7 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
   showReadout(describePart(repaired, units(), sel, part));
   if (t == before.trapezoids[sel]) return true;
   writeTrapezoid(sel, t);
-  history_.record(before);
+  doc_.record(before);
   TransferFunction after = repaired;
   after.trapezoids[sel] = t;
   showReadout(describePart(after, units(), sel, part));
@@ -259,7 +211,7 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
 
 bool TransferEditorController::cycleFocus(bool forward) {
   TransferFunction raw, tf;
-  readModel(raw, tf);
+  doc_.read(raw, tf);
   const int n = static_cast<int>(tf.trapezoids.size());
   if (n == 0) return false;
   int sel = editor_->selected.getValue();
@@ -291,7 +243,7 @@ void TransferEditorController::setReading(bool reading) {
   reading_ = reading;
   stale_ = decorStale_ = true;
   if (reading) return;
-  historyOwner_ = editor_->params.getValue();
+  doc_.restart();
   selectionWritten();
 }
 
@@ -300,15 +252,15 @@ void TransferEditorController::fieldChanged(SoField* f) {
   if (reading_) return;
   if (f == &e.params) {
     stale_ = true;
-    if (!editing_) decorStale_ = true;
-    // The history belongs to one description: undoing into another would overwrite it.
-    if (e.params.getValue() != historyOwner_) history_.clear();
-    historyOwner_ = e.params.getValue();
+    if (!doc_.editing()) decorStale_ = true;
+    doc_.paramsChanged();
     return;
   }
   if (syncing_) return;
   // Commands are events, not state: a touched trigger must not be written and fire again on reading.
   if (f->isOfType(SoSFTrigger::getClassTypeId())) f->setDefault(TRUE);
+  // An outside change of the description made before this edit stays an undo step of its own.
+  doc_.flushOutsideChange();
   if (f == &e.addTrapezoid) return addTrapezoid();
   if (f == &e.removeSelected) return removeSelected();
   if (f == &e.undo) return stepHistory(false);
@@ -326,44 +278,38 @@ void TransferEditorController::fieldChanged(SoField* f) {
 }
 
 void TransferEditorController::addTrapezoid() {
-  SoTFParams1D* desc = description();
+  SoTFParams1D* desc = doc_.node();
   if (!desc) return error("addTrapezoid: params holds no SoTFParams1D");
   TransferFunction before, repaired;
-  readModel(before, repaired);
+  doc_.read(before, repaired);
   const EditorView v = view();
   auto* node = new SoTrapezoid;
   node->setFromModel(newTrapezoidInView(v.visibleStart(), v.visibleWidth()));
-  editing_ = true;
-  desc->trapezoids.set1Value(desc->trapezoids.getNum(), node);
-  editing_ = false;
-  history_.record(before);
+  doc_.ownEdit([&](SoTFParams1D& d) { d.trapezoids.set1Value(d.trapezoids.getNum(), node); });
+  doc_.record(before);
   select(desc->getNumTrapezoids() - 1);
   refresh();
 }
 
 void TransferEditorController::removeSelected() {
-  SoTFParams1D* desc = description();
+  SoTFParams1D* desc = doc_.node();
   const int sel = editor_->selected.getValue();
   const int n = desc ? desc->getNumTrapezoids() : 0;
   if (!desc || sel < 0 || sel >= n) return warn("removeSelected: no trapezoid is selected");
   TransferFunction before, repaired;
-  readModel(before, repaired);
+  doc_.read(before, repaired);
   SoTrapezoid* victim = desc->getTrapezoid(sel);
-  editing_ = true;
-  desc->trapezoids.deleteValues(desc->trapezoids.find(victim), 1);
-  editing_ = false;
-  history_.record(before);
+  doc_.ownEdit([&](SoTFParams1D& d) { d.trapezoids.deleteValues(d.trapezoids.find(victim), 1); });
+  doc_.record(before);
   select(std::min(sel, n - 2));
   refresh();
 }
 
 void TransferEditorController::stepHistory(bool forward) {
-  if (!description()) return error(forward ? "redo: params holds no SoTFParams1D" : "undo: params holds no SoTFParams1D");
-  TransferFunction current, repaired;
-  readModel(current, repaired);
-  const bool done = forward ? history_.redo(current) : history_.undo(current);
-  if (!done) return warn(forward ? "redo: nothing to redo" : "undo: nothing to undo");
-  writeModel(current);
+  if (!doc_.node()) return error(forward ? "redo: params holds no SoTFParams1D" : "undo: params holds no SoTFParams1D");
+  TransferFunction current;
+  if (!doc_.step(forward, current)) return warn(forward ? "redo: nothing to redo" : "undo: nothing to undo");
+  stale_ = true;
   const int n = static_cast<int>(current.trapezoids.size());
   if (editor_->selected.getValue() >= n) select(n - 1);
   refresh();
@@ -371,7 +317,7 @@ void TransferEditorController::stepHistory(bool forward) {
 
 void TransferEditorController::selectionWritten() {
   TransferFunction raw, repaired;
-  readModel(raw, repaired);
+  doc_.read(raw, repaired);
   const int n = static_cast<int>(raw.trapezoids.size());
   const int wanted = editor_->selected.getValue();
   if (wanted < -1 || wanted >= n) {
@@ -388,7 +334,7 @@ void TransferEditorController::selectionWritten() {
 void TransferEditorController::propertyWritten(SoField* f) {
   SoTransferEditor& e = *editor_;
   TransferFunction before, repaired;
-  readModel(before, repaired);
+  doc_.read(before, repaired);
   const int sel = e.selected.getValue();
   if (sel < 0 || sel >= static_cast<int>(before.trapezoids.size())) {
     SbName name;
@@ -419,7 +365,7 @@ void TransferEditorController::propertyWritten(SoField* f) {
   }
   if (t == before.trapezoids[sel]) return;
   writeTrapezoid(sel, t);
-  history_.record(before);
+  doc_.record(before);
   refresh();
 }
 
@@ -437,91 +383,6 @@ void TransferEditorController::viewWritten(SoField* f) {
     syncing_ = false;
   }
   decorStale_ = true;
-  refresh();
-}
-
-void TransferEditorController::handleDragStarted(const HandleId& id) {
-  TransferFunction repaired;
-  readModel(dragStartRaw_, repaired);
-  dragging_ = true;
-  switch (id.kind) {
-    case HandleId::Part:
-      if (id.index < static_cast<int>(repaired.trapezoids.size())) {
-        dragStartTrapezoid_ = repaired.trapezoids[id.index];
-        syncing_ = true;
-        if (editor_->selectedPart.getValue() != static_cast<int>(id.part)) editor_->selectedPart = static_cast<int>(id.part);
-        syncing_ = false;
-        if (editor_->selected.getValue() != id.index) select(id.index);
-        showReadout(describePart(repaired, units(), id.index, id.part));
-        refresh();
-      }
-      break;
-    case HandleId::ColorPosition:
-      if (id.index < static_cast<int>(repaired.globalColors.positions.size()))
-        dragStartValue_ = repaired.globalColors.positions[id.index];
-      break;
-    case HandleId::Scroll: dragStartValue_ = view().scroll; break;
-    case HandleId::Zoom: dragStartValue_ = view().zoom; break;
-  }
-}
-
-void TransferEditorController::handleDragged(const HandleId& id, const SbVec3f& delta) {
-  if (!dragging_) return;
-  const EditorView v = view();
-  TransferFunction raw, repaired;
-  readModel(raw, repaired);
-  switch (id.kind) {
-    case HandleId::Part: {
-      if (id.index >= static_cast<int>(repaired.trapezoids.size())) break;
-      // The valid position nearest to the pointer's request: a blocked component slides along
-      // its limit while the free one follows the pointer.
-      const Trapezoid t = projectPart(dragStartTrapezoid_, id.part, delta[0] / v.zoom, delta[1] / layout::kCurveHeight);
-      if (t != raw.trapezoids[id.index]) writeTrapezoid(id.index, t);
-      repaired.trapezoids[id.index] = t;
-      showReadout(describePart(repaired, units(), id.index, id.part));
-      break;
-    }
-    case HandleId::ColorPosition: {
-      SoTFParams1D* desc = description();
-      SoNode* g = desc ? desc->globalLUT.getValue() : nullptr;
-      if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) break;
-      ColorBar bar = repaired.globalColors;
-      // Like the trapezoid parts: the nearest valid position, so a triangle slides up to its
-      // neighbour instead of stopping short of it.
-      const auto& at = bar.positions;
-      const int n = static_cast<int>(at.size());
-      if (id.index < 0 || id.index >= n) break;
-      const float lo = id.index > 0 ? at[id.index - 1] : 0.0f, hi = id.index + 1 < n ? at[id.index + 1] : 1.0f;
-      const float dx = std::isfinite(delta[0]) ? delta[0] / v.zoom : 0.0f;
-      const float target = lo <= hi ? std::clamp(dragStartValue_ + dx, lo, hi) : dragStartValue_;
-      if (dragColorPosition(bar, id.index, target, 0.0f) && !(bar == raw.globalColors)) {
-        editing_ = true; // the whole (repaired) bar, so colours stay paired with their positions
-        static_cast<SoGlobalLUT*>(g)->setFromModel(bar);
-        editing_ = false;
-      }
-      break;
-    }
-    case HandleId::Scroll: {
-      const float travel = (layout::kScrollTrackRight - layout::kScrollTrackLeft) * (1.0f - 1.0f / v.zoom);
-      if (travel > 0.0f) editor_->scroll = std::clamp(dragStartValue_ + delta[0] / travel, 0.0f, 1.0f);
-      break;
-    }
-    case HandleId::Zoom: {
-      const float perUnit = (kMaxZoom - kMinZoom) / (layout::kZoomTrackRight - layout::kZoomTrackLeft);
-      editor_->zoom = std::clamp(dragStartValue_ + delta[0] * perUnit, kMinZoom, kMaxZoom);
-      break;
-    }
-  }
-  // Places every dragger at the accepted state: a refused motion puts the dragged one back.
-  refresh();
-}
-
-void TransferEditorController::handleDragFinished(const HandleId&) {
-  if (!dragging_) return;
-  dragging_ = false;
-  TransferFunction raw, repaired;
-  readModel(raw, repaired);
-  if (!sameTransferFunction(dragStartRaw_, raw)) history_.record(dragStartRaw_); // a whole drag: one step
   refresh();
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// The behaviour of SoTransferEditor: reacting to its command fields and draggers, editing the
-// description in place, keeping the drawing up to date. The kit itself only declares fields and
-// parts and forwards to this class. Internal, not installed.
+// The behaviour of SoTransferEditor: reacting to its command fields and keys, keeping the drawing
+// up to date. The kit itself only declares fields and parts and forwards to this class; reading,
+// writing and the undo history of the description are in EditedDescription, what a drag does in
+// EditorDragSession. Internal, not installed.
 
+#include "EditedDescription.h"
+#include "EditorDragSession.h"
 #include "EditorHandles.h"
-#include "EditorScene.h"
 #include "EditorScreen.h"
 
 #include <Inventor/SbViewVolume.h>
@@ -25,7 +27,7 @@ class SoTransferEditor;
 
 namespace shapetf::internal {
 
-class TransferEditorController final : public EditorHandleListener {
+class TransferEditorController final {
 public:
   explicit TransferEditorController(SoTransferEditor* editor);
   TransferEditorController(const TransferEditorController&) = delete;
@@ -63,19 +65,11 @@ public:
   /// Keyboard: selects the next (previous) part, on to the next (previous) primitive after the
   /// last (first); true when there is a primitive.
   bool cycleFocus(bool forward);
-  const EditHistory& history() const { return history_; }
-
-  void handleDragStarted(const HandleId& id) override;
-  void handleDragged(const HandleId& id, const SbVec3f& delta) override;
-  void handleDragFinished(const HandleId& id) override;
+  const EditHistory& history() const { return doc_.history(); }
 
 private:
-  /// params as an SoTFParams1D, or NULL (reporting another type once per node).
-  SoTFParams1D* description();
-  /// The description as stored (raw) and with invalid trapezoids repaired (drawn, dragged).
-  bool readModel(TransferFunction& raw, TransferFunction& repaired);
+  friend class EditorDragSession;
   EditorView view() const;
-  void writeModel(const TransferFunction& tf);
   void writeTrapezoid(int index, const Trapezoid& t);
   void select(int index);
   void syncSelectionFields();
@@ -91,25 +85,18 @@ private:
   AxisUnits units();
 
   SoTransferEditor* editor_;
+  EditedDescription doc_;
+  EditorDragSession drag_;
   std::unique_ptr<EditorHandles> handles_;
-  EditHistory history_;
   Lut lut_;
   bool stale_ = true;
   bool decorStale_ = true;
   bool syncing_ = false;
-  bool editing_ = false;
-  bool dragging_ = false;
   bool reading_ = false;
   int lastSelected_ = -1;
-  TransferFunction dragStartRaw_;
-  Trapezoid dragStartTrapezoid_;
-  float dragStartValue_ = 0.0f;
-  std::string lastWarnings_;
   EditorScreen screen_;
   std::string readoutShown_;
   bool readoutStale_ = true;
-  const void* reportedBadParams_ = nullptr;
-  const void* historyOwner_ = nullptr;
 };
 
 } // namespace shapetf::internal

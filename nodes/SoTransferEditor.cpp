@@ -58,7 +58,8 @@ SoTransferEditor::SoTransferEditor() {
   SO_KIT_ADD_CATALOG_ENTRY(lightModel, SoLightModel, FALSE, topSeparator, histogramGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(histogramGroup, SoSeparator, FALSE, topSeparator, axisGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(axisGroup, SoSeparator, FALSE, topSeparator, colorBarGroup, FALSE);
-  SO_KIT_ADD_CATALOG_ENTRY(colorBarGroup, SoSeparator, FALSE, topSeparator, readoutGroup, FALSE);
+  SO_KIT_ADD_CATALOG_ENTRY(colorBarGroup, SoSeparator, FALSE, topSeparator, tissueLabelGroup, FALSE);
+  SO_KIT_ADD_CATALOG_ENTRY(tissueLabelGroup, SoSeparator, FALSE, topSeparator, readoutGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(readoutGroup, SoSeparator, FALSE, topSeparator, handleGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(handleGroup, SoSeparator, FALSE, topSeparator, "", FALSE);
 
@@ -141,6 +142,7 @@ void SoTransferEditor::setDefaultOnNonWritingFields() {
   histogramGroup.setDefault(TRUE);
   axisGroup.setDefault(TRUE);
   colorBarGroup.setDefault(TRUE);
+  tissueLabelGroup.setDefault(TRUE);
   readoutGroup.setDefault(TRUE);
   handleGroup.setDefault(TRUE);
   for (SoField* f : {static_cast<SoField*>(&pointerInside), static_cast<SoField*>(&pointerValue),

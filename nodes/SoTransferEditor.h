@@ -22,7 +22,9 @@
 /// has no right slope or lower-right point), the selected one highlighted in amber, inactive ones
 /// grey and dashed; colourbars (A) the selected primitive's colours under its base, (B) the LUT
 /// of the description, (C) the global colourbar with one triangle dragger per colour position; the
-/// scroll-bar thumb and the zoom knob. Each motion rule and restriction is in
+/// scroll-bar thumb and the zoom knob; each named primitive's tissue name (SoTrapezoid::tissue,
+/// e.g. "vessels") centred over its plateau just above its top edge (below it near opacity 1),
+/// amber when selected, dark grey when inactive; unnamed primitives show no label. Each motion rule and restriction is in
 /// core/TrapezoidEditing.h: a drag goes to the valid position nearest to the pointer's request
 /// (shapetf::projectPart), so a blocked component slides along its limit while the other moves.
 /// Where handles overlap, a press grabs the one nearest to the pointer (points before lines
@@ -58,7 +60,11 @@
 ///     of the visible width, height 0.75, and selects it.
 ///   - removeSelected (SoSFTrigger): removes the selected primitive (a warning when none).
 ///   - undo, redo (SoSFTrigger): step through the edit history (a whole drag is one edit; every
-///     command and field edit above is one edit). Up to 200 steps.
+///     command and field edit above is one edit). A change somebody else makes to the description
+///     (an SoTFCommand running "sharpen the vessels", an SoPCA slider, a script) is one edit too:
+///     it is recorded when the delay queue next runs (so a command that rewrites every trapezoid
+///     is one step) or before the editor's next own edit, whichever comes first; one undo then
+///     restores the whole TF as it was before. Up to 200 steps.
 ///   - zoom (SoSFFloat): magnification in [1, 21]; values outside are clamped with a warning.
 ///     Default 1.
 ///   - scroll (SoSFFloat): window position in [0, 1] (0 left end, 1 right end); clamped with a
@@ -177,6 +183,7 @@ class SHAPETF_EXPORT SoTransferEditor : public SoBaseKit {
   SO_KIT_CATALOG_ENTRY_HEADER(histogramGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(axisGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(colorBarGroup);
+  SO_KIT_CATALOG_ENTRY_HEADER(tissueLabelGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(readoutGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(handleGroup);
 
@@ -214,6 +221,7 @@ public:
   /// trapezoids (index, part); other draggers as index -1. For tests.
   std::vector<std::pair<int, shapetf::TrapezoidPart>> getLastPressCandidates() const;
 
+  /// Steps in the edit history (an outside change counts once it is recorded, see undo above).
   std::size_t getUndoCount() const;
   std::size_t getRedoCount() const;
 
