@@ -10,7 +10,8 @@
 namespace shapetf::internal {
 namespace {
 
-constexpr float kGapPx = 3.0f;
+constexpr float kGapPx = 2.0f;
+constexpr float kHandleClearance = 0.016f; // world: half the selected point dragger (0.015) and a bit
 constexpr float kAscent = 0.8f; // of the font size, above the baseline
 constexpr int kMaxSteps = 3;
 
@@ -37,8 +38,10 @@ void buildTissueLabels(SoSeparator* root, const TransferFunction& tf, const Edit
     float centrePx = 0.5f * (std::max(left, 0.0f) + std::min(right, 1.0f)) * ppu;
     if (widthPx <= ppu) centrePx = std::clamp(centrePx, 0.5f * widthPx, ppu - 0.5f * widthPx); // not cut at the ends
     const float edgePx = t.height * topPx;
-    float baselinePx = edgePx + kGapPx;
-    if (baselinePx + kAscent * font > topPx) baselinePx = edgePx - kGapPx - kAscent * font;
+    // Clear of the corner draggers, descenders included.
+    const float clearPx = kHandleClearance * ppu + kGapPx;
+    float baselinePx = edgePx + clearPx + 0.25f * font;
+    if (baselinePx + kAscent * font > topPx) baselinePx = edgePx - clearPx - kAscent * font;
     Box box{centrePx - 0.5f * widthPx, centrePx + 0.5f * widthPx, baselinePx - 0.25f * font, baselinePx + kAscent * font};
     int steps = 0;
     auto clash = [&] { return std::any_of(placed.begin(), placed.end(), [&](const Box& b) { return b.overlaps(box); }); };

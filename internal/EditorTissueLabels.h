@@ -13,8 +13,8 @@ class SoSeparator;
 namespace shapetf::internal {
 
 /// Replaces root's children by one SoText2 per named primitive (its string the tissue name),
-/// centred over the visible part of its plateau, 3 pixels above the top edge, or just below it
-/// where the name would rise above the curve area (heights near 1). Where two names would overlap
+/// centred over the visible part of its plateau, just above the top edge and its corner draggers,
+/// or just below them where the name would rise above the curve area (heights near 1). Where two names would overlap
 /// the later one steps down a line (up to three times, then it is left out rather than drawn over
 /// the other). Colours: light grey, amber for the selected primitive, dark grey for inactive ones.
 /// An unnamed primitive, or one whose plateau lies outside the visible window, draws nothing.

@@ -66,6 +66,8 @@ public:
   /// last (first); true when there is a primitive.
   bool cycleFocus(bool forward);
   const EditHistory& history() const { return doc_.history(); }
+  /// Records an outside change of the description not yet recorded (EditedDescription).
+  void flushOutsideChange() { doc_.flushOutsideChange(); }
 
 private:
   friend class EditorDragSession;

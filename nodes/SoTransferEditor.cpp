@@ -192,8 +192,15 @@ SbVec3f SoTransferEditor::getZoomGrabPoint() {
   return controller_->handles().grabPoint({shapetf::internal::HandleId::Zoom, 0, {}});
 }
 
-std::size_t SoTransferEditor::getUndoCount() const { return controller_->history().undoCount(); }
-std::size_t SoTransferEditor::getRedoCount() const { return controller_->history().redoCount(); }
+std::size_t SoTransferEditor::getUndoCount() const {
+  controller_->flushOutsideChange();
+  return controller_->history().undoCount();
+}
+
+std::size_t SoTransferEditor::getRedoCount() const {
+  controller_->flushOutsideChange();
+  return controller_->history().redoCount();
+}
 
 void SoTransferEditor::GLRender(SoGLRenderAction* action) {
   takeViewport(*controller_, action);

@@ -221,7 +221,8 @@ public:
   /// trapezoids (index, part); other draggers as index -1. For tests.
   std::vector<std::pair<int, shapetf::TrapezoidPart>> getLastPressCandidates() const;
 
-  /// Steps in the edit history (an outside change counts once it is recorded, see undo above).
+  /// Steps in the edit history; an outside change not yet recorded (see undo above) is recorded
+  /// first.
   std::size_t getUndoCount() const;
   std::size_t getRedoCount() const;
 
