@@ -1,9 +1,10 @@
 #include "SelfTest.h"
 
-#include "CommandPanel.h"
 #include "MainWindow.h"
 #include "PcaPanel.h"
 #include "PresetMenu.h"
+#include "SelfTestCommands.h"
+#include "SelfTestSupport.h"
 
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/io/ParaviewPresetFile.h>
@@ -54,47 +55,6 @@
 namespace shapetf::view {
 
 namespace {
-
-struct Checks {
-  int failed = 0;
-  void operator()(bool ok, const std::string& what) {
-    std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
-    std::fflush(stdout);
-    if (!ok) ++failed;
-  }
-};
-
-// Mean absolute difference per channel (0..255) over the left half of the view, the 3D region of
-// the shipped networks, and the share of its pixels brighter than the background.
-double meanDifference(const QImage& a, const QImage& b) {
-  if (a.size() != b.size() || a.isNull()) return -1.0;
-  double sum = 0.0;
-  long count = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width() / 2; ++x) {
-      const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-      sum += std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q));
-      count += 3;
-    }
-  }
-  return count ? sum / double(count) : -1.0;
-}
-
-double litShare(const QImage& a) {
-  long lit = 0, all = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width() / 2; ++x, ++all) {
-      const QRgb p = a.pixel(x, y);
-      if (qRed(p) + qGreen(p) + qBlue(p) > 3 * 60) ++lit;
-    }
-  }
-  return all ? double(lit) / double(all) : 0.0;
-}
-
-void settle() {
-  for (int i = 0; i < 5; ++i) QApplication::processEvents();
-}
-
 
 // Largest |LUT alpha - the preset's opacity| over the LUT of `tf`.
 double presetDistance(const shapetf::TransferFunction& tf, const shapetf::VolumePropertyPreset& preset) {
@@ -333,73 +293,7 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
             reopened.description() && reopened.description()->getParameterVector() == saved,
         "the saved network reads back with its PCA model and TF" + (again ? std::string() : ": " + error));
   checkPresets(window, dir, check);
-  // The Commands tab: a typed command changes the named tissue and the image; history; buttons.
-  check(window.openTransferFunction(QString(SHAPETF_VIEW_SOURCE_NETWORKS) + "/../tf/cta_05.iv"),
-        "Open TF loads the named cta_05.iv for the commands");
-  settle();
-  CommandPanel* commands = window.commandPanel();
-  window.tabs()->setCurrentWidget(commands);
-  settle();
-  check(commands->tissues() == std::vector<std::string>{"bone", "vessels"},
-        "the Commands tab lists the tissues of the TF (bone, vessels)");
-  SoTrapezoid* vessels = net.description()->getTrapezoid(1);
-  const float heightBefore = vessels ? vessels->height.getValue() : -1.0f;
-  const QImage beforeCommand = window.grabView();
-  QLineEdit* line = commands->commandLine();
-  line->setFocus();
-  line->setText("make the arteries much more opaque");
-  QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
-  QApplication::sendEvent(line, &enter);
-  settle();
-  const float expected = heightBefore + 0.5f * (1.0f - heightBefore);
-  check(vessels && std::fabs(vessels->height.getValue() - expected) < 1e-5f,
-        "typing \"make the arteries much more opaque\" raises the vessel height " + std::to_string(heightBefore) +
-            " -> " + std::to_string(vessels ? vessels->height.getValue() : -1.0f) + " (expected " +
-            std::to_string(expected) + ")");
-  const QImage afterCommand = window.grabView();
-  const double commandDiff = meanDifference(beforeCommand, afterCommand);
-  check(commandDiff > 0.2, "the command changes the rendered image (mean difference " + std::to_string(commandDiff) + " of 255)");
-  check(line->text().isEmpty() && commands->history().size() == 1, "the command line clears and keeps the command in its history");
-  QKeyEvent up(QEvent::KeyPress, Qt::Key_Up, Qt::NoModifier);
-  QApplication::sendEvent(line, &up);
-  check(line->text() == "make the arteries much more opaque", "Up recalls the last command");
-  line->setText("make the vessels glow");
-  QApplication::sendEvent(line, &enter);
-  settle();
-  check(vessels && vessels->height.getValue() == expected && commands->statusLabel()->text().contains("not understood"),
-        "a command that is not understood changes nothing and says so");
-  QPushButton* sharper = commands->button("vessels", "Sharper");
-  const float slopeBefore = vessels ? vessels->upperLeft.getValue() - vessels->lowerLeft.getValue() : 0.0f;
-  if (sharper) sharper->click();
-  settle();
-  check(sharper && vessels && vessels->upperLeft.getValue() - vessels->lowerLeft.getValue() < slopeBefore,
-        "the vessels' Sharper button narrows their slopes");
-  // Per-tissue sliders: store three named TFs, fit per-tissue models, move the vessels' slider.
-  pca->clearAll.touch();
-  for (const char* file : {"cta_01.iv", "cta_02.iv", "cta_07.iv"}) {
-    window.openTransferFunction(QString(SHAPETF_VIEW_SOURCE_NETWORKS) + "/../tf/" + file);
-    pca->save.touch();
-  }
-  settle();
-  commands->perTissueBox()->setChecked(true);
-  settle();
-  QSlider* vesselSlider = commands->tissueSlider("vessels");
-  check(vesselSlider != nullptr && commands->tissueSlider("bone") == nullptr,
-        "with per-tissue models the vessels get a slider, the constant bone none (" +
-            std::string(pca->tissueStatus.getValue().getString()) + ")");
-  if (vesselSlider) {
-    const std::vector<float> beforeSlider = net.description()->getParameterVector();
-    vesselSlider->setValue(vesselSlider->maximum());
-    settle();
-    const std::vector<float> afterSlider = net.description()->getParameterVector();
-    check(afterSlider.size() == 10 && std::equal(afterSlider.begin(), afterSlider.begin() + 5, beforeSlider.begin()) &&
-              !std::equal(afterSlider.begin() + 5, afterSlider.end(), beforeSlider.begin() + 5),
-          "the vessels' model slider moves the vessel trapezoid only");
-  }
-  if (!outDir.isEmpty()) {
-    beforeCommand.save(outDir + "/selftest-command-before.png");
-    afterCommand.save(outDir + "/selftest-command-after.png");
-  }
+  checkCommands(window, outDir, check);
   if (!outDir.isEmpty()) {
     QDir().mkpath(outDir);
     a.save(outDir + "/selftest-slider-0.1.png");
