@@ -101,3 +101,23 @@ TEST_CASE("shapetf pca: per-tissue training, a tissue slider and leave-one-out",
   CHECK(bad.exitCode == 2);
   CHECK(bad.err.find("swapped.iv names trapezoid 0 \"vessels\"") != std::string::npos);
 }
+
+TEST_CASE("shapetf pca apply and tf tissues on the shipped network pca.iv", "[cli][pca][semantic]") {
+  const std::string dir = shapetf::test::makeTempDir("pca-network-tissue");
+  const std::string network = sourcePath("iv/networks/pca.iv");
+  const auto names = runShapetf({"tf", "tissues", network});
+  INFO(names.out << names.err);
+  REQUIRE(names.exitCode == 0);
+  CHECK(names.out.find("trapezoid 0: bone") != std::string::npos);
+  CHECK(names.out.find("trapezoid 1: vessels") != std::string::npos);
+  const auto a = runShapetf({"pca", "apply", network, "--tissue", "vessels=0.8", "-o", dir + "/tf.iv"});
+  INFO(a.out << a.err);
+  REQUIRE(a.exitCode == 0);
+  CHECK(a.out.find("moved vessels") != std::string::npos);
+  std::string error;
+  SoTFParams1D* tf = shapetf::test::loadTransferFunction(dir + "/tf.iv", &error);
+  REQUIRE(tf);
+  CHECK(tf->getTrapezoid(0)->lowerLeft.getValue() == 0.4662f); // the bone ramp stays
+  CHECK(tf->getTrapezoid(1)->tissue.getValue() == "vessels");
+  tf->unref();
+}
