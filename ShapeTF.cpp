@@ -7,6 +7,8 @@
 #include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/elements/SoLutElement.h>
+#include <ShapeTF/elements/SoGradientVolumeElement.h>
+#include <ShapeTF/nodes/SoGradientVolume.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoLoadRaw.h>
@@ -59,6 +61,8 @@ void init() {
   SoTFExaminer::initClass();
   SoLoadRaw::initClass();
   SoTFCommand::initClass();
+  SoGradientVolumeElement::initClass();
+  SoGradientVolume::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

@@ -20,9 +20,12 @@
 #include <ShapeTF/core/Volume.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace shapetf {
+
+struct Classification2D;
 
 /// A renderer's lookup table: RGBA entries (colour not premultiplied) and the data range they span.
 struct Classification {
@@ -30,6 +33,9 @@ struct Classification {
   std::vector<float> rgba;
   float dataMin = -1024.0f;
   float dataMax = 3072.0f;
+  /// A 2D table over value x gradient magnitude (core/Classification2D.h), NULL for a 1D TF; then
+  /// rgba holds its value envelope, which renderers that cannot classify in 2D use.
+  std::shared_ptr<const Classification2D> gradientTable;
 
   int size() const { return static_cast<int>(rgba.size() / 4); }
   bool empty() const { return rgba.empty(); }

@@ -7,11 +7,19 @@ namespace shapetf::internal {
 
 void LutTexture::update(const Classification& table, std::uint64_t revision, RenderStatistics* statistics) {
   if (valid_ && revision == revision_) return;
-  const int n = table.size();
+  if (update(table.rgba, revision) && statistics) ++statistics->lutUploads;
+}
+
+bool LutTexture::update(const std::vector<float>& rgba, std::uint64_t revision) {
+  if (valid_ && revision == revision_) return true;
+  const int n = static_cast<int>(rgba.size() / 4);
   const int width = std::min(n, kWidth);
   const int height = (n + kWidth - 1) / kWidth;
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  if (height > maxSize) return false;
   std::vector<float> texels(static_cast<std::size_t>(width) * height * 4, 0.0f);
-  std::copy(table.rgba.begin(), table.rgba.end(), texels.begin());
+  std::copy(rgba.begin(), rgba.begin() + 4 * static_cast<std::ptrdiff_t>(n), texels.begin());
   if (!texture_) glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -26,7 +34,7 @@ void LutTexture::update(const Classification& table, std::uint64_t revision, Ren
   size_ = n;
   revision_ = revision;
   valid_ = true;
-  if (statistics) ++statistics->lutUploads;
+  return true;
 }
 
 void LutTexture::release() {

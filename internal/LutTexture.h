@@ -9,6 +9,7 @@
 #include <ShapeTF/core/RenderStatistics.h>
 
 #include <cstdint>
+#include <vector>
 
 namespace shapetf::internal {
 
@@ -23,6 +24,9 @@ public:
 
   /// Uploads `table` unless this revision is already held (the context must be current).
   void update(const Classification& table, std::uint64_t revision, RenderStatistics* statistics);
+  /// The same for any RGBA entries (4 floats each), e.g. a 2D table in its linear layout; false
+  /// (nothing uploaded) when they need more rows than GL_MAX_TEXTURE_SIZE.
+  bool update(const std::vector<float>& rgba, std::uint64_t revision);
   void release();
 
   GLuint texture() const { return texture_; }

@@ -162,6 +162,7 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   glUniform4f(p.lighting, request.shading.ambient, request.shading.diffuse, request.shading.specular,
               request.shading.shininess);
   glUniform1f(p.gradientThreshold, request.shading.gradientThreshold);
+  setUniforms2D(p, request);
 }
 
 void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& planes) {
@@ -195,11 +196,17 @@ void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& plane
     vertices_.clear();
     for (float d : planes.distances) appendPlane(drawBoxes_[t], request, planes.normal, d);
     if (vertices_.empty()) continue;
+    if (twoD_) {
+      glActiveTexture(GL_TEXTURE6);
+      glBindTexture(GL_TEXTURE_3D, gradientTextures_.bricks()[t].texture);
+    }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, bricks[t].texture);
     glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
   }
+  glActiveTexture(GL_TEXTURE6);
+  glBindTexture(GL_TEXTURE_3D, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_3D, 0);
 }
@@ -301,6 +308,7 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
   glActiveTexture(GL_TEXTURE0);
   lut_.update(*request.table, request.tableRevision, request.statistics);
   if (preIntegrating(request)) preIntegrated_.update(*request.preIntegrated, request.preIntegratedRevision, request.statistics);
+  twoD_ = prepare2D(request, error);
   updateDrawBoxes(request);
   countBricks(request);
   const SlicePlanes planes = request.path == TexturePath::Texture3D
@@ -340,6 +348,8 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
     }
     glActiveTexture(GL_TEXTURE7);
     glBindTexture(GL_TEXTURE_2D, preIntegrating(request) ? preIntegrated_.texture() : 0);
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_2D, twoD_ ? lut2D_.texture() : 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, lut_.texture());
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -351,6 +361,8 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
     glDisableClientState(GL_VERTEX_ARRAY);
     glActiveTexture(GL_TEXTURE7);
     glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, 0);
     glDisable(GL_DEPTH_TEST);
@@ -359,6 +371,7 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
     if (request.statistics) {
       request.statistics->slices = static_cast<int>(planes.distances.size());
       ++request.statistics->frames;
+      if (twoD_) ++request.statistics->frames2D;
     }
   }
   glPopClientAttrib();
@@ -373,6 +386,8 @@ void SliceRenderer::release() {
   textures_.release();
   lut_.release();
   preIntegrated_.release();
+  gradientTextures_.release();
+  lut2D_.release();
   accumulation_.release();
   drawBoxesValid_ = false;
 }

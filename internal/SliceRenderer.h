@@ -50,10 +50,19 @@ private:
   void appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d);
   void countBricks(const SliceRequest& request);
   void updateMargin(const SliceRequest& request, const SlicePlanes& planes);
+  // Uploads what 2D classification needs (gradient texture, 2D table) and decides whether this
+  // frame classifies in 2D; a reason it cannot goes to `notice`. In SliceRenderer2D.cpp.
+  bool prepare2D(const SliceRequest& request, std::string& notice);
+  void setUniforms2D(const SliceProgram& p, const SliceRequest& request);
 
   SliceShaders shaders_;
   VolumeTextures textures_;
   LutTexture lut_;
+  // 2D classification: the gradient magnitude on the value texture's bricks, the 2D table.
+  VolumeTextures gradientTextures_;
+  LutTexture lut2D_;
+  std::uint64_t lut2DRevision_ = 0;
+  bool twoD_ = false;
   PreIntegratedTexture preIntegrated_;
   AccumulationBuffer accumulation_;
   // drawBoxes_[t]: the boxes drawn with texture brick t (a single list on the 2D path).

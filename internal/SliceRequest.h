@@ -27,6 +27,11 @@ struct SliceRequest {
   std::uint64_t volumeRevision = 0;
   std::shared_ptr<const Classification> table;
   std::uint64_t tableRevision = 0;
+  /// 2D classification (value x gradient magnitude, core/Classification2D.h; 3D path, post only):
+  /// the table (table->gradientTable, revision tableRevision) and the gradient magnitude volume
+  /// on the grid of `volume`. NULL gradient: classify with `table` in 1D.
+  std::shared_ptr<const Volume> gradient;
+  std::uint64_t gradientRevision = 0;
   /// Empty-space bricks of the volume and which the table leaves visible; NULL bricks: draw the
   /// whole box.
   const BrickGrid* bricks = nullptr;

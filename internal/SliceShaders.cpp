@@ -20,7 +20,7 @@ void main() {
 }
 )";
 
-// Classification (post or pre-integrated), opacity correction with this fragment's own sample
+// Classification (post, in 1D or 2D, or pre-integrated), opacity correction with this fragment's own sample
 // distance, shading and compositing output; the sampling differs per path and is prepended
 // (sampleValue() on the slice, sampleAt() anywhere in the slab, gradient()). Mirrors core/Classification.h,
 // core/PreIntegratedTable.h and core/Compositing.h.
@@ -68,6 +68,37 @@ vec4 classify(float x) {
   return mix(lutEntry(i0), lutEntry(i1), w);
 }
 
+// 2D classification (value x gradient magnitude), as core/Classification2D.h: entry (v, g) at
+// g * lut2DEntries + v of the linear table; rows at gradient bin centres.
+uniform bool twoD;
+uniform sampler2D lut2D;
+uniform int lut2DEntries;
+uniform int lut2DRows;
+uniform vec2 gradientMap;
+vec4 lut2DEntry(int v, int g) {
+  int i = g * lut2DEntries + v;
+  return texelFetch(lut2D, ivec2(i % lutWidth, i / lutWidth), 0);
+}
+vec4 classify2D(float x, float y) {
+  x = max(x, 0.0);
+  float fx = floor(x);
+  int lastV = lut2DEntries - 1;
+  int v0 = int(min(fx, float(lastV)));
+  int v1 = min(v0 + 1, lastV);
+  float wx = v0 == lastV ? 0.0 : x - fx;
+  y = max(y, 0.0);
+  float fy = floor(y);
+  int lastG = lut2DRows - 1;
+  int g0 = int(min(fy, float(lastG)));
+  int g1 = min(g0 + 1, lastG);
+  float wy = g0 == lastG ? 0.0 : y - fy;
+  return mix(mix(lut2DEntry(v0, g0), lut2DEntry(v1, g0), wx), mix(lut2DEntry(v0, g1), lut2DEntry(v1, g1), wx), wy);
+}
+vec4 classifyAt(vec3 t) {
+  float x = lutPosition(sampleValue(t));
+  return twoD ? classify2D(x, gradientMap.x * sampleGradient(t) + gradientMap.y) : classify(x);
+}
+
 // The slab's premultiplied colour and opacity from the table's mean emission and extinction.
 vec4 slab(float front, float back, float ratio) {
   vec2 g = clamp(vec2(front, back) * preGrid.x + preGrid.y, 0.0, preSize - 1.0);
@@ -111,7 +142,7 @@ void main() {
         previous = next;
       }
     } else {
-      vec4 c = classify(lutPosition(sampleValue(tc)));
+      vec4 c = classifyAt(tc);
       float a = c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio);
       result = vec4(c.rgb * a, a);
     }
@@ -125,7 +156,7 @@ void main() {
       }
     }
   } else {
-    vec4 c = classify(lutPosition(sampleValue(tc)));
+    vec4 c = classifyAt(tc);
     result = vec4(c.rgb * c.a, c.a);
     if (mode == 2) result *= aipWeight;
   }
@@ -138,6 +169,8 @@ uniform sampler3D volume;
 uniform vec3 voxelStep;
 float sampleValue(vec3 t) { return texture(volume, t).r; }
 float sampleAt(vec3 t) { return texture(volume, t).r; }
+uniform sampler3D gradientVolume;
+float sampleGradient(vec3 t) { return texture(gradientVolume, t).r; }
 vec3 gradient(vec3 t) {
   return vec3(texture(volume, t + vec3(voxelStep.x, 0, 0)).r - texture(volume, t - vec3(voxelStep.x, 0, 0)).r,
               texture(volume, t + vec3(0, voxelStep.y, 0)).r - texture(volume, t - vec3(0, voxelStep.y, 0)).r,
@@ -176,6 +209,8 @@ float sampleAt(vec3 t) {
   return mix(textureLod(slice2, uv, 0.0).r, textureLod(slice3, uv, 0.0).r, w);
 }
 vec3 gradient(vec3 t) { return vec3(0.0); }
+// 2D classification is not offered on this path (the renderer never sets twoD here).
+float sampleGradient(vec3 t) { return 0.0; }
 )";
 
 const char* kCompositeVertex = R"(#version 130
@@ -273,6 +308,12 @@ void locate(SliceProgram& p) {
   p.gradientScale = glGetUniformLocation(g, "gradientScale");
   p.lighting = glGetUniformLocation(g, "lighting");
   p.gradientThreshold = glGetUniformLocation(g, "gradientThreshold");
+  p.twoD = glGetUniformLocation(g, "twoD");
+  p.lut2D = glGetUniformLocation(g, "lut2D");
+  p.lut2DEntries = glGetUniformLocation(g, "lut2DEntries");
+  p.lut2DRows = glGetUniformLocation(g, "lut2DRows");
+  p.gradientMap = glGetUniformLocation(g, "gradientMap");
+  p.gradientVolume = glGetUniformLocation(g, "gradientVolume");
 }
 
 } // namespace

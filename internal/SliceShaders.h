@@ -20,6 +20,7 @@ struct SliceProgram {
   GLint perspective = -1, eye = -1, viewDirection = -1, planeNormal = -1, planeSpacing = -1, referenceThickness = -1;
   GLint clipCount = -1, clipPlanes = -1;
   GLint shading = -1, voxelStep = -1, gradientScale = -1, lighting = -1, gradientThreshold = -1;
+  GLint twoD = -1, lut2D = -1, lut2DEntries = -1, lut2DRows = -1, gradientMap = -1, gradientVolume = -1;
 };
 
 class SliceShaders {

@@ -29,6 +29,18 @@
 ///   - dataRange (SoSFVec2f): data values (HU for CT) of entry 0 and of the end of the last entry,
 ///     as SoTFParams1D::dataRange: entry i stands for min + i / N * (max - min). Must be finite with
 ///     min < max, otherwise the table is not used (warning). Default -1024 3072.
+///   - gradientEntries (SoSFInt32): M, the gradient-magnitude entries of a 2D table (value x
+///     gradient magnitude, core/Classification2D.h). 1 (the default) is the 1D table; M > 1 means
+///     the arrays hold N * M entries, N = 2^bitsUsed, entry (v, g) at index g * N + v (value
+///     fastest, SoLUT2D's layout). A length that is a multiple of M but not N * M is used as
+///     length / M value entries (warning naming both numbers); one that is no multiple of M gives
+///     no table (warning). In [1, 4096]: values outside are taken as 1, with a warning.
+///   - gradientRange (SoSFVec2f): magnitudes (data units per mm, HU/mm for CT) that the gradient
+///     axis spans: row g stands for min + (g + 0.5) / M * (max - min). Must be finite with
+///     min < max, otherwise the 2D table is not used (warning) and renderers classify with its
+///     value envelope. Ignored for M = 1. Default 0 1000.
+/// With a 2D table the node's table (getTable()) holds the value envelope in its 1D entries and the
+/// 2D table in Classification::gradientTable.
 /// With empty arrays, or colour and alpha arrays of different lengths (the shorter length is used,
 /// with a warning), see above; no table at all means the renderer draws nothing.
 ///
@@ -40,6 +52,8 @@
 ///   arrayAlpha [ ]
 ///   bitsUsed 12
 ///   dataRange -1024 3072
+///   gradientEntries 1
+///   gradientRange 0 1000
 /// }
 /// \endcode
 
@@ -57,6 +71,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 /// The volume renderer's lookup table (thesis 4.3, SoRadLut); see the file description.
 class SHAPETF_EXPORT SoLut : public SoNode {
@@ -80,6 +95,10 @@ public:
   SoSFInt32 bitsUsed;
   /// Data values of entry 0 and of the end of the last entry; finite, min < max. Default -1024 3072.
   SoSFVec2f dataRange;
+  /// Gradient-magnitude entries M of a 2D table; 1 = 1D. In [1, 4096]. Default 1.
+  SoSFInt32 gradientEntries;
+  /// Magnitudes (HU/mm) the gradient axis spans; finite, min < max. Default 0 1000.
+  SoSFVec2f gradientRange;
 
   /// The table the fields describe now (NULL when they describe none); rebuilt only after a change.
   std::shared_ptr<const shapetf::Classification> getTable();
@@ -100,6 +119,9 @@ protected:
 
 private:
   void rebuild();
+  // The 2D part of rebuild(): the table from the arrays as a 2D table, or NULL; appends warnings.
+  std::shared_ptr<const shapetf::Classification> rebuild2D(const std::vector<shapetf::Rgb>& colors,
+                                                          const std::vector<float>& alpha, std::string& warnings);
 
   std::shared_ptr<const shapetf::Classification> table_;
   std::uint64_t revision_ = 0;

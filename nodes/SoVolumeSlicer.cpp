@@ -1,6 +1,8 @@
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 
 #include <ShapeTF/internal/SlicerContexts.h>
+#include <ShapeTF/internal/SlicerGradient.h>
+#include <ShapeTF/elements/SoGradientVolumeElement.h>
 
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
@@ -28,13 +30,16 @@ void SoVolumeSlicer::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
   SoLoadedVolumeElement::initClass();
   SoLutElement::initClass();
+  SoGradientVolumeElement::initClass();
   SO_NODE_INIT_CLASS(SoVolumeSlicer, SoNode, "Node");
   SO_ENABLE(SoGLRenderAction, SoLoadedVolumeElement);
   SO_ENABLE(SoGLRenderAction, SoLutElement);
   SO_ENABLE(SoGetBoundingBoxAction, SoLoadedVolumeElement);
 }
 
-SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal::SlicerContexts>()) {
+SoVolumeSlicer::SoVolumeSlicer()
+    : contexts_(std::make_unique<shapetf::internal::SlicerContexts>()),
+      gradient2D_(std::make_unique<shapetf::internal::SlicerGradient>()) {
   SO_NODE_CONSTRUCTOR(SoVolumeSlicer);
   SO_NODE_ADD_FIELD(compositing, (ALPHA));
   SO_NODE_ADD_FIELD(textureMode, (TEXTURE_3D));
@@ -213,7 +218,9 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
       request.visible = &visible_;
     }
   }
-  if (classification.getValue() == PREINTEGRATED && request.mode == shapetf::CompositingMode::Alpha) {
+  const bool twoD = gradient2D_->prepare(request, SoGradientVolumeElement::getGradientOf(state, volume, request.volumeRevision),
+                                          classification.getValue() == PREINTEGRATED, [this](const std::string& m) { warn(m); });
+  if (!twoD && classification.getValue() == PREINTEGRATED && request.mode == shapetf::CompositingMode::Alpha) {
     request.classification = shapetf::ClassificationMode::PreIntegrated;
     request.preIntegrated = preIntegratedTable(volume, table, request.tableRevision);
     request.preIntegratedRevision = preTableRevision_;
@@ -224,7 +231,8 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   request.statistics = &statistics_;
 
   std::string error;
-  if (!contexts_->render(SoGLCacheContextElement::get(state), request, error)) warn(error);
+  contexts_->render(SoGLCacheContextElement::get(state), request, error);
+  warn(error); // a failure, or why a 2D table was not used
   postFrameWarnings();
 }
 

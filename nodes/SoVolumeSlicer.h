@@ -64,6 +64,16 @@
 ///     volumes are uploaded as bricks. In [0.01, 1048576] (outside: clamped with a warning; NaN
 ///     gives 512). Default 512.
 ///
+/// 2D transfer functions (value x gradient magnitude): when the SoLut above holds a 2D table
+/// (gradientEntries > 1), the TEXTURE_3D path classifies each sample post with it
+/// (core/Classification2D.h), in every compositing mode, shading unchanged; the gradient
+/// magnitude (core/GradientVolume.h) comes from an SoGradientVolume above for this volume, else it
+/// is computed here once per volume, and is uploaded next to the value texture once (same bricks,
+/// same 8/16-bit form); a TF change uploads only the 2D table. PREINTEGRATED then falls back to
+/// POST with a one-time warning (pre-integration in 2D would need a 4D table, or one 2D table per
+/// gradient band), and TEXTURE_2D classifies with the table's value envelope (1D), with a one-time
+/// warning. See docs/tf2d-rendering.md.
+///
 /// Without a volume, without a LUT or with an empty LUT it draws nothing. Statistics of its GPU
 /// work (uploads, bricks, bytes) are available through getStatistics().
 ///
@@ -106,6 +116,7 @@
 
 namespace shapetf::internal {
 class SlicerContexts;
+class SlicerGradient;
 }
 
 class SHAPETF_EXPORT SoVolumeSlicer : public SoNode {
@@ -157,6 +168,7 @@ private:
   void postFrameWarnings();
 
   std::unique_ptr<shapetf::internal::SlicerContexts> contexts_;
+  std::unique_ptr<shapetf::internal::SlicerGradient> gradient2D_; // 2D TFs, internal/SlicerGradient.h
   shapetf::RenderStatistics statistics_;
   shapetf::BrickGrid grid_;
   std::weak_ptr<const shapetf::Volume> gridVolume_;
