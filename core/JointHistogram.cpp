@@ -24,7 +24,9 @@ inline int binOf(double x, double lo, double hi, int bins) {
 } // namespace
 
 Histogram computeGradientHistogram(const Volume& gradient, int bins) {
-  const float hi = gradient.maxValue > 0.0f ? gradient.maxValue : 1.0f;
+  // One ulp above the largest magnitude: computeHistogram() compares in double, where the float
+  // maxValue may round below the largest voxel's magnitude.
+  const float hi = gradient.maxValue > 0.0f ? std::nextafter(gradient.maxValue, 2.0f * gradient.maxValue) : 1.0f;
   return computeHistogram(gradient, bins, 0.0f, hi);
 }
 
@@ -49,10 +51,12 @@ JointHistogram computeJointHistogram(const Volume& values, const Volume& gradien
   h.gradientHi = gradientHi;
   h.counts.assign(static_cast<std::size_t>(valueBins) * gradientBins, 0.0f);
   for (std::size_t i = 0; i < values.voxels.size(); ++i) {
-    const int v = binOf(static_cast<double>(values.valueOffset) + static_cast<double>(values.valueScale) * values.voxels[i],
-                        valueLo, valueHi, valueBins);
-    const int g = binOf(static_cast<double>(gradient.valueOffset) + static_cast<double>(gradient.valueScale) * gradient.voxels[i],
-                        gradientLo, gradientHi, gradientBins);
+    // Float arithmetic as Volume::valueAt() and the volumes' minValue/maxValue, so the extremes
+    // fall inside default ranges.
+    const float value = values.valueOffset + values.valueScale * static_cast<float>(values.voxels[i]);
+    const float magnitude = gradient.valueOffset + gradient.valueScale * static_cast<float>(gradient.voxels[i]);
+    const int v = binOf(value, valueLo, valueHi, valueBins);
+    const int g = binOf(magnitude, gradientLo, gradientHi, gradientBins);
     if (v < 0 || g < 0) {
       ++h.outside;
       continue;

@@ -1,5 +1,6 @@
 #include <ShapeTF/core/ReferenceCompositor.h>
 
+#include <ShapeTF/core/Classification2D.h>
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 
@@ -77,7 +78,18 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
   const float reference = options.referenceThickness > 0.0f ? options.referenceThickness : minSpacing(volume);
   const float planeCount = static_cast<float>(planes.distances.size());
   const Vec3 n = planes.normal;
-  const bool pre = mode == CompositingMode::Alpha && options.classification == ClassificationMode::PreIntegrated;
+  const Classification2D* table2D =
+      options.gradient && table.gradientTable && !table.gradientTable->empty() && options.gradient->dims == volume.dims
+          ? table.gradientTable.get()
+          : nullptr;
+  // One sample's classification, in 1D or 2D.
+  auto classifyAt = [&](Vec3 tc) {
+    const double x = map(sampleTrilinear(volume, tc));
+    if (!table2D) return classify(table, x);
+    const double m = options.gradient->valueOffset + static_cast<double>(options.gradient->valueScale) * sampleTrilinear(*options.gradient, tc);
+    return classify2D(*table2D, x, m);
+  };
+  const bool pre = mode == CompositingMode::Alpha && options.classification == ClassificationMode::PreIntegrated && !table2D;
   // Only the exact integrals are used (slab()), so the smallest grid will do.
   const PreIntegratedTable integrals(pre ? table : Classification{}, 0.0, 1.0, PreIntegratedTable::kMinSize);
   auto inside = [&box](Vec3 p) {
@@ -135,7 +147,7 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
                   previous = next;
                 }
               } else {
-                const Rgba sample = classify(table, map(sampleTrilinear(volume, tc)));
+                const Rgba sample = classifyAt(tc);
                 const float a = correctOpacity(sample.a, ratio);
                 c = {sample.r * a, sample.g * a, sample.b * a, a};
               }
@@ -145,7 +157,7 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
               C[2] = c.b + (1 - c.a) * C[2];
               C[3] = c.a + (1 - c.a) * C[3];
             } else {
-              const Rgba c = classify(table, map(sampleTrilinear(volume, tc)));
+              const Rgba c = classifyAt(tc);
               if (mode == CompositingMode::Mip) {
                 C[0] = std::max(C[0], c.r * c.a);
                 C[1] = std::max(C[1], c.g * c.a);

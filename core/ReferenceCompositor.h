@@ -55,6 +55,12 @@ struct ReferenceOptions {
   /// The frame the volume is composited over (RGB bytes, the image's size and layout), instead
   /// of the uniform background; NULL: the uniform background.
   const std::vector<std::uint8_t>* backgroundImage = nullptr;
+  /// 2D classification: the gradient magnitude volume of `volume` (core/GradientVolume.h, the
+  /// same grid). With it and a table that carries a 2D table (Classification::gradientTable) every
+  /// sample is classified by classify2D() at its trilinear value and trilinear magnitude, in every
+  /// mode, and Alpha classifies post even when PreIntegrated is asked (as SoVolumeSlicer does).
+  /// NULL, or a 1D table: the 1D table (for a 2D table, its value envelope).
+  const Volume* gradient = nullptr;
 };
 
 /// The image as RGB bytes, rows bottom to top (the layout of SoOffscreenRenderer::getBuffer()).
