@@ -8,12 +8,18 @@
 namespace shapetf {
 namespace {
 
-// Derivative along one axis at index i of n, from the values before, at and after i.
-inline float derivative(int i, int n, float before, float at, float after, float spacing) {
-  if (n < 2) return 0.0f;
-  if (i == 0) return (after - at) / spacing;
-  if (i == n - 1) return (at - before) / spacing;
-  return (after - before) / (2.0f * spacing);
+// The neighbour rows/slices along one axis at index i of n and the factor that turns their
+// difference into a derivative per mm: central inside, one-sided at the ends, 0 for n = 1.
+struct Neighbours {
+  std::ptrdiff_t before = 0, after = 0; // offsets in voxels
+  float factor = 0.0f;
+};
+
+Neighbours neighbours(int i, int n, std::ptrdiff_t stride, float spacing) {
+  if (n < 2) return {};
+  if (i == 0) return {0, stride, 1.0f / spacing};
+  if (i == n - 1) return {-stride, 0, 1.0f / spacing};
+  return {-stride, stride, 0.5f / spacing};
 }
 
 } // namespace
@@ -36,16 +42,32 @@ Volume computeGradientMagnitude(const Volume& v, int threads) {
   ThreadPool pool(threads);
   pool.run(nz, [&](int z) {
     float top = 0.0f;
+    const Neighbours nzb = neighbours(z, nz, static_cast<std::ptrdiff_t>(sz), v.spacing[2]);
     for (int y = 0; y < ny; ++y) {
+      const Neighbours nyb = neighbours(y, ny, static_cast<std::ptrdiff_t>(sy), v.spacing[1]);
       const std::size_t row = static_cast<std::size_t>(z) * sz + static_cast<std::size_t>(y) * sy;
-      for (int x = 0; x < nx; ++x) {
-        const std::size_t i = row + static_cast<std::size_t>(x) * sx;
-        const float c = v.voxels[i];
-        const float gx = derivative(x, nx, x > 0 ? v.voxels[i - sx] : c, c, x + 1 < nx ? v.voxels[i + sx] : c, v.spacing[0]);
-        const float gy = derivative(y, ny, y > 0 ? v.voxels[i - sy] : c, c, y + 1 < ny ? v.voxels[i + sy] : c, v.spacing[1]);
-        const float gz = derivative(z, nz, z > 0 ? v.voxels[i - sz] : c, c, z + 1 < nz ? v.voxels[i + sz] : c, v.spacing[2]);
-        const float m = scale * std::sqrt(gx * gx + gy * gy + gz * gz);
-        magnitude[i] = m;
+      const std::uint16_t* c = &v.voxels[row];
+      const std::uint16_t* yb = c + nyb.before;
+      const std::uint16_t* ya = c + nyb.after;
+      const std::uint16_t* zb = c + nzb.before;
+      const std::uint16_t* za = c + nzb.after;
+      float* out = &magnitude[row];
+      // x inside first (no branches, vectorizable), then the two ends one-sided.
+      const float hx = 0.5f / v.spacing[0];
+      auto magnitudeAt = [&](int x, float gx) {
+        const float gy = (static_cast<float>(ya[x]) - static_cast<float>(yb[x])) * nyb.factor;
+        const float gz = (static_cast<float>(za[x]) - static_cast<float>(zb[x])) * nzb.factor;
+        return scale * std::sqrt(gx * gx + gy * gy + gz * gz);
+      };
+      for (int x = 1; x + 1 < nx; ++x) {
+        const float m = magnitudeAt(x, (static_cast<float>(c[x + 1]) - static_cast<float>(c[x - 1])) * hx);
+        out[x] = m;
+        top = std::max(top, m);
+      }
+      for (int x : {0, nx - 1}) { // the same voxel twice when nx = 1: harmless
+        const Neighbours nxb = neighbours(x, nx, static_cast<std::ptrdiff_t>(sx), v.spacing[0]);
+        const float m = magnitudeAt(x, (static_cast<float>(c[x + nxb.after]) - static_cast<float>(c[x + nxb.before])) * nxb.factor);
+        out[x] = m;
         top = std::max(top, m);
       }
     }
@@ -58,7 +80,7 @@ Volume computeGradientMagnitude(const Volume& v, int threads) {
   pool.run(nz, [&](int z) {
     const std::size_t begin = static_cast<std::size_t>(z) * sz, end = begin + sz;
     for (std::size_t i = begin; i < end; ++i)
-      g.voxels[i] = static_cast<std::uint16_t>(std::min(65535L, std::lround(magnitude[i] * inverse)));
+      g.voxels[i] = static_cast<std::uint16_t>(std::min(65535.0f, magnitude[i] * inverse + 0.5f)); // round half up, >= 0
   });
   const auto [lo, hi] = std::minmax_element(g.voxels.begin(), g.voxels.end());
   g.minValue = g.valueScale * static_cast<float>(*lo);
