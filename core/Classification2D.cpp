@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace shapetf {
 
@@ -15,8 +16,8 @@ Classification2D makeClassification2D(const std::vector<Rgb>& colors, const std:
   if (valueEntries < 1 || gradientEntries < 1) return t;
   const std::size_t n = static_cast<std::size_t>(valueEntries) * static_cast<std::size_t>(gradientEntries);
   if (colors.size() != n || alpha.size() != n) return t;
-  const Classification flat = makeClassification(colors, alpha, dataMin, dataMax);
-  t.rgba = flat.rgba;
+  Classification flat = makeClassification(colors, alpha, dataMin, dataMax);
+  t.rgba = std::move(flat.rgba);
   t.valueEntries = valueEntries;
   t.gradientEntries = gradientEntries;
   return t;
