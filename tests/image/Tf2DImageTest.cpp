@@ -177,3 +177,21 @@ TEST_CASE("2D LUT: PREINTEGRATED falls back to POST, TEXTURE_2D to the envelope,
   const auto envelope = renderer.render(scene.root);
   CHECK(shapetf::psnr(path2D, envelope) >= 60.0);
 }
+
+TEST_CASE("2D LUT on a bricked upload: the gradient takes the value texture's bricks, no seams", "[image][slicer][tf2d]") {
+  SliceScene scene(phantom(), 30.0f, 20.0f, kSize, kSize);
+  scene.slicer->numSlices = 60;
+  scene.slicer->classification = SoVolumeSlicer::POST;
+  setTable2D(scene.lut, [](int g) { return lowGradientRow(g); });
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto whole = renderer.render(scene.root);
+  scene.slicer->maxBrickMegabytes = 0.08f; // 56^3 * 2 bytes = 0.33 MiB
+  shapetf::test::CoinMessages messages;
+  const auto bricked = renderer.render(scene.root);
+  const auto& stats = scene.slicer->getStatistics();
+  CHECK(stats.textureBricks > 1);
+  CHECK(stats.gradientUploads == 2);
+  CHECK(stats.frames2D == 2);
+  CHECK_FALSE(messages.contains("SoVolumeSlicer"));
+  CHECK(shapetf::psnr(whole, bricked) >= 45.0);
+}
