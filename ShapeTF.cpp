@@ -7,6 +7,8 @@
 #include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/elements/SoLutElement.h>
+#include <ShapeTF/elements/SoGradientVolumeElement.h>
+#include <ShapeTF/nodes/SoGradientVolume.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/engines/SoLUT2D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
@@ -66,6 +68,8 @@ void init() {
   SoTrapezoid2D::initClass();
   SoTFParams2D::initClass();
   SoLUT2D::initClass();
+  SoGradientVolumeElement::initClass();
+  SoGradientVolume::initClass();
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }
