@@ -5,6 +5,7 @@
 #include <ShapeTF/core/Histogram.h>
 #include <ShapeTF/core/VolumeGeometry.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
+#include <ShapeTF/io/AsyncVolumeLoad.h>
 #include <ShapeTF/io/VolumeLoader.h>
 
 #include <Inventor/actions/SoCallbackAction.h>
@@ -13,6 +14,7 @@
 #include <Inventor/actions/SoPickAction.h>
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/misc/SoNotification.h>
+#include <Inventor/sensors/SoTimerSensor.h>
 
 #include <Inventor/SoInput.h>
 
@@ -47,6 +49,8 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_ADD_FIELD(phantomSize, (128));
   SO_NODE_ADD_FIELD(phantomCoverage, (CTA));
   SO_NODE_ADD_FIELD(histogramBins, (256));
+  SO_NODE_ADD_FIELD(asynchronous, (FALSE));
+  SO_NODE_ADD_FIELD(cancel, ());
   SO_NODE_ADD_FIELD(status, ("NONE"));
   SO_NODE_ADD_FIELD(errorMessage, (""));
   SO_NODE_ADD_FIELD(dataRange, (0.0f, 0.0f));
@@ -57,6 +61,7 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_ADD_FIELD(patientMatrix, (SbMatrix::identity()));
   SO_NODE_ADD_FIELD(loadedDimensions, (0, 0, 0));
   SO_NODE_ADD_FIELD(loadedSpacing, (1.0f, 1.0f, 1.0f));
+  SO_NODE_ADD_FIELD(progress, (0.0f));
   histogram.setNum(0);
   histogram.setDefault(TRUE);
 
@@ -81,16 +86,30 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_SET_SF_ENUM_TYPE(phantomCoverage, PhantomCoverage);
 }
 
-SoLoadRaw::~SoLoadRaw() = default;
+SoLoadRaw::~SoLoadRaw() {
+  // The sensor goes first, so that nothing polls a job being torn down; the job's destructor
+  // cancels the worker and joins it (it only ever touched the job, never this node).
+  poll_.reset();
+  job_.reset();
+}
 
 bool SoLoadRaw::isOutput(const SoField* f) const {
   return f == &status || f == &errorMessage || f == &dataRange || f == &dataUnit || f == &histogram ||
-         f == &histogramRange || f == &modelMatrix || f == &patientMatrix || f == &loadedDimensions || f == &loadedSpacing;
+         f == &histogramRange || f == &modelMatrix || f == &patientMatrix || f == &loadedDimensions ||
+         f == &loadedSpacing || f == &progress;
 }
 
 void SoLoadRaw::notify(SoNotList* list) {
   const SoField* f = list ? list->getLastField() : nullptr;
-  if (!publishing_ && f && !isOutput(f)) stale_ = true;
+  if (f == &cancel) {
+    if (job_) job_->cancel();
+    cancel.setDefault(TRUE); // a touched trigger would be written, and cancel again when read
+  } else if (!publishing_ && f && !isOutput(f)) {
+    stale_ = true;
+  }
+  // A progress tick reaches the field's own sensors and connections (SoField notifies those itself)
+  // but not the scene above: redrawing the volume 30 times a second would slow the load it reports.
+  if (f == &progress) return;
   SoNode::notify(list);
 }
 
@@ -139,15 +158,11 @@ std::string SoLoadRaw::inputKey() const {
 bool SoLoadRaw::update() {
   if (stale_) {
     stale_ = false;
-    const std::string key = inputKey();
-    if (key != lastKey_) {
-      lastKey_ = key;
-      load();
-    } else if (volume_ && histogramBins.getValue() != lastBins_) {
-      publishing_ = true;
-      publishHistogram(*volume_);
-      publishing_ = false;
-    }
+    begin(false);
+  }
+  if (job_) {
+    job_->wait();
+    pollLoading();
   }
   return volume_ != nullptr;
 }
@@ -157,57 +172,135 @@ std::shared_ptr<const shapetf::Volume> SoLoadRaw::getVolume() {
   return volume_;
 }
 
-void SoLoadRaw::load() {
-  const std::string name = resolvedFileName();
-  auto fresh = std::make_shared<shapetf::Volume>();
-  try {
-    if (name.empty()) {
-      shapetf::HeadPhantomOptions o;
-      o.size = phantomSize.getValue();
-      o.coverage = phantomCoverage.getValue() == FULL_HEAD ? shapetf::HeadPhantomCoverage::FULL_HEAD
-                                                           : shapetf::HeadPhantomCoverage::CTA;
-      *fresh = shapetf::makeHeadPhantom(o);
-    } else {
-      shapetf::VolumeLoadOptions o;
-      o.fileName = name;
-      o.format = static_cast<shapetf::VolumeFormat>(format.getValue());
-      o.voxelType = static_cast<shapetf::VoxelType>(voxelType.getValue());
-      o.byteOrder = byteOrder.getValue() == BIG ? shapetf::ByteOrder::BIG : shapetf::ByteOrder::LITTLE;
-      o.bitsUsed = bitsUsed.getValue();
-      const SbVec3i32& d = dimensions.getValue();
-      o.dimensions = {{d[0], d[1], d[2]}};
-      const SbVec3f& s = spacing.getValue();
-      o.spacing = {{s[0], s[1], s[2]}};
-      o.headerSize = headerSize.getValue();
-      o.rescaleSlope = rescaleSlope.getValue();
-      o.rescaleIntercept = rescaleIntercept.getValue();
-      *fresh = shapetf::loadVolume(o, progress_);
+void SoLoadRaw::begin(bool inBackground) {
+  const std::string key = inputKey();
+  if (key == lastKey_) {
+    // Same volume: only the histogram may need new bins (a running load's result is checked again
+    // when it arrives, in finish()).
+    if (volume_ && histogramBins.getValue() != lastBins_) {
+      publishing_ = true;
+      publishHistogram(*volume_);
+      publishing_ = false;
     }
-    // The histogram is checked before anything changes, so a bad bin count keeps the old state too.
-    shapetf::computeHistogram(*fresh, histogramBins.getValue(), 0.0f, 1.0f);
+    return;
+  }
+  lastKey_ = key;
+  if (job_) {
+    // Other inputs supersede the running load: its result is never published.
+    poll_->unschedule();
+    job_.reset();
+  }
+  const std::string name = resolvedFileName();
+  const int bins = histogramBins.getValue();
+  shapetf::HeadPhantomOptions phantom;
+  phantom.size = phantomSize.getValue();
+  phantom.coverage = phantomCoverage.getValue() == FULL_HEAD ? shapetf::HeadPhantomCoverage::FULL_HEAD
+                                                             : shapetf::HeadPhantomCoverage::CTA;
+  shapetf::VolumeLoadOptions o;
+  o.fileName = name;
+  o.format = static_cast<shapetf::VolumeFormat>(format.getValue());
+  o.voxelType = static_cast<shapetf::VoxelType>(voxelType.getValue());
+  o.byteOrder = byteOrder.getValue() == BIG ? shapetf::ByteOrder::BIG : shapetf::ByteOrder::LITTLE;
+  o.bitsUsed = bitsUsed.getValue();
+  const SbVec3i32& d = dimensions.getValue();
+  o.dimensions = {{d[0], d[1], d[2]}};
+  const SbVec3f& s = spacing.getValue();
+  o.spacing = {{s[0], s[1], s[2]}};
+  o.headerSize = headerSize.getValue();
+  o.rescaleSlope = rescaleSlope.getValue();
+  o.rescaleIntercept = rescaleIntercept.getValue();
+  // Everything the task needs is copied into it: on a worker thread it must not read a field.
+  const VolumeReader reader = reader_ ? reader_ : VolumeReader(&shapetf::loadVolume);
+  auto histogramOut = std::make_shared<shapetf::Histogram>();
+  pendingHistogram_ = histogramOut;
+  auto task = [name, phantom, o, reader, bins, histogramOut](const shapetf::ProgressCallback& report) {
+    shapetf::Volume v = name.empty() ? shapetf::makeHeadPhantom(phantom) : reader(o, report);
+    // The histogram is made before anything changes, so a bad bin count keeps the old state too.
+    *histogramOut = shapetf::computeHistogram(v, bins);
+    return v;
+  };
+  jobName_ = name;
+  publishing_ = true;
+  progress.setValue(0.0f);
+  progress.setDefault(TRUE);
+  publishing_ = false;
+  if (inBackground) {
+    job_ = std::make_unique<shapetf::AsyncVolumeLoad>(name.empty() ? "the phantom" : name, task);
+    publishing_ = true;
+    status.setValue("LOADING");
+    status.setDefault(TRUE);
+    publishing_ = false;
+    if (!poll_) {
+      poll_ = std::make_unique<SoTimerSensor>(&SoLoadRaw::pollCB, this);
+      poll_->setInterval(SbTime(1.0 / 30.0));
+    }
+    poll_->schedule();
+    return;
+  }
+  std::shared_ptr<shapetf::Volume> fresh;
+  std::string error;
+  try {
+    fresh = std::make_shared<shapetf::Volume>(task([this](float fraction) {
+      setProgress(fraction);
+      return !progress_ || progress_(fraction);
+    }));
   } catch (const std::exception& e) {
     // std::bad_alloc included: a failed load of any kind keeps the previous volume.
+    error = e.what();
+  }
+  finish(std::move(fresh), error, name);
+}
+
+bool SoLoadRaw::pollLoading() {
+  if (!job_) return false;
+  const float fraction = job_->progress();
+  if (fraction != progress.getValue()) {
+    setProgress(fraction);
+    if (progress_ && !job_->done() && !progress_(fraction)) job_->cancel();
+  }
+  if (!job_->done()) return true;
+  // Taken out before anything is published: a sensor of an output may start the next load.
+  const std::unique_ptr<shapetf::AsyncVolumeLoad> job = std::move(job_);
+  poll_->unschedule();
+  finish(job->volume(), job->error(), jobName_);
+  return job_ != nullptr;
+}
+
+void SoLoadRaw::pollCB(void* data, SoSensor*) { static_cast<SoLoadRaw*>(data)->pollLoading(); }
+
+void SoLoadRaw::setProgress(float fraction) {
+  publishing_ = true;
+  progress.setValue(fraction);
+  progress.setDefault(TRUE);
+  publishing_ = false;
+}
+
+void SoLoadRaw::finish(std::shared_ptr<shapetf::Volume> fresh, const std::string& error, const std::string& name) {
+  if (!fresh) {
     publishing_ = true;
     status.setValue("FAILED");
-    errorMessage.setValue(e.what());
+    errorMessage.setValue(error.c_str());
     status.setDefault(TRUE);
     errorMessage.setDefault(TRUE);
     publishing_ = false;
     lastKey_.clear(); // the next input change tries again, even back to the same values
     SoDebugError::postWarning("SoLoadRaw", "cannot load %s: %s (keeping the previous volume)",
-                              name.empty() ? "the phantom" : name.c_str(), e.what());
+                              name.empty() ? "the phantom" : name.c_str(), error.c_str());
     return;
   }
   volume_ = std::move(fresh);
   ++revision_;
+  setProgress(1.0f);
   publishing_ = true;
   status.setValue(name.empty() ? "PHANTOM" : "LOADED");
   errorMessage.setValue("");
-  publish(*volume_);
+  publish(*volume_, *pendingHistogram_);
   publishing_ = false;
+  // histogramBins changed while the worker ran: the next update bins the new volume again.
+  if (histogramBins.getValue() != lastBins_) stale_ = true;
 }
 
-void SoLoadRaw::publish(const shapetf::Volume& v) {
+void SoLoadRaw::publish(const shapetf::Volume& v, const shapetf::Histogram& h) {
   dataRange.setValue(v.minValue, v.maxValue);
   dataUnit.setValue(v.unit.c_str());
   const auto toSb = [](const shapetf::Matrix4& m) {
@@ -218,7 +311,7 @@ void SoLoadRaw::publish(const shapetf::Volume& v) {
   patientMatrix.setValue(toSb(shapetf::volumePatientMatrix(v)));
   loadedDimensions.setValue(v.dims[0], v.dims[1], v.dims[2]);
   loadedSpacing.setValue(v.spacing[0], v.spacing[1], v.spacing[2]);
-  publishHistogram(v);
+  setHistogram(h, static_cast<int>(h.counts.size()));
   for (SoField* f : std::vector<SoField*>{&status, &errorMessage, &dataRange, &dataUnit, &modelMatrix, &patientMatrix,
                                           &loadedDimensions, &loadedSpacing})
     f->setDefault(TRUE);
@@ -235,6 +328,10 @@ void SoLoadRaw::publishHistogram(const shapetf::Volume& v) {
     SoDebugError::postWarning("SoLoadRaw", "histogramBins: %s (keeping the previous histogram)", e.what());
     return;
   }
+  setHistogram(h, bins);
+}
+
+void SoLoadRaw::setHistogram(const shapetf::Histogram& h, int bins) {
   lastBins_ = bins;
   histogram.setNum(static_cast<int>(h.counts.size()));
   histogram.setValues(0, static_cast<int>(h.counts.size()), h.counts.data());
@@ -244,7 +341,12 @@ void SoLoadRaw::publishHistogram(const shapetf::Volume& v) {
 }
 
 void SoLoadRaw::doAction(SoAction* action) {
-  update();
+  if (!asynchronous.getValue()) {
+    update();
+  } else if (stale_) {
+    stale_ = false;
+    begin(true);
+  }
   SoLoadedVolumeElement::set(action->getState(), this, volume_, revision_);
 }
 

@@ -16,6 +16,18 @@
 /// In every traversal it sets SoLoadedVolumeElement to (volume, revision); revision counts the
 /// node's successful loads (renderers compare the volume pointer and the revision).
 ///
+/// With `asynchronous` TRUE a traversal does not wait: it starts the load on a worker thread
+/// (shapetf::AsyncVolumeLoad; the thread runs only the plain C++ reader, never Coin) and goes on
+/// setting the previous volume (NULL before the first), so the renderers keep drawing it. While the
+/// worker runs, status is "LOADING" and `progress` rises; an SoTimerSensor of the node (every 1/30 s,
+/// on the thread that processes Coin's sensor queue, e.g. SoQt's main loop) calls pollLoading(),
+/// which copies the progress and, once the worker is done, sets the new volume and every output, or
+/// FAILED and errorMessage exactly as a synchronous load would. A program without a sensor loop calls
+/// pollLoading() itself, or update()/getVolume(), which wait for the worker. An input change that
+/// gives other inputs cancels the running load when the next one starts; `cancel` stops it and keeps
+/// the previous volume (status FAILED, errorMessage "<file>: loading cancelled"); destroying the node
+/// cancels it and waits for the worker, which stops at the reader's next progress report.
+///
 /// Input fields:
 ///   - fileName (SoSFString): file or DICOM directory; empty = the phantom. A relative name is tried
 ///     as given (from the working directory), then from the folder of the .iv file the node was read
@@ -38,11 +50,16 @@
 ///   - phantomCoverage (SoSFEnum PhantomCoverage): CTA (a clinical aneurysm CTA's scan range, skull
 ///     base to just above the circle of Willis, the skull cap outside it) or FULL_HEAD. Default CTA.
 ///   - histogramBins (SoSFInt32): bins of the histogram output, 1..65536. Default 256.
+///   - asynchronous (SoSFBool): TRUE loads on a worker thread (see above); FALSE loads in the
+///     traversal that finds the node stale, as programs without a main loop (the `shapetf` command,
+///     tests) need. Default FALSE (shapetf-view sets TRUE on its networks' loaders).
+///   - cancel (SoSFTrigger): stops a running asynchronous load (nothing happens when none runs).
 ///
 /// Output fields, set by the node (read-only: a value set by hand is overwritten by the next load;
 /// they are flagged default, so an .iv file written from the node holds only the inputs):
-///   - status (SoSFString): one word: "NONE" (nothing loaded yet), "PHANTOM", "LOADED" or "FAILED"
-///     (the last attempt failed; the previous volume, if any, is kept).
+///   - status (SoSFString): one word: "NONE" (nothing loaded yet), "PHANTOM", "LOADED", "LOADING" (an
+///     asynchronous load runs; the previous volume is still the current one) or "FAILED" (the last
+///     attempt failed or was cancelled; the previous volume, if any, is kept).
 ///   - errorMessage (SoSFString): why the last attempt failed, "" after a success.
 ///   - dataRange (SoSFVec2f): smallest and largest data value present (e.g. HU).
 ///   - dataUnit (SoSFString): "HU" when the values are Hounsfield units (phantom, CT DICOM), else "".
@@ -56,6 +73,10 @@
 ///   - patientMatrix (SoSFMatrix): texture coordinates to LPS mm with the file's origin (the full
 ///     affine, shapetf::volumePatientMatrix; the renderer keeps the volume centred instead).
 ///   - loadedDimensions (SoSFVec3i32), loadedSpacing (SoSFVec3f, mm): of the current volume.
+///   - progress (SoSFFloat): fraction done of the running or last load, 0..1: 0 when a load starts, 1
+///     after a success; a failed or cancelled load leaves the fraction it reached. Asynchronous loads
+///     update it at each poll; its changes notify its own field sensors and connections but not the
+///     scene above the node (a progress tick is no reason to redraw). Default 0.
 ///
 /// File format / defaults:
 /// \code
@@ -73,6 +94,7 @@
 ///   phantomSize 128
 ///   phantomCoverage CTA
 ///   histogramBins 256
+///   asynchronous FALSE
 ///   status "NONE"
 ///   errorMessage ""
 ///   dataRange 0 0
@@ -83,19 +105,23 @@
 ///   patientMatrix 1 0 0 0  0 1 0 0  0 0 1 0  0 0 0 1
 ///   loadedDimensions 0 0 0
 ///   loadedSpacing 1 1 1
+///   progress 0
 /// }
 /// \endcode
+/// (The trigger `cancel` is not written.)
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Volume.h>
 #include <ShapeTF/io/VolumeLoadOptions.h>
 
 #include <Inventor/fields/SoMFFloat.h>
+#include <Inventor/fields/SoSFBool.h>
 #include <Inventor/fields/SoSFEnum.h>
 #include <Inventor/fields/SoSFFloat.h>
 #include <Inventor/fields/SoSFInt32.h>
 #include <Inventor/fields/SoSFMatrix.h>
 #include <Inventor/fields/SoSFString.h>
+#include <Inventor/fields/SoSFTrigger.h>
 #include <Inventor/fields/SoSFVec2f.h>
 #include <Inventor/fields/SoSFVec3f.h>
 #include <Inventor/fields/SoSFVec3i32.h>
@@ -103,8 +129,17 @@
 #include <Inventor/nodes/SoSubNode.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+
+class SoSensor;
+class SoTimerSensor;
+
+namespace shapetf {
+class AsyncVolumeLoad;
+struct Histogram;
+}
 
 class SHAPETF_EXPORT SoLoadRaw : public SoNode {
   SO_NODE_HEADER(SoLoadRaw);
@@ -134,6 +169,8 @@ public:
   SoSFInt32 phantomSize;
   SoSFEnum phantomCoverage;
   SoSFInt32 histogramBins;
+  SoSFBool asynchronous;
+  SoSFTrigger cancel;
 
   // Outputs (read-only).
   SoSFString status;
@@ -146,17 +183,35 @@ public:
   SoSFMatrix patientMatrix;
   SoSFVec3i32 loadedDimensions;
   SoSFVec3f loadedSpacing;
+  SoSFFloat progress;
 
-  /// Loads now if an input changed since the last attempt; the current volume (NULL before the
-  /// first successful load).
+  /// Reads a file for the node: shapetf::loadVolume() by default. Asynchronous loads call it on the
+  /// worker thread, so it must not touch Coin; it reports progress and stops (throws) when the
+  /// callback returns false, as loadVolume() does.
+  using VolumeReader =
+      std::function<shapetf::Volume(const shapetf::VolumeLoadOptions& options, const shapetf::ProgressCallback& progress)>;
+
+  /// Loads now if an input changed since the last attempt (waiting for a running asynchronous load);
+  /// the current volume (NULL before the first successful load).
   std::shared_ptr<const shapetf::Volume> getVolume();
   /// Counts successful loads; 0 before the first.
   std::uint64_t getRevision() const { return revision_; }
-  /// Loads now if an input changed since the last attempt. True when the node has a volume.
+  /// Loads now if an input changed since the last attempt, and waits for a running asynchronous
+  /// load to end (in both modes the outputs are final on return). True when the node has a volume.
   bool update();
-  /// Called during file loads with the fraction done; returning false cancels (a failure that keeps
-  /// the previous volume). Empty by default.
+  /// Takes what the worker of an asynchronous load has done: sets `progress`, and when the worker is
+  /// done, the new volume and outputs (or FAILED). Never blocks. True while a load still runs. The
+  /// node's timer sensor calls it; call it where no sensor queue is processed.
+  bool pollLoading();
+  /// True while an asynchronous load runs (until pollLoading() or update() takes its result).
+  bool isLoading() const { return job_ != nullptr; }
+  /// Called with the fraction done of file loads; returning false cancels (a failure that keeps the
+  /// previous volume). Synchronous loads call it during the read; asynchronous ones from
+  /// pollLoading(), on the thread of the sensor queue. Empty by default.
   void setProgressCallback(shapetf::ProgressCallback callback) { progress_ = std::move(callback); }
+  /// Replaces the file reader (an empty function restores shapetf::loadVolume()); see VolumeReader.
+  /// Takes effect from the next load.
+  void setVolumeReader(VolumeReader reader) { reader_ = std::move(reader); }
 
   void doAction(SoAction* action) override;
   void GLRender(SoGLRenderAction* action) override;
@@ -175,9 +230,13 @@ protected:
 private:
   bool isOutput(const SoField* field) const;
   std::string inputKey() const;
-  void load();
-  void publish(const shapetf::Volume& volume);
+  void begin(bool inBackground);
+  void finish(std::shared_ptr<shapetf::Volume> fresh, const std::string& error, const std::string& name);
+  void setProgress(float fraction);
+  void publish(const shapetf::Volume& volume, const shapetf::Histogram& histogram);
   void publishHistogram(const shapetf::Volume& volume);
+  void setHistogram(const shapetf::Histogram& histogram, int bins);
+  static void pollCB(void* data, SoSensor* sensor);
 
   std::shared_ptr<const shapetf::Volume> volume_;
   std::uint64_t revision_ = 0;
@@ -189,4 +248,9 @@ private:
   bool stale_ = true;
   bool publishing_ = false;
   shapetf::ProgressCallback progress_;
+  VolumeReader reader_;
+  std::unique_ptr<shapetf::AsyncVolumeLoad> job_; // the running asynchronous load, if any
+  std::string jobName_;
+  std::shared_ptr<shapetf::Histogram> pendingHistogram_; // made by the running or last load
+  std::unique_ptr<SoTimerSensor> poll_;
 };

@@ -70,7 +70,7 @@ TEST_CASE("SoLoadRaw: defaults match the documented file format block", "[SoLoad
   auto* doc = static_cast<SoLoadRaw*>(ShapeTF::findFirstNode(root, SoLoadRaw::getClassTypeId()));
   REQUIRE(doc);
   SoFieldList fields;
-  REQUIRE(fresh->getFields(fields) == 23);
+  REQUIRE(fresh->getFields(fields) == 26);
   for (int i = 0; i < fields.getLength(); ++i) {
     SbName name;
     fresh->getFieldName(fields[i], name);
