@@ -340,13 +340,17 @@ void SoLoadRaw::setHistogram(const shapetf::Histogram& h, int bins) {
   histogramRange.setDefault(TRUE);
 }
 
-void SoLoadRaw::doAction(SoAction* action) {
+void SoLoadRaw::startLoading() {
   if (!asynchronous.getValue()) {
     update();
   } else if (stale_) {
     stale_ = false;
     begin(true);
   }
+}
+
+void SoLoadRaw::doAction(SoAction* action) {
+  startLoading();
   SoLoadedVolumeElement::set(action->getState(), this, volume_, revision_);
 }
 

@@ -199,6 +199,9 @@ public:
   /// Loads now if an input changed since the last attempt, and waits for a running asynchronous
   /// load to end (in both modes the outputs are final on return). True when the node has a volume.
   bool update();
+  /// What a traversal does first: starts the load an input change asked for now, on the worker when
+  /// `asynchronous` is TRUE (returning at once), else as update().
+  void startLoading();
   /// Takes what the worker of an asynchronous load has done: sets `progress`, and when the worker is
   /// done, the new volume and outputs (or FAILED). Never blocks. True while a load still runs. The
   /// node's timer sensor calls it; call it where no sensor queue is processed.

@@ -119,6 +119,7 @@ void MainWindow::buildMenus() {
     if (!f.isEmpty()) openVolume(f);
   });
   file->addAction(tr("Use the built-in &phantom"), this, [this] { openVolume(QString()); });
+  file->addAction(tr("&Cancel loading"), this, [this] { if (network_.loader()) network_.loader()->cancel.touch(); });
   file->addSeparator();
   file->addAction(tr("Open &TF..."), this, [this] {
     const QString f = QFileDialog::getOpenFileName(this, tr("Open transfer function"), QString(), tr("Inventor files (*.iv)"));
@@ -183,6 +184,31 @@ void MainWindow::updateTitle() {
 
 bool MainWindow::openVolume(const QString& path) {
   SoLoadRaw* loader = network_.loader();
+  // Interactive sessions load on the loader's worker thread: the view stays live meanwhile.
+  if (interactive_ && loader && loader->asynchronous.getValue()) {
+    progress_->setValue(0);
+    progress_->setVisible(true);
+    showMessage(tr("Loading %1 (File > Cancel loading stops it)").arg(path.isEmpty() ? tr("the phantom") : path));
+    const auto done = [this, path](bool ok, const std::string& message) {
+      // Out of Coin's sensor callback first: a message box runs an event loop of its own.
+      QTimer::singleShot(0, this, [this, path, ok, message] {
+        progress_->setVisible(false);
+        if (!ok) {
+          showError(tr("Could not load the volume: %1").arg(QString::fromStdString(message)));
+          return;
+        }
+        bindNetwork();
+        showMessage(path.isEmpty() ? tr("Showing the built-in phantom") : tr("Loaded %1").arg(path));
+      });
+    };
+    std::string error;
+    if (network_.setVolumeInBackground(path.toStdString(), [this](float f) { progress_->setValue(int(f * 100.0f)); },
+                                       done, &error))
+      return true;
+    progress_->setVisible(false);
+    showError(tr("Could not load the volume: %1").arg(QString::fromStdString(error)));
+    return false;
+  }
   if (loader) {
     progress_->setValue(0);
     progress_->setVisible(true);

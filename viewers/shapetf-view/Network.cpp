@@ -8,6 +8,7 @@
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/nodes/SoSeparator.h>
+#include <Inventor/sensors/SoFieldSensor.h>
 
 namespace shapetf::view {
 
@@ -20,9 +21,13 @@ T* findNode(SoNode* root) {
 
 } // namespace
 
+Network::Network() = default;
 Network::~Network() { clear(); }
 
 void Network::clear() {
+  loadSensor_.reset();
+  loadDone_ = {};
+  if (loader_) loader_->setProgressCallback({});
   if (root_) root_->unref();
   root_ = nullptr;
   gui_ = nullptr;
@@ -61,7 +66,15 @@ bool Network::open(const std::string& path, std::string* error) {
   gui_ = gui;
   pca_ = findNode<SoPCA>(root);
   loader_ = findNode<SoLoadRaw>(root);
-  if (loader_) loader_->update();
+  if (loader_) {
+    // The network's own volume loads before the window shows it (scripted runs and screenshots see
+    // it at once); every later load runs on the loader's worker thread, so the view stays live.
+    loader_->update();
+    if (loader_->asynchronous.isDefault()) {
+      loader_->asynchronous = TRUE;
+      loader_->asynchronous.setDefault(TRUE); // the app's choice, not the network's: not saved
+    }
+  }
   return true;
 }
 
@@ -95,6 +108,48 @@ bool Network::setVolume(const std::string& file, std::string* error) {
     return false;
   }
   return true;
+}
+
+bool Network::setVolumeInBackground(const std::string& file, std::function<void(float)> progress,
+                                    std::function<void(bool, const std::string&)> done, std::string* error) {
+  if (!loader_) {
+    if (error) *error = (path_.empty() ? std::string("the network") : path_) + " has no SoLoadRaw to load a volume into";
+    return false;
+  }
+  if (!loadSensor_) {
+    loadSensor_ = std::make_unique<SoFieldSensor>(&Network::loaderStatusChanged, this);
+    loadSensor_->attach(&loader_->status);
+    previousVolume_ = loader_->fileName.getValue().getString();
+  }
+  loadDone_ = std::move(done);
+  loader_->setProgressCallback([progress = std::move(progress)](float fraction) {
+    if (progress) progress(fraction);
+    return true;
+  });
+  loader_->fileName.setValue(file.c_str());
+  loader_->startLoading();
+  // Nothing to wait for (the same inputs as the volume's, or a synchronous loader): answer now.
+  if (!loader_->isLoading()) loaderStatusChanged(this, nullptr);
+  return true;
+}
+
+void Network::loaderStatusChanged(void* data, SoSensor*) {
+  auto* self = static_cast<Network*>(data);
+  SoLoadRaw* loader = self->loader_;
+  if (!loader || loader->isLoading() || loader->status.getValue() == "LOADING") return;
+  const bool ok = loader->status.getValue() != "FAILED";
+  const std::string message = loader->errorMessage.getValue().getString();
+  // Finished: stop listening first, so that restoring the fileName below is not taken for an answer.
+  self->loadSensor_.reset();
+  loader->setProgressCallback({});
+  auto done = std::move(self->loadDone_);
+  self->loadDone_ = {};
+  if (!ok) {
+    // As setVolume(): the previous volume stays, and so does its fileName, so that a save keeps working.
+    loader->fileName.setValue(self->previousVolume_.c_str());
+    loader->startLoading();
+  }
+  if (done) done(ok, message);
 }
 
 } // namespace shapetf::view
