@@ -44,6 +44,7 @@ public:
 
   /// Asks the task to stop; thread-safe, returns at once.
   void cancel();
+  /// True once cancel() was called (from any thread).
   bool cancelRequested() const { return cancel_.load(); }
   /// The largest fraction the task reported so far, 0..1 (1 only after a finished task reported it).
   float progress() const { return progress_.load(); }

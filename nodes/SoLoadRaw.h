@@ -169,8 +169,8 @@ public:
   SoSFInt32 phantomSize;
   SoSFEnum phantomCoverage;
   SoSFInt32 histogramBins;
-  SoSFBool asynchronous;
-  SoSFTrigger cancel;
+  SoSFBool asynchronous; ///< TRUE: load on a worker thread, the traversal does not wait. Default FALSE.
+  SoSFTrigger cancel;    ///< Stops a running asynchronous load (status FAILED, previous volume kept).
 
   // Outputs (read-only).
   SoSFString status;
@@ -183,7 +183,7 @@ public:
   SoSFMatrix patientMatrix;
   SoSFVec3i32 loadedDimensions;
   SoSFVec3f loadedSpacing;
-  SoSFFloat progress;
+  SoSFFloat progress; ///< Fraction done of the running or last load, 0..1 (read-only). Default 0.
 
   /// Reads a file for the node: shapetf::loadVolume() by default. Asynchronous loads call it on the
   /// worker thread, so it must not touch Coin; it reports progress and stops (throws) when the
