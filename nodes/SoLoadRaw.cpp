@@ -262,7 +262,11 @@ bool SoLoadRaw::pollLoading() {
   // Taken out before anything is published: a sensor of an output may start the next load.
   const std::unique_ptr<shapetf::AsyncVolumeLoad> job = std::move(job_);
   poll_->unschedule();
-  finish(job->volume(), job->error(), jobName_);
+  // A cancel that came after the worker ended but before its result was taken still counts.
+  if (job->cancelRequested() && job->volume())
+    finish(nullptr, (jobName_.empty() ? std::string("the phantom") : jobName_) + ": loading cancelled", jobName_);
+  else
+    finish(job->volume(), job->error(), jobName_);
   return job_ != nullptr;
 }
 

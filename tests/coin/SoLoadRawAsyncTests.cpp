@@ -372,3 +372,21 @@ TEST_CASE("SoLoadRaw async: the new fields round-trip and the outputs stay out o
   CHECK(reread->status.getValue() == "PHANTOM");
   back->unref();
 }
+
+TEST_CASE("SoLoadRaw async: a cancel after the reader returned still keeps the previous volume", "[SoLoadRaw][async]") {
+  Rig rig;
+  const auto phantom = rig.loader->getVolume();
+  const std::string file = writeRaw("late-cancel.raw", 4);
+  GatedReader gate({0.4f});
+  rig.pointAt(file, 4, gate.reader());
+  rig.traverse();
+  gate.waitAtStep(0);
+  gate.release();
+  CHECK_FALSE(gate.waitEnded()); // the reader read the file: the result exists, not yet published
+  rig.loader->cancel.touch();
+  rig.loader->update();
+  CHECK(rig.loader->status.getValue() == "FAILED");
+  CHECK(std::string(rig.loader->errorMessage.getValue().getString()) == file + ": loading cancelled");
+  CHECK(rig.loader->getVolume() == phantom);
+  CHECK(rig.loader->getRevision() == 1);
+}
