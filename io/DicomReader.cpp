@@ -247,9 +247,12 @@ namespace {
 
 Volume readSeries(const std::string& path, int bitsUsed, const ProgressCallback& progress) {  if (!std::filesystem::exists(path)) throw Error(path + ": no such file or directory");
   std::vector<SliceInfo> slices;
-  for (const std::string& f : listFiles(path)) {
+  const std::vector<std::string> files = listFiles(path);
+  for (std::size_t k = 0; k < files.size(); ++k) {
     SliceInfo info;
-    if (readInfo(f, info)) slices.push_back(std::move(info));
+    if (readInfo(files[k], info)) slices.push_back(std::move(info));
+    // The header scan of a long series takes a while too: it reports, so that a cancel stops it.
+    reportProgress(path, progress, 0.05f * static_cast<float>(k + 1) / static_cast<float>(files.size()));
   }
   if (slices.empty())
     throw Error(path + ": no DICOM image found (no file with the \"DICM\" preamble of a DICOM Part 10 file and an "

@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -250,4 +251,24 @@ TEST_CASE("dicom: pixel data in a transfer syntax GDCM cannot decode is refused 
   writeMpeg2(dir + "/m.dcm");
   CHECK(detectVolumeFormat(dir + "/m.dcm") == VolumeFormat::DICOM);
   CHECK_THROWS_WITH(loadVolume({dir + "/m.dcm"}), Catch::Contains("m.dcm") && Catch::Contains("MPEG"));
+}
+
+TEST_CASE("dicom: progress rises from the header scan on, and a cancel there stops the load", "[dicom][progress]") {
+  const std::string dir = test::makeTempDir("dicom-progress");
+  for (int i = 0; i < 6; ++i) {
+    SliceSpec s;
+    s.z = 2.0 * i;
+    writeSlice(dir + "/slice" + std::to_string(i) + ".dcm", s);
+  }
+  std::vector<float> seen;
+  loadVolume({dir}, [&](float f) { seen.push_back(f); return true; });
+  REQUIRE(seen.size() >= 6 + 6 + 2);
+  CHECK(seen.front() == 0.0f);
+  CHECK(std::count_if(seen.begin(), seen.end(), [](float f) { return f > 0.0f && f <= 0.05f; }) >= 6);
+  CHECK(std::is_sorted(seen.begin(), seen.end()));
+  CHECK(seen.back() == 1.0f);
+  // Cancelled at the third report: inside the header scan, before any pixel is decoded.
+  int calls = 0;
+  CHECK_THROWS_WITH(loadVolume({dir}, [&](float) { return ++calls < 3; }), Catch::Contains("loading cancelled"));
+  CHECK(calls == 3);
 }
