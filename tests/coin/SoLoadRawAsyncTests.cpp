@@ -169,12 +169,12 @@ void runSensorsUntilLoaded(SoLoadRaw* loader) {
 } // namespace
 
 TEST_CASE("SoLoadRaw async: the previous volume stays until the new one is ready", "[SoLoadRaw][async]") {
+  const std::vector<float> steps{0.2f, 0.45f, 0.7f};
+  GatedReader gate(steps); // before the rig: it outlives the node whose worker calls it
   Rig rig;
   const auto phantom = rig.loader->getVolume();
   REQUIRE(phantom);
   const std::string file = writeRaw("four.raw", 4);
-  const std::vector<float> steps{0.2f, 0.45f, 0.7f};
-  GatedReader gate(steps);
   rig.pointAt(file, 4, gate.reader());
 
   std::vector<float> ticks;
@@ -233,10 +233,10 @@ TEST_CASE("SoLoadRaw async: the previous volume stays until the new one is ready
 }
 
 TEST_CASE("SoLoadRaw async: cancel keeps the previous volume and says so", "[SoLoadRaw][async]") {
+  GatedReader gate({0.3f});
   Rig rig;
   const auto phantom = rig.loader->getVolume();
   const std::string file = writeRaw("cancelled.raw", 4);
-  GatedReader gate({0.3f});
   rig.pointAt(file, 4, gate.reader());
   rig.traverse();
   gate.waitAtStep(0);
@@ -299,11 +299,11 @@ TEST_CASE("SoLoadRaw async: every failure reaches status and errorMessage", "[So
 }
 
 TEST_CASE("SoLoadRaw async: a new fileName cancels the running load", "[SoLoadRaw][async]") {
+  GatedReader gate({0.5f});
   Rig rig;
   rig.loader->getVolume();
   const std::string first = writeRaw("first.raw", 4);
   const std::string second = writeRaw("second.raw", 4);
-  GatedReader gate({0.5f});
   rig.pointAt(first, 4, [&](const shapetf::VolumeLoadOptions& o, const shapetf::ProgressCallback& p) {
     return o.fileName == first ? gate.reader()(o, p) : shapetf::loadVolume(o, p);
   });
@@ -374,10 +374,10 @@ TEST_CASE("SoLoadRaw async: the new fields round-trip and the outputs stay out o
 }
 
 TEST_CASE("SoLoadRaw async: a cancel after the reader returned still keeps the previous volume", "[SoLoadRaw][async]") {
+  GatedReader gate({0.4f});
   Rig rig;
   const auto phantom = rig.loader->getVolume();
   const std::string file = writeRaw("late-cancel.raw", 4);
-  GatedReader gate({0.4f});
   rig.pointAt(file, 4, gate.reader());
   rig.traverse();
   gate.waitAtStep(0);

@@ -116,8 +116,8 @@ bool Network::setVolumeInBackground(const std::string& file, std::function<void(
     if (error) *error = (path_.empty() ? std::string("the network") : path_) + " has no SoLoadRaw to load a volume into";
     return false;
   }
-  if (!loadSensor_) {
-    loadSensor_ = std::make_unique<SoFieldSensor>(&Network::loaderStatusChanged, this);
+  if (!loadSensor_) loadSensor_ = std::make_unique<SoFieldSensor>(&Network::loaderStatusChanged, this);
+  if (!loadSensor_->getAttachedField()) {
     loadSensor_->attach(&loader_->status);
     previousVolume_ = loader_->fileName.getValue().getString();
   }
@@ -139,8 +139,9 @@ void Network::loaderStatusChanged(void* data, SoSensor*) {
   if (!loader || loader->isLoading() || loader->status.getValue() == "LOADING") return;
   const bool ok = loader->status.getValue() != "FAILED";
   const std::string message = loader->errorMessage.getValue().getString();
-  // Finished: stop listening first, so that restoring the fileName below is not taken for an answer.
-  self->loadSensor_.reset();
+  // Finished: stop listening first, so that restoring the fileName below is not taken for an answer
+  // (detached, not deleted: this runs inside the sensor's own callback).
+  self->loadSensor_->detach();
   loader->setProgressCallback({});
   auto done = std::move(self->loadDone_);
   self->loadDone_ = {};
