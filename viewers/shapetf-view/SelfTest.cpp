@@ -4,12 +4,12 @@
 #include "MainWindow.h"
 #include "PcaPanel.h"
 #include "PresetMenu.h"
+#include "SelfTestLoading.h"
 
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/io/ParaviewPresetFile.h>
 #include <ShapeTF/io/PresetConversion.h>
 #include <ShapeTF/io/SlicerPresetFile.h>
-#include <ShapeTF/io/VolumeLoader.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 
@@ -46,17 +46,10 @@
 #include <QSlider>
 #include <QTabWidget>
 
-#include <QElapsedTimer>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <functional>
-#include <mutex>
 #include <vector>
 
 namespace shapetf::view {
@@ -126,94 +119,6 @@ bool dropFile(MainWindow& window, const QString& path) {
   QApplication::sendEvent(&window, &drop);
   settle();
   return true;
-}
-
-// Runs the Qt event loop (and with it SoQt's processing of Coin's sensor queues) until `done`, 10 s at most.
-bool spinUntil(const std::function<bool()>& done) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < 10000) QApplication::processEvents(QEventLoop::AllEvents, 20);
-  return done();
-}
-
-// A background load (issue 14) in the app's own main loop: the reader is held at 50 % until the
-// check lets it go, so "the view is live while loading" is seen, not timed.
-void checkBackgroundLoad(MainWindow& window, const QString& dir, Checks& check) {
-  Network& net = window.network();
-  SoLoadRaw* loader = net.loader();
-  check(loader && loader->asynchronous.getValue(), "the app's loader loads asynchronously");
-  if (!loader) return;
-  loader->update();
-  const std::string previousFile = loader->fileName.getValue().getString();
-  const std::uint64_t revision = loader->getRevision();
-  QDir().mkpath(dir);
-  const std::string nrrd = (dir + "/background.nrrd").toStdString();
-  {
-    std::ofstream out(nrrd, std::ios::binary);
-    out << "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 6 5 4\nencoding: raw\nendian: little\n\n";
-    for (std::uint16_t v = 0; v < 120; ++v) out.write(reinterpret_cast<const char*>(&v), 2);
-  }
-  struct Gate {
-    std::mutex mutex;
-    std::condition_variable cv;
-    bool waiting = false, open = false;
-  };
-  auto gate = std::make_shared<Gate>();
-  loader->setVolumeReader([gate](const shapetf::VolumeLoadOptions& o, const shapetf::ProgressCallback& p) {
-    if (!p(0.5f)) throw std::runtime_error(o.fileName + ": loading cancelled");
-    std::unique_lock<std::mutex> lock(gate->mutex);
-    gate->waiting = true;
-    gate->cv.notify_all();
-    while (!gate->cv.wait_for(lock, std::chrono::milliseconds(2), [&] { return gate->open; })) {
-      lock.unlock();
-      if (!p(0.5f)) throw std::runtime_error(o.fileName + ": loading cancelled");
-      lock.lock();
-    }
-    lock.unlock();
-    return shapetf::loadVolume(o, p);
-  });
-  bool finished = false, succeeded = false;
-  std::string message;
-  float lastProgress = 0.0f;
-  const auto done = [&](bool ok, const std::string& m) {
-    finished = true;
-    succeeded = ok;
-    message = m;
-  };
-  std::string error;
-  const bool started = net.setVolumeInBackground(nrrd, [&](float f) { lastProgress = f; }, done, &error);
-  const bool held = spinUntil([&] {
-    std::lock_guard<std::mutex> lock(gate->mutex);
-    return gate->waiting;
-  });
-  spinUntil([&] { return lastProgress >= 0.5f; });
-  check(started && held && loader->isLoading() && !finished && loader->getRevision() == revision &&
-            loader->status.getValue() == "LOADING" && lastProgress == 0.5f,
-        "while the reader works the loop runs, the old volume stays and progress reaches the window (" +
-            std::to_string(lastProgress) + ")");
-  {
-    std::lock_guard<std::mutex> lock(gate->mutex);
-    gate->open = true;
-  }
-  gate->cv.notify_all();
-  spinUntil([&] { return finished; });
-  check(finished && succeeded && loader->loadedDimensions.getValue() == SbVec3i32(6, 5, 4) &&
-            loader->getRevision() == revision + 1,
-        "when the worker is done the sensor queue publishes the new volume (" + message + ")");
-  finished = false;
-  const std::string missing = (dir + "/no-such-volume.nrrd").toStdString();
-  net.setVolumeInBackground(missing, {}, done, &error);
-  spinUntil([&] { return finished; });
-  check(finished && !succeeded && message.find(missing) != std::string::npos &&
-            loader->loadedDimensions.getValue() == SbVec3i32(6, 5, 4),
-        "a failing background load reports its error and keeps the volume (" + message + ")");
-  spinUntil([&] { return !loader->isLoading(); });
-  loader->setVolumeReader({});
-  finished = false;
-  net.setVolumeInBackground(previousFile, {}, done, &error);
-  spinUntil([&] { return finished; });
-  check(finished && succeeded && loader->fileName.getValue() == previousFile.c_str(),
-        "and back to the network's own volume (" + message + ")");
 }
 
 // The Presets menu (issue 15): apply a shipped preset, import from a Slicer file, export as
@@ -502,7 +407,8 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
     b.save(outDir + "/selftest-slider-0.9.png");
     window.saveWindowShot(outDir + "/selftest-window.png");
   }
-  checkBackgroundLoad(window, outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-selftest" : outDir, check);
+  checkBackgroundLoad(window, outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-selftest" : outDir,
+                      [&](bool ok, const std::string& what) { check(ok, what); });
   std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
   return check.failed ? 1 : 0;
 }
