@@ -23,10 +23,12 @@
 /// on the thread that processes Coin's sensor queue, e.g. SoQt's main loop) calls pollLoading(),
 /// which copies the progress and, once the worker is done, sets the new volume and every output, or
 /// FAILED and errorMessage exactly as a synchronous load would. A program without a sensor loop calls
-/// pollLoading() itself, or update()/getVolume(), which wait for the worker. An input change that
-/// gives other inputs cancels the running load when the next one starts; `cancel` stops it and keeps
-/// the previous volume (status FAILED, errorMessage "<file>: loading cancelled"); destroying the node
-/// cancels it and waits for the worker, which stops at the reader's next progress report.
+/// pollLoading() itself, or update()/getVolume(), which wait for the worker. Changing an input (say
+/// fileName) while a load runs cancels that load when the next one starts, and its result is never
+/// published; `cancel` stops it and keeps the previous volume (status FAILED, errorMessage "<file>:
+/// loading cancelled") without waiting; destroying the node cancels it. The next load and the
+/// destruction wait for the old worker, which stops at the reader's next progress report (between
+/// chunks or DICOM files).
 ///
 /// Input fields:
 ///   - fileName (SoSFString): file or DICOM directory; empty = the phantom. A relative name is tried
