@@ -4,6 +4,7 @@
 #include "PcaPanel.h"
 #include "PresetMenu.h"
 #include "SelfTestCommands.h"
+#include "SelfTestLoading.h"
 #include "SelfTestSupport.h"
 
 #include <ShapeTF/core/LutSampler.h>
@@ -300,6 +301,8 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
     b.save(outDir + "/selftest-slider-0.9.png");
     window.saveWindowShot(outDir + "/selftest-window.png");
   }
+  checkBackgroundLoad(window, outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-selftest" : outDir,
+                      [&](bool ok, const std::string& what) { check(ok, what); });
   std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
   return check.failed ? 1 : 0;
 }
