@@ -41,12 +41,8 @@ shapetf::Matrix4 toMatrix4(const SbMatrix& m) {
 
 void SoVolumeRaycaster::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
-  SoLoadedVolumeElement::initClass();
-  SoLutElement::initClass();
-  SO_NODE_INIT_CLASS(SoVolumeRaycaster, SoNode, "Node");
-  SO_ENABLE(SoGLRenderAction, SoLoadedVolumeElement);
-  SO_ENABLE(SoGLRenderAction, SoLutElement);
-  SO_ENABLE(SoGetBoundingBoxAction, SoLoadedVolumeElement);
+  SoTFVolumeShape::initClass(); // the shape: bounding box, primitives, pick, draw styles
+  SO_NODE_INIT_CLASS(SoVolumeRaycaster, SoTFVolumeShape, "SoTFVolumeShape");
 }
 
 SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::internal::RaycastContexts>()) {
@@ -105,6 +101,7 @@ float SoVolumeRaycaster::checkedField(const SoSFFloat& field, const char* name, 
 }
 
 void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
+  if (!beginVolumeRender(action)) return; // draw style, transparency pass (SoTFVolumeShape)
   SoState* state = action->getState();
   const SoVolumeOrientationScope patientFrame(state, this); // the file's orientation (LPS), popped on return
   // View-dependent every frame: never let a separator cache this.
@@ -194,13 +191,4 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
     lastBackend_ = CPU;
   }
   postFrameWarnings();
-}
-
-void SoVolumeRaycaster::getBoundingBox(SoGetBoundingBoxAction* action) {
-  const SoVolumeOrientationScope patientFrame(action->getState(), this);
-  const auto volume = SoLoadedVolumeElement::getVolume(action->getState());
-  if (!volume || volume->empty()) return;
-  const shapetf::Box box = shapetf::volumeBox(*volume);
-  action->extendBy(SbBox3f(box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z));
-  action->setCenter(SbVec3f(0, 0, 0), TRUE);
 }

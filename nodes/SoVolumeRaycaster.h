@@ -54,11 +54,22 @@
 ///   - backend (SoSFEnum Backend): AUTO (the CPU where GL_RENDERER names a software rasterizer such
 ///     as llvmpipe, otherwise the GPU), GPU, CPU. Default AUTO.
 ///
+/// The node is a shape (SoTFVolumeShape, nodes/SoTFVolumeShape.h): its bounding box is the
+/// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
+/// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
+/// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
+/// and corners instead of the volume, and the volume is drawn after the opaque geometry of the
+/// scene (Coin's transparent pass, or a delayed path), wherever the node stands in the graph.
+///
+///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
+///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.
+///
 /// Without a volume, without a LUT or with an empty LUT it draws nothing.
 ///
 /// File format / defaults:
 /// \code
 /// SoVolumeRaycaster {
+///   pickThreshold 0.1
 ///   compositing ALPHA
 ///   sampleDistance 1
 ///   terminationThreshold 0.99
@@ -75,13 +86,13 @@
 /// \endcode
 
 #include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/nodes/SoTFVolumeShape.h>
 #include <ShapeTF/core/RayCaster.h>
 #include <ShapeTF/core/RenderStatistics.h>
 
 #include <Inventor/fields/SoSFBool.h>
 #include <Inventor/fields/SoSFEnum.h>
 #include <Inventor/fields/SoSFFloat.h>
-#include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
 #include <memory>
@@ -92,7 +103,7 @@ namespace shapetf::internal {
 class RaycastContexts;
 }
 
-class SHAPETF_EXPORT SoVolumeRaycaster : public SoNode {
+class SHAPETF_EXPORT SoVolumeRaycaster : public SoTFVolumeShape {
   SO_NODE_HEADER(SoVolumeRaycaster);
 
 public:
@@ -129,7 +140,6 @@ public:
   int getContextCount() const;
 
   void GLRender(SoGLRenderAction* action) override;
-  void getBoundingBox(SoGetBoundingBoxAction* action) override;
 
 protected:
   ~SoVolumeRaycaster() override;

@@ -26,12 +26,8 @@ SO_NODE_SOURCE(SoVolumeSlicer);
 
 void SoVolumeSlicer::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
-  SoLoadedVolumeElement::initClass();
-  SoLutElement::initClass();
-  SO_NODE_INIT_CLASS(SoVolumeSlicer, SoNode, "Node");
-  SO_ENABLE(SoGLRenderAction, SoLoadedVolumeElement);
-  SO_ENABLE(SoGLRenderAction, SoLutElement);
-  SO_ENABLE(SoGetBoundingBoxAction, SoLoadedVolumeElement);
+  SoTFVolumeShape::initClass(); // the shape: bounding box, primitives, pick, draw styles
+  SO_NODE_INIT_CLASS(SoVolumeSlicer, SoTFVolumeShape, "SoTFVolumeShape");
 }
 
 SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal::SlicerContexts>()) {
@@ -129,6 +125,7 @@ SoVolumeSlicer::preIntegratedTable(const std::shared_ptr<const shapetf::Volume>&
 }
 
 void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
+  if (!beginVolumeRender(action)) return; // draw style, transparency pass (SoTFVolumeShape)
   SoState* state = action->getState();
   const SoVolumeOrientationScope patientFrame(state, this); // the file's orientation (LPS), popped on return
   // View-dependent every frame: never let a separator cache this.
@@ -226,13 +223,4 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   std::string error;
   if (!contexts_->render(SoGLCacheContextElement::get(state), request, error)) warn(error);
   postFrameWarnings();
-}
-
-void SoVolumeSlicer::getBoundingBox(SoGetBoundingBoxAction* action) {
-  const SoVolumeOrientationScope patientFrame(action->getState(), this);
-  const auto volume = SoLoadedVolumeElement::getVolume(action->getState());
-  if (!volume || volume->empty()) return;
-  const shapetf::Box box = shapetf::volumeBox(*volume);
-  action->extendBy(SbBox3f(box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z));
-  action->setCenter(SbVec3f(0, 0, 0), TRUE);
 }

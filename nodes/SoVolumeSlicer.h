@@ -64,12 +64,23 @@
 ///     volumes are uploaded as bricks. In [0.01, 1048576] (outside: clamped with a warning; NaN
 ///     gives 512). Default 512.
 ///
+/// The node is a shape (SoTFVolumeShape, nodes/SoTFVolumeShape.h): its bounding box is the
+/// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
+/// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
+/// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
+/// and corners instead of the volume, and the volume is drawn after the opaque geometry of the
+/// scene (Coin's transparent pass, or a delayed path), wherever the node stands in the graph.
+///
+///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
+///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.
+///
 /// Without a volume, without a LUT or with an empty LUT it draws nothing. Statistics of its GPU
 /// work (uploads, bricks, bytes) are available through getStatistics().
 ///
 /// File format / defaults:
 /// \code
 /// SoVolumeSlicer {
+///   pickThreshold 0.1
 ///   compositing ALPHA
 ///   textureMode TEXTURE_3D
 ///   numSlices 0
@@ -87,6 +98,7 @@
 /// \endcode
 
 #include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/nodes/SoTFVolumeShape.h>
 #include <ShapeTF/core/BrickGrid.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RenderStatistics.h>
@@ -96,7 +108,6 @@
 #include <Inventor/fields/SoSFEnum.h>
 #include <Inventor/fields/SoSFFloat.h>
 #include <Inventor/fields/SoSFInt32.h>
-#include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
 #include <cstdint>
@@ -108,7 +119,7 @@ namespace shapetf::internal {
 class SlicerContexts;
 }
 
-class SHAPETF_EXPORT SoVolumeSlicer : public SoNode {
+class SHAPETF_EXPORT SoVolumeSlicer : public SoTFVolumeShape {
   SO_NODE_HEADER(SoVolumeSlicer);
 
 public:
@@ -142,7 +153,6 @@ public:
   int getContextCount() const;
 
   void GLRender(SoGLRenderAction* action) override;
-  void getBoundingBox(SoGetBoundingBoxAction* action) override;
 
 protected:
   ~SoVolumeSlicer() override;
