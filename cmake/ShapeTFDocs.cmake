@@ -7,7 +7,8 @@ set(SHAPETF_DOCUMENTED_HEADERS
     nodes/IvFile.h nodes/SessionAutosave.h nodes/SoGlobalLUT.h nodes/SoLut.h nodes/SoTFExaminer.h
     nodes/SoTFParams1D.h
     engines/SoLUT1D.h
-    elements/SoLoadedVolumeElement.h elements/SoLutElement.h)
+    elements/SoLoadedVolumeElement.h elements/SoLutElement.h
+    nodes/SoTFVolumeShape.h nodes/SoTFVolumeDetail.h core/VolumePick.h)
 set(shapetf_doxygen_args
     -DDOXYGEN=${SHAPETF_DOXYGEN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DGENERATED_DIR=${SHAPETF_GENERATED_INCLUDE})

@@ -35,9 +35,10 @@ struct VolumePickOptions {
   /// Planes in object space as (a, b, c, d): a sample is kept where a x + b y + c z + d >= 0
   /// (GL's clip-plane form). Default none.
   std::vector<std::array<float, 4>> clipPlanes;
-  /// Only distances along the normalized ray in [minDistance, maxDistance] (mm from the ray
-  /// origin) are sampled. Defaults 0 and infinity: the ray starts at its origin.
+  /// Only distances along the normalized ray from minDistance on are sampled (mm from the ray
+  /// origin; below 0 taken as 0). Default 0: the ray starts at its origin.
   float minDistance = 0.0f;
+  /// Only distances up to maxDistance are sampled (mm). Default infinity.
   float maxDistance = std::numeric_limits<float>::infinity();
 };
 

@@ -58,6 +58,8 @@ public:
   /// above (called by the derived nodes' initClass()).
   static void initClass();
 
+  /// LUT alpha in [0, 1] at which a pick ray stops (alpha must also be > 0); outside or NaN:
+  /// clamped (NaN to 0) with one warning per value. Default 0.1.
   SoSFFloat pickThreshold;
 
   /// The box with the patient orientation, exactly (an SbXfBox3f); centre the origin.

@@ -4,6 +4,7 @@
 #include "CommandPanel.h"
 #include "PcaPanel.h"
 #include "PresetMenu.h"
+#include "VolumeReadout.h"
 
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
@@ -18,6 +19,7 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QUrl>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -78,8 +80,12 @@ MainWindow::MainWindow(bool interactive) : interactive_(interactive) {
   progress_->setRange(0, 100);
   progress_->setVisible(false);
   volumeLabel_ = new QLabel;
+  pickLabel_ = new QLabel;
+  pickLabel_->setObjectName("pickReadout");
+  statusBar()->addPermanentWidget(pickLabel_);
   statusBar()->addPermanentWidget(volumeLabel_);
   statusBar()->addPermanentWidget(progress_);
+  area_->setEventCallback(&MainWindow::viewEvent, this);
   buildMenus();
   buildPresetsMenu();
   oldHandler_ = SoDebugError::getHandlerCallback();
@@ -243,6 +249,20 @@ bool MainWindow::saveNetwork(const QString& path) {
 }
 
 QWidget* MainWindow::viewWidget() const { return area_->getGLWidget(); }
+
+QString MainWindow::pickReadout() const { return pickLabel_->text(); }
+
+SbBool MainWindow::viewEvent(void* data, QEvent* event) {
+  auto* self = static_cast<MainWindow*>(data);
+  if (event->type() == QEvent::Leave) self->pickLabel_->clear();
+  if (event->type() != QEvent::MouseMove) return FALSE; // the scene handles the event as well
+  const QPoint at = static_cast<QMouseEvent*>(event)->pos();
+  const SbViewportRegion& viewport = self->area_->getViewportRegion();
+  const SbVec2s size = viewport.getWindowSize();
+  const SbVec2s pixel(short(at.x()), short(size[1] - 1 - at.y()));
+  self->pickLabel_->setText(QString::fromStdString(volumeReadoutAt(self->network_.root(), viewport, pixel)));
+  return FALSE;
+}
 
 QImage MainWindow::grabView() {
   auto* gl = qobject_cast<QGLWidget*>(area_->getGLWidget());

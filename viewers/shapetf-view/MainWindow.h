@@ -5,6 +5,8 @@
 
 #include "Network.h"
 
+#include <Inventor/SbBasic.h>
+
 #include <QImage>
 #include <QMainWindow>
 
@@ -12,6 +14,7 @@
 
 #include <string>
 
+class QEvent;
 class QLabel;
 namespace ShapeTF {
 class SessionAutosave;
@@ -65,6 +68,9 @@ public:
   /// Shows `text` in the status bar and, when interactive, in a dialog; also on stderr.
   void showError(const QString& text);
   void showMessage(const QString& text);
+  /// The status bar's readout under the mouse: value (HU), voxel index and patient position of
+  /// the volume's first visible sample there (VolumeReadout.h); empty off the volume.
+  QString pickReadout() const;
 
 protected:
   void closeEvent(QCloseEvent* event) override;
@@ -79,6 +85,8 @@ private:
   bool confirmDiscard(const QString& action);
   void updateTitle();
   static void coinMessage(const SoError* error, void* data);
+  // The render area's raw events, before the scene sees them: mouse moves update the readout.
+  static SbBool viewEvent(void* data, QEvent* event);
   void autosaveNow();
   void restoreAutosave();
 
@@ -91,6 +99,7 @@ private:
   QTabWidget* tabs_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* volumeLabel_ = nullptr;
+  QLabel* pickLabel_ = nullptr;
   void (*oldHandler_)(const SoError*, void*) = nullptr;
   void* oldHandlerData_ = nullptr;
   std::unique_ptr<ShapeTF::SessionAutosave> autosave_;

@@ -245,6 +245,21 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
     check(examiner && !examiner->interacting.getValue(), "releasing ends the interaction");
     camera->orientation = start; // back to the network's view for the images below
     camera->position = startPosition;
+
+    // The status bar reads the volume under the mouse: HU, voxel and position (VolumeReadout.h).
+    QString readout;
+    for (int i = 1; i < 20 && !readout.contains(" HU  voxel ("); ++i) {
+      QMouseEvent move(QEvent::MouseMove, QPoint(view->width() * i / 40, view->height() / 2), Qt::NoButton, Qt::NoButton,
+                       Qt::NoModifier);
+      QApplication::sendEvent(view, &move);
+      readout = window.pickReadout();
+    }
+    check(readout.contains(" HU  voxel (") && readout.endsWith(" mm"),
+          "hovering the volume shows its HU, voxel and position in the status bar (" + readout.toStdString() + ")");
+    QMouseEvent overEditor(QEvent::MouseMove, QPoint(view->width() * 3 / 4, view->height() / 2), Qt::NoButton, Qt::NoButton,
+                           Qt::NoModifier);
+    QApplication::sendEvent(view, &overEditor);
+    check(window.pickReadout().isEmpty(), "over the editor the readout is empty (" + window.pickReadout().toStdString() + ")");
   }
 
   // A drag in the editor region moves the plateau of the selected vessel trapezoid (its draggers

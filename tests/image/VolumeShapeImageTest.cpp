@@ -1,0 +1,201 @@
+// The volume nodes as shapes in a GL frame (SoTFVolumeShape): opaque geometry AFTER the volume in
+// the graph is still drawn first (delayed transparency), and SoDrawStyle LINES / POINTS draw the
+// volume's box instead of the volume. Offscreen (EGL), small images, against the CPU reference
+// and against the same box drawn by an SoCube.
+#include <catch2/catch.hpp>
+
+#include "SliceScene.h"
+#include "support/TestSupport.h"
+
+#include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/nodes/SoLut.h>
+#include <ShapeTF/nodes/SoVolumeRaycaster.h>
+#include <ShapeTF/nodes/SoVolumeSlicer.h>
+#include <ShapeTF/render/OffscreenImageRenderer.h>
+#include <ShapeTF/render/OrbitCamera.h>
+
+#include <Inventor/nodes/SoBaseColor.h>
+#include <Inventor/nodes/SoCallback.h>
+#include <Inventor/nodes/SoCube.h>
+#include <Inventor/nodes/SoDrawStyle.h>
+#include <Inventor/nodes/SoLightModel.h>
+#include <Inventor/nodes/SoOrthographicCamera.h>
+#include <Inventor/nodes/SoSeparator.h>
+#include <Inventor/nodes/SoTranslation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using shapetf::test::SliceScene;
+
+namespace {
+
+constexpr int kSize = 96;
+
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
+  static const auto volume = shapetf::test::phantom(40);
+  return volume;
+}
+
+void save(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  const std::string dir = shapetf::test::makeTempDir("volume-shape-" + name);
+  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, a, true);
+  shapetf::writePng(dir + "/expected.png", kSize, kSize, 3, b, true);
+}
+
+// A flat green, unlit cube of edge 2 * half at `centre`.
+SoSeparator* greenCube(const shapetf::Vec3& centre, float half) {
+  auto* group = new SoSeparator;
+  auto* model = new SoLightModel;
+  model->model = SoLightModel::BASE_COLOR;
+  group->addChild(model);
+  auto* color = new SoBaseColor;
+  color->rgb.setValue(0.1f, 0.8f, 0.2f);
+  group->addChild(color);
+  auto* move = new SoTranslation;
+  move->translation.setValue(centre.x, centre.y, centre.z);
+  group->addChild(move);
+  auto* cube = new SoCube;
+  cube->width = cube->height = cube->depth = 2 * half;
+  group->addChild(cube);
+  return group;
+}
+
+int countPixels(const std::vector<std::uint8_t>& rgb, bool (*test)(const std::uint8_t*)) {
+  int n = 0;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) n += test(&rgb[i]) ? 1 : 0;
+  return n;
+}
+
+} // namespace
+
+TEST_CASE("an opaque cube AFTER the volume in the graph is drawn first and hides the volume behind it", "[image][shape][depth]") {
+  SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+  scene.setTable(shapetf::test::phantomTable(0.6f));
+  scene.slicer->numSlices = 50;
+  const shapetf::Vec3 centre{10.0f, -5.0f, 15.0f};
+  const float half = 60.0f;
+  SoSeparator* cube = greenCube(centre, half);
+  cube->ref();
+  scene.root->addChild(cube); // after the slicer
+
+  auto* cubeOnly = new SoSeparator;
+  cubeOnly->ref();
+  cubeOnly->addChild(scene.camera);
+  cubeOnly->addChild(cube);
+  ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+  const auto background = renderer.render(cubeOnly);
+  cubeOnly->unref();
+  REQUIRE(countPixels(background, [](const std::uint8_t* p) { return p[1] > 100; }) > kSize * kSize / 10);
+
+  const auto view = ShapeTF::referenceView(*scene.camera, kSize, kSize);
+  shapetf::ReferenceOptions options;
+  options.backgroundImage = &background;
+  options.depthLimit = [&view, centre, half](int x, int y) {
+    const shapetf::Ray r = view.rayThroughPixel(x, y);
+    float t0 = -std::numeric_limits<float>::infinity(), t1 = std::numeric_limits<float>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const float lo = centre[a] - half, hi = centre[a] + half;
+      if (r.direction[a] == 0.0f) {
+        if (r.origin[a] < lo || r.origin[a] > hi) return std::numeric_limits<float>::infinity();
+        continue;
+      }
+      float u = (lo - r.origin[a]) / r.direction[a], v = (hi - r.origin[a]) / r.direction[a];
+      if (u > v) std::swap(u, v);
+      t0 = std::max(t0, u);
+      t1 = std::min(t1, v);
+    }
+    return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
+  };
+  const auto reference = scene.reference(options, nullptr, nullptr);
+  const auto slicerAfter = renderer.render(scene.root);
+  const double p = shapetf::psnr(slicerAfter, reference);
+  INFO("slicer, cube after the volume: PSNR " << p << " dB against the CPU reference with the cube");
+  if (p < 38.0) save("cube-after", slicerAfter, reference);
+  CHECK(p >= 38.0);
+  // Drawn in place (before the cube), the volume would be painted over by the whole cube.
+  int covered = 0;
+  for (std::size_t i = 0; i < slicerAfter.size(); i += 3)
+    covered += background[i + 1] > 100 && slicerAfter[i] > background[i] + 20 ? 1 : 0;
+  CHECK(covered > 30);
+
+  // The ray caster: the same frame whether the cube is before or after it in the graph.
+  auto* raycaster = new SoVolumeRaycaster;
+  raycaster->backend = SoVolumeRaycaster::CPU;
+  scene.root->replaceChild(scene.slicer, raycaster);
+  scene.slicer = nullptr;
+  const auto casterAfter = renderer.render(scene.root);
+  scene.root->removeChild(cube);
+  scene.root->insertChild(cube, 1);
+  const auto casterBefore = renderer.render(scene.root);
+  const double q = shapetf::psnr(casterAfter, casterBefore);
+  INFO("ray caster, cube after vs before: PSNR " << q << " dB");
+  if (q < 50.0) save("caster-order", casterAfter, casterBefore);
+  CHECK(q >= 50.0);
+  CHECK(shapetf::psnr(casterAfter, background) < 30.0); // the volume is there
+  cube->unref();
+}
+
+TEST_CASE("SoDrawStyle LINES and POINTS draw the volume's box, as an SoCube of its size", "[image][shape][drawstyle]") {
+  for (const bool caster : {false, true}) {
+    for (const auto style : {SoDrawStyle::LINES, SoDrawStyle::POINTS}) {
+      INFO((caster ? "SoVolumeRaycaster" : "SoVolumeSlicer") << (style == SoDrawStyle::LINES ? ", LINES" : ", POINTS"));
+      SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
+      scene.setTable(shapetf::test::phantomTable(0.6f));
+      if (caster) {
+        auto* raycaster = new SoVolumeRaycaster;
+        raycaster->backend = SoVolumeRaycaster::CPU;
+        scene.root->replaceChild(scene.slicer, raycaster);
+        scene.slicer = nullptr;
+      }
+      // Style and colour in front of the volume node; the camera is zoomed out a little so the
+      // box's corners are inside the image.
+      scene.camera->height = scene.camera->height.getValue() * 1.3f;
+      auto* drawStyle = new SoDrawStyle;
+      drawStyle->style = style;
+      drawStyle->lineWidth = 1.0f;
+      drawStyle->pointSize = 3.0f;
+      auto* model = new SoLightModel;
+      model->model = SoLightModel::BASE_COLOR;
+      auto* color = new SoBaseColor;
+      color->rgb.setValue(1.0f, 1.0f, 0.0f);
+      const int at = scene.root->findChild(scene.lut) + 1;
+      scene.root->insertChild(color, at);
+      scene.root->insertChild(model, at);
+      scene.root->insertChild(drawStyle, at);
+      ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
+      const auto box = renderer.render(scene.root);
+
+      // The same style and colour on an SoCube of the box's size.
+      const shapetf::Box b = shapetf::volumeBox(*smallPhantom());
+      auto* expectedRoot = new SoSeparator;
+      expectedRoot->ref();
+      expectedRoot->addChild(scene.camera);
+      expectedRoot->addChild(drawStyle);
+      expectedRoot->addChild(model);
+      expectedRoot->addChild(color);
+      auto* cube = new SoCube;
+      cube->width = b.size().x;
+      cube->height = b.size().y;
+      cube->depth = b.size().z;
+      expectedRoot->addChild(cube);
+      const auto expected = renderer.render(expectedRoot);
+      expectedRoot->unref();
+
+      auto yellow = [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 200 && p[2] < 60; };
+      const int lit = countPixels(box, yellow);
+      const int expectedLit = countPixels(expected, yellow);
+      int differing = 0;
+      for (std::size_t i = 0; i < box.size(); i += 3) differing += yellow(&box[i]) != yellow(&expected[i]) ? 1 : 0;
+      INFO(lit << " box pixels, " << expectedLit << " from the SoCube, " << differing << " differ");
+      if (differing * 20 > expectedLit) save(style == SoDrawStyle::LINES ? "lines" : "points", box, expected);
+      CHECK(expectedLit > (style == SoDrawStyle::LINES ? 3 * kSize : 8 * 4));
+      CHECK(differing * 20 <= expectedLit); // at most 5% of the box's pixels differ
+      // Only the box: nothing but yellow and the black background (no red vessels of the volume).
+      CHECK(countPixels(box, [](const std::uint8_t* p) { return p[0] > 60 && p[2] < 60 && p[1] < 150; }) == 0);
+    }
+  }
+}
