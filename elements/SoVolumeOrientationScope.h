@@ -9,8 +9,9 @@
 /// SoModelMatrixElement by shapetf::volumeOrientationMatrix() (rotation or reflection about the box
 /// centre, no translation), so that the patient's left, posterior and superior land on world +x,
 /// +y, +z (LPS); the destructor pops the state again. With the identity, or no volume, it does
-/// nothing. Used as the first statement of GLRender and getBoundingBox; a bounding box is then the
-/// turned box, its centre stays at the origin.
+/// nothing. Used as the first statement of GLRender; the bounding box, primitives and pick of
+/// SoTFVolumeShape apply the same matrix (shapetf::volumeOrientationMatrix) themselves; a
+/// bounding box is the turned box, its centre stays at the origin.
 
 #include <ShapeTF/ShapeTFExport.h>
 

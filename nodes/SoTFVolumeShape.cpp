@@ -216,8 +216,8 @@ void SoTFVolumeShape::renderBox(SoGLRenderAction* action, bool points) {
 
 bool SoTFVolumeShape::beginVolumeRender(SoGLRenderAction* action) {
   SoState* state = action->getState();
-  // View-dependent every frame, and a delayed path must be added again each frame: never let a
-  // separator cache this.
+  // View-dependent every frame, and the transparent pass must see the node again each frame:
+  // never let a separator cache this.
   SoCacheElement::invalidate(state);
   const SoDrawStyleElement::Style style = SoDrawStyleElement::get(state);
   if (style == SoDrawStyleElement::INVISIBLE) return false;
@@ -227,22 +227,7 @@ bool SoTFVolumeShape::beginVolumeRender(SoGLRenderAction* action) {
     if (!action->handleTransparency(FALSE)) renderBox(action, style == SoDrawStyleElement::POINTS);
     return false;
   }
-  switch (action->getTransparencyType()) {
-  case SoGLRenderAction::DELAYED_ADD:
-  case SoGLRenderAction::DELAYED_BLEND:
-  case SoGLRenderAction::SORTED_OBJECT_ADD:
-  case SoGLRenderAction::SORTED_OBJECT_BLEND:
-  case SoGLRenderAction::SORTED_OBJECT_SORTED_TRIANGLE_ADD:
-  case SoGLRenderAction::SORTED_OBJECT_SORTED_TRIANGLE_BLEND:
-    return !action->handleTransparency(TRUE);
-  case SoGLRenderAction::SORTED_LAYERS_BLEND:
-    // Depth peeling traverses the scene once per layer; a delayed path would be added each time.
-    return true;
-  default:
-    // These types draw transparent shapes in place; the volume composites itself over what is
-    // drawn, so it waits for the rest of the scene.
-    if (action->isRenderingDelayedPaths()) return true;
-    action->addDelayedPath(const_cast<SoPath*>(action->getCurPath()));
-    return false;
-  }
+  // A transparent shape: with the DELAYED_* and SORTED_OBJECT_* types Coin draws it after the
+  // opaque shapes; with the others in place, as every transparent shape.
+  return !action->handleTransparency(TRUE);
 }

@@ -20,11 +20,13 @@
 ///   - SoGLRenderAction: with SoDrawStyle LINES or POINTS (or SoComplexity type BOUNDING_BOX) the
 ///     box's edges or corners are drawn in the current base colour (unlit), line width and point
 ///     size, as opaque geometry, and the volume is not; INVISIBLE draws nothing; FILLED draws the
-///     volume, as a transparent shape: with the transparency types DELAYED_* and SORTED_OBJECT_*
-///     it is drawn where Coin draws transparent shapes (after all opaque ones), with every other
-///     type (SCREEN_DOOR, BLEND, ADD, NONE) as a delayed path after the rest of the scene, so
-///     opaque geometry that follows it in the graph is drawn first and hides it where it is in
-///     front (SORTED_LAYERS_BLEND: in place).
+///     volume, as a transparent shape (SoGLRenderAction::handleTransparency): with the
+///     transparency types DELAYED_* and SORTED_OBJECT_* (SORTED_OBJECT_BLEND is the default of
+///     Coin 4's SoGLRenderAction as measured with SoOffscreenRenderer) it is drawn with the
+///     transparent shapes after all opaque ones, so opaque geometry that follows it in the graph
+///     is drawn first and hides it where it is in front; with SCREEN_DOOR, BLEND, ADD, NONE and
+///     SORTED_LAYERS_BLEND it is drawn in place, as Coin draws every transparent shape there
+///     (opaque geometry after it is then drawn over it).
 ///
 /// Fields:
 ///   - pickThreshold (SoSFFloat): the LUT opacity (alpha in [0, 1] of the table, not corrected for

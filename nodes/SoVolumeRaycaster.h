@@ -15,7 +15,8 @@
 /// corrected for the real step); it composites front to back, stops early once opaque, and
 /// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
-/// node ends them (its depth is read back), so the volume shows in front of and behind other
+/// node ends them (its depth is read back; with Coin's delayed and sorted transparency types the
+/// node is drawn after the scene's opaque geometry wherever it stands, SoTFVolumeShape), so the volume shows in front of and behind other
 /// geometry correctly. The result is blended "over" what is drawn; no depth is written.
 ///
 /// Two backends give the same image (>= 40 dB apart; tests/image/TestVolumeRaycaster.cpp):
@@ -58,8 +59,9 @@
 /// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
 /// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
 /// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
-/// and corners instead of the volume, and the volume is drawn after the opaque geometry of the
-/// scene (Coin's transparent pass, or a delayed path), wherever the node stands in the graph.
+/// and corners instead of the volume, and the volume is drawn as a transparent shape: with Coin's
+/// delayed and sorted transparency types after the scene's opaque geometry, wherever the node
+/// stands in the graph.
 ///
 ///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
 ///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.

@@ -16,6 +16,9 @@
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
+#include <Inventor/SbViewportRegion.h>
+#include <Inventor/SoOffscreenRenderer.h>
+#include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/nodes/SoBaseColor.h>
 #include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoCube.h>
@@ -116,6 +119,22 @@ TEST_CASE("an opaque cube AFTER the volume in the graph is drawn first and hides
   INFO("slicer, cube after the volume: PSNR " << p << " dB against the CPU reference with the cube");
   if (p < 38.0) save("cube-after", slicerAfter, reference);
   CHECK(p >= 38.0);
+  // The same with the other transparency types that delay transparent shapes (the default is
+  // SORTED_OBJECT_BLEND).
+  for (const auto type : {SoGLRenderAction::DELAYED_BLEND, SoGLRenderAction::DELAYED_ADD, SoGLRenderAction::SORTED_OBJECT_BLEND}) {
+    SoOffscreenRenderer typed(SbViewportRegion(kSize, kSize));
+    // docs/rendering.md states this default of Coin 4.0 (what OffscreenImageRenderer renders with).
+    if (type == SoGLRenderAction::DELAYED_BLEND) CHECK(typed.getGLRenderAction()->getTransparencyType() == SoGLRenderAction::SORTED_OBJECT_BLEND);
+    typed.setComponents(SoOffscreenRenderer::RGB);
+    typed.setBackgroundColor(SbColor(0, 0, 0));
+    typed.getGLRenderAction()->setTransparencyType(type);
+    REQUIRE(typed.render(scene.root));
+    const std::vector<std::uint8_t> image(typed.getBuffer(), typed.getBuffer() + kSize * kSize * 3);
+    const double pt = shapetf::psnr(image, reference);
+    INFO("transparency type " << int(type) << ": PSNR " << pt << " dB");
+    if (pt < 38.0) save("cube-after-type" + std::to_string(int(type)), image, reference);
+    CHECK(pt >= 38.0);
+  }
   // Drawn in place (before the cube), the volume would be painted over by the whole cube.
   int covered = 0;
   for (std::size_t i = 0; i < slicerAfter.size(); i += 3)
