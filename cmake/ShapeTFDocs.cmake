@@ -8,7 +8,8 @@ set(SHAPETF_DOCUMENTED_HEADERS
     nodes/SoTFParams1D.h
     engines/SoLUT1D.h
     nodes/SoTrapezoid2D.h nodes/SoTFParams2D.h engines/SoLUT2D.h
-    elements/SoLoadedVolumeElement.h elements/SoLutElement.h)
+    elements/SoLoadedVolumeElement.h elements/SoLutElement.h
+    nodes/SoTFVolumeShape.h nodes/SoTFVolumeDetail.h core/VolumePick.h)
 set(shapetf_doxygen_args
     -DDOXYGEN=${SHAPETF_DOXYGEN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DGENERATED_DIR=${SHAPETF_GENERATED_INCLUDE})

@@ -21,8 +21,9 @@
 /// corrected for each fragment's own distance between slices along its ray (perspective cameras
 /// included; a LUT alpha is that of a layer opacityUnitDistance thick). Active SoClipPlanes clip the
 /// volume (the first 8); opaque geometry drawn before the volume hides what is behind it (slices
-/// stop at the frame's depth); the volume writes no depth, so geometry drawn after it is not hidden
-/// by it. Slices are accumulated in a float buffer and composited over what is already drawn. See
+/// stop at the frame's depth); the volume writes no depth, and with Coin's delayed and sorted
+/// transparency types it is drawn after the scene's opaque geometry wherever it stands in the
+/// graph (SoTFVolumeShape), so opaque geometry after it in the graph is handled alike. Slices are accumulated in a float buffer and composited over what is already drawn. See
 /// core/Compositing.h, core/Classification.h and core/PreIntegratedTable.h for the exact
 /// definitions, which the CPU reference (core/ReferenceCompositor.h) repeats.
 ///
@@ -74,12 +75,24 @@
 /// gradient band), and TEXTURE_2D classifies with the table's value envelope (1D), with a one-time
 /// warning. See docs/tf2d-rendering.md.
 ///
+/// The node is a shape (SoTFVolumeShape, nodes/SoTFVolumeShape.h): its bounding box is the
+/// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
+/// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
+/// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
+/// and corners instead of the volume, and the volume is drawn as a transparent shape: with Coin's
+/// delayed and sorted transparency types after the scene's opaque geometry, wherever the node
+/// stands in the graph.
+///
+///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
+///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.
+///
 /// Without a volume, without a LUT or with an empty LUT it draws nothing. Statistics of its GPU
 /// work (uploads, bricks, bytes) are available through getStatistics().
 ///
 /// File format / defaults:
 /// \code
 /// SoVolumeSlicer {
+///   pickThreshold 0.1
 ///   compositing ALPHA
 ///   textureMode TEXTURE_3D
 ///   numSlices 0
@@ -97,6 +110,7 @@
 /// \endcode
 
 #include <ShapeTF/ShapeTFExport.h>
+#include <ShapeTF/nodes/SoTFVolumeShape.h>
 #include <ShapeTF/core/BrickGrid.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RenderStatistics.h>
@@ -106,7 +120,6 @@
 #include <Inventor/fields/SoSFEnum.h>
 #include <Inventor/fields/SoSFFloat.h>
 #include <Inventor/fields/SoSFInt32.h>
-#include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
 #include <cstdint>
@@ -119,7 +132,7 @@ class SlicerContexts;
 class SlicerGradient;
 }
 
-class SHAPETF_EXPORT SoVolumeSlicer : public SoNode {
+class SHAPETF_EXPORT SoVolumeSlicer : public SoTFVolumeShape {
   SO_NODE_HEADER(SoVolumeSlicer);
 
 public:
@@ -153,7 +166,6 @@ public:
   int getContextCount() const;
 
   void GLRender(SoGLRenderAction* action) override;
-  void getBoundingBox(SoGetBoundingBoxAction* action) override;
 
 protected:
   ~SoVolumeSlicer() override;
