@@ -7,7 +7,8 @@
 // 8x the slices; then the frame time of POST and PREINTEGRATED at the default slice count,
 // alternating frame by frame while the camera turns 3 degrees a frame; then the pre-integrated
 // table's build (CPU) and a TF change to the finished frame for table sizes 256, 512, 1024.
-// Volumes that are missing are skipped with a note. Usage: bench_quality [FRAMES]
+// Volumes that are missing are skipped with a note.
+// Usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables]
 
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Error.h>
@@ -39,6 +40,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -63,9 +65,8 @@ void quiet(const SoError* error, void*) {
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 const char* pathName(int path) { return path == SoVolumeSlicer::TEXTURE_3D ? "3D" : "2D"; }
-const char* className(int c) { return c == SoVolumeSlicer::POST ? "post" : "pre-integrated"; }
 
-void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, int frames) {
+void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, int frames, bool tables) {
   Source source{std::move(volume)};
   std::string error;
   SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
@@ -99,51 +100,81 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
   const auto& v = *source.volume;
   std::printf("%s: %dx%dx%d voxels, %s\n", name, v.dims[0], v.dims[1], v.dims[2], tfPath.substr(tfPath.rfind('/') + 1).c_str());
 
-  // Quality: default against 8x the slices of the same settings.
+  // Quality: each setting against 8x the slices of its classification (pre-integrated with the
+  // default slabSamples, no jitter: the closest to the exact integral), the reference first.
+  struct Setting {
+    const char* name;
+    int classification, samples;
+    bool jitter;
+  };
+  const int defaultSamples = slicer->slabSamples.getValue();
+  const Setting settings[] = {{"post", SoVolumeSlicer::POST, defaultSamples, false},
+                              {"pre-integrated", SoVolumeSlicer::PREINTEGRATED, defaultSamples, false},
+                              {"pre-int. jitter", SoVolumeSlicer::PREINTEGRATED, defaultSamples, true},
+                              {"pre-int. 2 smp.", SoVolumeSlicer::PREINTEGRATED, 2, false}};
+  auto apply = [&](const Setting& s) {
+    slicer->classification = s.classification;
+    slicer->slabSamples = s.samples;
+    slicer->jitter = s.jitter;
+  };
   for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
-    for (int c : {SoVolumeSlicer::POST, SoVolumeSlicer::PREINTEGRATED}) {
-      slicer->textureMode = path;
-      slicer->classification = c;
+    slicer->textureMode = path;
+    std::vector<std::uint8_t> reference[2];
+    int slices = 0;
+    for (const Setting& s : settings) {
+      apply(s);
       slicer->numSlices = 0;
       const auto image = renderer.render(root);
-      const int slices = stats.slices;
-      slicer->numSlices = std::min(8 * slices, 8192);
-      const auto reference = renderer.render(root);
-      std::printf("  %s %-15s %4d slices: PSNR %.1f dB against %d slices\n", pathName(path), className(c), slices,
-                  shapetf::psnr(image, reference), slicer->numSlices.getValue());
-      if (c == SoVolumeSlicer::PREINTEGRATED) {
-        // The test's cheaper reference: the default slices with 8x the slab samples.
-        slicer->numSlices = 0;
-        const int samples = slicer->slabSamples.getValue();
-        slicer->slabSamples = 8 * samples;
-        const auto dense = renderer.render(root);
-        slicer->slabSamples = samples;
-        std::printf("    %d slab samples: PSNR %.1f dB against the default, %.1f dB against %d slices\n", 8 * samples,
-                    shapetf::psnr(image, dense), shapetf::psnr(dense, reference), 8 * slices);
+      slices = stats.slices;
+      auto& ref = reference[s.classification == SoVolumeSlicer::POST ? 0 : 1];
+      if (ref.empty()) {
+        apply(settings[s.classification == SoVolumeSlicer::POST ? 0 : 1]);
+        slicer->numSlices = std::min(8 * slices, 8192);
+        ref = renderer.render(root);
+        apply(s);
       }
+      std::printf("  %s %-15s %4d slices, slabSamples %d: PSNR %.1f dB against %d slices\n", pathName(path), s.name,
+                  slices, s.samples, shapetf::psnr(image, ref), std::min(8 * slices, 8192));
     }
+    // The image test's cheaper reference: the default slices with 8x the slab samples.
+    apply(settings[1]);
+    slicer->numSlices = 0;
+    slicer->slabSamples = 8 * defaultSamples;
+    std::printf("    %d slab samples at %d slices: PSNR %.1f dB against %d slices\n", 8 * defaultSamples, slices,
+                shapetf::psnr(renderer.render(root), reference[1]), std::min(8 * slices, 8192));
+    slicer->slabSamples = defaultSamples;
   }
   slicer->numSlices = 0;
 
-  // Frame time at the default slice count, the two settings alternating.
+  // Frame time at the default slice count, the settings alternating frame by frame.
   for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     slicer->textureMode = path;
-    double total[2] = {0, 0};
-    for (int c : {SoVolumeSlicer::POST, SoVolumeSlicer::PREINTEGRATED}) {
-      slicer->classification = c;
+    double total[4] = {0, 0, 0, 0};
+    for (const Setting& s : settings) {
+      apply(s);
       renderer.render(root); // uploads of this setting
     }
     for (int i = 0; i < frames; ++i) {
       root->replaceChild(0, ShapeTF::makeOrbitCamera(box, 30.0f + 3.0f * i, 20.0f, kSize, kSize));
-      for (int c : {SoVolumeSlicer::POST, SoVolumeSlicer::PREINTEGRATED}) {
-        slicer->classification = c;
-        const auto s = Clock::now();
+      for (int k = 0; k < 4; ++k) {
+        // Alternate the order too, so that no setting always follows the same one.
+        const Setting& s = settings[i % 2 ? 3 - k : k];
+        apply(s);
+        const auto t0 = Clock::now();
         renderer.render(root);
-        total[c == SoVolumeSlicer::POST ? 0 : 1] += seconds(s, Clock::now());
+        total[&s - settings] += seconds(t0, Clock::now());
       }
     }
-    std::printf("  %s frame: post %.3f s, pre-integrated %.3f s (%.2fx), %d slices\n", pathName(path), total[0] / frames,
-                total[1] / frames, total[1] / total[0], stats.slices);
+    std::printf("  %s frame (%d slices):", pathName(path), stats.slices);
+    for (int k = 0; k < 4; ++k)
+      std::printf(" %s %.3f s (%.2fx)%s", settings[k].name, total[k] / frames, total[k] / total[0], k < 3 ? "," : "\n");
+  }
+  apply(settings[1]);
+  if (!tables) {
+    root->unref();
+    engine->unref();
+    tfRoot->unref();
+    return;
   }
   root->replaceChild(0, ShapeTF::makeOrbitCamera(box, 30.0f, 20.0f, kSize, kSize));
   slicer->textureMode = SoVolumeSlicer::TEXTURE_3D;
@@ -186,22 +217,44 @@ std::shared_ptr<const shapetf::Volume> load(const shapetf::VolumeLoadOptions& op
 int main(int argc, char** argv) {
   ShapeTF::init();
   SoDebugError::setHandlerCallback(quiet, nullptr);
-  const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 6;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  int frames = 6;
+  bool tables = true;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-tables") tables = false;
+    else if (a == "--only" && i + 1 < argc) only = argv[++i];
+    else if (std::atoi(argv[i]) > 0) frames = std::atoi(argv[i]);
+    else {
+      std::fprintf(stderr, "bench_quality: unknown argument '%s'; usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables]\n", argv[i]);
+      return 2;
+    }
+  }
   const std::string data = SHAPETF_DATA_DIR, src = SHAPETF_SOURCE_DIR;
   std::printf("bench_quality: %dx%d, azimuth 30, elevation 20, %d alternating frames per setting\n", kSize, kSize, frames);
   try {
-    bench("phantom", std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), src + "/iv/tf/cta_01.iv", frames);
+    if (only.empty() || only == "phantom")
+      bench("phantom", std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), src + "/iv/tf/cta_01.iv", frames, tables);
     shapetf::VolumeLoadOptions cta;
     cta.fileName = data + "/totalseg/ct_cropped.nii.gz";
-    if (auto v = load(cta)) bench("TotalSegmentator CTA", v, src + "/iv/tf/cta_01.iv", frames);
-    else std::printf("TotalSegmentator CTA: skipped, %s is not there\n", cta.fileName.c_str());
+    if (!only.empty() && only != "cta") {
+    } else if (auto v = load(cta)) {
+      bench("TotalSegmentator CTA", v, src + "/iv/tf/cta_01.iv", frames, tables);
+    } else {
+      std::printf("TotalSegmentator CTA: skipped, %s is not there\n", cta.fileName.c_str());
+    }
     shapetf::VolumeLoadOptions aneurism;
     aneurism.fileName = data + "/aneurism/aneurism.raw.gz";
     aneurism.format = shapetf::VolumeFormat::RAW;
     aneurism.voxelType = shapetf::VoxelType::UNSIGNED_BYTE;
     aneurism.dimensions = {{256, 256, 256}};
-    if (auto v = load(aneurism)) bench("aneurism", v, src + "/iv/tf/aneurism_vessels.iv", frames);
-    else std::printf("aneurism: skipped, %s is not there\n", aneurism.fileName.c_str());
+    if (!only.empty() && only != "aneurism") {
+    } else if (auto v = load(aneurism)) {
+      bench("aneurism", v, src + "/iv/tf/aneurism_vessels.iv", frames, tables);
+    } else {
+      std::printf("aneurism: skipped, %s is not there\n", aneurism.fileName.c_str());
+    }
   } catch (const shapetf::Error& e) {
     std::fprintf(stderr, "bench_quality: %s\n", e.what());
     return 1;

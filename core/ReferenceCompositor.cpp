@@ -2,6 +2,7 @@
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
+#include <ShapeTF/core/RayCastView.h>
 
 #include <algorithm>
 #include <cmath>
@@ -113,11 +114,12 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
           }
           const Vec3 origin = ray.origin;
           const float step = 1.0f / dot(n, unitDir);
+          const float shift = pre && options.jitter ? (jitterOffset(x, y) - 0.5f) * distance : 0.0f;
           for (float d : planes.distances) {
             const float t = (d - dot(n, ray.origin)) / cosine;
             const Vec3 p = ray.origin + ray.direction * t;
             // Pre-integrated: the slab [s - distance / 2, s + distance / 2] along the unit ray.
-            const float s = (d - dot(n, origin)) * step;
+            const float s = (d - dot(n, origin)) * step + shift;
             const float s0 = std::max(s - 0.5f * distance, tIn), s1 = std::min(s + 0.5f * distance, tOut);
             if (pre ? !(s1 > s0) : !inside(p)) continue;
             if (t >= limit || clipped(p)) continue;

@@ -45,6 +45,9 @@ struct ReferenceOptions {
   ClassificationMode classification = ClassificationMode::Post;
   /// Pre-integrated: each slab is classified as this many shorter slabs (at least 1).
   int subSlabs = 1;
+  /// Pre-integrated: pixel (x, y)'s slabs shift along its ray by (jitterOffset(x, y) - 1/2) of
+  /// their length (core/RayCastView.h), as SoVolumeSlicer's jitter does.
+  bool jitter = false;
   /// Thickness (mm) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
   float referenceThickness = 0.0f;
   /// Clip planes in object space, (a, b, c, d): samples with a x + b y + c z + d < 0 are dropped.

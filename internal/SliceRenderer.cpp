@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace shapetf::internal {
@@ -59,8 +60,8 @@ void SliceRenderer::updateDrawBoxes(const SliceRequest& request) {
   drawBoxesValid_ = true;
 }
 
-void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d) {
-  std::array<Vec3, 6> poly;
+void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d,
+                                const Box* inner, std::vector<float>* innerVertices) {
   for (const DrawBox& db : boxes) {
     if (db.brick >= 0 && request.visible && !(*request.visible)[static_cast<std::size_t>(db.brick)]) continue;
     // Faces on the volume's surface grow by the margin (slabs reaching into the volume from a
@@ -74,13 +75,39 @@ void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRe
     const Vec3 h = b.size() * 0.5f;
     const float reach = std::fabs(n.x) * h.x + std::fabs(n.y) * h.y + std::fabs(n.z) * h.z;
     if (std::fabs(dot(n, b.center()) - d) > reach) continue;
-    const int count = slicePolygon(b, n, d, poly);
-    for (int i = 1; i + 1 < count; ++i) {
-      for (const Vec3& p : {poly[0], poly[static_cast<std::size_t>(i)], poly[static_cast<std::size_t>(i) + 1]}) {
-        vertices_.push_back(p.x);
-        vertices_.push_back(p.y);
-        vertices_.push_back(p.z);
+    if (!inner) {
+      appendPolygon(b, n, d, vertices_);
+      continue;
+    }
+    // b cut by the planes of `inner`'s faces into up to 27 boxes: the middle one goes to
+    // innerVertices, the rest to vertices_; cut along box coordinates, so that the pieces share
+    // bit-identical edges.
+    std::array<float, 4> cut[3];
+    for (int a = 0; a < 3; ++a)
+      cut[a] = {b.min[a], std::clamp(inner->min[a], b.min[a], b.max[a]), std::clamp(inner->max[a], b.min[a], b.max[a]), b.max[a]};
+    for (int i = 0; i < 27; ++i) {
+      const int c[3] = {i % 3, i / 3 % 3, i / 9};
+      Box q;
+      for (int a = 0; a < 3; ++a) {
+        q.min[a] = cut[a][static_cast<std::size_t>(c[a])];
+        q.max[a] = cut[a][static_cast<std::size_t>(c[a]) + 1];
       }
+      if (!(q.min.x < q.max.x && q.min.y < q.max.y && q.min.z < q.max.z)) continue;
+      const Vec3 h = q.size() * 0.5f;
+      if (std::fabs(dot(n, q.center()) - d) > std::fabs(n.x) * h.x + std::fabs(n.y) * h.y + std::fabs(n.z) * h.z) continue;
+      appendPolygon(q, n, d, i == 13 ? *innerVertices : vertices_);
+    }
+  }
+}
+
+void SliceRenderer::appendPolygon(const Box& b, Vec3 n, float d, std::vector<float>& out) {
+  std::array<Vec3, 6> poly;
+  const int count = slicePolygon(b, n, d, poly);
+  for (int i = 1; i + 1 < count; ++i) {
+    for (const Vec3& p : {poly[0], poly[static_cast<std::size_t>(i)], poly[static_cast<std::size_t>(i) + 1]}) {
+      out.push_back(p.x);
+      out.push_back(p.y);
+      out.push_back(p.z);
     }
   }
 }
@@ -88,17 +115,22 @@ void SliceRenderer::appendPlane(const std::vector<DrawBox>& boxes, const SliceRe
 void SliceRenderer::updateMargin(const SliceRequest& request, const SlicePlanes& planes) {
   volumeBox_ = volumeBox(*request.volume);
   margin_ = 0.0f;
+  raysAlongNormal_ = false;
   if (!preIntegrating(request)) return;
   // A slab reaches half its length along its ray from the fragment: planes.spacing / (2 cos),
-  // cos the smallest over the rays through the box (the box corners for a perspective camera).
-  float cosine = std::fabs(dot(planes.normal, normalize(request.viewDirection)));
+  // cos the smallest over the rays through the box (the box corners for a perspective camera);
+  // a jittered one up to its whole length.
+  const float toward = dot(planes.normal, normalize(request.viewDirection));
+  float cosine = std::fabs(toward);
+  raysAlongNormal_ = toward > 0.0f;
   if (request.perspective) {
     for (int i = 0; i < 8; ++i) {
-      const Vec3 r = normalize(volumeBox_.corner(i) - request.eye);
-      cosine = std::min(cosine, std::fabs(dot(planes.normal, r)));
+      const float c = dot(planes.normal, normalize(volumeBox_.corner(i) - request.eye));
+      cosine = std::min(cosine, std::fabs(c));
+      raysAlongNormal_ = raysAlongNormal_ && c > 0.0f;
     }
   }
-  margin_ = 0.5f * planes.spacing / std::max(cosine, 0.05f);
+  margin_ = (request.jitter ? 1.0f : 0.5f) * planes.spacing / std::max(cosine, 0.05f);
 }
 
 void SliceRenderer::countBricks(const SliceRequest& request) {
@@ -162,15 +194,32 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   glUniform4f(p.lighting, request.shading.ambient, request.shading.diffuse, request.shading.specular,
               request.shading.shininess);
   glUniform1f(p.gradientThreshold, request.shading.gradientThreshold);
+  glUniform1i(p.jitter, pre && request.jitter ? 1 : 0);
 }
 
 void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& planes) {
   const SliceProgram& p = shaders_.slices3D;
   const Volume& v = *request.volume;
   const Box box = volumeBox(v);
-  glUseProgram(p.program);
-  setCommonUniforms(p, request, planes);
-  glUniform1i(p.volume, 0);
+  // Pre-integrated slabs inside the box shrunk by their reach take the fast program (no
+  // clipping); jitter moves them per pixel, so it keeps the general one.
+  const SliceProgram* fast = nullptr;
+  if (preIntegrating(request) && !request.jitter) {
+    std::string ignored; // a failing variant falls back to the general program, which is checked
+    fast = shaders_.fast(false, std::clamp(request.subSlabs, 1, 32) + 1, ignored);
+  }
+  Box inner = volumeBox_;
+  for (int a = 0; a < 3; ++a) {
+    inner.min[a] += margin_;
+    inner.max[a] -= margin_;
+  }
+  const bool split = fast && inner.min.x < inner.max.x && inner.min.y < inner.max.y && inner.min.z < inner.max.z;
+  for (const SliceProgram* q : {fast, &p}) {
+    if (!q) continue;
+    glUseProgram(q->program);
+    setCommonUniforms(*q, request, planes);
+    glUniform1i(q->volume, 0);
+  }
   // Several texture bricks are drawn one after the other, so for "over" they must go back to
   // front; for a grid of equal boxes the order of their centres along the view is a valid one.
   const auto& bricks = textures_.bricks();
@@ -189,16 +238,36 @@ void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& plane
       offset[a] = (-box.min[a] / v.spacing[ua] - static_cast<float>(layout.storedLo[ua])) / stored;
       step[a] = 1.0f / stored;
     }
-    glUniform3f(p.tcScale, scale.x, scale.y, scale.z);
-    glUniform3f(p.tcOffset, offset.x, offset.y, offset.z);
-    glUniform3f(p.voxelStep, step.x, step.y, step.z);
-    vertices_.clear();
-    for (float d : planes.distances) appendPlane(drawBoxes_[t], request, planes.normal, d);
-    if (vertices_.empty()) continue;
+    for (const SliceProgram* q : {fast, &p}) {
+      if (!q) continue;
+      glUseProgram(q->program);
+      glUniform3f(q->tcScale, scale.x, scale.y, scale.z);
+      glUniform3f(q->tcOffset, offset.x, offset.y, offset.z);
+      glUniform3f(q->voxelStep, step.x, step.y, step.z);
+    }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, bricks[t].texture);
-    glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
+    if (!split) {
+      vertices_.clear();
+      for (float d : planes.distances) appendPlane(drawBoxes_[t], request, planes.normal, d);
+      if (vertices_.empty()) continue;
+      glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
+      continue;
+    }
+    // Back to front per plane: the band (general) and the inside (fast) of one plane do not
+    // overlap, but consecutive planes do, so the two programs alternate plane by plane.
+    for (float d : planes.distances) {
+      vertices_.clear();
+      innerVertices_.clear();
+      appendPlane(drawBoxes_[t], request, planes.normal, d, &inner, &innerVertices_);
+      for (const auto& [q, list] : {std::pair{fast, &innerVertices_}, std::pair{&p, &vertices_}}) {
+        if (list->empty()) continue;
+        glUseProgram(q->program);
+        glVertexPointer(3, GL_FLOAT, 0, list->data());
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(list->size() / 3));
+      }
+    }
   }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_3D, 0);
@@ -208,51 +277,100 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
   const SliceProgram& p = shaders_.slices2D;
   const Volume& v = *request.volume;
   const Box box = volumeBox(v);
-  glUseProgram(p.program);
-  setCommonUniforms(p, request, planes);
-  glUniform1i(p.slice0, 0);
-  glUniform1i(p.slice1, 2);
   const int axis = dominantAxis(planes.normal);
   const int u = axis == 0 ? 1 : 0;
   const int w = axis == 2 ? 1 : 2;
-  Vec3 planeU, planeV, scale, offset;
+  Vec3 planeU, planeV, scale, offset, stackAxis;
   planeU[u] = 1.0f;
   planeV[w] = 1.0f;
+  stackAxis[axis] = 1.0f;
   for (int a = 0; a < 3; ++a) {
     const auto ua = static_cast<std::size_t>(a);
     scale[a] = 1.0f / (v.spacing[ua] * static_cast<float>(v.dims[ua]));
     offset[a] = -box.min[a] * scale[a];
   }
-  glUniform3f(p.planeU, planeU.x, planeU.y, planeU.z);
-  glUniform3f(p.planeV, planeV.x, planeV.y, planeV.z);
-  glUniform3f(p.tcScale, scale.x, scale.y, scale.z);
-  glUniform3f(p.tcOffset, offset.x, offset.y, offset.z);
   const int layers = v.dims[static_cast<std::size_t>(axis)];
-  const auto& stack = textures_.stack(axis);
   const bool pre = preIntegrating(request);
-  glUniform1i(p.slice2, 3);
-  glUniform1i(p.slice3, 4);
-  Vec3 stackAxis;
-  stackAxis[axis] = 1.0f;
-  glUniform3f(p.stackAxis, stackAxis.x, stackAxis.y, stackAxis.z);
-  glUniform1f(p.layerCount, static_cast<float>(layers));
+  // Pre-integrated slabs that stay inside the box take the fast program (SliceShaders::fast2D):
+  // the plane's part inside the box shrunk laterally by the slab's reach, on slices whose slab
+  // stays inside along the axis; jitter moves the samples per pixel, so it keeps the general one.
+  const SliceProgram* fast = nullptr;
+  if (pre && !request.jitter && raysAlongNormal_) {
+    std::string ignored; // a failing variant falls back to the general program, which is checked
+    fast = shaders_.fast(true, std::clamp(request.subSlabs, 1, 32) + 1, ignored);
+  }
+  auto setUniforms = [&](const SliceProgram& q) {
+    glUseProgram(q.program);
+    setCommonUniforms(q, request, planes);
+    glUniform1i(q.slice0, 0);
+    glUniform1i(q.slice1, 2);
+    glUniform1i(q.slice2, 3);
+    glUniform1i(q.slice3, 4);
+    glUniform3f(q.planeU, planeU.x, planeU.y, planeU.z);
+    glUniform3f(q.planeV, planeV.x, planeV.y, planeV.z);
+    glUniform3f(q.tcScale, scale.x, scale.y, scale.z);
+    glUniform3f(q.tcOffset, offset.x, offset.y, offset.z);
+    glUniform3f(q.stackAxis, stackAxis.x, stackAxis.y, stackAxis.z);
+    glUniform1f(q.layerCount, static_cast<float>(layers));
+  };
+  if (fast) setUniforms(*fast);
+  setUniforms(p);
+  const GLuint general = p.program;
+  GLuint current = general;
+  auto use = [&](GLuint program) {
+    if (program != current) glUseProgram(program);
+    current = program;
+  };
+  const auto& stack = textures_.stack(axis);
   const float layerSpacing = v.spacing[static_cast<std::size_t>(axis)];
   // Layer coordinate (voxel centres at integers) of a distance along the normal.
   auto layerAt = [&](float d) { return (d / planes.normal[axis] - box.min[axis]) / layerSpacing - 0.5f; };
-  auto bind = [&](GLenum unit, int layer) {
+  auto layer = [&](int k) { return stack[static_cast<std::size_t>(std::clamp(k, 0, layers - 1))]; };
+  auto bind = [&](GLenum unit, int k) {
     glActiveTexture(unit);
-    glBindTexture(GL_TEXTURE_2D, stack[static_cast<std::size_t>(std::clamp(layer, 0, layers - 1))]);
+    glBindTexture(GL_TEXTURE_2D, layer(k));
   };
-  // A slab spans planes.spacing along the axis: four layers hold it when that is at most two
-  // layers; coarser slices (interaction) take every stride-th layer.
-  const int stride = std::max(1, static_cast<int>(std::ceil(planes.spacing / layerSpacing / 2.0f - 1e-4f)));
+  // A slab spans planes.spacing along the axis (a jittered one reaches over two): four layers
+  // hold it when that is at most two layers (three with jitter); coarser slices (interaction)
+  // take every stride-th layer.
+  const float reach = request.jitter ? 2.0f / 3.0f : 0.5f;
+  const int stride = std::max(1, static_cast<int>(std::ceil(planes.spacing / layerSpacing * reach - 1e-4f)));
   glUniform1f(p.layerStride, static_cast<float>(stride));
+  Box inner = volumeBox_;
+  inner.min[u] += margin_;
+  inner.max[u] -= margin_;
+  inner.min[w] += margin_;
+  inner.max[w] -= margin_;
+  inner.min[axis] = -std::numeric_limits<float>::infinity(); // the slice decides along the axis
+  inner.max[axis] = std::numeric_limits<float>::infinity();
+  const float along0 = volumeBox_.min[axis] + 0.5f * planes.spacing, along1 = volumeBox_.max[axis] - 0.5f * planes.spacing;
   for (float d : planes.distances) {
     vertices_.clear();
-    appendPlane(drawBoxes_[0], request, planes.normal, d);
+    innerVertices_.clear();
+    const float x = d / planes.normal[axis];
+    const bool fastSlice = fast && x >= along0 && x <= along1;
+    appendPlane(drawBoxes_[0], request, planes.normal, d, fastSlice ? &inner : nullptr, &innerVertices_);
+    if (!innerVertices_.empty()) {
+      // Sample j lies at d + (j / (n - 1) - 1/2) spacing along the normal for every fragment.
+      use(fast->program);
+      const int samples = std::clamp(request.subSlabs, 1, 32) + 1;
+      float weight[4] = {0, 0, 0, 0};
+      for (int j = 0; j < samples; ++j) {
+        const float k = layerAt(d + (static_cast<float>(j) / static_cast<float>(samples - 1) - 0.5f) * planes.spacing);
+        const float k0 = std::floor(k);
+        weight[j] = k - k0;
+        bind(static_cast<GLenum>(GL_TEXTURE0 + SliceShaders::kFastFirstUnit + 2 * j), static_cast<int>(k0));
+        bind(static_cast<GLenum>(GL_TEXTURE0 + SliceShaders::kFastFirstUnit + 2 * j + 1), static_cast<int>(k0) + 1);
+      }
+      glUniform4f(fast->pairWeight, weight[0], weight[1], weight[2], weight[3]);
+      glVertexPointer(3, GL_FLOAT, 0, innerVertices_.data());
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(innerVertices_.size() / 3));
+    }
     if (vertices_.empty()) continue;
+    use(general);
     if (pre) {
-      const float k = std::min(layerAt(d - 0.5f * planes.spacing), layerAt(d + 0.5f * planes.spacing));
+      const float k = std::min(layerAt(d - 0.5f * planes.spacing), layerAt(d + 0.5f * planes.spacing)) -
+                      (request.jitter ? 0.5f * planes.spacing / layerSpacing : 0.0f);
       const int base = static_cast<int>(std::floor(k));
       glUniform1f(p.layerBase, static_cast<float>(base));
       bind(GL_TEXTURE0, base);
@@ -273,12 +391,11 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
     glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
   }
-  for (GLenum unit : {GL_TEXTURE4, GL_TEXTURE3}) {
-    glActiveTexture(unit);
+  for (int unit = SliceShaders::kFastFirstUnit + 7; unit >= 2; --unit) {
+    if (unit >= 5 && unit < SliceShaders::kFastFirstUnit) continue;
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
     glBindTexture(GL_TEXTURE_2D, 0);
   }
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, 0);
 }

@@ -46,8 +46,11 @@ private:
   void setCommonUniforms(const SliceProgram& p, const SliceRequest& request, const SlicePlanes& planes);
   void draw3D(const SliceRequest& request, const SlicePlanes& planes);
   void draw2D(const SliceRequest& request, const SlicePlanes& planes);
-  // Appends the triangles of plane d through the visible boxes of `boxes`.
-  void appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d);
+  // Appends the triangles of plane d through the visible boxes of `boxes`; with `inner`, the
+  // parts inside it (laterally, for the 2D path's axis-aligned planes) to innerVertices instead.
+  void appendPlane(const std::vector<DrawBox>& boxes, const SliceRequest& request, Vec3 n, float d,
+                   const Box* inner = nullptr, std::vector<float>* innerVertices = nullptr);
+  static void appendPolygon(const Box& b, Vec3 n, float d, std::vector<float>& out);
   void countBricks(const SliceRequest& request);
   void updateMargin(const SliceRequest& request, const SlicePlanes& planes);
 
@@ -64,9 +67,12 @@ private:
   std::size_t drawBoxesBricks_ = 0;
   bool drawBoxesValid_ = false;
   std::vector<float> vertices_;
+  std::vector<float> innerVertices_;
   // This frame's volume box and how far its surface faces grow (pre-integrated slabs).
   Box volumeBox_;
   float margin_ = 0.0f;
+  // Every ray through the box goes along +normal (the 2D path's fast slabs rely on it).
+  bool raysAlongNormal_ = false;
 };
 
 } // namespace shapetf::internal

@@ -40,6 +40,8 @@ struct SliceRequest {
   std::uint64_t preIntegratedRevision = 0;
   /// Pre-integrated slabs are classified as this many shorter slabs (subSlabs + 1 samples).
   int subSlabs = 1;
+  /// Pre-integrated: each pixel's slabs shift by (jitterOffset(x, y) - 1/2) slice distances.
+  bool jitter = false;
   /// Thickness (mm, object space) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
   float referenceThickness = 0.0f;
   TexturePath path = TexturePath::Texture3D;

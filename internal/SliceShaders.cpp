@@ -1,5 +1,6 @@
 #include <ShapeTF/internal/SliceShaders.h>
 
+#include <string>
 #include <vector>
 
 namespace shapetf::internal {
@@ -8,6 +9,8 @@ namespace {
 // Object-space vertices. User clip planes (object space, kept where dot >= 0) are applied by
 // the GL through gl_ClipDistance; unused entries stay 1 so that an enabled plane the renderer did
 // not set never clips.
+const char* kVersion = "#version 130\n";
+
 const char* kSliceVertex = R"(#version 130
 uniform int clipCount;
 uniform vec4 clipPlanes[8];
@@ -51,7 +54,19 @@ uniform bool shading;
 uniform vec3 gradientScale;
 uniform vec4 lighting;
 uniform float gradientThreshold;
+uniform bool jitter;
 in vec3 objectPosition;
+
+// core/RayCastView.cpp's per-pixel hash, as the ray caster uses it.
+float jitterOffset(ivec2 p) {
+  uint h = uint(p.x) * 1973u + uint(p.y) * 9277u + 26699u;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return float(h >> 8) * (1.0 / 16777216.0);
+}
 
 vec3 toTexture(vec3 p) { return p * tcScale + tcOffset; }
 float lutPosition(float s) { return valueScale * s + valueOffset; }
@@ -92,13 +107,18 @@ void main() {
   vec4 result;
   if (mode == 0) {
     if (preIntegrated) {
-      // The slab [-distance / 2, distance / 2] along the ray, clipped to the volume box, as
-      // subSlabs shorter slabs each from its own pair of samples, composited front to back here.
+#ifdef FAST_SAMPLES
+      result = fastSlab(objectPosition, dir, distance, referenceThickness);
+#else
+      // The slab [-distance / 2, distance / 2] along the ray (shifted by the pixel's jitter in
+      // [-1/2, 1/2) slabs), clipped to the volume box, as subSlabs shorter slabs each from its own
+      // pair of samples, composited front to back here.
+      float shift = jitter ? (jitterOffset(ivec2(gl_FragCoord.xy)) - 0.5) * distance : 0.0;
       vec3 safe = dir + vec3(equal(dir, vec3(0.0))) * 1e-20;
       vec3 a = (boxMin - objectPosition) / safe, b = (boxMax - objectPosition) / safe;
       vec3 lo = min(a, b), hi = max(a, b);
-      float s0 = max(max(lo.x, lo.y), max(lo.z, -0.5 * distance));
-      float s1 = min(min(hi.x, hi.y), min(hi.z, 0.5 * distance));
+      float s0 = max(max(lo.x, lo.y), max(lo.z, shift - 0.5 * distance));
+      float s1 = min(min(hi.x, hi.y), min(hi.z, shift + 0.5 * distance));
       if (s1 <= s0) discard;
       float part = (s1 - s0) / float(subSlabs);
       vec3 p = objectPosition + dir * s0;
@@ -110,6 +130,7 @@ void main() {
         result += (1.0 - result.a) * slab(previous, next, part / referenceThickness);
         previous = next;
       }
+#endif
     } else {
       vec4 c = classify(lutPosition(sampleValue(tc)));
       float a = c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio);
@@ -133,7 +154,7 @@ void main() {
 }
 )";
 
-const char* kSample3D = R"(#version 130
+const char* kSample3D = R"(
 uniform sampler3D volume;
 uniform vec3 voxelStep;
 float sampleValue(vec3 t) { return texture(volume, t).r; }
@@ -150,7 +171,7 @@ vec3 gradient(vec3 t) {
 // Pre-integrated: a run of four layers (slice0..3 = layers layerBase + layerStride * j, clamped
 // to the volume) around the slab, and each sample finds its two layers by its own coordinate
 // along the stack axis (clipped slab ends differ per fragment). Shading is not offered here.
-const char* kSample2D = R"(#version 130
+const char* kSample2D = R"(
 uniform sampler2D slice0;
 uniform sampler2D slice1;
 uniform sampler2D slice2;
@@ -176,6 +197,63 @@ float sampleAt(vec3 t) {
   return mix(textureLod(slice2, uv, 0.0).r, textureLod(slice3, uv, 0.0).r, w);
 }
 vec3 gradient(vec3 t) { return vec3(0.0); }
+)";
+
+// The 2D path's slabs that stay inside the volume box (the renderer draws those polygons with
+// this program; box faces and end slices keep the general one): every fragment's sample j then
+// lies at the same coordinate along the stack axis, so the renderer binds its two layers
+// (front_j, back_j on units 8 + 2 j, 9 + 2 j) and their weight per slice, and the fragment
+// does two fetches per sample, with no clipping and no per-fragment layer choice.
+const char* kFastSlab2D = R"(
+uniform sampler2D front0, back0, front1, back1, front2, back2, front3, back3;
+uniform vec4 pairWeight;
+vec4 slab(float front, float back, float ratio);
+vec3 toTexture(vec3 p);
+float lutPosition(float s);
+float pairSample(sampler2D a, sampler2D b, float w, vec3 p) {
+  vec3 t = toTexture(p);
+  vec2 uv = vec2(dot(t, planeU), dot(t, planeV));
+  return lutPosition(mix(textureLod(a, uv, 0.0).r, textureLod(b, uv, 0.0).r, w));
+}
+vec4 fastSlab(vec3 origin, vec3 dir, float distance, float reference) {
+  float part = distance / float(FAST_SAMPLES - 1);
+  float ratio = part / reference;
+  vec3 p = origin - 0.5 * distance * dir;
+  float v0 = pairSample(front0, back0, pairWeight.x, p);
+  float v1 = pairSample(front1, back1, pairWeight.y, p + part * dir);
+  vec4 r = slab(v0, v1, ratio);
+#if FAST_SAMPLES > 2
+  float v2 = pairSample(front2, back2, pairWeight.z, p + 2.0 * part * dir);
+  r += (1.0 - r.a) * slab(v1, v2, ratio);
+#endif
+#if FAST_SAMPLES > 3
+  float v3 = pairSample(front3, back3, pairWeight.w, p + 3.0 * part * dir);
+  r += (1.0 - r.a) * slab(v2, v3, ratio);
+#endif
+  return r;
+}
+)";
+
+// The 3D path's slabs that stay inside the volume box (polygons inside the box shrunk by the
+// slab's reach; the band at the faces keeps the general program): no clipping, a fixed count.
+const char* kFastSlab3D = R"(
+vec4 slab(float front, float back, float ratio);
+vec3 toTexture(vec3 p);
+float lutPosition(float s);
+vec4 fastSlab(vec3 origin, vec3 dir, float distance, float reference) {
+  float part = distance / float(FAST_SAMPLES - 1);
+  float ratio = part / reference;
+  vec3 p = origin - 0.5 * distance * dir;
+  vec3 step = part * dir;
+  float previous = lutPosition(sampleAt(toTexture(p)));
+  vec4 r = vec4(0.0);
+  for (int i = 1; i < FAST_SAMPLES; ++i) {
+    float next = lutPosition(sampleAt(toTexture(p + float(i) * step)));
+    r += (1.0 - r.a) * slab(previous, next, ratio);
+    previous = next;
+  }
+  return r;
+}
 )";
 
 const char* kCompositeVertex = R"(#version 130
@@ -273,14 +351,15 @@ void locate(SliceProgram& p) {
   p.gradientScale = glGetUniformLocation(g, "gradientScale");
   p.lighting = glGetUniformLocation(g, "lighting");
   p.gradientThreshold = glGetUniformLocation(g, "gradientThreshold");
+  p.jitter = glGetUniformLocation(g, "jitter");
 }
 
 } // namespace
 
 bool SliceShaders::build(std::string& error) {
   if (built()) return true;
-  slices3D.program = link({kSliceVertex}, {kSample3D, kSliceFragmentCommon}, error);
-  slices2D.program = link({kSliceVertex}, {kSample2D, kSliceFragmentCommon}, error);
+  slices3D.program = link({kSliceVertex}, {kVersion, kSample3D, kSliceFragmentCommon}, error);
+  slices2D.program = link({kSliceVertex}, {kVersion, kSample2D, kSliceFragmentCommon}, error);
   composite = link({kCompositeVertex}, {kCompositeFragment}, error);
   if (!slices3D.program || !slices2D.program || !composite) {
     release();
@@ -292,10 +371,37 @@ bool SliceShaders::build(std::string& error) {
   return true;
 }
 
+const SliceProgram* SliceShaders::fast(bool path2D, int samples, std::string& error) {
+  if (samples < 2 || samples > kMaxFastSamples) return nullptr;
+  SliceProgram& p = (path2D ? fast2D_ : fast3D_)[static_cast<std::size_t>(samples - 2)];
+  if (p.program) return &p;
+  const std::string define = "#define FAST_SAMPLES " + std::to_string(samples) + "\n";
+  if (path2D) {
+    p.program = link({kSliceVertex}, {kVersion, define.c_str(), kSample2D, kFastSlab2D, kSliceFragmentCommon}, error);
+  } else {
+    p.program = link({kSliceVertex}, {kVersion, define.c_str(), kSample3D, kFastSlab3D, kSliceFragmentCommon}, error);
+  }
+  if (!p.program) return nullptr;
+  locate(p);
+  if (path2D) {
+    const char* names[] = {"front0", "back0", "front1", "back1", "front2", "back2", "front3", "back3"};
+    glUseProgram(p.program);
+    for (int i = 0; i < 8; ++i) glUniform1i(glGetUniformLocation(p.program, names[i]), kFastFirstUnit + i);
+    p.pairWeight = glGetUniformLocation(p.program, "pairWeight");
+  }
+  return &p;
+}
+
 void SliceShaders::release() {
   for (GLuint* p : {&slices3D.program, &slices2D.program, &composite}) {
     if (*p) glDeleteProgram(*p);
     *p = 0;
+  }
+  for (SliceProgram* list : {fast2D_, fast3D_}) {
+    for (int i = 0; i < kMaxFastSamples - 1; ++i) {
+      if (list[i].program) glDeleteProgram(list[i].program);
+      list[i].program = 0;
+    }
   }
 }
 

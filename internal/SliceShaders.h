@@ -4,6 +4,7 @@
 
 #include <ShapeTF/internal/GLHeaders.h>
 
+#include <array>
 #include <string>
 
 namespace shapetf::internal {
@@ -20,6 +21,7 @@ struct SliceProgram {
   GLint perspective = -1, eye = -1, viewDirection = -1, planeNormal = -1, planeSpacing = -1, referenceThickness = -1;
   GLint clipCount = -1, clipPlanes = -1;
   GLint shading = -1, voxelStep = -1, gradientScale = -1, lighting = -1, gradientThreshold = -1;
+  GLint jitter = -1, pairWeight = -1;
 };
 
 class SliceShaders {
@@ -34,11 +36,21 @@ public:
   /// Deletes the programs (the owning context must be current).
   void release();
   bool built() const { return slices3D.program != 0; }
+  /// The program for pre-integrated slabs that stay inside the box, `samples` samples each
+  /// (2..kMaxFastSamples; NULL otherwise or on a GLSL error), built on first use. The 2D one's
+  /// layer samplers read units kFastFirstUnit..+7.
+  const SliceProgram* fast(bool path2D, int samples, std::string& error);
+  static constexpr int kMaxFastSamples = 4;
+  static constexpr int kFastFirstUnit = 8;
 
   SliceProgram slices3D;
   SliceProgram slices2D;
   GLuint composite = 0;
   GLint compositeTexture = -1;
+
+private:
+  SliceProgram fast2D_[kMaxFastSamples - 1];
+  SliceProgram fast3D_[kMaxFastSamples - 1];
 };
 
 } // namespace shapetf::internal

@@ -45,6 +45,7 @@ SoVolumeSlicer::SoVolumeSlicer() : contexts_(std::make_unique<shapetf::internal:
   SO_NODE_ADD_FIELD(classification, (PREINTEGRATED));
   SO_NODE_ADD_FIELD(preIntegrationQuality, (0.5f));
   SO_NODE_ADD_FIELD(slabSamples, (3));
+  SO_NODE_ADD_FIELD(jitter, (FALSE));
   SO_NODE_ADD_FIELD(opacityUnitDistance, (0.0f));
   SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
   SO_NODE_ADD_FIELD(brickSize, (16));
@@ -220,6 +221,7 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
     request.subSlabs = std::clamp(slabSamples.getValue(), 1, 32);
     if (request.subSlabs != slabSamples.getValue())
       warn("slabSamples " + std::to_string(slabSamples.getValue()) + " is outside [1, 32]; using " + std::to_string(request.subSlabs));
+    request.jitter = jitter.getValue() != FALSE;
   }
   request.statistics = &statistics_;
 

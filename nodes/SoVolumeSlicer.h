@@ -51,6 +51,11 @@
 ///     sampled too, at the cost of the extra samples and table reads (no extra fragments); k times
 ///     the slab samples sample each ray where k times the slices would. In [1, 32] (clamped with a
 ///     warning). Default 3.
+///   - jitter (SoSFBool): PREINTEGRATED only: shifts every slab of a pixel's ray by the same
+///     per-pixel fraction in [-1/2, 1/2) of the slice distance (core/RayCastView.h's jitterOffset
+///     hash, fixed per pixel, so still images are reproducible): the slabs still tile the ray, and
+///     the sampling error becomes noise instead of rings. POST ignores it. Default FALSE
+///     (docs/rendering.md, "Quality": it measured no gain in PSNR).
 ///   - opacityUnitDistance (SoSFFloat): millimetres (object space) of material that a LUT alpha
 ///     stands for: a sample or slab of length t gets 1 - (1 - alpha)^(t / opacityUnitDistance), as
 ///     VTK's ScalarOpacityUnitDistance. 0 = the smallest voxel spacing (one voxel), so a TF keeps
@@ -79,6 +84,7 @@
 ///   classification PREINTEGRATED
 ///   preIntegrationQuality 0.5
 ///   slabSamples 3
+///   jitter FALSE
 ///   opacityUnitDistance 0
 ///   skipEmptySpace TRUE
 ///   brickSize 16
@@ -130,6 +136,7 @@ public:
   SoSFEnum classification;
   SoSFFloat preIntegrationQuality;
   SoSFInt32 slabSamples;
+  SoSFBool jitter;
   SoSFFloat opacityUnitDistance;
   SoSFBool skipEmptySpace;
   SoSFInt32 brickSize;

@@ -60,6 +60,30 @@ void checkQuality(std::shared_ptr<const shapetf::Volume> volume, const std::stri
 
 } // namespace
 
+TEST_CASE("quality: jittered slabs match the CPU reference with the same jitter on both paths", "[image][quality][jitter]") {
+  // Small and cheap: the 48^3 test phantom at 128 x 128, 60 slices. The jitter must move the
+  // samples (the image differs from the unjittered one) and the GL must move them exactly as
+  // the reference does.
+  constexpr int size = 128;
+  ShapeTF::OffscreenImageRenderer renderer(size, size);
+  for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    shapetf::test::SliceScene scene(shapetf::test::phantom(48), 30.0f, 20.0f, size, size);
+    scene.setTable(shapetf::test::phantomTable());
+    scene.slicer->textureMode = path;
+    scene.slicer->numSlices = 60;
+    const auto plain = renderer.render(scene.root);
+    scene.slicer->jitter = TRUE;
+    const auto jittered = renderer.render(scene.root);
+    const double moved = shapetf::psnr(plain, jittered);
+    const double p = shapetf::psnr(jittered, scene.reference());
+    INFO((path == SoVolumeSlicer::TEXTURE_3D ? "3D" : "2D") << ": jittered against unjittered " << moved
+                                                            << " dB, GL against the jittered reference " << p << " dB");
+    CHECK(moved < 62.0); // measured 55 (3D), 58 (2D) dB
+    CHECK(p >= 40.0);
+    CHECK(p > moved + 10.0); // measured 73 (3D), 75 (2D) dB
+  }
+}
+
 TEST_CASE("quality: the phantom with cta_01 is within 38 dB of 8x the samples per ray", "[image][quality]") {
   checkQuality(std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), "iv/tf/cta_01.iv");
 }

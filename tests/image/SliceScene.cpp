@@ -111,6 +111,7 @@ std::vector<std::uint8_t> SliceScene::reference(ReferenceOptions options, const 
                                                                                                : ClassificationMode::Post;
   options.referenceThickness = slicer->opacityUnitDistance.getValue();
   options.subSlabs = slicer->slabSamples.getValue();
+  options.jitter = slicer->jitter.getValue() != FALSE;
   return compositeReference(*volume, table ? *table : Classification{}, planes, mode, shading,
                             view ? *view : ShapeTF::referenceView(*camera, width, height), {0, 0, 0}, options);
 }
