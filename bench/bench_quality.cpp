@@ -2,13 +2,14 @@
 // docs/rendering.md, "Quality").
 //
 // For the phantom (128^3) and the TotalSegmentator CTA with iv/tf/cta_01.iv and the aneurism with
-// iv/tf/aneurism_vessels.iv, at 384 x 384 from azimuth 30, elevation 20: for each texture path
-// and classification, the PSNR of the default render (numSlices 0) against the same renderer with
-// 8x the slices; then the frame time of POST and PREINTEGRATED at the default slice count,
-// alternating frame by frame while the camera turns 3 degrees a frame; then the pre-integrated
-// table's build (CPU) and a TF change to the finished frame for table sizes 256, 512, 1024.
-// Volumes that are missing are skipped with a note.
-// Usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables]
+// iv/tf/aneurism_vessels.iv, at 384 x 384 from azimuth 30, elevation 20, on each texture path:
+// the PSNR of POST (today's renderer), the default PREINTEGRATED, the same with jitter, with
+// slabSamples 2, and with half the slices and 2x the slab samples, each against 8x the default
+// slices of its classification (pre-integrated: the default slabSamples, no jitter); then their
+// frame time (wall and process CPU) at the default slice count, alternating frame by frame while
+// the camera turns 3 degrees a frame; then the pre-integrated table's build (CPU) and a TF change
+// to the finished frame for table sizes 256, 512, 1024. Volumes that are missing are skipped.
+// Usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables] [--no-quality]
 
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Error.h>
@@ -36,6 +37,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -66,7 +68,7 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 const char* pathName(int path) { return path == SoVolumeSlicer::TEXTURE_3D ? "3D" : "2D"; }
 
-void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, int frames, bool tables) {
+void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, int frames, bool tables, bool quality) {
   Source source{std::move(volume)};
   std::string error;
   SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
@@ -106,41 +108,46 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
     const char* name;
     int classification, samples;
     bool jitter;
+    bool halfSlices; // half the default slice count (the same samples per ray with 2x slabSamples)
   };
   const int defaultSamples = slicer->slabSamples.getValue();
-  const Setting settings[] = {{"post", SoVolumeSlicer::POST, defaultSamples, false},
-                              {"pre-integrated", SoVolumeSlicer::PREINTEGRATED, defaultSamples, false},
-                              {"pre-int. jitter", SoVolumeSlicer::PREINTEGRATED, defaultSamples, true},
-                              {"pre-int. 2 smp.", SoVolumeSlicer::PREINTEGRATED, 2, false}};
+  const Setting settings[] = {{"post", SoVolumeSlicer::POST, defaultSamples, false, false},
+                              {"pre-integrated", SoVolumeSlicer::PREINTEGRATED, defaultSamples, false, false},
+                              {"pre-int. jitter", SoVolumeSlicer::PREINTEGRATED, defaultSamples, true, false},
+                              {"pre-int. 2 smp.", SoVolumeSlicer::PREINTEGRATED, 2, false, false},
+                              {"half sl. 6 smp.", SoVolumeSlicer::PREINTEGRATED, 2 * defaultSamples, false, true}};
+  constexpr int kSettings = 5;
+  int defaultSlices = 0;
   auto apply = [&](const Setting& s) {
     slicer->classification = s.classification;
     slicer->slabSamples = s.samples;
     slicer->jitter = s.jitter;
+    slicer->numSlices = s.halfSlices ? std::max(1, defaultSlices / 2) : 0;
   };
   for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
+    if (!quality) break;
     slicer->textureMode = path;
     std::vector<std::uint8_t> reference[2];
     int slices = 0;
     for (const Setting& s : settings) {
       apply(s);
-      slicer->numSlices = 0;
       const auto image = renderer.render(root);
       slices = stats.slices;
+      if (!s.halfSlices) defaultSlices = slices;
       auto& ref = reference[s.classification == SoVolumeSlicer::POST ? 0 : 1];
       if (ref.empty()) {
         apply(settings[s.classification == SoVolumeSlicer::POST ? 0 : 1]);
-        slicer->numSlices = std::min(8 * slices, 8192);
+        slicer->numSlices = std::min(8 * defaultSlices, 8192);
         ref = renderer.render(root);
         apply(s);
       }
       std::printf("  %s %-15s %4d slices, slabSamples %d: PSNR %.1f dB against %d slices\n", pathName(path), s.name,
-                  slices, s.samples, shapetf::psnr(image, ref), std::min(8 * slices, 8192));
+                  slices, s.samples, shapetf::psnr(image, ref), std::min(8 * defaultSlices, 8192));
     }
     // The image test's cheaper reference: the default slices with 8x the slab samples.
     apply(settings[1]);
-    slicer->numSlices = 0;
     slicer->slabSamples = 8 * defaultSamples;
-    std::printf("    %d slab samples at %d slices: PSNR %.1f dB against %d slices\n", 8 * defaultSamples, slices,
+    std::printf("    %d slab samples at %d slices: PSNR %.1f dB against %d slices\n", 8 * defaultSamples, defaultSlices,
                 shapetf::psnr(renderer.render(root), reference[1]), std::min(8 * slices, 8192));
     slicer->slabSamples = defaultSamples;
   }
@@ -149,25 +156,35 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
   // Frame time at the default slice count, the settings alternating frame by frame.
   for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     slicer->textureMode = path;
-    double total[4] = {0, 0, 0, 0};
+    double total[kSettings] = {}, cpu[kSettings] = {};
+    defaultSlices = 0;
+    apply(settings[0]);
+    renderer.render(root);
+    defaultSlices = stats.slices;
     for (const Setting& s : settings) {
       apply(s);
       renderer.render(root); // uploads of this setting
     }
     for (int i = 0; i < frames; ++i) {
       root->replaceChild(0, ShapeTF::makeOrbitCamera(box, 30.0f + 3.0f * i, 20.0f, kSize, kSize));
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < kSettings; ++k) {
         // Alternate the order too, so that no setting always follows the same one.
-        const Setting& s = settings[i % 2 ? 3 - k : k];
+        const Setting& s = settings[i % 2 ? kSettings - 1 - k : k];
         apply(s);
         const auto t0 = Clock::now();
+        const std::clock_t c0 = std::clock();
         renderer.render(root);
+        cpu[&s - settings] += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
         total[&s - settings] += seconds(t0, Clock::now());
       }
     }
-    std::printf("  %s frame (%d slices):", pathName(path), stats.slices);
-    for (int k = 0; k < 4; ++k)
-      std::printf(" %s %.3f s (%.2fx)%s", settings[k].name, total[k] / frames, total[k] / total[0], k < 3 ? "," : "\n");
+    std::printf("  %s frame (%d slices):", pathName(path), defaultSlices);
+    for (int k = 0; k < kSettings; ++k)
+      std::printf(" %s %.3f s (%.2fx)%s", settings[k].name, total[k] / frames, total[k] / total[0], k + 1 < kSettings ? "," : "\n");
+    // CPU time of the process (all llvmpipe threads): the cost, less disturbed by other load.
+    std::printf("  %s CPU per frame:", pathName(path));
+    for (int k = 0; k < kSettings; ++k)
+      std::printf(" %s %.3f s (%.2fx)%s", settings[k].name, cpu[k] / frames, cpu[k] / cpu[0], k + 1 < kSettings ? "," : "\n");
   }
   apply(settings[1]);
   if (!tables) {
@@ -219,15 +236,16 @@ int main(int argc, char** argv) {
   SoDebugError::setHandlerCallback(quiet, nullptr);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   int frames = 6;
-  bool tables = true;
+  bool tables = true, quality = true;
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-tables") tables = false;
+    else if (a == "--no-quality") quality = false;
     else if (a == "--only" && i + 1 < argc) only = argv[++i];
     else if (std::atoi(argv[i]) > 0) frames = std::atoi(argv[i]);
     else {
-      std::fprintf(stderr, "bench_quality: unknown argument '%s'; usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables]\n", argv[i]);
+      std::fprintf(stderr, "bench_quality: unknown argument '%s'; usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables] [--no-quality]\n", argv[i]);
       return 2;
     }
   }
@@ -235,12 +253,12 @@ int main(int argc, char** argv) {
   std::printf("bench_quality: %dx%d, azimuth 30, elevation 20, %d alternating frames per setting\n", kSize, kSize, frames);
   try {
     if (only.empty() || only == "phantom")
-      bench("phantom", std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), src + "/iv/tf/cta_01.iv", frames, tables);
+      bench("phantom", std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128)), src + "/iv/tf/cta_01.iv", frames, tables, quality);
     shapetf::VolumeLoadOptions cta;
     cta.fileName = data + "/totalseg/ct_cropped.nii.gz";
     if (!only.empty() && only != "cta") {
     } else if (auto v = load(cta)) {
-      bench("TotalSegmentator CTA", v, src + "/iv/tf/cta_01.iv", frames, tables);
+      bench("TotalSegmentator CTA", v, src + "/iv/tf/cta_01.iv", frames, tables, quality);
     } else {
       std::printf("TotalSegmentator CTA: skipped, %s is not there\n", cta.fileName.c_str());
     }
@@ -251,7 +269,7 @@ int main(int argc, char** argv) {
     aneurism.dimensions = {{256, 256, 256}};
     if (!only.empty() && only != "aneurism") {
     } else if (auto v = load(aneurism)) {
-      bench("aneurism", v, src + "/iv/tf/aneurism_vessels.iv", frames, tables);
+      bench("aneurism", v, src + "/iv/tf/aneurism_vessels.iv", frames, tables, quality);
     } else {
       std::printf("aneurism: skipped, %s is not there\n", aneurism.fileName.c_str());
     }

@@ -201,25 +201,9 @@ void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& plane
   const SliceProgram& p = shaders_.slices3D;
   const Volume& v = *request.volume;
   const Box box = volumeBox(v);
-  // Pre-integrated slabs inside the box shrunk by their reach take the fast program (no
-  // clipping); jitter moves them per pixel, so it keeps the general one.
-  const SliceProgram* fast = nullptr;
-  if (preIntegrating(request) && !request.jitter) {
-    std::string ignored; // a failing variant falls back to the general program, which is checked
-    fast = shaders_.fast(false, std::clamp(request.subSlabs, 1, 32) + 1, ignored);
-  }
-  Box inner = volumeBox_;
-  for (int a = 0; a < 3; ++a) {
-    inner.min[a] += margin_;
-    inner.max[a] -= margin_;
-  }
-  const bool split = fast && inner.min.x < inner.max.x && inner.min.y < inner.max.y && inner.min.z < inner.max.z;
-  for (const SliceProgram* q : {fast, &p}) {
-    if (!q) continue;
-    glUseProgram(q->program);
-    setCommonUniforms(*q, request, planes);
-    glUniform1i(q->volume, 0);
-  }
+  glUseProgram(p.program);
+  setCommonUniforms(p, request, planes);
+  glUniform1i(p.volume, 0);
   // Several texture bricks are drawn one after the other, so for "over" they must go back to
   // front; for a grid of equal boxes the order of their centres along the view is a valid one.
   const auto& bricks = textures_.bricks();
@@ -238,36 +222,16 @@ void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& plane
       offset[a] = (-box.min[a] / v.spacing[ua] - static_cast<float>(layout.storedLo[ua])) / stored;
       step[a] = 1.0f / stored;
     }
-    for (const SliceProgram* q : {fast, &p}) {
-      if (!q) continue;
-      glUseProgram(q->program);
-      glUniform3f(q->tcScale, scale.x, scale.y, scale.z);
-      glUniform3f(q->tcOffset, offset.x, offset.y, offset.z);
-      glUniform3f(q->voxelStep, step.x, step.y, step.z);
-    }
+    glUniform3f(p.tcScale, scale.x, scale.y, scale.z);
+    glUniform3f(p.tcOffset, offset.x, offset.y, offset.z);
+    glUniform3f(p.voxelStep, step.x, step.y, step.z);
+    vertices_.clear();
+    for (float d : planes.distances) appendPlane(drawBoxes_[t], request, planes.normal, d);
+    if (vertices_.empty()) continue;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, bricks[t].texture);
-    if (!split) {
-      vertices_.clear();
-      for (float d : planes.distances) appendPlane(drawBoxes_[t], request, planes.normal, d);
-      if (vertices_.empty()) continue;
-      glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
-      continue;
-    }
-    // Back to front per plane: the band (general) and the inside (fast) of one plane do not
-    // overlap, but consecutive planes do, so the two programs alternate plane by plane.
-    for (float d : planes.distances) {
-      vertices_.clear();
-      innerVertices_.clear();
-      appendPlane(drawBoxes_[t], request, planes.normal, d, &inner, &innerVertices_);
-      for (const auto& [q, list] : {std::pair{fast, &innerVertices_}, std::pair{&p, &vertices_}}) {
-        if (list->empty()) continue;
-        glUseProgram(q->program);
-        glVertexPointer(3, GL_FLOAT, 0, list->data());
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(list->size() / 3));
-      }
-    }
+    glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size() / 3));
   }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_3D, 0);
@@ -297,7 +261,7 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
   const SliceProgram* fast = nullptr;
   if (pre && !request.jitter && raysAlongNormal_) {
     std::string ignored; // a failing variant falls back to the general program, which is checked
-    fast = shaders_.fast(true, std::clamp(request.subSlabs, 1, 32) + 1, ignored);
+    fast = shaders_.fast2D(std::clamp(request.subSlabs, 1, 32) + 1, ignored);
   }
   auto setUniforms = [&](const SliceProgram& q) {
     glUseProgram(q.program);

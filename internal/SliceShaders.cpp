@@ -234,28 +234,6 @@ vec4 fastSlab(vec3 origin, vec3 dir, float distance, float reference) {
 }
 )";
 
-// The 3D path's slabs that stay inside the volume box (polygons inside the box shrunk by the
-// slab's reach; the band at the faces keeps the general program): no clipping, a fixed count.
-const char* kFastSlab3D = R"(
-vec4 slab(float front, float back, float ratio);
-vec3 toTexture(vec3 p);
-float lutPosition(float s);
-vec4 fastSlab(vec3 origin, vec3 dir, float distance, float reference) {
-  float part = distance / float(FAST_SAMPLES - 1);
-  float ratio = part / reference;
-  vec3 p = origin - 0.5 * distance * dir;
-  vec3 step = part * dir;
-  float previous = lutPosition(sampleAt(toTexture(p)));
-  vec4 r = vec4(0.0);
-  for (int i = 1; i < FAST_SAMPLES; ++i) {
-    float next = lutPosition(sampleAt(toTexture(p + float(i) * step)));
-    r += (1.0 - r.a) * slab(previous, next, ratio);
-    previous = next;
-  }
-  return r;
-}
-)";
-
 const char* kCompositeVertex = R"(#version 130
 void main() { gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0); }
 )";
@@ -371,24 +349,18 @@ bool SliceShaders::build(std::string& error) {
   return true;
 }
 
-const SliceProgram* SliceShaders::fast(bool path2D, int samples, std::string& error) {
+const SliceProgram* SliceShaders::fast2D(int samples, std::string& error) {
   if (samples < 2 || samples > kMaxFastSamples) return nullptr;
-  SliceProgram& p = (path2D ? fast2D_ : fast3D_)[static_cast<std::size_t>(samples - 2)];
+  SliceProgram& p = fast2D_[static_cast<std::size_t>(samples - 2)];
   if (p.program) return &p;
   const std::string define = "#define FAST_SAMPLES " + std::to_string(samples) + "\n";
-  if (path2D) {
-    p.program = link({kSliceVertex}, {kVersion, define.c_str(), kSample2D, kFastSlab2D, kSliceFragmentCommon}, error);
-  } else {
-    p.program = link({kSliceVertex}, {kVersion, define.c_str(), kSample3D, kFastSlab3D, kSliceFragmentCommon}, error);
-  }
+  p.program = link({kSliceVertex}, {kVersion, define.c_str(), kSample2D, kFastSlab2D, kSliceFragmentCommon}, error);
   if (!p.program) return nullptr;
   locate(p);
-  if (path2D) {
-    const char* names[] = {"front0", "back0", "front1", "back1", "front2", "back2", "front3", "back3"};
-    glUseProgram(p.program);
-    for (int i = 0; i < 8; ++i) glUniform1i(glGetUniformLocation(p.program, names[i]), kFastFirstUnit + i);
-    p.pairWeight = glGetUniformLocation(p.program, "pairWeight");
-  }
+  const char* names[] = {"front0", "back0", "front1", "back1", "front2", "back2", "front3", "back3"};
+  glUseProgram(p.program);
+  for (int i = 0; i < 8; ++i) glUniform1i(glGetUniformLocation(p.program, names[i]), kFastFirstUnit + i);
+  p.pairWeight = glGetUniformLocation(p.program, "pairWeight");
   return &p;
 }
 
@@ -397,11 +369,9 @@ void SliceShaders::release() {
     if (*p) glDeleteProgram(*p);
     *p = 0;
   }
-  for (SliceProgram* list : {fast2D_, fast3D_}) {
-    for (int i = 0; i < kMaxFastSamples - 1; ++i) {
-      if (list[i].program) glDeleteProgram(list[i].program);
-      list[i].program = 0;
-    }
+  for (SliceProgram& f : fast2D_) {
+    if (f.program) glDeleteProgram(f.program);
+    f.program = 0;
   }
 }
 

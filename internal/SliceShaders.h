@@ -36,10 +36,10 @@ public:
   /// Deletes the programs (the owning context must be current).
   void release();
   bool built() const { return slices3D.program != 0; }
-  /// The program for pre-integrated slabs that stay inside the box, `samples` samples each
-  /// (2..kMaxFastSamples; NULL otherwise or on a GLSL error), built on first use. The 2D one's
-  /// layer samplers read units kFastFirstUnit..+7.
-  const SliceProgram* fast(bool path2D, int samples, std::string& error);
+  /// The 2D path's program for pre-integrated slabs that stay inside the box, `samples` samples
+  /// each (2..kMaxFastSamples; NULL otherwise or on a GLSL error), built on first use. Its layer
+  /// samplers read units kFastFirstUnit..+7.
+  const SliceProgram* fast2D(int samples, std::string& error);
   static constexpr int kMaxFastSamples = 4;
   static constexpr int kFastFirstUnit = 8;
 
@@ -50,7 +50,6 @@ public:
 
 private:
   SliceProgram fast2D_[kMaxFastSamples - 1];
-  SliceProgram fast3D_[kMaxFastSamples - 1];
 };
 
 } // namespace shapetf::internal
