@@ -148,7 +148,7 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
     apply(settings[1]);
     slicer->slabSamples = 8 * defaultSamples;
     std::printf("    %d slab samples at %d slices: PSNR %.1f dB against %d slices\n", 8 * defaultSamples, defaultSlices,
-                shapetf::psnr(renderer.render(root), reference[1]), std::min(8 * slices, 8192));
+                shapetf::psnr(renderer.render(root), reference[1]), std::min(8 * defaultSlices, 8192));
     slicer->slabSamples = defaultSamples;
   }
   slicer->numSlices = 0;

@@ -4,6 +4,7 @@
 // default slices with 8x the slab samples: pre-integrated slabs tile each ray, so that samples
 // each ray at exactly the points of 8x the slices (bench/bench_quality renders both and reports
 // how closely they agree) at a fraction of the cost. The bench also gives the post figures.
+// Also: jittered slabs (SoVolumeSlicer::jitter) against the CPU reference with the same jitter.
 #include <catch2/catch.hpp>
 
 #include "SliceScene.h"
