@@ -4,6 +4,7 @@
 
 #include <ShapeTF/internal/GLHeaders.h>
 
+#include <array>
 #include <string>
 
 namespace shapetf::internal {
@@ -21,6 +22,7 @@ struct SliceProgram {
   GLint clipCount = -1, clipPlanes = -1;
   GLint shading = -1, voxelStep = -1, gradientScale = -1, lighting = -1, gradientThreshold = -1;
   GLint twoD = -1, lut2D = -1, lut2DEntries = -1, lut2DRows = -1, gradientMap = -1, gradientVolume = -1;
+  GLint jitter = -1, pairWeight = -1;
 };
 
 class SliceShaders {
@@ -35,11 +37,20 @@ public:
   /// Deletes the programs (the owning context must be current).
   void release();
   bool built() const { return slices3D.program != 0; }
+  /// The 2D path's program for pre-integrated slabs that stay inside the box, `samples` samples
+  /// each (2..kMaxFastSamples; NULL otherwise or on a GLSL error), built on first use. Its layer
+  /// samplers read units kFastFirstUnit..+7.
+  const SliceProgram* fast2D(int samples, std::string& error);
+  static constexpr int kMaxFastSamples = 4;
+  static constexpr int kFastFirstUnit = 8;
 
   SliceProgram slices3D;
   SliceProgram slices2D;
   GLuint composite = 0;
   GLint compositeTexture = -1;
+
+private:
+  SliceProgram fast2D_[kMaxFastSamples - 1];
 };
 
 } // namespace shapetf::internal
