@@ -39,6 +39,8 @@ target_link_libraries(shapetf_core_tests PRIVATE gdcmMSFF ZLIB::ZLIB)
 target_include_directories(shapetf_core_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 shapetf_test_layer(coin)
 shapetf_test_layer(cli)
+# The 2D-TF render tests decode the PNGs that `shapetf render` writes.
+target_link_libraries(shapetf_cli_tests PRIVATE simage)
 shapetf_test_layer(data)
 shapetf_test_layer(editor)
 # Offscreen GL renders (EGL, no X display) compared with CPU references.
@@ -66,6 +68,10 @@ add_test(NAME "python: ShapeTF classes, enum constants, read_iv messages, one re
          COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_pivy_classes.py")
 set_tests_properties("python: ShapeTF classes, enum constants, read_iv messages, one renderer" PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
+add_test(NAME "python: 2D-TF classes, tf2d.iv's SoLut holds N x M entries"
+         COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_tf2d_network.py")
+set_tests_properties("python: 2D-TF classes, tf2d.iv's SoLut holds N x M entries" PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
 add_test(NAME "python: read_iv refuses 3D Studio and other non-Inventor files"
          COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_read_iv_formats.py")
 set_tests_properties("python: read_iv refuses 3D Studio and other non-Inventor files" PROPERTIES

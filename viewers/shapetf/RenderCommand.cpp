@@ -1,4 +1,5 @@
 #include "Command.h"
+#include "RenderTf2D.h"
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/HeadPhantom.h>
@@ -11,6 +12,7 @@
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
@@ -54,7 +56,10 @@ const char* kRenderHelp =
     "  --phantom-size N  phantom voxels per axis, 8..512 (default 128)\n"
     "  --full-head       the phantom with its skull cap (default: a CTA's scan range, open at the top)\n"
     "  --tf TF.iv        the first SoTFParams1D of the file, through SoLUT1D and SoLut (default:\n"
-    "                    the thesis CTA_1, bone and vessels in HU)\n"
+    "                    the thesis CTA_1, bone and vessels in HU); or its SoTFParams2D (value x\n"
+    "                    gradient magnitude): the gradient magnitude of the volume, a 2D LUT of\n"
+    "                    2^bitsUsed x 256 entries, classification post unless given; the ray\n"
+    "                    caster draws it with its value envelope (1D), with a warning\n"
     "  --network NET.iv  a scene with its own SoLut and SoVolumeSlicer; the camera goes in front of\n"
     "                    it, and the --volume/--phantom too unless the network has an SoLoadRaw\n"
     "                    (then its volume is rendered and framed)\n"
@@ -94,6 +99,10 @@ SoTFParams1D {
   units HOUNSFIELD
 }
 )";
+
+// Gradient rows of the 2D LUT of a --tf 2D file (SoLUT2D's default, about 4 HU/mm a row over
+// 0 .. 1000 HU/mm).
+constexpr int kTf2DGradientEntries = 256;
 
 struct VolumeSource {
   std::shared_ptr<const Volume> volume;
@@ -414,6 +423,14 @@ int runRender(const std::vector<std::string>& args) {
       network->unref();
       throw UsageError{o.network + ": holds no SoVolumeSlicer node (nor an SoVolumeRaycaster)"};
     }
+  } else if (SoTFParams2D* params2D = o.tf.empty() ? nullptr : loadTransferFunction2D(o.tf)) {
+    // A 2D TF classifies post: pre-integration has no 2D table (the slicer would fall back with a
+    // warning), so the render default changes only where the user did not choose.
+    Options post = o;
+    if (!o.classificationGiven) post.classification = "post";
+    network = tf2DNetwork(params2D, volumeNode(post), kTf2DGradientEntries);
+    network->ref();
+    params2D->unref();
   } else {
     SoTFParams1D* params = nullptr;
     if (!o.tf.empty()) {
