@@ -85,6 +85,13 @@ TEST_CASE("shapetf render --renderer raycast with a 2D TF warns and draws the va
   const double db = shapetf::psnr(readRgb(dir + "/1d.png"), readRgb(dir + "/2d.png"));
   INFO("PSNR " << db << " dB");
   CHECK(db >= 45.0);
+  // The same for a network whose slicer --renderer replaces: iv/networks/tf2d.iv's SoLut is 2D.
+  const std::string net = shapetf::test::sourcePath("iv/networks/tf2d.iv");
+  const auto r = runShapetf({"render", "--network", net, "--renderer", "raycast", "--backend", "cpu", "--size", "16x16",
+                             "-o", dir + "/net.png"});
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  CHECK(r.err.find("value envelope") != std::string::npos);
 }
 
 TEST_CASE("shapetf render --tf refuses a broken 2D file or one with 1D and 2D, naming it", "[cli][render][tf2d]") {

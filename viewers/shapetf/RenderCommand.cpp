@@ -449,6 +449,8 @@ int runRender(const std::vector<std::string>& args) {
     params->unref();
   }
 
+  warnRaycasterWith2DTable(network);
+
   // A loader in the network wins over --volume/--phantom: frame its volume.
   bool networkLoads = false;
   if (auto* loader = static_cast<SoLoadRaw*>(ShapeTF::findFirstNode(network, SoLoadRaw::getClassTypeId()))) {

@@ -10,6 +10,9 @@
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 
+#include <Inventor/SoPath.h>
+#include <Inventor/actions/SoSearchAction.h>
+#include <Inventor/lists/SoPathList.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <cstdio>
@@ -35,15 +38,9 @@ SoTFParams2D* loadTransferFunction2D(const std::string& path) {
 SoSeparator* tf2DNetwork(SoTFParams2D* params, SoNode* volumeNode, int gradientEntries) {
   auto* net = new SoSeparator;
   const bool raycast = volumeNode->isOfType(SoVolumeRaycaster::getClassTypeId());
-  if (raycast) {
-    // SoVolumeRaycaster has no 2D classification: SoLut hands it the table's value envelope.
-    std::fputs("shapetf render: warning: the ray caster does not classify by gradient magnitude; it renders this 2D "
-               "TF with its value envelope (per value the largest opacity over all gradient magnitudes, as a 1D TF). "
-               "Use --renderer slices (the default) for the 2D classification.\n",
-               stderr);
-  } else {
+  if (!raycast) {
     // The slicer would compute the same gradient itself; SoGradientVolume does it once, in the
-    // graph, where the histograms are also at hand.
+    // graph, where the histograms are also at hand. The ray caster does not use it.
     net->addChild(new SoGradientVolume);
   }
   auto* engine = new SoLUT2D;
@@ -60,6 +57,30 @@ SoSeparator* tf2DNetwork(SoTFParams2D* params, SoNode* volumeNode, int gradientE
   net->addChild(lut);
   net->addChild(volumeNode);
   return net;
+}
+
+bool warnRaycasterWith2DTable(SoNode* root) {
+  SoSearchAction search;
+  search.setType(SoVolumeRaycaster::getClassTypeId());
+  search.setSearchingAll(TRUE);
+  search.apply(root);
+  if (!search.getPath()) return false;
+  search.reset();
+  search.setType(SoLut::getClassTypeId());
+  search.setInterest(SoSearchAction::ALL);
+  search.setSearchingAll(TRUE);
+  search.apply(root);
+  const SoPathList& paths = search.getPaths();
+  bool twoD = false;
+  for (int i = 0; i < paths.getLength(); ++i)
+    if (static_cast<SoLut*>(paths[i]->getTail())->gradientEntries.getValue() > 1) twoD = true;
+  if (!twoD) return false;
+  // SoVolumeRaycaster has no 2D classification: SoLut hands it the table's value envelope.
+  std::fputs("shapetf render: warning: the ray caster does not classify by gradient magnitude; it renders this 2D "
+             "TF with its value envelope (per value the largest opacity over all gradient magnitudes, as a 1D TF). "
+             "Use --renderer slices (the default) for the 2D classification.\n",
+             stderr);
+  return true;
 }
 
 } // namespace shapetf::cli

@@ -18,8 +18,13 @@ SoTFParams2D* loadTransferFunction2D(const std::string& path);
 
 /// SoGradientVolume -> SoLut (arrays from an SoLUT2D of `params`, M = gradientEntries rows,
 /// bitsUsed, dataRange and gradientRange connected from `params`) -> `volumeNode`, in a new
-/// separator (refcount 0). `volumeNode` is an SoVolumeSlicer or an SoVolumeRaycaster; the ray
-/// caster classifies with the table's value envelope only, which this says on stderr.
+/// separator (refcount 0). `volumeNode` is an SoVolumeSlicer or an SoVolumeRaycaster (then without
+/// SoGradientVolume: the ray caster classifies with the table's value envelope only).
 SoSeparator* tf2DNetwork(SoTFParams2D* params, SoNode* volumeNode, int gradientEntries);
+
+/// When `root` holds an SoVolumeRaycaster and an SoLut with a 2D table (gradientEntries > 1), says
+/// on stderr that the ray caster draws the table's value envelope, not the 2D classification, and
+/// returns true.
+bool warnRaycasterWith2DTable(SoNode* root);
 
 } // namespace shapetf::cli
