@@ -88,8 +88,8 @@ std::vector<std::uint8_t> readPng(const std::string& path, int& w, int& h) {
 }
 
 // The 1D CTA_1 (iv/tf/cta_01.iv) through SoLUT1D -> SoLut -> the same slicer settings, at the
-// network's camera and phantom.
-SoSeparator* oneDimensionalScene(SoNode* camera) {
+// network's camera and loader (the same nodes, so the phantom is made once).
+SoSeparator* oneDimensionalScene(SoNode* camera, SoNode* loader) {
   std::string error;
   SoTFParams1D* tf = shapetf::test::loadTransferFunction(shapetf::test::sourcePath("iv/tf/cta_01.iv"), &error);
   INFO(error);
@@ -97,8 +97,6 @@ SoSeparator* oneDimensionalScene(SoNode* camera) {
   auto* root = new SoSeparator;
   root->ref();
   root->addChild(camera);
-  auto* loader = new SoLoadRaw;
-  loader->phantomSize = 256;
   root->addChild(loader);
   auto* engine = new SoLUT1D;
   engine->params.setValue(tf);
@@ -183,7 +181,7 @@ TEST_CASE("networks: tf2d.iv renders like its reference, without the red veil of
   CHECK(gradient->getGradient()->dims == loader->getVolume()->dims);
   CHECK(gradient->gradientUnit.getValue() == "HU/mm");
 
-  SoSeparator* scene1D = oneDimensionalScene(named<SoPerspectiveCamera>("Camera3D"));
+  SoSeparator* scene1D = oneDimensionalScene(named<SoPerspectiveCamera>("Camera3D"), loader);
   const std::vector<std::uint8_t> image1D = render(scene1D);
   shapetf::writePng(dir + "/network-tf2d-1d.png", kWidth, kHeight, 3, image1D, true);
   scene1D->unref();
