@@ -1,5 +1,6 @@
 #include <ShapeTF/core/RayCaster.h>
 
+#include <ShapeTF/core/RayCasterSimd.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
 #include <algorithm>
@@ -9,26 +10,14 @@
 namespace shapetf {
 namespace {
 
+using raycast::F4;
+using raycast::trilinear;
+
 constexpr int kTile = 16;
 constexpr int kPad = 2;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Trilinear at padded voxel coordinate q = x + kPad - 0.5 (x: the position in voxels from the box
-// face), so q >= 1.5 and truncation is floor.
-template <typename T>
-inline float trilinear(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
-  const int ix = static_cast<int>(qx), iy = static_cast<int>(qy), iz = static_cast<int>(qz);
-  const float fx = qx - static_cast<float>(ix), fy = qy - static_cast<float>(iy), fz = qz - static_cast<float>(iz);
-  const T* b = volume + ix + iy * sy + iz * sz;
-  const float v000 = b[0], v100 = b[1], v010 = b[sy], v110 = b[sy + 1];
-  const float v001 = b[sz], v101 = b[sz + 1], v011 = b[sz + sy], v111 = b[sz + sy + 1];
-  const float c00 = v000 + (v100 - v000) * fx, c10 = v010 + (v110 - v010) * fx;
-  const float c01 = v001 + (v101 - v001) * fx, c11 = v011 + (v111 - v011) * fx;
-  const float c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
-  return c0 + (c1 - c0) * fz;
-}
 
 // Exact chessboard distance transform by two chamfer sweeps over the 26-neighbourhood (all
 // weights 1): forward with the 13 neighbours already visited, then backward with the other 13.
@@ -118,6 +107,7 @@ void RayCaster::prepareTable() {
   ++occupancyGeneration_;
   preReady_ = false;
   pre_ = PreIntegratedTable();
+  quads_.clear();
   lut_.clear();
   occupied_.clear();
   distance_.clear();
@@ -153,12 +143,34 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
   if (preReady_ && size == preSize_) return pre_;
   const auto start = Clock::now();
   pre_ = PreIntegratedTable(*table_, range.min, range.max, size);
+  buildQuads();
   preReady_ = true;
   preSize_ = size;
   statistics_.preIntegrationSeconds = since(start);
   statistics_.preIntegratedSize = pre_.size();
   ++statistics_.preIntegrations;
   return pre_;
+}
+
+void RayCaster::buildQuads() {
+  quads_.clear();
+  const int n = pre_.size();
+  if (n < 2 || n > kMaxQuadSize) return;
+  // Cell (i, j) of the grid: its four corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1), 16
+  // floats, one cache line once the start is 64-byte aligned (16 floats of slack for that).
+  const std::size_t cells = static_cast<std::size_t>(n - 1) * static_cast<std::size_t>(n - 1);
+  quads_.assign(cells * 16 + 16, 0.0f);
+  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(float)) % 16;
+  quadStart_ = misalign ? 16 - misalign : 0;
+  const float* g = pre_.grid().data();
+  float* q = quads_.data() + quadStart_;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i, q += 16) {
+      const float* c = g + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i));
+      const float* d = c + 4 * static_cast<std::size_t>(n);
+      std::copy(c, c + 8, q);
+      std::copy(d, d + 8, q + 8);
+    }
 }
 
 void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std::vector<std::uint8_t>& rgba) {
@@ -218,6 +230,13 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
   const float* grid = pre ? pre_.grid().data() : nullptr;
   const int gridSize = pre ? pre_.size() : 0;
+  // Where the grid cell (ix, iy) and its corners (ix + 1, iy), (ix, iy + 1), (ix + 1, iy + 1)
+  // lie: in the quad copy one cache line per lookup, else in the grid's rows.
+  const bool quads = pre && !quads_.empty();
+  const float* cellBase = quads ? quads_.data() + quadStart_ : grid;
+  const std::ptrdiff_t cellX = quads ? 16 : 4;
+  const std::ptrdiff_t cellY = quads ? 16 * static_cast<std::ptrdiff_t>(gridSize - 1) : 4 * static_cast<std::ptrdiff_t>(gridSize);
+  const std::ptrdiff_t offsetX = 4, offsetY = quads ? 8 : 4 * static_cast<std::ptrdiff_t>(gridSize);
   const float gridLast = static_cast<float>(gridSize - 1);
   const float gridMin = static_cast<float>(pre_.positionMin());
   const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
@@ -242,6 +261,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
+      F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
       int previousK = -2;
       float previous = 0.0f; // table position of sample previousK
       for (int k = 0; k < s.count; ++k) {
@@ -292,30 +312,31 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
           const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
           const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-          const float* g0 = grid + 4 * (static_cast<std::ptrdiff_t>(iy) * gridSize + ix);
-          const float* g1 = g0 + 4 * static_cast<std::ptrdiff_t>(gridSize);
-          float m[4];
-          for (int c = 0; c < 4; ++c) {
-            const float lo = g0[c] + (g0[4 + c] - g0[c]) * fx, hi = g1[c] + (g1[4 + c] - g1[c]) * fx;
-            m[c] = lo + (hi - lo) * fy;
+          const float* g0 = cellBase + cellY * iy + cellX * ix;
+          const float* g1 = g0 + offsetY;
+          // The bilinear lookup of the means (E_r, E_g, E_b, S), all four at once.
+          const F4 vfx = raycast::splat(fx);
+          const F4 a0 = raycast::load4(g0), b0 = raycast::load4(g1);
+          const F4 lo = a0 + (raycast::load4(g0 + offsetX) - a0) * vfx, hi = b0 + (raycast::load4(g1 + offsetX) - b0) * vfx;
+          const F4 m = lo + (hi - lo) * raycast::splat(fy);
+          const float extinction = raycast::lane3(m);
+          if (!(extinction > 0.0f)) continue;
+          // core/PreIntegratedTable.h slabFromMeans, in float: rgb = min(E weight, alpha).
+          const float tau = extinction * ratio;
+          const float ac = raycast::opacityFromDepth(tau);
+          const float weight = tau > 1e-12f ? ac / extinction : ratio;
+          float slab[4];
+          raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
+          slab[3] = ac;
+          if (shade) {
+            float light = 1.0f, spec = 0.0f;
+            if (lighting(qx, qy, qz, toEye, light, spec)) {
+              for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
+            }
           }
-          if (!(m[3] > 0.0f)) continue;
-          // core/PreIntegratedTable.h slabFromMeans, in float.
-          const float tau = m[3] * ratio;
-          const float ac = -std::expm1(-tau);
-          const float weight = tau > 1e-12f ? ac / m[3] : ratio;
-          float r = std::min(m[0] * weight, ac), g = std::min(m[1] * weight, ac), bl = std::min(m[2] * weight, ac);
-          float light = 1.0f, spec = 0.0f;
-          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
-            r = std::min(ac, r * light + spec * ac);
-            g = std::min(ac, g * light + spec * ac);
-            bl = std::min(ac, bl * light + spec * ac);
-          }
-          const float t = 1.0f - A;
-          C0 += t * r;
-          C1 += t * g;
-          C2 += t * bl;
-          A += t * ac;
+          // Front to back: (C, A) += (1 - A) slab.
+          acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
+          A = raycast::lane3(acc);
           if (A >= threshold) break;
           continue;
         }
@@ -351,6 +372,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           C2 += bl * a * s.aipWeight;
           A += a * s.aipWeight;
         }
+      }
+      if (pre) {
+        float c[4];
+        raycast::store4(c, acc);
+        C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
       }
       std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
       o[0] = toByte(C0);

@@ -57,7 +57,7 @@ struct RayCasterStatistics {
 
 class SHAPETF_EXPORT RayCaster {
 public:
-  static constexpr int kCellSize = 8;
+  static constexpr int kCellSize = 4;
 
   /// threads <= 0: std::thread::hardware_concurrency().
   explicit RayCaster(int threads = 0);
@@ -90,7 +90,12 @@ public:
   int threadCount() const { return pool_.threadCount(); }
 
 private:
+  // Pre-integrated grids up to this size also get the quad copy (16 floats per grid cell:
+  // 16 MiB at 512, the default quality's largest); larger ones are read from their rows.
+  static constexpr int kMaxQuadSize = 512;
+
   void prepareTable();
+  void buildQuads();
   template <typename T>
   void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;
@@ -115,6 +120,10 @@ private:
   PreIntegratedTable pre_;
   bool preReady_ = false;
   int preSize_ = 0;
+  // The pre-integrated grid once more, by cells: a bilinear lookup reads one cache line instead
+  // of two rows' (the table's misses were the largest cost of a frame, docs/raycasting.md).
+  std::vector<float> quads_;
+  std::size_t quadStart_ = 0;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
 };

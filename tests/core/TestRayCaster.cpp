@@ -282,24 +282,27 @@ TEST_CASE("the thread pool runs every index once, frame after frame", "[raycast]
 }
 
 TEST_CASE("cell distances are chessboard distances to the nearest visible cell", "[raycast]") {
-  // 40^3 of zeros with one bright voxel in cell (2, 1, 4) of the 5^3 cells of 8 voxels.
+  // 40^3 of zeros with one bright voxel inside cell (2, 1, 4) of the cells of kCellSize voxels,
+  // off their one-voxel margins (so no other cell reads it).
+  constexpr int s = RayCaster::kCellSize, n = 40 / s, inside = s / 2 - 1;
+  static_assert(n >= 5 && 40 % s == 0, "the test needs at least 5 whole cells per axis");
   auto v = std::make_shared<Volume>();
   v->dims = {{40, 40, 40}};
   v->voxels.assign(40u * 40u * 40u, 0);
-  v->voxels[(static_cast<std::size_t>(4 * 8 + 3) * 40 + (1 * 8 + 3)) * 40 + (2 * 8 + 3)] = 1000;
+  v->voxels[(static_cast<std::size_t>(4 * s + inside) * 40 + (1 * s + inside)) * 40 + (2 * s + inside)] = 1000;
   RayCaster caster(1);
   caster.setVolume(v, 1);
   caster.setTable(std::make_shared<const Classification>(
                       makeClassification({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {0.0f, 0.0f, 0.0f, 1.0f}, 0.0f, 2000.0f)),
                   1);
   const auto& d = caster.cellDistance();
-  REQUIRE(d.size() == 125u);
-  for (int z = 0; z < 5; ++z)
-    for (int y = 0; y < 5; ++y)
-      for (int x = 0; x < 5; ++x) {
+  REQUIRE(d.size() == static_cast<std::size_t>(n * n * n));
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
         const int expected = std::max({std::abs(x - 2), std::abs(y - 1), std::abs(z - 4)});
         INFO(x << " " << y << " " << z);
-        CHECK(d[static_cast<std::size_t>((z * 5 + y) * 5 + x)] == expected);
+        CHECK(d[static_cast<std::size_t>((z * n + y) * n + x)] == expected);
       }
   CHECK(caster.statistics().occupiedCells == 1);
 }

@@ -1,0 +1,173 @@
+// bench_raycaster_core: the CPU ray caster (core/RayCaster.h) alone, without Coin or GL, for
+// profiling (perf record) and for A/B timing of its inner loop (see docs/raycasting.md).
+//
+// Usage: bench_raycaster_core --volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
+//          [--value-offset V] --lut LUT.csv [--size N] [--frames N] [--threads N] [--shading]
+//          [--post] [--quality Q] [--sample-distance D] [--png FILE]
+// LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
+// diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up). Prints per frame
+// the wall and the process CPU milliseconds (CPU time is what another process's load disturbs
+// least) and the samples taken, then the medians and an FNV-1a hash of frame 0's bytes (equal
+// hashes: the same image).
+
+#include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/RayCaster.h>
+#include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/io/VolumeLoader.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+shapetf::Classification readLut(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw shapetf::Error(path + ": cannot be opened");
+  std::string line;
+  std::getline(in, line); // header
+  shapetf::Classification t;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string f;
+    std::vector<double> v;
+    while (std::getline(s, f, ',')) v.push_back(std::strtod(f.c_str(), nullptr));
+    if (v.size() != 6) throw shapetf::Error(path + ": a row without index,value,r,g,b,a: " + line);
+    values.push_back(v[1]);
+    for (int c = 2; c < 6; ++c) t.rgba.push_back(static_cast<float>(v[static_cast<std::size_t>(c)]));
+  }
+  if (values.size() < 2) throw shapetf::Error(path + ": fewer than two entries");
+  t.dataMin = static_cast<float>(values[0]);
+  t.dataMax = static_cast<float>(values[0] + static_cast<double>(values.size()) * (values[1] - values[0]));
+  return t;
+}
+
+// NDC -> object for an orthographic view of `box` from (azimuth, elevation), view height and
+// depth the box diagonal (Coin layout: row vectors).
+shapetf::Matrix4 orbit(const shapetf::Box& box, float azimuthDeg, float elevationDeg) {
+  const float az = azimuthDeg * 3.14159265f / 180.0f, el = elevationDeg * 3.14159265f / 180.0f;
+  const shapetf::Vec3 e{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+  const shapetf::Vec3 r = shapetf::normalize(shapetf::Vec3{-e.y, e.x, 0.0f});
+  const shapetf::Vec3 u{e.y * r.z - e.z * r.y, e.z * r.x - e.x * r.z, e.x * r.y - e.y * r.x};
+  const shapetf::Vec3 c = box.center();
+  const float d = shapetf::length(box.size());
+  shapetf::Matrix4 m{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    m[i][0] = r[static_cast<int>(i)] * 2.0f / d;
+    m[i][1] = u[static_cast<int>(i)] * 2.0f / d;
+    m[i][2] = -e[static_cast<int>(i)] / d;
+  }
+  m[3][0] = -shapetf::dot(c, r) * 2.0f / d;
+  m[3][1] = -shapetf::dot(c, u) * 2.0f / d;
+  m[3][2] = shapetf::dot(c, e) / d;
+  m[3][3] = 1.0f;
+  shapetf::Matrix4 inv{};
+  shapetf::invertMatrix(m, inv);
+  return inv;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    shapetf::VolumeLoadOptions load;
+    std::string lutPath, png;
+    int size = 512, frames = 5, threads = 0;
+    bool shading = false, post = false, offsetGiven = false;
+    float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw shapetf::Error(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--volume") load.fileName = value();
+      else if (a == "--lut") lutPath = value();
+      else if (a == "--size") size = std::atoi(value().c_str());
+      else if (a == "--frames") frames = std::atoi(value().c_str());
+      else if (a == "--threads") threads = std::atoi(value().c_str());
+      else if (a == "--sample-distance") sampleDistance = std::strtof(value().c_str(), nullptr);
+      else if (a == "--value-offset") offset = std::strtof(value().c_str(), nullptr), offsetGiven = true;
+      else if (a == "--shading") shading = true;
+      else if (a == "--post") post = true;
+      else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
+      else if (a == "--png") png = value();
+      else if (a == "--raw-dims") {
+        int x = 0, y = 0, z = 0;
+        if (std::sscanf(value().c_str(), "%dx%dx%d", &x, &y, &z) != 3) throw shapetf::Error("--raw-dims: not XxYxZ");
+        load.dimensions = {{x, y, z}};
+        load.format = shapetf::VolumeFormat::RAW;
+      } else if (a == "--raw-type") {
+        const std::string t = value();
+        if (t == "uint8") load.voxelType = shapetf::VoxelType::UNSIGNED_BYTE;
+        else if (t == "uint16") load.voxelType = shapetf::VoxelType::UNSIGNED_SHORT;
+        else throw shapetf::Error("--raw-type: " + t + " is not uint8 or uint16");
+      } else throw shapetf::Error("unknown option " + a);
+    }
+    if (load.fileName.empty() || lutPath.empty()) throw shapetf::Error("--volume and --lut are required");
+    if (size < 1 || frames < 1) throw shapetf::Error("--size and --frames must be positive");
+    auto volume = std::make_shared<shapetf::Volume>(shapetf::loadVolume(load));
+    if (offsetGiven) volume->valueOffset = offset;
+    shapetf::RayCaster caster(threads);
+    caster.setVolume(volume, 1);
+    caster.setTable(std::make_shared<const shapetf::Classification>(readLut(lutPath)), 1);
+    shapetf::RayCastParameters p;
+    p.classification = post ? shapetf::ClassificationMode::Post : shapetf::ClassificationMode::PreIntegrated;
+    p.shading.enabled = shading;
+    p.sampleDistance = sampleDistance;
+    p.preIntegrationQuality = quality;
+    shapetf::RayCastView view;
+    view.width = view.height = size;
+    const shapetf::Box box = shapetf::volumeBox(*volume);
+    std::vector<std::uint8_t> rgba;
+    view.ndcToObject = orbit(box, 20.0f, 15.0f);
+    caster.render(view, p, rgba); // warm-up: the pre-integrated table
+    std::vector<double> wall, cpu;
+    std::uint64_t hash = 1469598103934665603ull;
+    for (int f = 0; f < frames; ++f) {
+      view.ndcToObject = orbit(box, 20.0f + 2.0f * static_cast<float>(f), 15.0f);
+      const double c0 = cpuSeconds();
+      const auto t0 = std::chrono::steady_clock::now();
+      caster.render(view, p, rgba);
+      const double w = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const double c = 1e3 * (cpuSeconds() - c0);
+      wall.push_back(w);
+      cpu.push_back(c);
+      std::printf("frame %d: %.1f ms wall, %.1f ms CPU, %llu samples\n", f, w, c,
+                  static_cast<unsigned long long>(caster.statistics().samples));
+      if (f == 0) {
+        for (std::uint8_t b : rgba) hash = (hash ^ b) * 1099511628211ull;
+        if (!png.empty()) shapetf::writePng(png, size, size, 3, shapetf::overBackground(rgba, shapetf::Rgb{0, 0, 0}), true);
+      }
+    }
+    std::printf("median: %.1f ms wall, %.1f ms CPU (%d threads, pre-integrated table %d); frame 0 hash %016llx\n", median(wall),
+                median(cpu), caster.threadCount(), caster.statistics().preIntegratedSize, static_cast<unsigned long long>(hash));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_raycaster_core: %s\n", e.what());
+    return 2;
+  }
+}

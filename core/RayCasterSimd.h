@@ -1,0 +1,116 @@
+#pragma once
+/// \file
+/// The CPU ray caster's inner-loop arithmetic (core/RayCaster.cpp): a four-float vector F4
+/// (SSE2, which every x86-64 CPU has, so no run-time dispatch; plain arrays elsewhere), the
+/// trilinear fetch from the padded volume, and 1 - e^-x without a call into libm. Each performs
+/// the very float operations of the scalar formulas in the same order (SSE2 has no fused
+/// multiply-add), so the image does not depend on which variant is compiled.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace shapetf {
+namespace raycast {
+
+#if defined(__SSE2__)
+struct F4 {
+  __m128 v;
+};
+inline F4 load4(const float* p) { return {_mm_loadu_ps(p)}; }
+inline F4 splat(float a) { return {_mm_set1_ps(a)}; }
+inline F4 operator+(F4 a, F4 b) { return {_mm_add_ps(a.v, b.v)}; }
+inline F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
+inline F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
+/// Lane-wise min(a, b), as std::min for numbers (b where a is NaN).
+inline F4 min4(F4 a, F4 b) { return {_mm_min_ps(b.v, a.v)}; }
+inline float lane3(F4 a) { return _mm_cvtss_f32(_mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(3, 3, 3, 3))); }
+inline void store4(float* p, F4 a) { _mm_storeu_ps(p, a.v); }
+#else
+struct F4 {
+  float v[4];
+};
+inline F4 load4(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline F4 splat(float a) { return {{a, a, a, a}}; }
+inline F4 operator+(F4 a, F4 b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}}; }
+inline F4 operator-(F4 a, F4 b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}}; }
+inline F4 operator*(F4 a, F4 b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}}; }
+inline F4 min4(F4 a, F4 b) {
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = b.v[i] < a.v[i] ? b.v[i] : a.v[i];
+  return r;
+}
+inline float lane3(F4 a) { return a.v[3]; }
+inline void store4(float* p, F4 a) { std::memcpy(p, a.v, sizeof a.v); }
+#endif
+
+/// Trilinear at padded voxel coordinate (qx, qy, qz) >= 0 (truncation is floor): the eight
+/// voxels from x + y sy + z sz on, interpolated along x, then y, then z.
+template <typename T>
+inline float trilinear(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
+  const int ix = static_cast<int>(qx), iy = static_cast<int>(qy), iz = static_cast<int>(qz);
+  const float fx = qx - static_cast<float>(ix), fy = qy - static_cast<float>(iy), fz = qz - static_cast<float>(iz);
+  const T* b = volume + ix + iy * sy + iz * sz;
+#if defined(__SSE2__)
+  // The four x-neighbour pairs as 32-bit words, one lane each: (v000 v100) (v010 v110) (v001 v101)
+  // (v011 v111), widened to 32-bit integers and converted.
+  std::uint32_t p[4];
+  const T* rows[4] = {b, b + sy, b + sz, b + sz + sy};
+  for (int i = 0; i < 4; ++i) {
+    if constexpr (sizeof(T) == 2) {
+      std::memcpy(&p[i], rows[i], 4);
+    } else {
+      p[i] = static_cast<std::uint32_t>(rows[i][0]) | (static_cast<std::uint32_t>(rows[i][1]) << 16);
+    }
+  }
+  const __m128i words = _mm_set_epi32(static_cast<int>(p[3]), static_cast<int>(p[2]), static_cast<int>(p[1]),
+                                      static_cast<int>(p[0]));
+  const __m128i zero = _mm_setzero_si128();
+  const __m128 lo = _mm_cvtepi32_ps(_mm_unpacklo_epi16(words, zero)); // v000 v100 v010 v110
+  const __m128 hi = _mm_cvtepi32_ps(_mm_unpackhi_epi16(words, zero)); // v001 v101 v011 v111
+  const __m128 left = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0));  // v000 v010 v001 v011
+  const __m128 right = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1)); // v100 v110 v101 v111
+  const __m128 c = _mm_add_ps(left, _mm_mul_ps(_mm_sub_ps(right, left), _mm_set1_ps(fx))); // c00 c10 c01 c11
+  const __m128 even = _mm_shuffle_ps(c, c, _MM_SHUFFLE(2, 0, 2, 0));                      // c00 c01
+  const __m128 odd = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 1, 3, 1));                       // c10 c11
+  const __m128 e = _mm_add_ps(even, _mm_mul_ps(_mm_sub_ps(odd, even), _mm_set1_ps(fy)));  // c0 c1
+  const float c0 = _mm_cvtss_f32(e), c1 = _mm_cvtss_f32(_mm_shuffle_ps(e, e, _MM_SHUFFLE(1, 1, 1, 1)));
+  return c0 + (c1 - c0) * fz;
+#else
+  const float v000 = b[0], v100 = b[1], v010 = b[sy], v110 = b[sy + 1];
+  const float v001 = b[sz], v101 = b[sz + 1], v011 = b[sz + sy], v111 = b[sz + sy + 1];
+  const float c00 = v000 + (v100 - v000) * fx, c10 = v010 + (v110 - v010) * fx;
+  const float c01 = v001 + (v101 - v001) * fx, c11 = v011 + (v111 - v011) * fx;
+  const float c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
+  return c0 + (c1 - c0) * fz;
+#endif
+}
+
+/// 1 - e^-x for x >= 0 (an opacity from an optical depth), within about 2 float ulps of
+/// -expm1(-x) and as exact for tiny x; exactly 1 from x = 80 on (e^-80 is below a float ulp of 1).
+/// Inline and without libm (the expm1f call was 7% of a frame).
+inline float opacityFromDepth(float x) {
+  if (!(x < 80.0f)) return 1.0f;
+  // -x = n ln2 + r with n = round(-x / ln2) (-x <= 0, so truncating -x / ln2 - 0.5 rounds), |r| <= ln2 / 2;
+  // e^-x - 1 = 2^n (e^r - 1) + (2^n - 1).
+  const int n = static_cast<int>(-x * 1.44269504f - 0.5f);
+  const float nf = static_cast<float>(n);
+  const float r = (-x - nf * 0.693145752f) - nf * 1.42860677e-6f;
+  // e^r - 1 by its Taylor series to r^7 (error below 1e-8 relative for |r| <= 0.35).
+  const float q =
+      r * (1.0f + r * (0.5f + r * (1.66666667e-1f + r * (4.16666667e-2f + r * (8.33333333e-3f + r * (1.38888889e-3f + r * 1.98412698e-4f))))));
+  if (n == 0) return -q;
+  // 2^n from its bits (n >= -116 here, a normal float).
+  const std::uint32_t bits = static_cast<std::uint32_t>(n + 127) << 23;
+  float two;
+  std::memcpy(&two, &bits, sizeof two);
+  return -(two * q + (two - 1.0f));
+}
+
+} // namespace raycast
+} // namespace shapetf
