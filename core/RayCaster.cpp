@@ -155,21 +155,22 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
 void RayCaster::buildQuads() {
   quads_.clear();
   const int n = pre_.size();
-  if (n < 2 || n > kMaxQuadSize) return;
-  // Cell (i, j) of the grid: its four corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1), 16
-  // floats, one cache line once the start is 64-byte aligned (16 floats of slack for that).
+  if (n < 2) return;
+  // Cell (i, j) of the grid: its four corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) as 16
+  // halves, 32 bytes, never across a cache line once the start is 32-byte aligned (16 halves of
+  // slack for that).
   const std::size_t cells = static_cast<std::size_t>(n - 1) * static_cast<std::size_t>(n - 1);
-  quads_.assign(cells * 16 + 16, 0.0f);
-  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(float)) % 16;
+  quads_.assign(cells * 16 + 16, 0);
+  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(std::uint16_t)) % 16;
   quadStart_ = misalign ? 16 - misalign : 0;
   const float* g = pre_.grid().data();
-  float* q = quads_.data() + quadStart_;
+  std::uint16_t* q = quads_.data() + quadStart_;
   for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i, q += 16) {
+    for (int i = 0; i + 1 < n; ++i) {
       const float* c = g + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i));
       const float* d = c + 4 * static_cast<std::size_t>(n);
-      std::copy(c, c + 8, q);
-      std::copy(d, d + 8, q + 8);
+      for (int k = 0; k < 8; ++k) *q++ = raycast::toHalf(c[k]);
+      for (int k = 0; k < 8; ++k) *q++ = raycast::toHalf(d[k]);
     }
 }
 
@@ -228,15 +229,10 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
     return true;
   };
   const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
-  const float* grid = pre ? pre_.grid().data() : nullptr;
   const int gridSize = pre ? pre_.size() : 0;
-  // Where the grid cell (ix, iy) and its corners (ix + 1, iy), (ix, iy + 1), (ix + 1, iy + 1)
-  // lie: in the quad copy one cache line per lookup, else in the grid's rows.
-  const bool quads = pre && !quads_.empty();
-  const float* cellBase = quads ? quads_.data() + quadStart_ : grid;
-  const std::ptrdiff_t cellX = quads ? 16 : 4;
-  const std::ptrdiff_t cellY = quads ? 16 * static_cast<std::ptrdiff_t>(gridSize - 1) : 4 * static_cast<std::ptrdiff_t>(gridSize);
-  const std::ptrdiff_t offsetX = 4, offsetY = quads ? 8 : 4 * static_cast<std::ptrdiff_t>(gridSize);
+  // Grid cell (ix, iy) with its four corners, in halves (buildQuads).
+  const std::uint16_t* quads = pre ? quads_.data() + quadStart_ : nullptr;
+  const std::ptrdiff_t quadRow = 16 * static_cast<std::ptrdiff_t>(gridSize - 1);
   const float gridLast = static_cast<float>(gridSize - 1);
   const float gridMin = static_cast<float>(pre_.positionMin());
   const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
@@ -312,12 +308,13 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
           const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
           const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-          const float* g0 = cellBase + cellY * iy + cellX * ix;
-          const float* g1 = g0 + offsetY;
+          const std::uint16_t* cell = quads + quadRow * iy + 16 * ix;
           // The bilinear lookup of the means (E_r, E_g, E_b, S), all four at once.
+          F4 a0, a1, b0, b1;
+          raycast::loadHalves(cell, a0, a1);
+          raycast::loadHalves(cell + 8, b0, b1);
           const F4 vfx = raycast::splat(fx);
-          const F4 a0 = raycast::load4(g0), b0 = raycast::load4(g1);
-          const F4 lo = a0 + (raycast::load4(g0 + offsetX) - a0) * vfx, hi = b0 + (raycast::load4(g1 + offsetX) - b0) * vfx;
+          const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
           const F4 m = lo + (hi - lo) * raycast::splat(fy);
           const float extinction = raycast::lane3(m);
           if (!(extinction > 0.0f)) continue;

@@ -90,10 +90,6 @@ public:
   int threadCount() const { return pool_.threadCount(); }
 
 private:
-  // Pre-integrated grids up to this size also get the quad copy (16 floats per grid cell:
-  // 16 MiB at 512, the default quality's largest); larger ones are read from their rows.
-  static constexpr int kMaxQuadSize = 512;
-
   void prepareTable();
   void buildQuads();
   template <typename T>
@@ -120,9 +116,10 @@ private:
   PreIntegratedTable pre_;
   bool preReady_ = false;
   int preSize_ = 0;
-  // The pre-integrated grid once more, by cells: a bilinear lookup reads one cache line instead
-  // of two rows' (the table's misses were the largest cost of a frame, docs/raycasting.md).
-  std::vector<float> quads_;
+  // The pre-integrated grid once more, by cells, as halves: a bilinear lookup reads 32 bytes in one
+  // cache line instead of two rows' floats (the table's misses were the largest cost of a frame,
+  // docs/raycasting.md); 8 MiB for the default quality's largest grid (512).
+  std::vector<std::uint16_t> quads_;
   std::size_t quadStart_ = 0;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;

@@ -91,6 +91,38 @@ inline float trilinear(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, fl
 #endif
 }
 
+/// x >= 0 as an IEEE half (binary16) bit pattern, rounded to nearest (ties up): 11 significant
+/// bits, so within 2^-11 relative; below 2^-25 it is 0, from 65504 on the largest half.
+inline std::uint16_t toHalf(float x) {
+  if (!(x > 0.0f)) return 0;
+  if (x >= 65504.0f) return 0x7bff;
+  if (x < 6.103515625e-05f) return static_cast<std::uint16_t>(x * 16777216.0f + 0.5f); // subnormal: units of 2^-24
+  std::uint32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  // Exponent and top 10 mantissa bits, rebiased from 127 to 15, plus the rounding bit (a carry
+  // runs into the exponent as it should).
+  return static_cast<std::uint16_t>(((b >> 13) - (112u << 10)) + ((b >> 12) & 1u));
+}
+
+/// The eight non-negative halves at p (16 bytes) as two F4s: p[0..3] and p[4..7]. A half's bits
+/// shifted into a float's place are that value times 2^-112, exactly (subnormals included).
+inline void loadHalves(const std::uint16_t* p, F4& first, F4& second) {
+#if defined(__SSE2__)
+  const __m128i h = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  const __m128i zero = _mm_setzero_si128();
+  const __m128 scale = _mm_set1_ps(5.192296858534828e33f); // 2^112
+  first.v = _mm_mul_ps(_mm_castsi128_ps(_mm_slli_epi32(_mm_unpacklo_epi16(h, zero), 13)), scale);
+  second.v = _mm_mul_ps(_mm_castsi128_ps(_mm_slli_epi32(_mm_unpackhi_epi16(h, zero), 13)), scale);
+#else
+  for (int i = 0; i < 8; ++i) {
+    const std::uint32_t bits = static_cast<std::uint32_t>(p[i]) << 13;
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    (i < 4 ? first.v[i] : second.v[i - 4]) = f * 5.192296858534828e33f;
+  }
+#endif
+}
+
 /// 1 - e^-x for x >= 0 (an opacity from an optical depth), within about 2 float ulps of
 /// -expm1(-x) and as exact for tiny x; exactly 1 from x = 80 on (e^-80 is below a float ulp of 1).
 /// Inline and without libm (the expm1f call was 7% of a frame).

@@ -177,7 +177,7 @@ def format_side_by_side(rows):
         for name in renderers:
             r = by_name.get(name)
             cells.append("n/a" if r is None else f"{_fmt(r['stats']['median'])} ({_fmt(r.get('psnr'), 1)})")
-        ours = [r["stats"]["median"] for n, r in by_name.items() if not n.startswith("vtk")]
+        ours = [r["stats"]["median"] for n, r in by_name.items() if not n.startswith("vtk") and not n.endswith("-baseline")]
         theirs = [r["stats"]["median"] for n, r in by_name.items() if n.startswith("vtk")]
         ratio = "n/a"
         if ours and theirs:

@@ -4,6 +4,7 @@ path and sample distance, alternating in one run (docs/peers.md).
 
     /usr/bin/python3 bench/peers/run_peers.py [--build build] [--volumes cta,aneurism,headsq]
         [--renderers slicer,raycast,vtk-gpu,vtk-cpu] [--shading off,on] [--frames 20] [--block 5]
+        [--baseline-lib DIR]
 
 Each renderer is a separate process per block of frames (bench/peers/peer_shapetf for ShapeTF's
 nodes, peer_vtk.py for VTK's mappers) that times its frames inside itself after an untimed warm-up,
@@ -29,7 +30,9 @@ SOURCE = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import peers_common  # noqa: E402
 
-SHAPETF_RENDERERS = ("slicer", "slicer-post", "raycast", "raycast-cpu", "raycast-gpu")
+SHAPETF_RENDERERS = ("slicer", "slicer-post", "raycast", "raycast-cpu", "raycast-gpu", "raycast-baseline")
+# "raycast-baseline" is "raycast" with libShapeTF taken from --baseline-lib (e.g. a copy of main's):
+# the same peer_shapetf against an older library, alternating with the rest, for before/after.
 # "auto" measures these of them (raycast is the node's AUTO backend: the CPU one on llvmpipe).
 AUTO_SHAPETF = ("slicer", "raycast")
 VTK_RENDERERS = ("vtk-gpu", "vtk-cpu")
@@ -65,10 +68,13 @@ def parse(argv):
     p.add_argument("--azimuth-step", type=float, default=2.0)
     p.add_argument("--elevation", type=float, default=15.0)
     p.add_argument("--out", help="results folder (default BUILD/peers)")
+    p.add_argument("--baseline-lib", help="a folder with another libShapeTF.so.0 for the renderer raycast-baseline")
     a = p.parse_args(argv)
     if a.frames < 1 or a.block < 1:
         p.error("--frames and --block must be at least 1")
     a.out = a.out or os.path.join(a.build, "peers")
+    if "raycast-baseline" in a.renderers.split(",") and not (a.baseline_lib and os.path.isfile(os.path.join(a.baseline_lib, "libShapeTF.so.0"))):
+        p.error("--renderers raycast-baseline needs --baseline-lib DIR holding libShapeTF.so.0")
     a.volume_list = [v for v in a.volumes.split(",") if v]
     known = volumes(a.data, a.phantom_size)
     for v in a.volume_list:
@@ -171,6 +177,10 @@ class Bench:
         common += ["--shading"] if shading else []
         common += ["--tf-change"] if tf_change else []
         common += ["--png", png] if png else []
+        if renderer == "raycast-baseline":
+            env = dict(self.shapetf_env, LD_LIBRARY_PATH=os.path.abspath(a.baseline_lib))
+            common[common.index("--renderer") + 1] = "raycast"
+            return [self.peer, *inputs["volume_args"], "--tf", inputs["tf"], *common], env
         if renderer in SHAPETF_RENDERERS:
             return [self.peer, *inputs["volume_args"], "--tf", inputs["tf"], *common], self.shapetf_env
         return ([sys.executable, os.path.join(HERE, "peer_vtk.py"), "--voxels", inputs["voxels"], "--lut", inputs["lut"],
