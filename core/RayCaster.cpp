@@ -163,14 +163,16 @@ void RayCaster::buildQuads() {
   quads_.assign(cells * 16 + 16, 0);
   const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(std::uint16_t)) % 16;
   quadStart_ = misalign ? 16 - misalign : 0;
-  const float* g = pre_.grid().data();
+  // Each grid point is converted once (it serves four cells), then copied.
+  const std::vector<float>& grid = pre_.grid();
+  std::vector<std::uint16_t> halves(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) halves[i] = raycast::toHalf(grid[i]);
   std::uint16_t* q = quads_.data() + quadStart_;
   for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const float* c = g + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i));
-      const float* d = c + 4 * static_cast<std::size_t>(n);
-      for (int k = 0; k < 8; ++k) *q++ = raycast::toHalf(c[k]);
-      for (int k = 0; k < 8; ++k) *q++ = raycast::toHalf(d[k]);
+    for (int i = 0; i + 1 < n; ++i, q += 16) {
+      const std::uint16_t* c = halves.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i));
+      std::copy(c, c + 8, q);
+      std::copy(c + 4 * static_cast<std::size_t>(n), c + 4 * static_cast<std::size_t>(n) + 8, q + 8);
     }
 }
 
