@@ -21,32 +21,44 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 // Exact chessboard distance transform by two chamfer sweeps over the 26-neighbourhood (all
 // weights 1): forward with the 13 neighbours already visited, then backward with the other 13.
+// On a copy with one cell of 255 around it, so that no neighbour needs a bounds check (the 4^3
+// cells of a 256^3 volume are 262 k; this is most of a TF change's occupancy update).
 void chessboardDistance(const std::vector<char>& occupied, const std::array<int, 3>& n, std::vector<std::uint8_t>& d) {
-  d.assign(occupied.size(), 255);
-  for (std::size_t i = 0; i < occupied.size(); ++i)
-    if (occupied[i]) d[i] = 0;
+  const std::ptrdiff_t sx = 1, sy = n[0] + 2, sz = static_cast<std::ptrdiff_t>(n[0] + 2) * (n[1] + 2);
+  std::vector<std::uint8_t> g(static_cast<std::size_t>(sz) * static_cast<std::size_t>(n[2] + 2), 255);
+  auto at = [&](int x, int y, int z) { return (z + 1) * sz + (y + 1) * sy + (x + 1) * sx; };
+  std::size_t i = 0;
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x, ++i)
+        if (occupied[i]) g[static_cast<std::size_t>(at(x, y, z))] = 0;
+  // The 13 neighbours before a cell in x-fastest order.
+  std::ptrdiff_t before[13];
+  int k = 0;
+  for (int dz = -1; dz <= 0; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) before[k++] = dz * sz + dy * sy + dx * sx;
   auto sweep = [&](int dir) {
-    const int zs = dir > 0 ? 0 : n[2] - 1, ys = dir > 0 ? 0 : n[1] - 1, xs = dir > 0 ? 0 : n[0] - 1;
-    for (int z = zs; z >= 0 && z < n[2]; z += dir)
-      for (int y = ys; y >= 0 && y < n[1]; y += dir)
-        for (int x = xs; x >= 0 && x < n[0]; x += dir) {
-          const std::size_t i = (static_cast<std::size_t>(z) * n[1] + y) * n[0] + x;
-          int best = d[i];
+    for (int zz = 0; zz < n[2]; ++zz)
+      for (int yy = 0; yy < n[1]; ++yy) {
+        const int z = dir > 0 ? zz : n[2] - 1 - zz, y = dir > 0 ? yy : n[1] - 1 - yy;
+        std::uint8_t* row = g.data() + at(dir > 0 ? 0 : n[0] - 1, y, z);
+        for (int xx = 0; xx < n[0]; ++xx, row += dir) {
+          int best = *row;
           if (best == 0) continue;
-          for (int dz = -1; dz <= 0; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) {
-                // The 13 neighbours before (x, y, z) in this sweep's order.
-                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
-                const int nx = x + dir * dx, ny = y + dir * dy, nz = z + dir * dz;
-                if (nx < 0 || ny < 0 || nz < 0 || nx >= n[0] || ny >= n[1] || nz >= n[2]) continue;
-                best = std::min(best, d[(static_cast<std::size_t>(nz) * n[1] + ny) * n[0] + nx] + 1);
-              }
-          d[i] = static_cast<std::uint8_t>(std::min(best, 255));
+          for (std::ptrdiff_t o : before) best = std::min(best, row[dir * o] + 1);
+          *row = static_cast<std::uint8_t>(std::min(best, 255));
         }
+      }
   };
   sweep(1);
   sweep(-1);
+  d.resize(occupied.size());
+  i = 0;
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x, ++i) d[i] = g[static_cast<std::size_t>(at(x, y, z))];
 }
 
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
