@@ -1,5 +1,6 @@
 #include <ShapeTF/core/RayCaster.h>
 
+#include <ShapeTF/core/RayCasterSimd.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
 #include <algorithm>
@@ -9,55 +10,55 @@
 namespace shapetf {
 namespace {
 
+using raycast::F4;
+using raycast::trilinear;
+
 constexpr int kTile = 16;
 constexpr int kPad = 2;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Trilinear at padded voxel coordinate q = x + kPad - 0.5 (x: the position in voxels from the box
-// face), so q >= 1.5 and truncation is floor.
-template <typename T>
-inline float trilinear(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
-  const int ix = static_cast<int>(qx), iy = static_cast<int>(qy), iz = static_cast<int>(qz);
-  const float fx = qx - static_cast<float>(ix), fy = qy - static_cast<float>(iy), fz = qz - static_cast<float>(iz);
-  const T* b = volume + ix + iy * sy + iz * sz;
-  const float v000 = b[0], v100 = b[1], v010 = b[sy], v110 = b[sy + 1];
-  const float v001 = b[sz], v101 = b[sz + 1], v011 = b[sz + sy], v111 = b[sz + sy + 1];
-  const float c00 = v000 + (v100 - v000) * fx, c10 = v010 + (v110 - v010) * fx;
-  const float c01 = v001 + (v101 - v001) * fx, c11 = v011 + (v111 - v011) * fx;
-  const float c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
-  return c0 + (c1 - c0) * fz;
-}
-
 // Exact chessboard distance transform by two chamfer sweeps over the 26-neighbourhood (all
 // weights 1): forward with the 13 neighbours already visited, then backward with the other 13.
+// On a copy with one cell of 255 around it, so that no neighbour needs a bounds check (the 4^3
+// cells of a 256^3 volume are 262 k; this is most of a TF change's occupancy update).
 void chessboardDistance(const std::vector<char>& occupied, const std::array<int, 3>& n, std::vector<std::uint8_t>& d) {
-  d.assign(occupied.size(), 255);
-  for (std::size_t i = 0; i < occupied.size(); ++i)
-    if (occupied[i]) d[i] = 0;
+  const std::ptrdiff_t sx = 1, sy = n[0] + 2, sz = static_cast<std::ptrdiff_t>(n[0] + 2) * (n[1] + 2);
+  std::vector<std::uint8_t> g(static_cast<std::size_t>(sz) * static_cast<std::size_t>(n[2] + 2), 255);
+  auto at = [&](int x, int y, int z) { return (z + 1) * sz + (y + 1) * sy + (x + 1) * sx; };
+  std::size_t i = 0;
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x, ++i)
+        if (occupied[i]) g[static_cast<std::size_t>(at(x, y, z))] = 0;
+  // The 13 neighbours before a cell in x-fastest order.
+  std::ptrdiff_t before[13];
+  int k = 0;
+  for (int dz = -1; dz <= 0; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) before[k++] = dz * sz + dy * sy + dx * sx;
   auto sweep = [&](int dir) {
-    const int zs = dir > 0 ? 0 : n[2] - 1, ys = dir > 0 ? 0 : n[1] - 1, xs = dir > 0 ? 0 : n[0] - 1;
-    for (int z = zs; z >= 0 && z < n[2]; z += dir)
-      for (int y = ys; y >= 0 && y < n[1]; y += dir)
-        for (int x = xs; x >= 0 && x < n[0]; x += dir) {
-          const std::size_t i = (static_cast<std::size_t>(z) * n[1] + y) * n[0] + x;
-          int best = d[i];
+    for (int zz = 0; zz < n[2]; ++zz)
+      for (int yy = 0; yy < n[1]; ++yy) {
+        const int z = dir > 0 ? zz : n[2] - 1 - zz, y = dir > 0 ? yy : n[1] - 1 - yy;
+        std::uint8_t* row = g.data() + at(dir > 0 ? 0 : n[0] - 1, y, z);
+        for (int xx = 0; xx < n[0]; ++xx, row += dir) {
+          int best = *row;
           if (best == 0) continue;
-          for (int dz = -1; dz <= 0; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) {
-                // The 13 neighbours before (x, y, z) in this sweep's order.
-                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
-                const int nx = x + dir * dx, ny = y + dir * dy, nz = z + dir * dz;
-                if (nx < 0 || ny < 0 || nz < 0 || nx >= n[0] || ny >= n[1] || nz >= n[2]) continue;
-                best = std::min(best, d[(static_cast<std::size_t>(nz) * n[1] + ny) * n[0] + nx] + 1);
-              }
-          d[i] = static_cast<std::uint8_t>(std::min(best, 255));
+          for (std::ptrdiff_t o : before) best = std::min(best, row[dir * o] + 1);
+          *row = static_cast<std::uint8_t>(std::min(best, 255));
         }
+      }
   };
   sweep(1);
   sweep(-1);
+  d.resize(occupied.size());
+  i = 0;
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x, ++i) d[i] = g[static_cast<std::size_t>(at(x, y, z))];
 }
 
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
@@ -118,6 +119,7 @@ void RayCaster::prepareTable() {
   ++occupancyGeneration_;
   preReady_ = false;
   pre_ = PreIntegratedTable();
+  quads_.clear();
   lut_.clear();
   occupied_.clear();
   distance_.clear();
@@ -153,12 +155,37 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
   if (preReady_ && size == preSize_) return pre_;
   const auto start = Clock::now();
   pre_ = PreIntegratedTable(*table_, range.min, range.max, size);
+  buildQuads();
   preReady_ = true;
   preSize_ = size;
   statistics_.preIntegrationSeconds = since(start);
   statistics_.preIntegratedSize = pre_.size();
   ++statistics_.preIntegrations;
   return pre_;
+}
+
+void RayCaster::buildQuads() {
+  quads_.clear();
+  const int n = pre_.size();
+  if (n < 2) return;
+  // Cell (i, j) of the grid: its four corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) as 16
+  // halves, 32 bytes, never across a cache line once the start is 32-byte aligned (16 halves of
+  // slack for that).
+  const std::size_t cells = static_cast<std::size_t>(n - 1) * static_cast<std::size_t>(n - 1);
+  quads_.assign(cells * 16 + 16, 0);
+  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(std::uint16_t)) % 16;
+  quadStart_ = misalign ? 16 - misalign : 0;
+  // Each grid point is converted once (it serves four cells), then copied.
+  const std::vector<float>& grid = pre_.grid();
+  std::vector<std::uint16_t> halves(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) halves[i] = raycast::toHalf(grid[i]);
+  std::uint16_t* q = quads_.data() + quadStart_;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i, q += 16) {
+      const std::uint16_t* c = halves.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i));
+      std::copy(c, c + 8, q);
+      std::copy(c + 4 * static_cast<std::size_t>(n), c + 4 * static_cast<std::size_t>(n) + 8, q + 8);
+    }
 }
 
 void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std::vector<std::uint8_t>& rgba) {
@@ -216,8 +243,10 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
     return true;
   };
   const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
-  const float* grid = pre ? pre_.grid().data() : nullptr;
   const int gridSize = pre ? pre_.size() : 0;
+  // Grid cell (ix, iy) with its four corners, in halves (buildQuads).
+  const std::uint16_t* quads = pre ? quads_.data() + quadStart_ : nullptr;
+  const std::ptrdiff_t quadRow = 16 * static_cast<std::ptrdiff_t>(gridSize - 1);
   const float gridLast = static_cast<float>(gridSize - 1);
   const float gridMin = static_cast<float>(pre_.positionMin());
   const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
@@ -242,6 +271,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
+      F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
       int previousK = -2;
       float previous = 0.0f; // table position of sample previousK
       for (int k = 0; k < s.count; ++k) {
@@ -292,30 +322,32 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
           const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
           const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-          const float* g0 = grid + 4 * (static_cast<std::ptrdiff_t>(iy) * gridSize + ix);
-          const float* g1 = g0 + 4 * static_cast<std::ptrdiff_t>(gridSize);
-          float m[4];
-          for (int c = 0; c < 4; ++c) {
-            const float lo = g0[c] + (g0[4 + c] - g0[c]) * fx, hi = g1[c] + (g1[4 + c] - g1[c]) * fx;
-            m[c] = lo + (hi - lo) * fy;
+          const std::uint16_t* cell = quads + quadRow * iy + 16 * ix;
+          // The bilinear lookup of the means (E_r, E_g, E_b, S), all four at once.
+          F4 a0, a1, b0, b1;
+          raycast::loadHalves(cell, a0, a1);
+          raycast::loadHalves(cell + 8, b0, b1);
+          const F4 vfx = raycast::splat(fx);
+          const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
+          const F4 m = lo + (hi - lo) * raycast::splat(fy);
+          const float extinction = raycast::lane3(m);
+          if (!(extinction > 0.0f)) continue;
+          // core/PreIntegratedTable.h slabFromMeans, in float: rgb = min(E weight, alpha).
+          const float tau = extinction * ratio;
+          const float ac = raycast::opacityFromDepth(tau);
+          const float weight = tau > 1e-12f ? ac / extinction : ratio;
+          float slab[4];
+          raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
+          slab[3] = ac;
+          if (shade) {
+            float light = 1.0f, spec = 0.0f;
+            if (lighting(qx, qy, qz, toEye, light, spec)) {
+              for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
+            }
           }
-          if (!(m[3] > 0.0f)) continue;
-          // core/PreIntegratedTable.h slabFromMeans, in float.
-          const float tau = m[3] * ratio;
-          const float ac = -std::expm1(-tau);
-          const float weight = tau > 1e-12f ? ac / m[3] : ratio;
-          float r = std::min(m[0] * weight, ac), g = std::min(m[1] * weight, ac), bl = std::min(m[2] * weight, ac);
-          float light = 1.0f, spec = 0.0f;
-          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
-            r = std::min(ac, r * light + spec * ac);
-            g = std::min(ac, g * light + spec * ac);
-            bl = std::min(ac, bl * light + spec * ac);
-          }
-          const float t = 1.0f - A;
-          C0 += t * r;
-          C1 += t * g;
-          C2 += t * bl;
-          A += t * ac;
+          // Front to back: (C, A) += (1 - A) slab.
+          acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
+          A = raycast::lane3(acc);
           if (A >= threshold) break;
           continue;
         }
@@ -351,6 +383,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           C2 += bl * a * s.aipWeight;
           A += a * s.aipWeight;
         }
+      }
+      if (pre) {
+        float c[4];
+        raycast::store4(c, acc);
+        C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
       }
       std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
       o[0] = toByte(C0);

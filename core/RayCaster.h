@@ -57,7 +57,7 @@ struct RayCasterStatistics {
 
 class SHAPETF_EXPORT RayCaster {
 public:
-  static constexpr int kCellSize = 8;
+  static constexpr int kCellSize = 4;
 
   /// threads <= 0: std::thread::hardware_concurrency().
   explicit RayCaster(int threads = 0);
@@ -91,6 +91,7 @@ public:
 
 private:
   void prepareTable();
+  void buildQuads();
   template <typename T>
   void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;
@@ -115,6 +116,11 @@ private:
   PreIntegratedTable pre_;
   bool preReady_ = false;
   int preSize_ = 0;
+  // The pre-integrated grid once more, by cells, as halves: a bilinear lookup reads 32 bytes in one
+  // cache line instead of two rows' floats (the table's misses were the largest cost of a frame,
+  // docs/raycasting.md); 8 MiB for the default quality's largest grid (512).
+  std::vector<std::uint16_t> quads_;
+  std::size_t quadStart_ = 0;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
 };
