@@ -23,6 +23,8 @@
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/HeadlessGL.h>
 
+#include <ShapeTF/internal/LeanWrite.h>
+
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInteraction.h>
 #include <Inventor/nodekits/SoNodeKit.h>
@@ -59,6 +61,14 @@ void init() {
   SoTFExaminer::initClass();
   SoLoadRaw::initClass();
   SoTFCommand::initClass();
+  // Connected fields are written as their connections only (issue 14: lean written networks).
+  for (SoType type : {SoGlobalLUT::getClassTypeId(), SoTFParams1D::getClassTypeId(), SoTFViewportGroup::getClassTypeId(),
+                      SoTransferEditor::getClassTypeId(), SoLut::getClassTypeId(), SoVolumeSlicer::getClassTypeId(),
+                      SoVolumeRaycaster::getClassTypeId(), SoPCA::getClassTypeId(), SoTFEditorGUI::getClassTypeId(),
+                      SoTFExaminer::getClassTypeId(), SoLoadRaw::getClassTypeId(), SoTFCommand::getClassTypeId(),
+                      SoTrapezoid::getClassTypeId()}) {
+    ShapeTF::internal::writeConnectedFieldsLean(type);
+  }
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

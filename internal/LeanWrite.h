@@ -1,0 +1,22 @@
+#pragma once
+// Lean written networks (issue 14): SoWriteAction writes a connected field of a ShapeTF node as
+// its connection only, without the literal value Coin puts before the `=`. A connected field's
+// value comes from its master on every read, so the literal is redundant; for SoLut's 4096-entry
+// arrays fed by SoLUT1D it was 30 times the size of the rest of the network. Internal: ShapeTF.cpp
+// registers the node types in ShapeTF::init().
+
+#include <Inventor/SoType.h>
+
+class SoFieldContainer;
+
+namespace ShapeTF::internal {
+
+/// Makes SoWriteAction mark the connected fields of nodes of `type` (and of the engines feeding
+/// them) default before writing them, so that only the connection is written.
+void writeConnectedFieldsLean(SoType type);
+
+/// Marks every connected field of `container` default (not written as a literal), then does the
+/// same for the engines its fields are connected from. Values and connections are unchanged.
+void markConnectedFieldsDefault(SoFieldContainer* container);
+
+} // namespace ShapeTF::internal
