@@ -2,47 +2,26 @@
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/PcaOutput.h>
-#include <ShapeTF/core/TransferFunction.h>
-#include <ShapeTF/core/TrapezoidValidity.h>
+#include <ShapeTF/internal/PcaFieldValues.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
-#include <ShapeTF/nodes/SoTrapezoid.h>
 
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/misc/SoNotification.h>
+#include <Inventor/sensors/SoFieldSensor.h>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <memory>
 
 SO_NODE_SOURCE(SoPCA);
 
+using ShapeTF::internal::getFloats;
+using ShapeTF::internal::setFloats;
+
 namespace {
-
-void setFloats(SoMFFloat& field, const std::vector<double>& values) {
-  std::vector<float> f(values.begin(), values.end());
-  field.setNum(static_cast<int>(f.size()));
-  if (!f.empty()) field.setValues(0, static_cast<int>(f.size()), f.data());
-}
-
-void setFloats(SoMFFloat& field, const std::vector<float>& values) {
-  field.setNum(static_cast<int>(values.size()));
-  if (!values.empty()) field.setValues(0, static_cast<int>(values.size()), values.data());
-}
-
-std::vector<float> getFloats(const SoMFFloat& field) {
-  const float* v = field.getValues(0);
-  return std::vector<float>(v, v + field.getNum());
-}
 
 void makeEmptyDefault(SoMFFloat& field) {
   field.setNum(0);
   field.setDefault(TRUE);
-}
-
-std::string joinSentences(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
-  return out;
 }
 
 void markOutputsDefault(SoPCA& n) {
@@ -66,7 +45,6 @@ void SoPCA::initClass() {
 
 SoPCA::SoPCA() {
   SO_NODE_CONSTRUCTOR(SoPCA);
-  Busy busy(this); // emptying the multi-value fields below notifies; that is no user action
   SO_NODE_ADD_FIELD(params, (nullptr));
   SO_NODE_ADD_FIELD(numTFs, (0));
   SO_NODE_ADD_FIELD(numParamsPerTF, (0));
@@ -110,6 +88,8 @@ SoPCA::SoPCA() {
     f->setNum(0);
     f->setDefault(TRUE);
   }
+  // After the defaults above: emptying the multi-value fields notifies, which is no user action.
+  watchFields();
 }
 
 SoPCA::~SoPCA() = default;
@@ -218,168 +198,40 @@ void SoPCA::reselect() {
   refitTissues(false);
 }
 
-void SoPCA::doSave() {
-  SoTFParams1D* p = connectedParams();
-  if (!p) {
-    refuse(params.getValue() ? "save refused: params holds a " +
-                                   std::string(params.getValue()->getTypeId().getName().getString()) +
-                                   ", not an SoTFParams1D"
-                             : "save refused: no SoTFParams1D is connected to params");
-    return;
+void SoPCA::watchFields() {
+  for (SoField* f : std::initializer_list<SoField*>{&save, &clearAll, &remove, &rename, &applySaved, &perform, &sliders,
+                                                   &informationPercentage, &data, &numTFs, &numParamsPerTF, &tfNames,
+                                                   &tissueSliders, &perTissue, &primitiveTissues}) {
+    auto sensor = std::make_unique<SoFieldSensor>(&SoPCA::fieldChanged, this);
+    // Immediate: the action has run when the change that caused it returns, main loop or not.
+    sensor->setPriority(0);
+    sensor->attach(f);
+    sensors_.push_back(std::move(sensor));
   }
-  std::vector<std::string> problems;
-  const shapetf::TransferFunction tf = p->toModel(&problems);
-  if (tf.trapezoids.empty()) problems.push_back("the description has no trapezoids");
-  for (size_t i = 0; i < tf.trapezoids.size(); ++i) {
-    const auto v = shapetf::checkTrapezoid(tf.trapezoids[i]);
-    if (!v.empty()) problems.push_back("trapezoid " + std::to_string(i) + ": " + shapetf::describeViolations(v));
-  }
-  if (!problems.empty()) {
-    refuse("save refused: the connected description is not valid (" + joinSentences(problems) + ")");
-    return;
-  }
-  const std::string setProblem = storedSetProblem();
-  if (!setProblem.empty()) {
-    refuse("save refused: the stored set is unusable (" + setProblem + ")");
-    return;
-  }
-  const std::vector<float> vec = shapetf::parameterVector(tf);
-  const int n = numTFs.getValue();
-  const int count = static_cast<int>(vec.size());
-  if (n > 0 && count != numParamsPerTF.getValue()) {
-    refuse("save refused: the description has " + std::to_string(count) + " parameters (" +
-           std::to_string(tf.trapezoids.size()) + " trapezoids), the stored TFs have " +
-           std::to_string(numParamsPerTF.getValue()));
-    return;
-  }
-  for (int j = 0; j < n; ++j) {
-    if (std::equal(vec.begin(), vec.end(), data.getValues(j * count))) {
-      refuse("save refused: an identical TF is stored as \"" + std::string(tfNames[j].getString()) + "\"");
-      return;
-    }
-  }
-  std::string name;
-  for (int k = 1;; ++k) {
-    name = "TF " + std::to_string(k);
-    if (tfNames.find(SbString(name.c_str())) < 0) break;
-  }
-  {
-    Busy busy(this);
-    appendTissuesOf(tf, n, count / 5);
-    data.setValues(n * count, count, vec.data());
-    tfNames.set1Value(n, SbString(name.c_str()));
-    numParamsPerTF.setValue(count);
-    numTFs.setValue(n + 1);
-  }
-  refit(false, false);
-  Busy busy(this);
-  status.setValue(("saved \"" + name + "\"; " + model_.status).c_str());
 }
 
-void SoPCA::doClearAll() {
-  {
-    Busy busy(this);
-    data.setNum(0);
-    tfNames.setNum(0);
-    primitiveTissues.setNum(0);
-    numTFs.setValue(0);
-    numParamsPerTF.setValue(0);
+void SoPCA::fieldChanged(void* data, SoSensor* sensor) {
+  auto* self = static_cast<SoPCA*>(data);
+  SoField* f = static_cast<SoFieldSensor*>(sensor)->getAttachedField();
+  if (self->busyDepth_ > 0 || !f) return;
+  self->react(f);
+  markOutputsDefault(*self);
+}
+
+void SoPCA::beginBusy() {
+  if (busyDepth_++ > 0) return;
+  scheduledBeforeBusy_.resize(sensors_.size());
+  for (std::size_t i = 0; i < sensors_.size(); ++i) scheduledBeforeBusy_[i] = sensors_[i]->isScheduled() != FALSE;
+}
+
+void SoPCA::endBusy() {
+  if (--busyDepth_ > 0) return;
+  // Writes made inside a sensor callback (every action runs in one) schedule the sensors of the
+  // fields written, to run after that callback returns; they are the node's own, not user actions.
+  for (std::size_t i = 0; i < sensors_.size(); ++i) {
+    const bool before = i < scheduledBeforeBusy_.size() && scheduledBeforeBusy_[i];
+    if (!before && sensors_[i]->isScheduled()) sensors_[i]->unschedule();
   }
-  refit(false, false);
-}
-
-void SoPCA::doRemove() {
-  const int i = selected.getValue();
-  const int n = numTFs.getValue();
-  const std::string problem = storedSetProblem();
-  if (!problem.empty()) return refuse("remove refused: the stored set is unusable (" + problem + ")");
-  if (i < 0 || i >= n)
-    return refuse("remove refused: selected " + std::to_string(i) + " is not a stored TF (0.." + std::to_string(n - 1) + ")");
-  const std::string name = tfNames[i].getString();
-  {
-    Busy busy(this);
-    const int p = numParamsPerTF.getValue();
-    removeTissuesOf(i, n, p / 5);
-    data.deleteValues(i * p, p);
-    tfNames.deleteValues(i, 1);
-    numTFs.setValue(n - 1);
-    if (n - 1 == 0) numParamsPerTF.setValue(0);
-  }
-  refit(false, false);
-  Busy busy(this);
-  status.setValue(("removed \"" + name + "\"; " + model_.status).c_str());
-}
-
-void SoPCA::doRename() {
-  const int i = selected.getValue();
-  const int n = numTFs.getValue();
-  const std::string name = newName.getValue().getString();
-  if (i < 0 || i >= n || tfNames.getNum() != n)
-    return refuse("rename refused: selected " + std::to_string(i) + " is not a stored TF");
-  if (name.empty()) return refuse("rename refused: newName is empty");
-  const int used = tfNames.find(SbString(name.c_str()));
-  if (used >= 0 && used != i) return refuse("rename refused: \"" + name + "\" is already the name of TF " + std::to_string(used));
-  Busy busy(this);
-  const std::string old = tfNames[i].getString();
-  tfNames.set1Value(i, SbString(name.c_str()));
-  status.setValue(("renamed \"" + old + "\" to \"" + name + "\"").c_str());
-}
-
-void SoPCA::doApplySaved() {
-  const int i = selected.getValue();
-  const std::vector<float> tf = getStoredTF(i);
-  if (tf.empty()) return refuse("applySaved refused: selected " + std::to_string(i) + " is not a usable stored TF");
-  SoTFParams1D* p = connectedParams();
-  if (!p) return refuse("applySaved refused: no SoTFParams1D is connected to params");
-  std::string error;
-  Busy busy(this);
-  if (!p->setParameterVector(tf, &error)) return refuse("applySaved refused: " + error);
-  status.setValue(("applied \"" + std::string(tfNames[i].getString()) + "\"").c_str());
-}
-
-void SoPCA::writeOutput() {
-  SoTFParams1D* p = connectedParams();
-  if (!p) return refuse("output not written: no SoTFParams1D is connected to params");
-  std::vector<bool> ramps;
-  for (int i = 0; i < p->getNumTrapezoids(); ++i) ramps.push_back(p->getTrapezoid(i)->isSimple.getValue() != FALSE);
-  shapetf::PcaOutput out;
-  try {
-    out = shapetf::pcaOutput(model_, getFloats(sliders), ramps);
-  } catch (const shapetf::Error& e) {
-    return refuse(std::string("output not written: ") + e.what());
-  }
-  Busy busy(this);
-  std::string error;
-  if (!p->setParameterVector(out.parameters, &error)) return refuse("output not written: " + error);
-  setFloats(finalDataAdjust, out.coefficients);
-  std::string text = "output written";
-  if (!out.adjustments.empty()) text += " (" + joinSentences(out.adjustments) + ")";
-  status.setValue(text.c_str());
-}
-
-void SoPCA::notify(SoNotList* list) {
-  // Read the changed field first: passing the notification on to a single auditor (a node whose
-  // SoSFNode field holds this one) appends that auditor's field to the same list.
-  const SoField* f = list ? list->getLastField() : nullptr;
-  SoNode::notify(list);
-  if (busy_ || !f) return;
-  react(f);
-  markOutputsDefault(*this);
-}
-
-void SoPCA::react(const SoField* f) {
-  if (f == &save) doSave();
-  else if (f == &clearAll) doClearAll();
-  else if (f == &remove) doRemove();
-  else if (f == &rename) doRename();
-  else if (f == &applySaved) doApplySaved();
-  else if (f == &perform) writeOutput();
-  else if (f == &sliders) {
-    if (model_.numEigenvectors > 0) writeOutput();
-  } else if (f == &informationPercentage) reselect();
-  else if (f == &data || f == &numTFs || f == &numParamsPerTF || f == &tfNames) refit(true, false);
-  else if (f == &tissueSliders) writeTissueOutput();
-  else if (f == &perTissue || f == &primitiveTissues) refitTissues(true);
 }
 
 SbBool SoPCA::readInstance(SoInput* in, unsigned short flags) {

@@ -7,8 +7,12 @@
 /// description follow at once.
 ///
 /// A data node: it is never traversed for rendering; put it anywhere (or nowhere) in the graph.
-/// Every action is a field change: the node overrides notify() and reacts to the field that
-/// changed. Writes it makes itself (into `params` or its own output fields) do not re-trigger it.
+/// Every action is a field change: one SoFieldSensor per input, slider and trigger field runs the
+/// action of that field. The sensors have priority 0 (immediate), so an action has run when the
+/// setValue() or touch() that caused it returns, with no main loop and no processing of the delay
+/// queue (tests, the `shapetf` command, Python scripts). Inside another immediate sensor's callback
+/// Coin runs them when that callback returns. Writes the node makes itself (into `params` or its
+/// own fields) do not re-trigger it.
 ///
 /// Notation: n = numTFs, p = numParamsPerTF, k = numEigenvectors, r = min(n, p) (0 without a
 /// model). Parameter vectors have five entries per trapezoid, [lowerLeft, lowerRight, upperLeft,
@@ -134,9 +138,12 @@
 #include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
+class SoFieldSensor;
+class SoSensor;
 class SoTFParams1D;
 namespace shapetf {
 struct TransferFunction;
@@ -198,12 +205,6 @@ public:
   /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
   std::vector<float> getStoredTF(int index) const;
 
-  /// Passes the notification on (SoNode::notify), then runs the action of the field that changed
-  /// (SoNotList::getLastField(), read before passing it on): a trigger, `sliders`,
-  /// `informationPercentage`, the stored set or a per-tissue field. Notifications caused by the
-  /// node's own writes are ignored.
-  void notify(SoNotList* list) override;
-
 protected:
   ~SoPCA() override;
   SbBool readInstance(SoInput* in, unsigned short flags) override;
@@ -214,19 +215,24 @@ protected:
 
 private:
   // Marks the node as writing its own fields (or the connected description) for its lifetime, so
-  // that the notifications those writes send back are not taken as user actions.
+  // that the sensor callbacks those writes cause are not taken as user actions: a callback that
+  // runs meanwhile returns at once, and one that Coin deferred (writes made inside a sensor
+  // callback) is unscheduled when the outermost Busy ends.
   class Busy {
   public:
-    explicit Busy(SoPCA* node) : node_(node), previous_(node->busy_) { node_->busy_ = true; }
-    ~Busy() { node_->busy_ = previous_; }
+    explicit Busy(SoPCA* node) : node_(node) { node_->beginBusy(); }
+    ~Busy() { node_->endBusy(); }
     Busy(const Busy&) = delete;
     Busy& operator=(const Busy&) = delete;
 
   private:
     SoPCA* node_;
-    bool previous_;
   };
 
+  void beginBusy();
+  void endBusy();
+  void watchFields();
+  static void fieldChanged(void* data, SoSensor* sensor);
   void react(const SoField* field);
   SoTFParams1D* connectedParams() const;
   void refuse(const std::string& message);
@@ -253,5 +259,9 @@ private:
   std::vector<shapetf::TissueModel> tissueModels_;
   std::vector<int> sliderTissues_;      // index into tissueModels_ of each entry of `tissues`
   std::vector<float> appliedTissueSliders_; // the tissueSliders last written or set by a refit
-  bool busy_ = false;
+  int busyDepth_ = 0;
+  // One immediate sensor per watched field, and whether it was already scheduled (a pending user
+  // change) when the outermost Busy began. Declared after the fields, so destroyed before them.
+  std::vector<std::unique_ptr<SoFieldSensor>> sensors_;
+  std::vector<bool> scheduledBeforeBusy_;
 };
