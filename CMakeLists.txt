@@ -58,7 +58,7 @@ if(NOT EXISTS "${SHAPETF_BUILD_INCLUDE}/ShapeTF")
 endif()
 
 # The public parts of the library, one folder each; every folder is installed with its headers.
-set(SHAPETF_PUBLIC_DIRS core io elements nodes engines draggers render)
+set(SHAPETF_PUBLIC_DIRS core io elements nodes engines draggers render testing)
 set(SHAPETF_SOURCES "")
 foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
   file(GLOB dir_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.cpp")

@@ -4,6 +4,7 @@ add_test(NAME "install: outside consumer builds and runs against an installed Sh
   COMMAND ${CMAKE_COMMAND}
     -DBINARY_DIR=${CMAKE_BINARY_DIR}
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/project
+    -DEXAMPLES_DIR=${CMAKE_SOURCE_DIR}/docs/examples
     -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer-test
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunConsumer.cmake)

@@ -5,13 +5,8 @@
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
-#include <Inventor/actions/SoHandleEventAction.h>
-#include <Inventor/events/SoLocation2Event.h>
-#include <Inventor/events/SoMouseButtonEvent.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
-
-#include <cmath>
 
 namespace shapetf::test {
 
@@ -33,9 +28,11 @@ EditorRig::EditorRig(const TransferFunction& tf) {
   lutSink->colors.connectFrom(&lut->arrayColor);
   lutSink->positions.connectFrom(&lut->arrayAlpha);
   editor->update();
+  events = std::make_unique<EventRig>(root, viewport);
 }
 
 EditorRig::~EditorRig() {
+  events.reset();
   lutSink->unref();
   lut->unref();
   root->unref();
@@ -43,53 +40,41 @@ EditorRig::~EditorRig() {
 }
 
 SbVec2s EditorRig::toPixel(const SbVec3f& p) const {
-  const SbVec2s size = viewport.getViewportSizePixels();
-  const SbViewVolume vv = editor->getCamera()->getViewVolume(float(size[0]) / float(size[1]));
-  SbVec3f screen;
-  vv.projectToScreen(p, screen);
-  return SbVec2s(static_cast<short>(std::lround(screen[0] * size[0])),
-                 static_cast<short>(std::lround(screen[1] * size[1])));
+  events->setViewport(viewport);
+  return events->toPixel(p, editor->getCamera());
 }
 
 double EditorRig::worldPerPixel() const {
   return static_cast<double>(editor->getCamera()->height.getValue()) / viewport.getViewportSizePixels()[1];
 }
 
-namespace {
-void send(SoNode* root, const SbViewportRegion& vp, SoEvent& event, SbVec2s at) {
-  event.setPosition(at);
-  SoHandleEventAction action(vp);
-  action.setEvent(&event);
-  action.apply(root);
-}
-} // namespace
-
 void EditorRig::press(SbVec2s at) {
-  SoMouseButtonEvent e;
-  e.setButton(SoMouseButtonEvent::BUTTON1);
-  e.setState(SoButtonEvent::DOWN);
-  send(root, viewport, e, at);
+  events->setViewport(viewport);
+  events->press(at);
 }
 
 void EditorRig::moveTo(SbVec2s at) {
-  SoLocation2Event e;
-  send(root, viewport, e, at);
+  events->setViewport(viewport);
+  events->moveTo(at);
 }
 
 void EditorRig::release(SbVec2s at) {
-  SoMouseButtonEvent e;
-  e.setButton(SoMouseButtonEvent::BUTTON1);
-  e.setState(SoButtonEvent::UP);
-  send(root, viewport, e, at);
+  events->setViewport(viewport);
+  events->release(at);
 }
 
 void EditorRig::drag(SbVec2s from, SbVec2s offset, int steps) {
-  press(from);
-  for (int i = 1; i <= steps; ++i) {
-    moveTo(SbVec2s(static_cast<short>(from[0] + offset[0] * i / steps),
-                   static_cast<short>(from[1] + offset[1] * i / steps)));
-  }
-  release(SbVec2s(from[0] + offset[0], from[1] + offset[1]));
+  events->setViewport(viewport);
+  events->drag(from, offset, steps);
+}
+
+void EditorRig::key(SoKeyboardEvent::Key k, bool shift, bool ctrl) {
+  events->setViewport(viewport);
+  events->setShiftDown(shift);
+  events->setCtrlDown(ctrl);
+  events->keyPress(k);
+  events->setShiftDown(false);
+  events->setCtrlDown(false);
 }
 
 void EditorRig::dragPart(int trapezoid, TrapezoidPart part, SbVec2s offset, int steps) {

@@ -1,12 +1,16 @@
 #pragma once
 // A SoTransferEditor in a scene with a description and a connected SoLUT1D, driven by synthesized
-// mouse events through SoHandleEventAction (no window, no GL).
+// mouse events through the public shapetf::EventRig (ShapeTF/testing/EventRig.h; no window, no GL).
 
 #include <ShapeTF/core/TransferFunction.h>
 #include <ShapeTF/core/TrapezoidEditing.h>
+#include <ShapeTF/testing/EventRig.h>
 
 #include <Inventor/SbLinear.h>
 #include <Inventor/SbViewportRegion.h>
+#include <Inventor/events/SoKeyboardEvent.h>
+
+#include <memory>
 
 class SoGlobalLUT;
 class SoLUT1D;
@@ -28,6 +32,8 @@ struct EditorRig {
   void press(SbVec2s at);
   void moveTo(SbVec2s at);
   void release(SbVec2s at);
+  /// Key-down event for `key` (the editor acts on key-down), with Shift or Ctrl held as given.
+  void key(SoKeyboardEvent::Key key, bool shift = false, bool ctrl = false);
   /// Press at `from`, move by `offset` pixels in `steps` equal moves, release.
   void drag(SbVec2s from, SbVec2s offset, int steps = 4);
   void dragPart(int trapezoid, TrapezoidPart part, SbVec2s offset, int steps = 4);
@@ -43,6 +49,8 @@ struct EditorRig {
   SoLUT1D* lut = nullptr;
   /// Reads the engine's outputs through connections: colors <- arrayColor, positions <- arrayAlpha.
   SoGlobalLUT* lutSink = nullptr;
+  /// Sends the events; its viewport is set from `viewport` before each one.
+  std::unique_ptr<EventRig> events;
 };
 
 /// The CT-like test description: two trapezoids far apart, a global colourbar of three colours.

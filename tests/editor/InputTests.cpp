@@ -9,7 +9,6 @@
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/SoInput.h>
-#include <Inventor/actions/SoHandleEventAction.h>
 #include <Inventor/actions/SoSearchAction.h>
 #include <Inventor/events/SoKeyboardEvent.h>
 #include <Inventor/nodes/SoSeparator.h>
@@ -28,15 +27,7 @@ using namespace shapetf;
 
 namespace {
 
-void key(test::EditorRig& rig, SoKeyboardEvent::Key k, bool ctrl = false) {
-  SoKeyboardEvent e;
-  e.setKey(k);
-  e.setState(SoButtonEvent::DOWN);
-  e.setCtrlDown(ctrl ? TRUE : FALSE);
-  SoHandleEventAction action(rig.viewport);
-  action.setEvent(&e);
-  action.apply(rig.root);
-}
+void key(test::EditorRig& rig, SoKeyboardEvent::Key k, bool ctrl = false) { rig.key(k, false, ctrl); }
 
 std::set<std::string> labels(SoNode* root) {
   SoBaseKit::setSearchingChildren(TRUE); // look inside the kit's parts

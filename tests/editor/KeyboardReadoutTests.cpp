@@ -7,9 +7,7 @@
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
-#include <Inventor/actions/SoHandleEventAction.h>
 #include <Inventor/events/SoKeyboardEvent.h>
-#include <Inventor/events/SoLocation2Event.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <catch2/catch.hpp>
@@ -20,23 +18,9 @@ using namespace shapetf;
 
 namespace {
 
-void key(test::EditorRig& rig, SoKeyboardEvent::Key k, bool shift = false) {
-  SoKeyboardEvent e;
-  e.setKey(k);
-  e.setState(SoButtonEvent::DOWN);
-  e.setShiftDown(shift ? TRUE : FALSE);
-  SoHandleEventAction action(rig.viewport);
-  action.setEvent(&e);
-  action.apply(rig.root);
-}
+void key(test::EditorRig& rig, SoKeyboardEvent::Key k, bool shift = false) { rig.key(k, shift); }
 
-void hover(test::EditorRig& rig, SbVec2s at) {
-  SoLocation2Event e;
-  e.setPosition(at);
-  SoHandleEventAction action(rig.viewport);
-  action.setEvent(&e);
-  action.apply(rig.root);
-}
+void hover(test::EditorRig& rig, SbVec2s at) { rig.moveTo(at); }
 
 } // namespace
 

@@ -4,3 +4,8 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(ShapeTF CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE ShapeTF::ShapeTF)
+# The dragger-test example of docs/getting-started.md, against the installed testing header.
+if(SHAPETF_EXAMPLES_DIR)
+  add_executable(dragger_test "${SHAPETF_EXAMPLES_DIR}/dragger_test.cpp")
+  target_link_libraries(dragger_test PRIVATE ShapeTF::ShapeTF)
+endif()
