@@ -24,8 +24,8 @@
 /// it so that the handle nearest to the pointer wins.
 ///
 /// Geometry: each concrete class reads its parts once per class (the first instance) from
-/// "<ClassName>.iv", searched in the SoInput directory list (SoInput::addDirectoryFirst()), and
-/// falls back to the copy compiled into the library from draggers/geometry/<ClassName>.iv.
+/// "\<ClassName\>.iv", searched in the SoInput directory list (SoInput::addDirectoryFirst()), and
+/// falls back to the copy compiled into the library from draggers/geometry/\<ClassName\>.iv.
 ///
 /// File format / defaults (for a concrete subclass):
 /// \code
@@ -46,16 +46,21 @@
 class SoFieldSensor;
 class SoSensor;
 
+/// The abstract base of ShapeTF's editor draggers; see the file description.
 class SHAPETF_EXPORT SoTFDragger : public SoDragger {
   typedef SoDragger inherited;
   SO_KIT_ABSTRACT_HEADER(SoTFDragger);
 
 public:
+  /// The directions a drag may move: x only, y only, or both.
   enum Motion { HORIZONTAL, VERTICAL, PLANE };
 
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
 
+  /// Position of the dragger in its parent's space. Default 0 0 0.
   SoSFVec3f translation;
+  /// The directions a drag moves (Motion). Default PLANE.
   SoSFEnum motion;
 
   /// Offset of the pointer from the press point, in the parent's units, masked by `motion`;
@@ -79,7 +84,10 @@ protected:
   SoTFDragger();
   ~SoTFDragger() override;
 
+  /// Connects (onoff TRUE) or disconnects the internal sensors and field connections, as SoDragger does.
   SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
+  /// The picked point that starts a drag: the press chooser's answer when one is installed,
+  /// otherwise Coin's (the foremost picked point on the dragger).
   const SoPickedPoint* getPickedPointForStart(SoHandleEventAction* action) override;
 
   /// Reads a class's geometry: `fileName` from the SoInput search path (SoInput::addDirectoryFirst)

@@ -28,6 +28,7 @@
 /// \endcode
 #include <ShapeTF/draggers/SoTFDragger.h>
 
+/// A line segment handle for an edge of a trapezoid; see the file description.
 class SHAPETF_EXPORT SoTFLineDragger : public SoTFDragger {
   typedef SoTFDragger inherited;
   SO_KIT_HEADER(SoTFLineDragger);
@@ -37,14 +38,18 @@ class SHAPETF_EXPORT SoTFLineDragger : public SoTFDragger {
   SO_KIT_CATALOG_ENTRY_HEADER(handleActive);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoTFLineDragger();
 
+  /// First end of the segment, local units. Default 0 0 0.
   SoSFVec3f point0;
+  /// Second end of the segment, local units. Default 1 0 0.
   SoSFVec3f point1;
 
 protected:
   ~SoTFLineDragger() override;
+  /// As SoTFDragger; also keeps the part lineCoords equal to point0 and point1.
   SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
 
 private:

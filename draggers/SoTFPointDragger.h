@@ -18,6 +18,7 @@
 /// \endcode
 #include <ShapeTF/draggers/SoTFDragger.h>
 
+/// A small square handle for an edge point of a trapezoid; see the file description.
 class SHAPETF_EXPORT SoTFPointDragger : public SoTFDragger {
   typedef SoTFDragger inherited;
   SO_KIT_HEADER(SoTFPointDragger);
@@ -26,6 +27,7 @@ class SHAPETF_EXPORT SoTFPointDragger : public SoTFDragger {
   SO_KIT_CATALOG_ENTRY_HEADER(handleActive);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoTFPointDragger();
 

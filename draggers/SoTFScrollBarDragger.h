@@ -27,6 +27,7 @@
 
 #include <Inventor/fields/SoSFVec2f.h>
 
+/// The thumb of the editor's scroll bar; see the file description.
 class SHAPETF_EXPORT SoTFScrollBarDragger : public SoTFDragger {
   typedef SoTFDragger inherited;
   SO_KIT_HEADER(SoTFScrollBarDragger);
@@ -36,13 +37,16 @@ class SHAPETF_EXPORT SoTFScrollBarDragger : public SoTFDragger {
   SO_KIT_CATALOG_ENTRY_HEADER(handleActive);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoTFScrollBarDragger();
 
+  /// Width and height of the thumb, local units. Default 1 0.03.
   SoSFVec2f thumbSize;
 
 protected:
   ~SoTFScrollBarDragger() override;
+  /// As SoTFDragger; also keeps the part thumbScale equal to thumbSize.
   SbBool setUpConnections(SbBool onoff, SbBool doitalways = FALSE) override;
 
 private:

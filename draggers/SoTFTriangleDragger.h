@@ -18,6 +18,7 @@
 /// \endcode
 #include <ShapeTF/draggers/SoTFDragger.h>
 
+/// A triangle under the global colourbar that moves one colour position; see the file description.
 class SHAPETF_EXPORT SoTFTriangleDragger : public SoTFDragger {
   typedef SoTFDragger inherited;
   SO_KIT_HEADER(SoTFTriangleDragger);
@@ -26,6 +27,7 @@ class SHAPETF_EXPORT SoTFTriangleDragger : public SoTFDragger {
   SO_KIT_CATALOG_ENTRY_HEADER(handleActive);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
   SoTFTriangleDragger();
 

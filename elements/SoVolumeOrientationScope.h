@@ -17,9 +17,13 @@
 class SoNode;
 class SoState;
 
+/// Applies the current volume's patient orientation for one scope; see the file description.
 class SHAPETF_EXPORT SoVolumeOrientationScope {
 public:
+  /// Pushes `state` and multiplies the model matrix by the orientation of the volume in
+  /// SoLoadedVolumeElement, for `node`; does nothing for the identity or no volume.
   SoVolumeOrientationScope(SoState* state, SoNode* node);
+  /// Pops the state when the constructor pushed it.
   ~SoVolumeOrientationScope();
   SoVolumeOrientationScope(const SoVolumeOrientationScope&) = delete;
   SoVolumeOrientationScope& operator=(const SoVolumeOrientationScope&) = delete;

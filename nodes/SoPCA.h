@@ -149,48 +149,85 @@ namespace shapetf {
 struct TransferFunction;
 }
 
+/// The statistical TF model learned from expert TFs (thesis 5.3, 6.2-6.4); see the file description.
 class SHAPETF_EXPORT SoPCA : public SoNode {
   SO_NODE_HEADER(SoPCA);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
+  /// An empty model: no stored TFs, no params.
   SoPCA();
   SoPCA(const SoPCA&) = delete;
   SoPCA& operator=(const SoPCA&) = delete;
 
+  /// The SoTFParams1D read by `save` and written by the actions and the sliders. Default NULL.
   SoSFNode params;
+  /// n, the number of stored TFs. Default 0.
   SoSFInt32 numTFs;
+  /// p, parameters per stored TF, a multiple of 5. Default 0.
   SoSFInt32 numParamsPerTF;
+  /// Fraction of the variance to keep, in (0, 1]; decides k. Default 0.95.
   SoSFFloat informationPercentage;
+  /// Output: r values, each eigenvalue's share of the variance in percent, descending.
   SoMFFloat percentages;
+  /// Output: k, the number of kept components (0 with fewer than two TFs).
   SoSFInt32 numEigenvectors;
+  /// The stored parameter vectors, n * p values, TF after TF. Default [ ].
   SoMFFloat data;
+  /// Output: smallest stored height (0 without TFs); output heights are limited to it.
   SoSFFloat minHeight;
+  /// Output: largest stored height (1 without TFs); output heights are limited to it.
   SoSFFloat maxHeight;
+  /// Output: M, the mean parameter vector, p values.
   SoMFFloat mean;
+  /// Output: D = data - M, n * p values.
   SoMFFloat dataAdjust;
+  /// Output: r eigenvalues of the covariance, descending, in squared parameter units.
   SoMFFloat eigenvalues;
+  /// Output: r unit eigenvectors of p values each, signed so the largest component is positive.
   SoMFFloat eigenvectors;
+  /// Output: P, the first k eigenvectors, k * p values.
   SoMFFloat featureVector;
+  /// Output: k row minima of Y = P^T D (slider value 0).
   SoMFFloat finalDataMins;
+  /// Output: k row maxima of Y = P^T D (slider value 1).
   SoMFFloat finalDataMaxs;
+  /// Output: v, the k coefficients the sliders stand for.
   SoMFFloat finalDataAdjust;
+  /// n unique names, one per stored TF. Default [ ].
   SoMFString tfNames;
+  /// k values in [0, 1]; a change writes the output TF into `params`. Default [ ].
   SoMFFloat sliders;
+  /// Stores the TF of `params` as "TF 1", "TF 2", ... (refused with a reason in `status`).
   SoSFTrigger save;
+  /// Removes every stored TF.
   SoSFTrigger clearAll;
+  /// Removes stored TF `selected`.
   SoSFTrigger remove;
+  /// Renames stored TF `selected` to `newName` (non-empty, unused).
   SoSFTrigger rename;
+  /// Writes stored TF `selected` into `params`.
   SoSFTrigger applySaved;
+  /// Writes the output TF for the current sliders into `params`.
   SoSFTrigger perform;
+  /// 0-based index of the stored TF for remove, rename and applySaved. Default 0.
   SoSFInt32 selected;
+  /// The name `rename` gives. Default "".
   SoSFString newName;
+  /// Output: the last message (model summary, adjustment or refusal).
   SoSFString status;
+  /// Tissue name of each trapezoid of each stored TF, n * p / 5 names (may be empty). Default [ ].
   SoMFString primitiveTissues;
+  /// Also fit one model per tissue name. Default FALSE.
   SoSFBool perTissue;
+  /// Output: the tissues whose model has a component, in order of their first trapezoid.
   SoMFString tissues;
+  /// Output: per entry of `tissues`, the variance share of its first component in percent.
   SoMFFloat tissuePercentages;
+  /// One value in [0, 1] per entry of `tissues`; a change writes that tissue's trapezoids.
   SoMFFloat tissueSliders;
+  /// Output: the per-tissue summary, or why there are no tissue models.
   SoSFString tissueStatus;
 
   /// The fitted model in double precision (what the output fields hold as floats).
@@ -207,10 +244,12 @@ public:
 
 protected:
   ~SoPCA() override;
+  /// Reads the fields, then refits the model and keeps the file's sliders when they fit it.
   SbBool readInstance(SoInput* in, unsigned short flags) override;
   /// Writes the inputs only: the derived output fields are marked default first (a written model
   /// re-reads to the same state, refitted from `data`).
   void writeInstance(SoOutput* out) override;
+  /// Copies the fields, then refits the model from the copied stored set.
   void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 private:

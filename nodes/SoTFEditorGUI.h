@@ -102,43 +102,62 @@
 
 class SoTFParams1D;
 
+/// The user-interface node of the TF editor (thesis 4.1.2); see the file description.
 class SHAPETF_EXPORT SoTFEditorGUI : public SoNode {
   SO_NODE_HEADER(SoTFEditorGUI);
 
 public:
+  /// Units of the description's data values, as SoTFParams1D::Units.
   enum Units { HOUNSFIELD, NORMALIZED, SCALAR };
 
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
+  /// A panel with no editor connected.
   SoTFEditorGUI();
   SoTFEditorGUI(const SoTFEditorGUI&) = delete;
   SoTFEditorGUI& operator=(const SoTFEditorGUI&) = delete;
 
+  /// The SoTransferEditor whose fields are mirrored. Default NULL.
   SoSFNode editor;
   // Mirrored from the editor (one list, declared in nodes/SoTransferEditor.h).
   SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_DECLARE_FIELD)
   // Of the description.
+  /// Units of the description (Units), mirrored from SoTFParams1D::units. Default HOUNSFIELD.
   SoSFEnum units;
+  /// Colours of the description's global colourbar (SoGlobalLUT::colors). Default empty.
   SoMFColor globalLUTColors;
+  /// Positions in [0, 1] of the global colourbar's colours (SoGlobalLUT::positions). Default empty.
   SoMFFloat globalLUTPositions;
   // Files.
+  /// The .iv file for loadTF and saveTF. Default "".
   SoSFString tfFile;
+  /// Reads the first SoTFParams1D of tfFile into `params` (refused, with the reason in `status`).
   SoSFTrigger loadTF;
+  /// Writes `params` to tfFile atomically.
   SoSFTrigger saveTF;
+  /// The .iv file for loadColorBar and saveColorBar. Default "".
   SoSFString colorBarFile;
+  /// Reads the first SoGlobalLUT of colorBarFile into the description's colourbar.
   SoSFTrigger loadColorBar;
+  /// Writes the description's colourbar to colorBarFile as an SoGlobalLUT file.
   SoSFTrigger saveColorBar;
   // State.
+  /// TRUE after the description changed since it was loaded, saved or given; writable. Default FALSE.
   SoSFBool modified;
+  /// Output: the result of the last command or the last problem. Default "".
   SoSFString status;
+  /// Output: TRUE when `status` reports a refusal or a problem. Default FALSE.
   SoSFBool failed;
 
   /// The names of the mirrored fields, in the order of SHAPETF_TRANSFER_EDITOR_GUI_FIELDS.
   static std::vector<std::string> mirroredFieldNames();
 
+  /// Passes a changed field on to the editor or the description, then notifies as SoNode does.
   void notify(SoNotList* list) override;
 
 protected:
   ~SoTFEditorGUI() override;
+  /// Reads the fields, then connects the editor and the description that were read.
   SbBool readInstance(SoInput* in, unsigned short flags) override;
 
 private:

@@ -51,15 +51,19 @@
 #include <set>
 #include <string>
 
+/// A group that gives each child its own region of the viewport; see the file description.
 class SHAPETF_EXPORT SoTFViewportGroup : public SoGroup {
   SO_NODE_HEADER(SoTFViewportGroup);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
+  /// A group with no regions (its children get none until `regions` is set).
   SoTFViewportGroup();
   SoTFViewportGroup(const SoTFViewportGroup&) = delete;
   SoTFViewportGroup& operator=(const SoTFViewportGroup&) = delete;
 
+  /// One (x, y, width, height) per child, fractions of the viewport from the bottom left. Default [ ].
   SoMFVec4f regions;
 
   /// The pixel region of child `index` inside `viewport` (whose origin may be non-zero). Returns
@@ -74,15 +78,25 @@ public:
   /// The child that received the last event handled by this group, -1 when it went to none.
   int getLastEventChild() const { return lastEventChild_; }
 
+  /// Renders each child in its region (SoViewportRegionElement set to it).
   void GLRender(SoGLRenderAction* action) override;
+  /// As GLRender().
   void GLRenderBelowPath(SoGLRenderAction* action) override;
+  /// As GLRender(), for the children on the path.
   void GLRenderInPath(SoGLRenderAction* action) override;
+  /// As GLRender().
   void GLRenderOffPath(SoGLRenderAction* action) override;
+  /// Traverses every child in its region.
   void callback(SoCallbackAction* action) override;
+  /// Traverses every child in its region.
   void getBoundingBox(SoGetBoundingBoxAction* action) override;
+  /// Sends the event to the child whose region holds its position (see getLastEventChild()).
   void handleEvent(SoHandleEventAction* action) override;
+  /// While a child handles an event, picks in that child only; otherwise in every child, each in its region.
   void rayPick(SoRayPickAction* action) override;
+  /// As rayPick().
   void pick(SoPickAction* action) override;
+  /// Traverses only the child on the action's path.
   void getMatrix(SoGetMatrixAction* action) override;
 
 protected:
