@@ -10,6 +10,7 @@
 
 namespace ShapeTF {
 
+/// Registers Coin (SoDB, node kits, draggers) and every ShapeTF class; see the file description.
 SHAPETF_EXPORT void init();
 
 /// True once init() has run in this process.

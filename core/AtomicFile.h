@@ -11,6 +11,8 @@
 
 namespace shapetf {
 
+/// Replaces `path` by `contents` through a temporary file in the same folder (see above); throws
+/// shapetf::Error naming the file and the reason, leaving the old file as it was.
 SHAPETF_EXPORT void writeFileAtomically(const std::string& path, const std::string& contents);
 
 } // namespace shapetf

@@ -11,8 +11,10 @@
 
 namespace shapetf {
 
+/// An error whose message names the file, field or value at fault.
 class SHAPETF_EXPORT Error : public std::runtime_error {
 public:
+  /// An error with `message` (what() returns it).
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 

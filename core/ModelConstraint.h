@@ -15,6 +15,7 @@
 
 namespace shapetf {
 
+/// The nearest model output to a parameter vector (constrainToModel()).
 struct ModelConstraint {
   std::vector<float> parameters;         ///< the constrained parameter vector
   std::vector<float> sliders;            ///< the slider values that produce it, each in [0, 1]

@@ -41,6 +41,7 @@ namespace shapetf {
 /// with the points times the grid.
 constexpr size_t kMaxFitPoints = 256;
 
+/// Limits of an opacity fit.
 struct OpacityFitOptions {
   /// Largest allowed |M - f|; default one 8-bit step.
   double tolerance = 1.0 / 255.0;
@@ -50,7 +51,9 @@ struct OpacityFitOptions {
   int entries = 4096;
 };
 
+/// The trapezoids of a fit and how well they cover the opacity curve.
 struct OpacityFitResult {
+  /// The fitted trapezoids.
   std::vector<Trapezoid> primitives;
   /// True when f is a maximum of primitives (the 1e-6 pass succeeded).
   bool exact = false;

@@ -19,6 +19,7 @@
 
 namespace shapetf {
 
+/// The output TF for a set of sliders (pcaOutput()), with every adjustment made to it.
 struct PcaOutput {
   std::vector<double> coefficients; ///< v, numEigenvectors entries (the finalDataAdjust field)
   std::vector<float> parameters;    ///< t after limiting and repair, numParams entries

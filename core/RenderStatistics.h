@@ -7,6 +7,7 @@
 
 namespace shapetf {
 
+/// What a volume renderer uploaded and drew, for benchmarks and tests.
 struct RenderStatistics {
   /// Times a volume was uploaded (a whole volume counts once, however many bricks it took).
   std::uint64_t volumeUploads = 0;
@@ -14,6 +15,7 @@ struct RenderStatistics {
   std::uint64_t lutUploads = 0;
   /// Times a pre-integrated table was uploaded (core/PreIntegratedTable.h), and its grid size.
   std::uint64_t preIntegrationUploads = 0;
+  /// Grid size (entries per side) of the last pre-integrated table uploaded.
   int preIntegrationSize = 0;
   /// Wall time of the last volume upload, in seconds (texture creation and transfer).
   double lastUploadSeconds = 0.0;
@@ -23,8 +25,9 @@ struct RenderStatistics {
   std::size_t voxelBytes = 0;
   /// 3D texture bricks the volume was uploaded as (0 on the 2D path).
   int textureBricks = 0;
-  /// Empty-space bricks drawn and skipped in the last frame.
+  /// Empty-space bricks drawn in the last frame.
   int bricksDrawn = 0;
+  /// Empty-space bricks skipped (fully transparent under the LUT) in the last frame.
   int bricksSkipped = 0;
   /// Slice planes of the last frame.
   int slices = 0;

@@ -17,6 +17,7 @@
 
 namespace shapetf {
 
+/// A stack of parallel slicing planes through a box, back to front.
 struct SlicePlanes {
   /// Unit normal, the viewing direction.
   Vec3 normal{0.0f, 0.0f, -1.0f};

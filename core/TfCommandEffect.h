@@ -35,8 +35,9 @@
 
 namespace shapetf {
 
+/// What applying a TF command gave.
 struct TfCommandResult {
-  bool ok = false;
+  bool ok = false;                  ///< true when the command was applied
   TransferFunction tf;              ///< the changed TF (a copy of the input when !ok)
   std::vector<int> changed;         ///< indices of the trapezoids the command addressed
   std::vector<std::string> notes;   ///< limits reached, "already shown", ...

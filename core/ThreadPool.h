@@ -17,6 +17,7 @@
 
 namespace shapetf {
 
+/// A persistent pool of worker threads; see the file description.
 class SHAPETF_EXPORT ThreadPool {
 public:
   /// threads <= 0: std::thread::hardware_concurrency() (at least 1). The caller counts as one
@@ -26,6 +27,7 @@ public:
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
+  /// Threads a run() uses, the calling thread included.
   int threadCount() const { return static_cast<int>(workers_.size()) + 1; }
   /// Calls job(i) for every i in [0, count). Exceptions from jobs are not allowed (they would
   /// terminate): jobs report errors through their own data.

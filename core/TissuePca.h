@@ -25,8 +25,9 @@
 
 namespace shapetf {
 
+/// The PCA model of one tissue's trapezoids.
 struct TissueModel {
-  std::string tissue;
+  std::string tissue;          ///< the tissue name (SoTrapezoid::tissue)
   std::vector<int> trapezoids; ///< indices of its trapezoids in the TF
   PcaModel model;              ///< over 5 * trapezoids.size() parameters
 };

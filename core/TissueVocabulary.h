@@ -18,8 +18,10 @@
 
 namespace shapetf {
 
+/// The tissue names and synonyms TF commands understand; see the file description.
 class SHAPETF_EXPORT TissueVocabulary {
 public:
+  /// One tissue and the words that name it.
   struct Entry {
     std::string name;                          ///< the tissue name, lower case
     std::vector<std::vector<std::string>> phrases; ///< the name itself first, then each synonym, as words
@@ -43,6 +45,7 @@ public:
   /// entry's name; 0 when none matches. `words` are lower case.
   size_t match(const std::vector<std::string>& words, size_t pos, std::string* tissue) const;
 
+  /// Every entry, in file order.
   const std::vector<Entry>& entries() const { return entries_; }
   /// The tissue names in file order.
   std::vector<std::string> names() const;

@@ -18,13 +18,14 @@ namespace shapetf {
 /// One broken restriction: the field it concerns (lowerLeft, upperLeft, upperRight, lowerRight,
 /// height) and a sentence that gives the values.
 struct Violation {
-  std::string field;
-  std::string message;
+  std::string field;   ///< lowerLeft, upperLeft, upperRight, lowerRight or height
+  std::string message; ///< the broken restriction, with the values
 };
 
 /// Every broken restriction of `t`, in field order; empty when `t` is valid.
 SHAPETF_EXPORT std::vector<Violation> checkTrapezoid(const Trapezoid& t);
 
+/// True when `t` breaks no restriction.
 inline bool isValid(const Trapezoid& t) { return checkTrapezoid(t).empty(); }
 
 /// The valid trapezoid nearest to `t` in the Euclidean norm of the four positions, with the height

@@ -23,6 +23,7 @@
 
 namespace shapetf {
 
+/// A 4x4 matrix in Coin's layout (row vectors, translation in the last row), m[row][column].
 using Matrix4 = std::array<std::array<float, 4>, 4>;
 
 /// The model matrix above. Dimensions below 1 or non-positive spacings give a zero extent on that

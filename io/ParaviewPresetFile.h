@@ -19,7 +19,9 @@
 
 namespace shapetf {
 
+/// Reads the presets of the ParaView JSON file `path` (see above); throws shapetf::Error.
 SHAPETF_EXPORT std::vector<VolumePropertyPreset> readParaviewPresets(const std::string& path);
+/// As readParaviewPresets() for JSON `text`; `fileName` names it in messages.
 SHAPETF_EXPORT std::vector<VolumePropertyPreset> parseParaviewPresets(const std::string& text,
                                                                        const std::string& fileName);
 

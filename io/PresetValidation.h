@@ -11,6 +11,7 @@
 
 namespace shapetf {
 
+/// Throws shapetf::Error, prefixed by presetContext(), when `preset` fails a check above.
 SHAPETF_EXPORT void validatePreset(const VolumePropertyPreset& preset, const std::string& fileName);
 
 /// "FILE, preset \"NAME\"": the prefix of every preset reader's messages.

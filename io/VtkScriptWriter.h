@@ -13,6 +13,7 @@
 
 namespace shapetf {
 
+/// The Python module text for `preset` (see above).
 SHAPETF_EXPORT std::string writeVtkScript(const VolumePropertyPreset& preset);
 
 } // namespace shapetf

@@ -21,6 +21,8 @@
 
 namespace ShapeTF {
 
+/// Installs the EGL offscreen contexts (see above); false, with the reason in `error`, when EGL
+/// cannot give one.
 SHAPETF_EXPORT bool enableHeadlessRendering(std::string* error = nullptr);
 
 } // namespace ShapeTF
