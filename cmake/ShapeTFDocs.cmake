@@ -1,13 +1,27 @@
 # The API reference (issue 14): `cmake --build build --target docs` runs doxygen with the Doxyfile
 # at the top of the tree into build/docs/api/html. The test below runs it with warnings as errors
-# over SHAPETF_DOCUMENTED_HEADERS, the public headers whose every public member is documented
-# (docs/getting-started.md names the ones still to do).
+# over SHAPETF_DOCUMENTED_HEADERS: every installed public header (ShapeTF.h and the folders of
+# SHAPETF_PUBLIC_DIRS), so a new header is checked from the start, except those of
+# SHAPETF_DOCS_PENDING, whose members are not yet all documented (docs/getting-started.md).
 find_program(SHAPETF_DOXYGEN doxygen)
-set(SHAPETF_DOCUMENTED_HEADERS
-    nodes/IvFile.h nodes/SessionAutosave.h nodes/SoGlobalLUT.h nodes/SoLut.h nodes/SoTFExaminer.h
-    nodes/SoTFParams1D.h
-    engines/SoLUT1D.h
-    elements/SoLoadedVolumeElement.h elements/SoLutElement.h)
+set(SHAPETF_DOCS_PENDING
+    core/BrickGrid.h core/Classification.h core/ColorBar.h core/Compositing.h core/EditHistory.h
+    core/EditorLayout.h core/EditorView.h core/HeadPhantom.h core/Histogram.h core/LeaveOneOut.h
+    core/LutSampler.h core/PcaModel.h core/PreIntegratedTable.h core/RayCaster.h core/RayCastView.h
+    core/ReferenceCompositor.h core/Rgb.h core/TextureBrickLayout.h core/TfBreakpoints.h core/TfCommand.h
+    core/TransferFunction.h core/Trapezoid.h core/TrapezoidEditing.h core/Vec3.h core/Volume.h
+    io/DicomReader.h io/NiftiReader.h io/PresetConversion.h io/RawReader.h io/VolumeLoader.h
+    io/VolumeLoadOptions.h io/VolumePropertyPreset.h io/VoxelConversion.h
+    nodes/SoLoadRaw.h nodes/SoTFCommand.h nodes/SoTransferEditor.h nodes/SoTrapezoid.h
+    nodes/SoVolumeRaycaster.h nodes/SoVolumeSlicer.h
+    render/OffscreenImageRenderer.h)
+set(SHAPETF_DOCUMENTED_HEADERS ShapeTF.h)
+foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
+  file(GLOB dir_headers RELATIVE "${CMAKE_SOURCE_DIR}" CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.h")
+  list(APPEND SHAPETF_DOCUMENTED_HEADERS ${dir_headers})
+endforeach()
+list(REMOVE_ITEM SHAPETF_DOCUMENTED_HEADERS ${SHAPETF_DOCS_PENDING})
+list(SORT SHAPETF_DOCUMENTED_HEADERS)
 set(shapetf_doxygen_args
     -DDOXYGEN=${SHAPETF_DOXYGEN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DGENERATED_DIR=${SHAPETF_GENERATED_INCLUDE})
