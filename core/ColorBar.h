@@ -16,16 +16,20 @@
 
 namespace shapetf {
 
+/// Colours at normalized positions; see the file description.
 struct ColorBar {
-  std::vector<float> positions;
-  std::vector<Rgb> colors;
+  std::vector<float> positions; ///< ascending, in [0,1]
+  std::vector<Rgb> colors;      ///< one per position
 
+  /// True when the bar has no usable entry (no positions or no colours).
   bool empty() const { return positions.empty() || colors.empty(); }
+  /// Equal positions and colours (exact comparison).
   friend bool operator==(const ColorBar& a, const ColorBar& b) {
     return a.positions == b.positions && a.colors == b.colors;
   }
 };
 
+/// The colour of `bar` at normalized position `p` (see above).
 SHAPETF_EXPORT Rgb colorAt(const ColorBar& bar, float p);
 
 /// Each problem as a sentence: count mismatch, a position outside [0,1] or not finite, positions

@@ -16,19 +16,25 @@
 
 namespace shapetf {
 
+/// Bounded undo and redo stacks of whole TF states; see the file description.
 class SHAPETF_EXPORT EditHistory {
 public:
+  /// Keeps at most `capacity` undo states (at least 1).
   explicit EditHistory(std::size_t capacity = 200) : capacity_(capacity < 1 ? 1 : capacity) {}
 
+  /// Records the state before an edit and clears the redo states.
   void record(const TransferFunction& before);
   /// Replaces `current` by the last recorded state and returns true; false (nothing changed) when
   /// there is nothing to undo.
   bool undo(TransferFunction& current);
   /// Reverses the last undo(); false when there is nothing to redo.
   bool redo(TransferFunction& current);
+  /// Forgets every undo and redo state.
   void clear();
 
+  /// States undo() can go back to.
   std::size_t undoCount() const { return undo_.size(); }
+  /// States redo() can go forward to.
   std::size_t redoCount() const { return redo_.size(); }
 
 private:

@@ -49,7 +49,9 @@
 
 namespace shapetf {
 
+/// Smallest phantom, voxels per axis.
 constexpr int kHeadPhantomMinSize = 8;
+/// Largest phantom, voxels per axis.
 constexpr int kHeadPhantomMaxSize = 512;
 /// Largest absolute noise in HU added to tissue voxels.
 constexpr int kHeadPhantomNoise = 4;
@@ -67,11 +69,13 @@ enum class HeadPhantomCoverage {
 /// Tissue classes of the label volume, one byte per voxel.
 enum class HeadPhantomLabel : std::uint8_t { AIR = 0, SCALP = 1, BONE = 2, BRAIN = 3, VESSEL = 4, ANEURYSM = 5 };
 
+/// How a phantom is built (makeHeadPhantomImage()).
 struct HeadPhantomOptions {
   /// Voxels per axis, kHeadPhantomMinSize..kHeadPhantomMaxSize.
   int size = 128;
   /// Changes only the noise.
   std::uint32_t seed = 1;
+  /// What the scan covers.
   HeadPhantomCoverage coverage = HeadPhantomCoverage::CTA;
   /// Mean over each voxel's footprint (true) or the tissue at the voxel centre (false: the
   /// stair-stepped, point-sampled phantom, for comparisons).
@@ -84,6 +88,7 @@ struct HeadPhantomOptions {
 
 /// A phantom with its ground truth.
 struct HeadPhantomImage {
+  /// The CT volume, in HU.
   Volume volume;
   /// One HeadPhantomLabel per voxel, in the voxel order of `volume`: the tissue at the voxel centre
   /// (AIR outside the scan range). VESSEL and ANEURYSM only inside the brain.

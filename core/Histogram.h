@@ -15,13 +15,15 @@
 
 namespace shapetf {
 
+/// Voxel counts per data-value bin; see the file description.
 struct Histogram {
-  float lo = 0.0f;
-  float hi = 0.0f;
-  std::vector<float> counts;
-  std::uint64_t outside = 0;
+  float lo = 0.0f;            ///< data value where bin 0 starts
+  float hi = 0.0f;            ///< data value where the last bin ends (included)
+  std::vector<float> counts;  ///< voxels per bin
+  std::uint64_t outside = 0;  ///< voxels with values outside [lo, hi], not counted
 };
 
+/// Most bins a histogram may have.
 constexpr int kMaxHistogramBins = 1 << 16;
 
 /// Histogram over [lo, hi]. Throws shapetf::Error when bins is outside [1, kMaxHistogramBins], when

@@ -23,9 +23,11 @@
 
 namespace shapetf {
 
+/// A sampled lookup table: one colour and one opacity per entry.
 struct Lut {
-  std::vector<Rgb> colors;
-  std::vector<float> alpha;
+  std::vector<Rgb> colors;  ///< colour of each entry
+  std::vector<float> alpha; ///< opacity of each entry, in [0,1]
+  /// Number of entries.
   int size() const { return static_cast<int>(alpha.size()); }
 };
 

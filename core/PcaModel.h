@@ -34,9 +34,10 @@
 
 namespace shapetf {
 
+/// A PCA model of stored parameter vectors and its component selection; see the file description.
 struct SHAPETF_EXPORT PcaModel {
-  int numTFs = 0;
-  int numParams = 0;
+  int numTFs = 0;    ///< n, stored TFs
+  int numParams = 0; ///< p, parameters per TF
   std::vector<double> data;        ///< numTFs * numParams, TF after TF
   std::vector<double> mean;        ///< numParams (empty when numTFs == 0)
   std::vector<double> dataAdjust;  ///< numTFs * numParams, D
@@ -46,9 +47,9 @@ struct SHAPETF_EXPORT PcaModel {
   /// Smallest and largest height (entry 5i+4) over the stored TFs when numParams is a multiple
   /// of 5, in opacity units; 0 and 1 otherwise or with no TFs.
   double minHeight = 0.0;
-  double maxHeight = 1.0;
+  double maxHeight = 1.0; ///< see minHeight
 
-  double informationPercentage = 0.95;
+  double informationPercentage = 0.95; ///< fraction of the variance the selection keeps, (0, 1]
   int numEigenvectors = 0;          ///< k
   std::vector<double> featureVector; ///< k * numParams
   std::vector<double> finalDataMins; ///< k, row minima of Y = P^T D

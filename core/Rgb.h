@@ -4,12 +4,16 @@
 
 namespace shapetf {
 
+/// A linear RGB colour, components in [0,1].
 struct Rgb {
-  float r = 0.0f;
-  float g = 0.0f;
-  float b = 0.0f;
+  float r = 0.0f; ///< red
+  float g = 0.0f; ///< green
+  float b = 0.0f; ///< blue
 
+
+  /// Equal in every component (exact comparison).
   friend bool operator==(const Rgb& a, const Rgb& b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+  /// Not operator==.
   friend bool operator!=(const Rgb& a, const Rgb& b) { return !(a == b); }
 };
 
