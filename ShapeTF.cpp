@@ -28,6 +28,8 @@
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/render/HeadlessGL.h>
 
+#include <ShapeTF/internal/LeanWrite.h>
+
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInteraction.h>
 #include <Inventor/nodekits/SoNodeKit.h>
@@ -70,6 +72,15 @@ void init() {
   SoLUT2D::initClass();
   SoGradientVolumeElement::initClass();
   SoGradientVolume::initClass();
+  // Connected fields are written as their connections only (issue 14: lean written networks).
+  for (SoType type : {SoGlobalLUT::getClassTypeId(), SoTFParams1D::getClassTypeId(), SoTFViewportGroup::getClassTypeId(),
+                      SoTransferEditor::getClassTypeId(), SoLut::getClassTypeId(), SoVolumeSlicer::getClassTypeId(),
+                      SoVolumeRaycaster::getClassTypeId(), SoPCA::getClassTypeId(), SoTFEditorGUI::getClassTypeId(),
+                      SoTFExaminer::getClassTypeId(), SoLoadRaw::getClassTypeId(), SoTFCommand::getClassTypeId(),
+                      SoTrapezoid::getClassTypeId(), SoTFParams2D::getClassTypeId(),
+                      SoGradientVolume::getClassTypeId()}) {
+    ShapeTF::internal::writeConnectedFieldsLean(type);
+  }
 }
 
 bool isInitialized() { return SoLUT1D::getClassTypeId() != SoType::badType(); }

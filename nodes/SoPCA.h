@@ -7,8 +7,12 @@
 /// description follow at once.
 ///
 /// A data node: it is never traversed for rendering; put it anywhere (or nowhere) in the graph.
-/// Every action is a field change: the node overrides notify() and reacts to the field that
-/// changed. Writes it makes itself (into `params` or its own output fields) do not re-trigger it.
+/// Every action is a field change: one SoFieldSensor per input, slider and trigger field runs the
+/// action of that field. The sensors have priority 0 (immediate), so an action has run when the
+/// setValue() or touch() that caused it returns, with no main loop and no processing of the delay
+/// queue (tests, the `shapetf` command, Python scripts). Inside another immediate sensor's callback
+/// Coin runs them when that callback returns. Writes the node makes itself (into `params` or its
+/// own fields) do not re-trigger it.
 ///
 /// Notation: n = numTFs, p = numParamsPerTF, k = numEigenvectors, r = min(n, p) (0 without a
 /// model). Parameter vectors have five entries per trapezoid, [lowerLeft, lowerRight, upperLeft,
@@ -134,56 +138,96 @@
 #include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
+class SoFieldSensor;
+class SoSensor;
 class SoTFParams1D;
 namespace shapetf {
 struct TransferFunction;
 }
 
+/// The statistical TF model learned from expert TFs (thesis 5.3, 6.2-6.4); see the file description.
 class SHAPETF_EXPORT SoPCA : public SoNode {
   SO_NODE_HEADER(SoPCA);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
+  /// An empty model: no stored TFs, no params.
   SoPCA();
   SoPCA(const SoPCA&) = delete;
   SoPCA& operator=(const SoPCA&) = delete;
 
+  /// The SoTFParams1D read by `save` and written by the actions and the sliders. Default NULL.
   SoSFNode params;
+  /// n, the number of stored TFs. Default 0.
   SoSFInt32 numTFs;
+  /// p, parameters per stored TF, a multiple of 5. Default 0.
   SoSFInt32 numParamsPerTF;
+  /// Fraction of the variance to keep, in (0, 1]; decides k. Default 0.95.
   SoSFFloat informationPercentage;
+  /// Output: r values, each eigenvalue's share of the variance in percent, descending.
   SoMFFloat percentages;
+  /// Output: k, the number of kept components (0 with fewer than two TFs).
   SoSFInt32 numEigenvectors;
+  /// The stored parameter vectors, n * p values, TF after TF. Default [ ].
   SoMFFloat data;
+  /// Output: smallest stored height (0 without TFs); output heights are limited to it.
   SoSFFloat minHeight;
+  /// Output: largest stored height (1 without TFs); output heights are limited to it.
   SoSFFloat maxHeight;
+  /// Output: M, the mean parameter vector, p values.
   SoMFFloat mean;
+  /// Output: D = data - M, n * p values.
   SoMFFloat dataAdjust;
+  /// Output: r eigenvalues of the covariance, descending, in squared parameter units.
   SoMFFloat eigenvalues;
+  /// Output: r unit eigenvectors of p values each, signed so the largest component is positive.
   SoMFFloat eigenvectors;
+  /// Output: P, the first k eigenvectors, k * p values.
   SoMFFloat featureVector;
+  /// Output: k row minima of Y = P^T D (slider value 0).
   SoMFFloat finalDataMins;
+  /// Output: k row maxima of Y = P^T D (slider value 1).
   SoMFFloat finalDataMaxs;
+  /// Output: v, the k coefficients the sliders stand for.
   SoMFFloat finalDataAdjust;
+  /// n unique names, one per stored TF. Default [ ].
   SoMFString tfNames;
+  /// k values in [0, 1]; a change writes the output TF into `params`. Default [ ].
   SoMFFloat sliders;
+  /// Stores the TF of `params` as "TF 1", "TF 2", ... (refused with a reason in `status`).
   SoSFTrigger save;
+  /// Removes every stored TF.
   SoSFTrigger clearAll;
+  /// Removes stored TF `selected`.
   SoSFTrigger remove;
+  /// Renames stored TF `selected` to `newName` (non-empty, unused).
   SoSFTrigger rename;
+  /// Writes stored TF `selected` into `params`.
   SoSFTrigger applySaved;
+  /// Writes the output TF for the current sliders into `params`.
   SoSFTrigger perform;
+  /// 0-based index of the stored TF for remove, rename and applySaved. Default 0.
   SoSFInt32 selected;
+  /// The name `rename` gives. Default "".
   SoSFString newName;
+  /// Output: the last message (model summary, adjustment or refusal).
   SoSFString status;
+  /// Tissue name of each trapezoid of each stored TF, n * p / 5 names (may be empty). Default [ ].
   SoMFString primitiveTissues;
+  /// Also fit one model per tissue name. Default FALSE.
   SoSFBool perTissue;
+  /// Output: the tissues whose model has a component, in order of their first trapezoid.
   SoMFString tissues;
+  /// Output: per entry of `tissues`, the variance share of its first component in percent.
   SoMFFloat tissuePercentages;
+  /// One value in [0, 1] per entry of `tissues`; a change writes that tissue's trapezoids.
   SoMFFloat tissueSliders;
+  /// Output: the per-tissue summary, or why there are no tissue models.
   SoSFString tissueStatus;
 
   /// The fitted model in double precision (what the output fields hold as floats).
@@ -198,35 +242,36 @@ public:
   /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
   std::vector<float> getStoredTF(int index) const;
 
-  /// Passes the notification on (SoNode::notify), then runs the action of the field that changed
-  /// (SoNotList::getLastField(), read before passing it on): a trigger, `sliders`,
-  /// `informationPercentage`, the stored set or a per-tissue field. Notifications caused by the
-  /// node's own writes are ignored.
-  void notify(SoNotList* list) override;
-
 protected:
   ~SoPCA() override;
+  /// Reads the fields, then refits the model and keeps the file's sliders when they fit it.
   SbBool readInstance(SoInput* in, unsigned short flags) override;
   /// Writes the inputs only: the derived output fields are marked default first (a written model
   /// re-reads to the same state, refitted from `data`).
   void writeInstance(SoOutput* out) override;
+  /// Copies the fields, then refits the model from the copied stored set.
   void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 private:
   // Marks the node as writing its own fields (or the connected description) for its lifetime, so
-  // that the notifications those writes send back are not taken as user actions.
+  // that the sensor callbacks those writes cause are not taken as user actions: a callback that
+  // runs meanwhile returns at once, and one that Coin deferred (writes made inside a sensor
+  // callback) is unscheduled when the outermost Busy ends.
   class Busy {
   public:
-    explicit Busy(SoPCA* node) : node_(node), previous_(node->busy_) { node_->busy_ = true; }
-    ~Busy() { node_->busy_ = previous_; }
+    explicit Busy(SoPCA* node) : node_(node) { node_->beginBusy(); }
+    ~Busy() { node_->endBusy(); }
     Busy(const Busy&) = delete;
     Busy& operator=(const Busy&) = delete;
 
   private:
     SoPCA* node_;
-    bool previous_;
   };
 
+  void beginBusy();
+  void endBusy();
+  void watchFields();
+  static void fieldChanged(void* data, SoSensor* sensor);
   void react(const SoField* field);
   SoTFParams1D* connectedParams() const;
   void refuse(const std::string& message);
@@ -253,5 +298,9 @@ private:
   std::vector<shapetf::TissueModel> tissueModels_;
   std::vector<int> sliderTissues_;      // index into tissueModels_ of each entry of `tissues`
   std::vector<float> appliedTissueSliders_; // the tissueSliders last written or set by a refit
-  bool busy_ = false;
+  int busyDepth_ = 0;
+  // One immediate sensor per watched field, and whether it was already scheduled (a pending user
+  // change) when the outermost Busy began. Declared after the fields, so destroyed before them.
+  std::vector<std::unique_ptr<SoFieldSensor>> sensors_;
+  std::vector<bool> scheduledBeforeBusy_;
 };
