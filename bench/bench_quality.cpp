@@ -3,10 +3,11 @@
 //
 // For the phantom (128^3) and the TotalSegmentator CTA with iv/tf/cta_01.iv and the aneurism with
 // iv/tf/aneurism_vessels.iv, at 384 x 384 from azimuth 30, elevation 20, on each texture path:
-// the PSNR of POST (today's renderer), the default PREINTEGRATED, the same with jitter, with
-// slabSamples 2, and with half the slices and 2x the slab samples, each against 8x the default
-// slices of its classification (pre-integrated: the default slabSamples, no jitter); then their
-// frame time (wall and process CPU) at the default slice count, alternating frame by frame while
+// the PSNR of POST, the default PREINTEGRATED (numSlices 0, slabSamples 0: on TEXTURE_3D half the
+// slices with 6 samples each), the same with jitter, and the earlier default (one slice per voxel,
+// slabSamples 3), each against 8x the slices of one per voxel of its classification
+// (pre-integrated: 3 slab samples, no jitter); then their frame time (wall and process CPU),
+// alternating frame by frame while
 // the camera turns 3 degrees a frame; then the pre-integrated table's build (CPU) and a TF change
 // to the finished frame for table sizes 256, 512, 1024. Volumes that are missing are skipped.
 // Usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables] [--no-quality]
@@ -102,54 +103,57 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
   const auto& v = *source.volume;
   std::printf("%s: %dx%dx%d voxels, %s\n", name, v.dims[0], v.dims[1], v.dims[2], tfPath.substr(tfPath.rfind('/') + 1).c_str());
 
-  // Quality: each setting against 8x the slices of its classification (pre-integrated with the
-  // default slabSamples, no jitter: the closest to the exact integral), the reference first.
+  // Quality: each setting against 8x the slices of one per voxel along the view (POST's automatic
+  // count) of its classification (pre-integrated with 3 slab samples, no jitter: the closest to
+  // the exact integral), the reference first. The default is numSlices 0 and slabSamples 0: on
+  // TEXTURE_3D half the slices with 6 samples each, on TEXTURE_2D one per voxel with 3.
   struct Setting {
     const char* name;
-    int classification, samples;
+    int classification, samples; // samples 0: automatic (the default)
     bool jitter;
-    bool halfSlices; // half the default slice count (the same samples per ray with 2x slabSamples)
+    bool voxelSlices; // one slice per voxel (POST's count) instead of numSlices 0
   };
-  const int defaultSamples = slicer->slabSamples.getValue();
-  const Setting settings[] = {{"post", SoVolumeSlicer::POST, defaultSamples, false, false},
-                              {"pre-integrated", SoVolumeSlicer::PREINTEGRATED, defaultSamples, false, false},
-                              {"pre-int. jitter", SoVolumeSlicer::PREINTEGRATED, defaultSamples, true, false},
-                              {"pre-int. 2 smp.", SoVolumeSlicer::PREINTEGRATED, 2, false, false},
-                              {"half sl. 6 smp.", SoVolumeSlicer::PREINTEGRATED, 2 * defaultSamples, false, true}};
-  constexpr int kSettings = 5;
-  int defaultSlices = 0;
+  const Setting settings[] = {{"post", SoVolumeSlicer::POST, 0, false, false},
+                              {"pre-int. default", SoVolumeSlicer::PREINTEGRATED, 0, false, false},
+                              {"pre-int. jitter", SoVolumeSlicer::PREINTEGRATED, 0, true, false},
+                              {"1/voxel 3 smp.", SoVolumeSlicer::PREINTEGRATED, 3, false, true}};
+  constexpr int kSettings = 4;
+  int voxelSlices = 0;
   auto apply = [&](const Setting& s) {
     slicer->classification = s.classification;
     slicer->slabSamples = s.samples;
     slicer->jitter = s.jitter;
-    slicer->numSlices = s.halfSlices ? std::max(1, defaultSlices / 2) : 0;
+    slicer->numSlices = s.voxelSlices ? std::max(1, voxelSlices) : 0;
   };
   for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     if (!quality) break;
     slicer->textureMode = path;
     std::vector<std::uint8_t> reference[2];
-    int slices = 0;
     for (const Setting& s : settings) {
       apply(s);
       const auto image = renderer.render(root);
-      slices = stats.slices;
-      if (!s.halfSlices) defaultSlices = slices;
+      const int slices = stats.slices;
+      if (&s == settings) voxelSlices = slices; // POST: one per voxel
+      const int samples = slicer->getSlabSamples();
       auto& ref = reference[s.classification == SoVolumeSlicer::POST ? 0 : 1];
       if (ref.empty()) {
-        apply(settings[s.classification == SoVolumeSlicer::POST ? 0 : 1]);
-        slicer->numSlices = std::min(8 * defaultSlices, 8192);
+        slicer->jitter = FALSE;
+        slicer->slabSamples = 3;
+        slicer->numSlices = std::min(8 * voxelSlices, 8192);
         ref = renderer.render(root);
         apply(s);
       }
-      std::printf("  %s %-15s %4d slices, slabSamples %d: PSNR %.1f dB against %d slices\n", pathName(path), s.name,
-                  slices, s.samples, shapetf::psnr(image, ref), std::min(8 * defaultSlices, 8192));
+      std::printf("  %s %-16s %4d slices, slabSamples %d: PSNR %.1f dB against %d slices\n", pathName(path), s.name, slices,
+                  samples, shapetf::psnr(image, ref), std::min(8 * voxelSlices, 8192));
     }
-    // The image test's cheaper reference: the default slices with 8x the slab samples.
+    // The image test's cheaper reference: the default slices with 8x the default slab samples.
     apply(settings[1]);
-    slicer->slabSamples = 8 * defaultSamples;
-    std::printf("    %d slab samples at %d slices: PSNR %.1f dB against %d slices\n", 8 * defaultSamples, defaultSlices,
-                shapetf::psnr(renderer.render(root), reference[1]), std::min(8 * defaultSlices, 8192));
-    slicer->slabSamples = defaultSamples;
+    const int samples = slicer->getSlabSamples();
+    renderer.render(root);
+    const int slices = stats.slices;
+    slicer->slabSamples = 8 * samples;
+    std::printf("    %d slab samples at %d slices: PSNR %.1f dB against %d slices\n", 8 * samples, slices,
+                shapetf::psnr(renderer.render(root), reference[1]), std::min(8 * voxelSlices, 8192));
   }
   slicer->numSlices = 0;
 
@@ -157,10 +161,10 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
   for (int path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     slicer->textureMode = path;
     double total[kSettings] = {}, cpu[kSettings] = {};
-    defaultSlices = 0;
+    voxelSlices = 0;
     apply(settings[0]);
     renderer.render(root);
-    defaultSlices = stats.slices;
+    voxelSlices = stats.slices;
     for (const Setting& s : settings) {
       apply(s);
       renderer.render(root); // uploads of this setting
@@ -178,7 +182,7 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
         total[&s - settings] += seconds(t0, Clock::now());
       }
     }
-    std::printf("  %s frame (%d slices):", pathName(path), defaultSlices);
+    std::printf("  %s frame (%d slices per voxel count):", pathName(path), voxelSlices);
     for (int k = 0; k < kSettings; ++k)
       std::printf(" %s %.3f s (%.2fx)%s", settings[k].name, total[k] / frames, total[k] / total[0], k + 1 < kSettings ? "," : "\n");
     // CPU time of the process (all llvmpipe threads): the cost, less disturbed by other load.

@@ -165,7 +165,7 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   const bool pre = preIntegrating(request);
   glUniform1i(p.preIntegrated, pre ? 1 : 0);
   glUniform1i(p.preTable, 7);
-  glUniform1i(p.subSlabs, std::clamp(request.subSlabs, 1, 32));
+  glUniform1i(p.subSlabs, std::clamp(request.subSlabs, 1, kMaxSubSlabs));
   glUniform3f(p.boxMin, volumeBox_.min.x, volumeBox_.min.y, volumeBox_.min.z);
   glUniform3f(p.boxMax, volumeBox_.max.x, volumeBox_.max.y, volumeBox_.max.z);
   if (pre) {
@@ -268,7 +268,7 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
   const SliceProgram* fast = nullptr;
   if (pre && !request.jitter && raysAlongNormal_) {
     std::string ignored; // a failing variant falls back to the general program, which is checked
-    fast = shaders_.fast2D(std::clamp(request.subSlabs, 1, 32) + 1, ignored);
+    fast = shaders_.fast2D(std::clamp(request.subSlabs, 1, kMaxSubSlabs) + 1, ignored);
   }
   auto setUniforms = [&](const SliceProgram& q) {
     glUseProgram(q.program);
@@ -324,7 +324,7 @@ void SliceRenderer::draw2D(const SliceRequest& request, const SlicePlanes& plane
     if (!innerVertices_.empty()) {
       // Sample j lies at d + (j / (n - 1) - 1/2) spacing along the normal for every fragment.
       use(fast->program);
-      const int samples = std::clamp(request.subSlabs, 1, 32) + 1;
+      const int samples = std::clamp(request.subSlabs, 1, kMaxSubSlabs) + 1;
       float weight[4] = {0, 0, 0, 0};
       for (int j = 0; j < samples; ++j) {
         const float k = layerAt(d + (static_cast<float>(j) / static_cast<float>(samples - 1) - 0.5f) * planes.spacing);

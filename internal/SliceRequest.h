@@ -21,6 +21,9 @@ enum class TexturePath { Texture3D, Texture2D };
 
 /// User clip planes the shaders apply (GL guarantees at least 8 clip distances).
 constexpr int kMaxClipPlanes = 8;
+/// The most sub-slabs per pre-integrated slab: a uniform loop bound in the shader (no arrays), so
+/// the limit only bounds a fragment's work; 64 leaves room for 8x the slicer's automatic 6.
+constexpr int kMaxSubSlabs = 64;
 
 struct SliceRequest {
   std::shared_ptr<const Volume> volume;
@@ -43,7 +46,8 @@ struct SliceRequest {
   ClassificationMode classification = ClassificationMode::Post;
   std::shared_ptr<const PreIntegratedTable> preIntegrated;
   std::uint64_t preIntegratedRevision = 0;
-  /// Pre-integrated slabs are classified as this many shorter slabs (subSlabs + 1 samples).
+  /// Pre-integrated slabs are classified as this many shorter slabs (subSlabs + 1 samples), in
+  /// [1, kMaxSubSlabs].
   int subSlabs = 1;
   /// Pre-integrated: each pixel's slabs shift by (jitterOffset(x, y) - 1/2) slice distances.
   bool jitter = false;

@@ -45,7 +45,7 @@ SoVolumeSlicer::SoVolumeSlicer()
   SO_NODE_ADD_FIELD(shading, (FALSE));
   SO_NODE_ADD_FIELD(classification, (PREINTEGRATED));
   SO_NODE_ADD_FIELD(preIntegrationQuality, (0.5f));
-  SO_NODE_ADD_FIELD(slabSamples, (3));
+  SO_NODE_ADD_FIELD(slabSamples, (0));
   SO_NODE_ADD_FIELD(jitter, (FALSE));
   SO_NODE_ADD_FIELD(opacityUnitDistance, (0.0f));
   SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
@@ -64,6 +64,13 @@ SoVolumeSlicer::SoVolumeSlicer()
 }
 
 SoVolumeSlicer::~SoVolumeSlicer() = default;
+
+int SoVolumeSlicer::getSlabSamples() const {
+  const int requested = slabSamples.getValue();
+  if (requested <= 0) // 0 = automatic (below 0: warned in GLRender)
+    return numSlices.getValue() <= 0 && textureMode.getValue() == TEXTURE_3D ? 6 : 3;
+  return std::clamp(requested, 1, shapetf::internal::kMaxSubSlabs);
+}
 
 int SoVolumeSlicer::getContextCount() const { return static_cast<int>(contexts_->contextCount()); }
 
@@ -183,22 +190,6 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
     request.clipPlanes.push_back({{normal[0], normal[1], normal[2], -plane.getDistanceFromOrigin()}});
   }
 
-  if (numSlices.getValue() < 0 || numSlices.getValue() > 8192)
-    warn("numSlices " + std::to_string(numSlices.getValue()) + " is outside [0, 8192]; using " +
-             (numSlices.getValue() < 0 ? std::string("0 (automatic)") : std::string("8192")));
-  int slices = std::min(numSlices.getValue(), 8192);
-  if (slices <= 0) {
-    const shapetf::Vec3 n = shapetf::normalize(request.viewDirection);
-    const shapetf::Box box = shapetf::volumeBox(*volume);
-    const shapetf::Vec3 s = box.size();
-    const float extent = std::fabs(n.x) * s.x + std::fabs(n.y) * s.y + std::fabs(n.z) * s.z;
-    const float voxel = std::min(volume->spacing[0], std::min(volume->spacing[1], volume->spacing[2]));
-    const float complexity = std::clamp(SoComplexityElement::get(state), 0.0f, 1.0f);
-    slices = std::clamp(static_cast<int>(std::lround(2.0f * complexity * extent / voxel)), 1, 8192);
-  }
-  if (interacting.getValue()) slices = std::min(slices, std::max(1, interactiveSlices.getValue()));
-  request.slices = slices;
-
   const float requested = maxBrickMegabytes.getValue();
   const float megabytes = std::isfinite(requested) ? std::clamp(requested, 0.01f, 1048576.0f) : 512.0f;
   if (megabytes != requested)
@@ -218,15 +209,36 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   }
   const bool twoD = gradient2D_->prepare(request, SoGradientVolumeElement::getGradientOf(state, volume, request.volumeRevision),
                                           classification.getValue() == PREINTEGRATED, [this](const std::string& m) { warn(m); });
-  if (!twoD && classification.getValue() == PREINTEGRATED && request.mode == shapetf::CompositingMode::Alpha) {
+  const bool preIntegrated = !twoD && classification.getValue() == PREINTEGRATED && request.mode == shapetf::CompositingMode::Alpha;
+  if (preIntegrated) {
     request.classification = shapetf::ClassificationMode::PreIntegrated;
     request.preIntegrated = preIntegratedTable(volume, table, request.tableRevision);
     request.preIntegratedRevision = preTableRevision_;
-    request.subSlabs = std::clamp(slabSamples.getValue(), 1, 32);
-    if (request.subSlabs != slabSamples.getValue())
-      warn("slabSamples " + std::to_string(slabSamples.getValue()) + " is outside [1, 32]; using " + std::to_string(request.subSlabs));
+    request.subSlabs = getSlabSamples();
+    if (slabSamples.getValue() < 0 || slabSamples.getValue() > shapetf::internal::kMaxSubSlabs)
+      warn("slabSamples " + std::to_string(slabSamples.getValue()) + " is outside [0, " + std::to_string(shapetf::internal::kMaxSubSlabs) +
+           "]; using " + std::to_string(request.subSlabs));
     request.jitter = jitter.getValue() != FALSE;
   }
+
+  if (numSlices.getValue() < 0 || numSlices.getValue() > 8192)
+    warn("numSlices " + std::to_string(numSlices.getValue()) + " is outside [0, 8192]; using " +
+             (numSlices.getValue() < 0 ? std::string("0 (automatic)") : std::string("8192")));
+  int slices = std::min(numSlices.getValue(), 8192);
+  if (slices <= 0) {
+    const shapetf::Vec3 n = shapetf::normalize(request.viewDirection);
+    const shapetf::Box box = shapetf::volumeBox(*volume);
+    const shapetf::Vec3 s = box.size();
+    const float extent = std::fabs(n.x) * s.x + std::fabs(n.y) * s.y + std::fabs(n.z) * s.z;
+    const float voxel = std::min(volume->spacing[0], std::min(volume->spacing[1], volume->spacing[2]));
+    const float complexity = std::clamp(SoComplexityElement::get(state), 0.0f, 1.0f);
+    // Pre-integrated 3D slabs two voxels long with (automatically) 6 samples each sample every ray
+    // as often as one-voxel slabs with 3, from half the fragments (see the header).
+    const float perVoxel = preIntegrated && request.path == shapetf::internal::TexturePath::Texture3D ? 1.0f : 2.0f;
+    slices = std::clamp(static_cast<int>(std::lround(perVoxel * complexity * extent / voxel)), 1, 8192);
+  }
+  if (interacting.getValue()) slices = std::min(slices, std::max(1, interactiveSlices.getValue()));
+  request.slices = slices;
   request.statistics = &statistics_;
 
   std::string error;

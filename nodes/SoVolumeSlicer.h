@@ -31,9 +31,14 @@
 ///   - compositing (SoSFEnum Compositing): ALPHA (emission-absorption, back to front), MIP
 ///     (maximum intensity), AIP (average intensity). Default ALPHA.
 ///   - textureMode (SoSFEnum TextureMode): TEXTURE_3D or TEXTURE_2D, see above. Default TEXTURE_3D.
-///   - numSlices (SoSFInt32): slices across the volume; 0 = from SoComplexity::value c: about
-///     2 c slices per voxel along the view (c = 0.5, Coin's default, gives one per voxel). Values
-///     below 0 are taken as 0, above 8192 as 8192, with a warning. Default 0.
+///   - numSlices (SoSFInt32): slices across the volume; 0 = automatic, from SoComplexity::value c:
+///     about 2 c slices per voxel along the view (c = 0.5, Coin's default, gives one per voxel),
+///     except for PREINTEGRATED ALPHA on TEXTURE_3D (without a 2D TF), which gets half that (one
+///     slab per two voxels at c = 0.5) and, with slabSamples 0, 6 samples per slab: the same 3
+///     samples per voxel along each ray as one slice per voxel with 3 slab samples, from half the
+///     fragments (docs/rendering.md, "Quality": 41-54 dB at 0.8-1.0x the POST frame time). POST,
+///     MIP, AIP and TEXTURE_2D keep 2 c per voxel. Values below 0 are taken as 0, above 8192 as
+///     8192, with a warning. Default 0.
 ///   - interacting (SoSFBool): TRUE while the user drags (set by viewers and editors): then at most
 ///     interactiveSlices slices are drawn. Default FALSE.
 ///   - interactiveSlices (SoSFInt32): slices while interacting; values below 1 are taken as 1.
@@ -50,8 +55,10 @@
 ///     from slabSamples + 1 samples along the ray (the ends and points between), composited front
 ///     to back in the fragment: the data's deviation from a straight line inside the slab is then
 ///     sampled too, at the cost of the extra samples and table reads (no extra fragments); k times
-///     the slab samples sample each ray where k times the slices would. In [1, 32] (clamped with a
-///     warning). Default 3.
+///     the slab samples sample each ray where k times the slices would. 0 = automatic: 6 where
+///     numSlices is 0 on TEXTURE_3D (two-voxel slabs, see numSlices), else 3 (getSlabSamples()
+///     tells which). In [0, 64] (clamped with a warning; 64 so that a reference of 8x the automatic
+///     6 samples can be rendered). Default 0.
 ///   - jitter (SoSFBool): PREINTEGRATED only: shifts every slab of a pixel's ray by the same
 ///     per-pixel fraction in [-1/2, 1/2) of the slice distance (core/RayCastView.h's jitterOffset
 ///     hash, fixed per pixel, so still images are reproducible): the slabs still tile the ray, and
@@ -106,7 +113,7 @@
 ///   shading FALSE
 ///   classification PREINTEGRATED
 ///   preIntegrationQuality 0.5
-///   slabSamples 3
+///   slabSamples 0
 ///   jitter FALSE
 ///   opacityUnitDistance 0
 ///   skipEmptySpace TRUE
@@ -171,6 +178,10 @@ public:
   /// GL contexts that hold this node's textures and programs now (they are freed when Coin
   /// destroys a context).
   int getContextCount() const;
+  /// The slab samples that a pre-integrated frame uses with the current fields: slabSamples in
+  /// [1, 64], or for slabSamples 0 the automatic count (6 with numSlices 0 on TEXTURE_3D, else 3);
+  /// the CPU reference (tests) and benchmarks read it so they compare the same definition.
+  int getSlabSamples() const;
 
   void GLRender(SoGLRenderAction* action) override;
 

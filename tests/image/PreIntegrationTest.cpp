@@ -197,7 +197,13 @@ TEST_CASE("the pre-integration fields: defaults, names in files, out-of-range wa
   slicer->ref();
   CHECK(slicer->classification.getValue() == SoVolumeSlicer::PREINTEGRATED);
   CHECK(slicer->preIntegrationQuality.getValue() == 0.5f);
-  CHECK(slicer->slabSamples.getValue() == 3);
+  CHECK(slicer->slabSamples.getValue() == 0); // automatic
+  CHECK(slicer->getSlabSamples() == 6);        // numSlices 0 on TEXTURE_3D
+  slicer->numSlices = 40;
+  CHECK(slicer->getSlabSamples() == 3);
+  slicer->numSlices = 0;
+  slicer->textureMode = SoVolumeSlicer::TEXTURE_2D;
+  CHECK(slicer->getSlabSamples() == 3);
   CHECK(slicer->opacityUnitDistance.getValue() == 0.0f);
   CHECK(slicer->classification.set("POST"));
   CHECK(slicer->classification.getValue() == SoVolumeSlicer::POST);
@@ -208,14 +214,14 @@ TEST_CASE("the pre-integration fields: defaults, names in files, out-of-range wa
   SliceScene scene(smallPhantom(), 30.0f, 20.0f, 32, 32);
   scene.setTable(shapetf::test::phantomTable());
   scene.slicer->numSlices = 20;
-  scene.slicer->slabSamples = 40;
+  scene.slicer->slabSamples = 80;
   scene.slicer->preIntegrationQuality = 3.0f;
   ShapeTF::OffscreenImageRenderer renderer(32, 32);
   const auto clamped = renderer.render(scene.root);
-  CHECK(messages.contains("slabSamples 40"));
+  CHECK(messages.contains("slabSamples 80"));
   CHECK(messages.contains("preIntegrationQuality 3"));
   CHECK(scene.slicer->getStatistics().preIntegrationSize == 1024);
-  scene.slicer->slabSamples = 32;
+  scene.slicer->slabSamples = 64;
   scene.slicer->preIntegrationQuality = 1.0f;
   CHECK(renderer.render(scene.root) == clamped);
 }

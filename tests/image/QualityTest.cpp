@@ -43,8 +43,11 @@ void checkQuality(std::shared_ptr<const shapetf::Volume> volume, const std::stri
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
   for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     scene.slicer->textureMode = path;
-    scene.slicer->numSlices = 0; // the default: one slice per voxel along the view
-    const int samples = scene.slicer->slabSamples.getValue();
+    // The default: numSlices 0, slabSamples 0 (on TEXTURE_3D one slab per two voxels with 6
+    // samples, on TEXTURE_2D one per voxel with 3).
+    scene.slicer->numSlices = 0;
+    scene.slicer->slabSamples = 0;
+    const int samples = scene.slicer->getSlabSamples();
     const auto image = renderer.render(scene.root);
     const int slices = scene.slicer->getStatistics().slices;
     scene.slicer->slabSamples = 8 * samples;
@@ -53,7 +56,7 @@ void checkQuality(std::shared_ptr<const shapetf::Volume> volume, const std::stri
     INFO(tfFile << (path == SoVolumeSlicer::TEXTURE_3D ? ", 3D: " : ", 2D: ") << slices << " slices, PSNR " << p
                 << " dB against 8x the samples along each ray");
     CHECK(p >= 38.0);
-    scene.slicer->slabSamples = samples;
+    scene.slicer->slabSamples = 0;
   }
   engine->unref();
   params->unref();

@@ -98,7 +98,8 @@ std::vector<std::uint8_t> SliceScene::reference(ReferenceOptions options, const 
     const SbVec3f d = camera->getViewVolume(static_cast<float>(width) / static_cast<float>(height)).getProjectionDirection();
     dir = {d[0], d[1], d[2]};
   }
-  const int slices = slicer->numSlices.getValue();
+  // numSlices 0 (automatic): the count of the slicer's last frame.
+  const int slices = slicer->numSlices.getValue() > 0 ? slicer->numSlices.getValue() : slicer->getStatistics().slices;
   const SlicePlanes planes = slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_2D
                                  ? objectAlignedPlanes(volumeBox(*volume), dir, slices)
                                  : viewAlignedPlanes(volumeBox(*volume), dir, slices);
@@ -110,7 +111,7 @@ std::vector<std::uint8_t> SliceScene::reference(ReferenceOptions options, const 
   options.classification = slicer->classification.getValue() == SoVolumeSlicer::PREINTEGRATED ? ClassificationMode::PreIntegrated
                                                                                                : ClassificationMode::Post;
   options.referenceThickness = slicer->opacityUnitDistance.getValue();
-  options.subSlabs = slicer->slabSamples.getValue();
+  options.subSlabs = slicer->getSlabSamples();
   options.jitter = slicer->jitter.getValue() != FALSE;
   return compositeReference(*volume, table ? *table : Classification{}, planes, mode, shading,
                             view ? *view : ShapeTF::referenceView(*camera, width, height), {0, 0, 0}, options);

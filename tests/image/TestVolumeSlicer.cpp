@@ -184,11 +184,25 @@ TEST_CASE("numSlices 0 follows SoComplexity, interacting caps the slices", "[ima
   scene.setTable(shapetf::test::phantomTable());
   ShapeTF::OffscreenImageRenderer renderer(64, 64);
   renderer.render(scene.root);
-  // Looking along +y at a 48^3 phantom: one slice per voxel at Coin's default complexity 0.5.
+  // Looking along +y at a 48^3 phantom at Coin's default complexity 0.5: pre-integrated on
+  // TEXTURE_3D one slab per two voxels (6 samples each), POST and TEXTURE_2D one slice per voxel.
+  CHECK(scene.slicer->getStatistics().slices == 24);
+  CHECK(scene.slicer->getSlabSamples() == 6);
+  scene.slicer->classification = SoVolumeSlicer::POST;
+  renderer.render(scene.root);
   CHECK(scene.slicer->getStatistics().slices == 48);
+  scene.slicer->classification = SoVolumeSlicer::PREINTEGRATED;
+  scene.slicer->textureMode = SoVolumeSlicer::TEXTURE_2D;
+  renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().slices == 48);
+  CHECK(scene.slicer->getSlabSamples() == 3);
+  scene.slicer->textureMode = SoVolumeSlicer::TEXTURE_3D;
   auto* complexity = new SoComplexity;
   complexity->value = 1.0f;
   scene.root->insertChild(complexity, 1);
+  renderer.render(scene.root);
+  CHECK(scene.slicer->getStatistics().slices == 48);
+  scene.slicer->classification = SoVolumeSlicer::POST;
   renderer.render(scene.root);
   CHECK(scene.slicer->getStatistics().slices == 96);
   scene.slicer->interacting = TRUE;
@@ -298,7 +312,7 @@ TEST_CASE("out-of-range slicer fields are clamped with a warning naming the valu
   scene.slicer->maxBrickMegabytes = NAN;
   ShapeTF::OffscreenImageRenderer renderer(32, 32);
   renderer.render(scene.root);
-  CHECK(scene.slicer->getStatistics().slices == 48); // automatic
+  CHECK(scene.slicer->getStatistics().slices == 24); // automatic: pre-integrated 3D, two voxels a slab
   CHECK(messages.contains("numSlices -5"));
   renderer.render(scene.root);
   CHECK(messages.count("numSlices -5") == 1); // not again for the same problem
