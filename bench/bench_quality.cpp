@@ -143,8 +143,9 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
         ref = renderer.render(root);
         apply(s);
       }
-      std::printf("  %s %-16s %4d slices, slabSamples %d: PSNR %.1f dB against %d slices\n", pathName(path), s.name, slices,
-                  samples, shapetf::psnr(image, ref), std::min(8 * voxelSlices, 8192));
+      const std::string sampled = s.classification == SoVolumeSlicer::POST ? "post" : "slabSamples " + std::to_string(samples);
+      std::printf("  %s %-16s %4d slices, %-14s: PSNR %.1f dB against %d slices\n", pathName(path), s.name, slices,
+                  sampled.c_str(), shapetf::psnr(image, ref), std::min(8 * voxelSlices, 8192));
     }
     // The image test's cheaper reference: the default slices with 8x the default slab samples.
     apply(settings[1]);

@@ -36,7 +36,7 @@
 ///     except for PREINTEGRATED ALPHA on TEXTURE_3D (without a 2D TF), which gets half that (one
 ///     slab per two voxels at c = 0.5) and, with slabSamples 0, 6 samples per slab: the same 3
 ///     samples per voxel along each ray as one slice per voxel with 3 slab samples, from half the
-///     fragments (docs/rendering.md, "Quality": 41-54 dB at 0.8-1.0x the POST frame time). POST,
+///     fragments (docs/rendering.md, "Quality": 41-54 dB at 0.7-1.0x the POST frame time). POST,
 ///     MIP, AIP and TEXTURE_2D keep 2 c per voxel. Values below 0 are taken as 0, above 8192 as
 ///     8192, with a warning. Default 0.
 ///   - interacting (SoSFBool): TRUE while the user drags (set by viewers and editors): then at most
