@@ -12,10 +12,7 @@ set(SHAPETF_DOCS_PENDING
     io/DicomReader.h io/NiftiReader.h io/PresetConversion.h io/RawReader.h io/VolumeLoader.h
     io/VolumeLoadOptions.h io/VolumePropertyPreset.h io/VoxelConversion.h nodes/SoLoadRaw.h
     nodes/SoTFCommand.h nodes/SoTransferEditor.h nodes/SoTrapezoid.h nodes/SoVolumeRaycaster.h
-    nodes/SoVolumeSlicer.h render/OffscreenImageRenderer.h
-    core/Classification2D.h core/JointHistogram.h core/LutSampler.h core/LutSampler2D.h
-    core/RayCasterSimd.h core/RenderStatistics.h core/TransferFunction2D.h core/Trapezoid2D.h
-    nodes/SoGradientVolume.h)
+    nodes/SoVolumeSlicer.h render/OffscreenImageRenderer.h)
 set(SHAPETF_DOCUMENTED_HEADERS ShapeTF.h)
 foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
   file(GLOB dir_headers RELATIVE "${CMAKE_SOURCE_DIR}" CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.h")

@@ -28,17 +28,20 @@
 
 namespace shapetf {
 
+/// A 2D (value x gradient magnitude) classification table as the renderers use it.
 struct Classification2D {
   /// 4 floats per entry (r, g, b, alpha in [0,1]), entry (v, g) at g * valueEntries + v.
   std::vector<float> rgba;
-  int valueEntries = 0;
-  int gradientEntries = 0;
+  int valueEntries = 0;    ///< N, entries along the value axis.
+  int gradientEntries = 0; ///< M, entries along the gradient axis.
+  /// Data values (HU for CT) of value entry 0 and of the end of the last entry.
   float dataMin = -1024.0f;
-  float dataMax = 3072.0f;
+  float dataMax = 3072.0f; ///< See dataMin.
   /// Magnitudes the gradient axis spans (data units per mm), finite with min < max.
   float gradientMin = 0.0f;
-  float gradientMax = 1000.0f;
+  float gradientMax = 1000.0f; ///< See gradientMin.
 
+  /// True when the table holds no entries (the renderer then uses no 2D table).
   bool empty() const { return rgba.empty(); }
 };
 

@@ -19,13 +19,17 @@
 
 namespace shapetf {
 
+/// Voxel counts over value x gradient-magnitude bins, value fastest (as a 2D LUT).
 struct JointHistogram {
-  int valueBins = 0;
-  int gradientBins = 0;
-  float valueLo = 0.0f, valueHi = 0.0f;
-  float gradientLo = 0.0f, gradientHi = 0.0f;
-  std::vector<float> counts;
-  std::uint64_t outside = 0;
+  int valueBins = 0;    ///< Bins along the value axis.
+  int gradientBins = 0; ///< Bins along the gradient axis.
+  float valueLo = 0.0f;    ///< Value at the start of bin 0, in data units.
+  float valueHi = 0.0f;    ///< Value at the end of the last bin, in data units.
+  float gradientLo = 0.0f; ///< Gradient at the start of bin 0, in data units per mm.
+  float gradientHi = 0.0f; ///< Gradient at the end of the last bin, in data units per mm.
+  std::vector<float> counts; ///< valueBins * gradientBins counts, index g * valueBins + v.
+  std::uint64_t outside = 0; ///< Voxels outside both ranges' bins (not counted in `counts`).
+  /// The count of value bin v and gradient bin g (no range check).
   float at(int v, int g) const { return counts[static_cast<std::size_t>(g) * valueBins + v]; }
 };
 

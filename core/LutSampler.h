@@ -47,8 +47,12 @@ SHAPETF_EXPORT Lut sampleLut(const TransferFunction& tf);
 /// useGlobalColors). sampleLut() adds alpha * colour and alpha per entry, so a sampler built on
 /// these samples (the 2D LUT, core/LutSampler2D.h) reproduces its values bit for bit.
 struct TrapezoidSamples {
-  int begin = 0, end = 0;
-  std::vector<float> alpha, r, g, b;
+  int begin = 0;            ///< First covered entry.
+  int end = 0;              ///< One past the last covered entry.
+  std::vector<float> alpha; ///< Opacity per covered entry, index i - begin.
+  std::vector<float> r;     ///< Red per covered entry, index i - begin.
+  std::vector<float> g;     ///< Green per covered entry, index i - begin.
+  std::vector<float> b;     ///< Blue per covered entry, index i - begin.
 };
 
 /// Fills `out` for trapezoid `t` (used as given: repair it first) and a table of `entries`

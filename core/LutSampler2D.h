@@ -44,12 +44,15 @@ constexpr int kMaxGradientEntries = 4096;
 /// Largest table, N * M entries (16.7 M: 16-bit data needs M <= 256).
 constexpr int kMaxLut2DEntries = 1 << 24;
 
+/// A sampled 2D LUT: N x M colours and opacities, value fastest.
 struct Lut2D {
   int valueEntries = 0;    ///< N
   int gradientEntries = 0; ///< M
   std::vector<Rgb> colors; ///< N * M, index g * N + v
   std::vector<float> alpha; ///< N * M, index g * N + v
+  /// Entry of value entry v and gradient entry g: g * N + v.
   int index(int v, int g) const { return g * valueEntries + v; }
+  /// N * M, the number of entries.
   int size() const { return static_cast<int>(alpha.size()); }
 };
 

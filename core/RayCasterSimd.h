@@ -19,33 +19,50 @@ namespace shapetf {
 namespace raycast {
 
 #if defined(__SSE2__)
+/// Four floats, lane-wise arithmetic.
 struct F4 {
-  __m128 v;
+  __m128 v; ///< The four lanes.
 };
+/// The four floats at p (no alignment needed).
 inline F4 load4(const float* p) { return {_mm_loadu_ps(p)}; }
+/// a in every lane.
 inline F4 splat(float a) { return {_mm_set1_ps(a)}; }
+/// Lane-wise a + b.
 inline F4 operator+(F4 a, F4 b) { return {_mm_add_ps(a.v, b.v)}; }
+/// Lane-wise a - b.
 inline F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
+/// Lane-wise a * b.
 inline F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
 /// Lane-wise min(a, b), as std::min for numbers (b where a is NaN).
 inline F4 min4(F4 a, F4 b) { return {_mm_min_ps(b.v, a.v)}; }
+/// The last lane.
 inline float lane3(F4 a) { return _mm_cvtss_f32(_mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(3, 3, 3, 3))); }
+/// Writes the four lanes to p (no alignment needed).
 inline void store4(float* p, F4 a) { _mm_storeu_ps(p, a.v); }
 #else
+/// Four floats, lane-wise arithmetic.
 struct F4 {
-  float v[4];
+  float v[4]; ///< The four lanes.
 };
+/// The four floats at p.
 inline F4 load4(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+/// a in every lane.
 inline F4 splat(float a) { return {{a, a, a, a}}; }
+/// Lane-wise a + b.
 inline F4 operator+(F4 a, F4 b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1], a.v[2] + b.v[2], a.v[3] + b.v[3]}}; }
+/// Lane-wise a - b.
 inline F4 operator-(F4 a, F4 b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}}; }
+/// Lane-wise a * b.
 inline F4 operator*(F4 a, F4 b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}}; }
+/// Lane-wise min(a, b), as std::min for numbers (b where a is NaN).
 inline F4 min4(F4 a, F4 b) {
   F4 r;
   for (int i = 0; i < 4; ++i) r.v[i] = b.v[i] < a.v[i] ? b.v[i] : a.v[i];
   return r;
 }
+/// The last lane.
 inline float lane3(F4 a) { return a.v[3]; }
+/// Writes the four lanes to p.
 inline void store4(float* p, F4 a) { std::memcpy(p, a.v, sizeof a.v); }
 #endif
 

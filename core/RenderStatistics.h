@@ -35,7 +35,7 @@ struct RenderStatistics {
   std::uint64_t frames = 0;
   /// Times a gradient magnitude volume was uploaded for 2D classification, and its texture bytes.
   std::uint64_t gradientUploads = 0;
-  std::size_t gradientTextureBytes = 0;
+  std::size_t gradientTextureBytes = 0; ///< See gradientUploads.
   /// Times a 2D lookup table (value x gradient magnitude) was uploaded.
   std::uint64_t lut2DUploads = 0;
   /// Frames classified with the 2D table.

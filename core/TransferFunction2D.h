@@ -29,19 +29,20 @@ namespace shapetf {
 /// CT at about 0.5-1 mm spacing (a 1000 HU step across one voxel of 1 mm gives 500 HU/mm with
 /// central differences).
 constexpr float kDefaultGradientMin = 0.0f;
-constexpr float kDefaultGradientMax = 1000.0f;
+constexpr float kDefaultGradientMax = 1000.0f; ///< See kDefaultGradientMin.
 
+/// A 2D transfer function: primitives over value x gradient magnitude, and both axes' ranges.
 struct TransferFunction2D {
-  std::vector<Trapezoid2D> primitives;
-  ColorBar globalColors;
+  std::vector<Trapezoid2D> primitives; ///< In file order; the LUT combines them (alpha = max).
+  ColorBar globalColors;               ///< The global colourbar, as in 1D.
   /// Data values at p = 0 and p = 1, in data units (HU for CT). Default: 12-bit CT.
   float dataMin = -1024.0f;
-  float dataMax = 3072.0f;
+  float dataMax = 3072.0f; ///< See dataMin.
   /// Bits of the data; the LUT has 2^bitsUsed value entries.
   int bitsUsed = 12;
   /// Gradient magnitudes at q = 0 and q = 1, in data units per mm (HU/mm).
   float gradientMin = kDefaultGradientMin;
-  float gradientMax = kDefaultGradientMax;
+  float gradientMax = kDefaultGradientMax; ///< See gradientMin.
 
   /// Gradient magnitude of normalized position q: gradientMin + q * (gradientMax - gradientMin).
   float toGradientValue(float q) const { return gradientMin + q * (gradientMax - gradientMin); }

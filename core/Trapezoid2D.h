@@ -32,6 +32,7 @@
 
 namespace shapetf {
 
+/// A 2D primitive: the 1D trapezoid over the value axis times a trapezoid over the gradient axis.
 struct Trapezoid2D {
   /// Number of entries a 2D primitive adds to a parameter vector: the 1D five, then the four
   /// gradient positions (see TransferFunction2D.h for the order).
@@ -41,17 +42,19 @@ struct Trapezoid2D {
   Trapezoid value;
   /// The gradient axis, normalized to the gradient range. Default: the whole range.
   float gradientLowerLeft = 0.0f;
-  float gradientLowerRight = 1.0f;
-  float gradientUpperLeft = 0.0f;
-  float gradientUpperRight = 1.0f;
+  float gradientLowerRight = 1.0f; ///< See gradientLowerLeft.
+  float gradientUpperLeft = 0.0f;  ///< See gradientLowerLeft.
+  float gradientUpperRight = 1.0f; ///< See gradientLowerLeft.
   /// A ramp on the gradient axis: gradientUpperRight and gradientLowerRight sit at 1.
   bool gradientIsSimple = false;
 
+  /// Equal when both axes and the flags are equal.
   friend bool operator==(const Trapezoid2D& a, const Trapezoid2D& b) {
     return a.value == b.value && a.gradientLowerLeft == b.gradientLowerLeft &&
            a.gradientLowerRight == b.gradientLowerRight && a.gradientUpperLeft == b.gradientUpperLeft &&
            a.gradientUpperRight == b.gradientUpperRight && a.gradientIsSimple == b.gradientIsSimple;
   }
+  /// Not operator==.
   friend bool operator!=(const Trapezoid2D& a, const Trapezoid2D& b) { return !(a == b); }
 };
 
@@ -81,6 +84,7 @@ SHAPETF_EXPORT bool coversFullGradientRange(const Trapezoid2D& t);
 /// gradientUpperRight, gradientLowerRight and messages naming those fields. Empty when valid.
 SHAPETF_EXPORT std::vector<Violation> checkTrapezoid2D(const Trapezoid2D& t);
 
+/// True when checkTrapezoid2D() finds no violation.
 inline bool isValid(const Trapezoid2D& t) { return checkTrapezoid2D(t).empty(); }
 
 /// Each axis repaired as repairTrapezoid() does (the nearest valid positions); unchanged when valid.

@@ -66,29 +66,42 @@
 #include <cstdint>
 #include <memory>
 
+/// The gradient magnitude of the loaded volume and its histograms; see the file description.
 class SHAPETF_EXPORT SoGradientVolume : public SoNode {
   SO_NODE_HEADER(SoGradientVolume);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it).
   static void initClass();
+  /// A node with the defaults of the File format block.
   SoGradientVolume();
   SoGradientVolume(const SoGradientVolume&) = delete;
   SoGradientVolume& operator=(const SoGradientVolume&) = delete;
 
-  // Inputs.
+  /// Bins of `histogram`, 1..65536 (outside: refused with a warning). Default 256.
   SoSFInt32 histogramBins;
+  /// Value bins of `jointHistogram`, 1..4096 (outside: refused with a warning). Default 256.
   SoSFInt32 jointValueBins;
+  /// Gradient bins of `jointHistogram`, 1..4096 (outside: refused with a warning). Default 128.
   SoSFInt32 jointGradientBins;
+  /// Threads of the gradient computation; <= 0 all cores. Default 0.
   SoSFInt32 threads;
 
-  // Outputs (read-only).
+  /// Output: the volume's unit + "/mm" ("HU/mm" for CT; "/mm" when unknown).
   SoSFString gradientUnit;
+  /// Output: 0 and the largest magnitude present, in data units per mm.
   SoSFVec2f magnitudeRange;
+  /// Output: voxel counts of the magnitudes, histogramBins bins over histogramRange.
   SoMFFloat histogram;
+  /// Output: [0, largest magnitude], the range `histogram` spans.
   SoSFVec2f histogramRange;
+  /// Output: value x magnitude counts, index g * jointValueBins + v (plain counts).
   SoMFFloat jointHistogram;
+  /// Output: the volume's data range, the value range `jointHistogram` spans.
   SoSFVec2f jointValueRange;
+  /// Output: [0, largest magnitude], the gradient range `jointHistogram` spans.
   SoSFVec2f jointGradientRange;
+  /// Output: jointValueBins and jointGradientBins of the current jointHistogram.
   SoSFVec2i32 jointSize;
 
   /// What a traversal does with the loaded volume `volume` at `revision`: computes the gradient
@@ -97,9 +110,13 @@ public:
   /// The gradient magnitude of the last volume (NULL before one).
   std::shared_ptr<const shapetf::Volume> getGradient() const { return gradient_; }
 
+  /// Updates from the loaded volume and sets SoGradientVolumeElement (every action that has it).
   void doAction(SoAction* action) override;
+  /// As doAction().
   void GLRender(SoGLRenderAction* action) override;
+  /// As doAction().
   void callback(SoCallbackAction* action) override;
+  /// Marks the histograms for a rebuild when a bin count changed.
   void notify(SoNotList* list) override;
 
 protected:
