@@ -21,28 +21,47 @@
 
 namespace shapetf {
 
+/// One brick of a BrickGrid.
 struct Brick {
+  /// First voxel index (x, y, z) the brick covers: its grid index times the brick size.
   std::array<int, 3> lo{{0, 0, 0}};
+  /// One past the last voxel index it covers: min(lo + brickSize, dims) on each axis.
   std::array<int, 3> hi{{0, 0, 0}};
+  /// Smallest stored value (not data units) over [lo - 1, hi + 1) clamped to the volume.
   std::uint16_t minValue = 0;
+  /// Largest stored value over the same voxels.
   std::uint16_t maxValue = 0;
-  /// The brick's part of volumeBox(volume), in millimetres.
+  /// The brick's part of volumeBox(volume), in millimetres: from box.min + lo * spacing to
+  /// box.min + hi * spacing, the far bricks ending exactly at the volume box's faces.
   Box box;
 };
 
+/// The bricks of one volume and their value ranges, built once per volume. Holds no reference to
+/// the volume; a const grid may be read from several threads.
 class SHAPETF_EXPORT BrickGrid {
 public:
+  /// No bricks (brickSize() 0, counts() 0 0 0).
   BrickGrid() = default;
-  /// brickSize in voxels, at least 1 (smaller values are taken as 1).
+  /// Cuts `volume` into bricks of brickSize voxels per axis, at least 1 (smaller values are taken
+  /// as 1), and scans each brick's value range (O(voxels)). An empty volume gives no bricks and
+  /// counts 0 0 0.
   BrickGrid(const Volume& volume, int brickSize);
 
+  /// The bricks, x fastest, then y, then z: brick (i, j, k) is element (k counts[1] + j) counts[0]
+  /// + i.
   const std::vector<Brick>& bricks() const { return bricks_; }
+  /// Voxels per brick edge (0 for a default-constructed grid).
   int brickSize() const { return brickSize_; }
-  /// Bricks along x, y, z.
+  /// Bricks along x, y, z: ceil(dims / brickSize).
   std::array<int, 3> counts() const { return counts_; }
 
-  /// visible[b] = 1 when some sample of brick b can get alpha > 0 through `table`, else 0.
-  /// An empty table makes every brick invisible.
+  /// Resizes `visible` to bricks().size() and sets visible[b] = 1 when a table entry that a value
+  /// in brick b's [minValue, maxValue] can reach has alpha > 0, else 0. The entries tested are
+  /// floor(x0) .. floor(x1) + 1 (clamped to the table), x0 and x1 the positions of minValue and
+  /// maxValue through lutIndexMap(table, volume): every entry that classify()'s interpolation
+  /// reads, so the test is conservative (never hides a visible sample). `volume` must be the one
+  /// the grid was built from (only its value mapping is read). An empty table makes every brick
+  /// invisible.
   void visibility(const Classification& table, const Volume& volume, std::vector<char>& visible) const;
 
 private:
