@@ -16,14 +16,6 @@ set(SHAPETF_DOCS_PENDING
     core/ReferenceCompositor.h
     core/TfBreakpoints.h
     core/TrapezoidEditing.h
-    io/DicomReader.h
-    io/NiftiReader.h
-    io/PresetConversion.h
-    io/RawReader.h
-    io/VolumeLoader.h
-    io/VolumeLoadOptions.h
-    io/VolumePropertyPreset.h
-    io/VoxelConversion.h
     nodes/SoLoadRaw.h
     nodes/SoTFCommand.h
     nodes/SoTransferEditor.h
