@@ -16,13 +16,9 @@ set(SHAPETF_DOCS_PENDING
     core/ReferenceCompositor.h
     core/TfBreakpoints.h
     core/TrapezoidEditing.h
-    nodes/SoLoadRaw.h
-    nodes/SoTFCommand.h
     nodes/SoTransferEditor.h
-    nodes/SoTrapezoid.h
     nodes/SoVolumeRaycaster.h
     nodes/SoVolumeSlicer.h
-    render/OffscreenImageRenderer.h
 )
 set(SHAPETF_DOCUMENTED_HEADERS ShapeTF.h)
 foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)

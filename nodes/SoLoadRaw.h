@@ -143,47 +143,116 @@ class AsyncVolumeLoad;
 struct Histogram;
 }
 
+/// Loads a volume (or makes the phantom) and sets it for the volume nodes after it; see the file
+/// description. Used from Coin's thread only; the worker of an asynchronous load never touches
+/// the node.
 class SHAPETF_EXPORT SoLoadRaw : public SoNode {
   SO_NODE_HEADER(SoLoadRaw);
 
 public:
-  enum Format { AUTO, RAW, NRRD, NIFTI, DICOM };
-  enum VoxelType { UNSIGNED_BYTE, SIGNED_BYTE, UNSIGNED_SHORT, SHORT, INT, FLOAT };
-  enum ByteOrder { LITTLE, BIG };
-  enum PhantomCoverage { CTA, FULL_HEAD };
+  /// Values of `format` (shapetf::VolumeFormat).
+  enum Format {
+    AUTO,  ///< Detect from the path and content (shapetf::detectVolumeFormat()).
+    RAW,   ///< Headerless, described by the RAW fields.
+    NRRD,  ///< NRRD (.nrrd, .nhdr).
+    NIFTI, ///< NIfTI-1 (.nii, .nii.gz, .hdr/.img).
+    DICOM  ///< A DICOM series directory or file.
+  };
+  /// Values of `voxelType` (shapetf::VoxelType), for RAW files.
+  enum VoxelType {
+    UNSIGNED_BYTE,  ///< 8-bit unsigned.
+    SIGNED_BYTE,    ///< 8-bit signed.
+    UNSIGNED_SHORT, ///< 16-bit unsigned.
+    SHORT,          ///< 16-bit signed (common for CT).
+    INT,            ///< 32-bit signed.
+    FLOAT           ///< 32-bit float (NaN and infinities refused).
+  };
+  /// Values of `byteOrder`, for RAW files.
+  enum ByteOrder {
+    LITTLE, ///< Least significant byte first.
+    BIG     ///< Most significant byte first.
+  };
+  /// Values of `phantomCoverage` (shapetf::HeadPhantomCoverage).
+  enum PhantomCoverage {
+    CTA,      ///< A clinical aneurysm CTA's scan range: the skull cap is outside it (-1000 HU).
+    FULL_HEAD ///< The whole head, skull cap included.
+  };
 
+  /// Registers the class and SoLoadedVolumeElement, enabled in SoGLRenderAction,
+  /// SoCallbackAction, SoGetBoundingBoxAction and SoPickAction (ShapeTF::init() calls it; further
+  /// calls return at once).
   static void initClass();
+  /// A node with the defaults of the File format block; stale, so the first traversal loads (the
+  /// phantom, with an empty fileName).
   SoLoadRaw();
   SoLoadRaw(const SoLoadRaw&) = delete;
   SoLoadRaw& operator=(const SoLoadRaw&) = delete;
 
   // Inputs.
+  /// File or DICOM directory; "" = the phantom. Relative: tried from the working directory, then
+  /// from the folder of the .iv file the node was read from. Default "".
   SoSFString fileName;
+  /// Format enum: the reader (AUTO detects). Default AUTO.
   SoSFEnum format;
+  /// VoxelType enum: the sample type of a RAW file. Default UNSIGNED_SHORT.
   SoSFEnum voxelType;
+  /// Bits the data uses, 1..16; 0 = from the data (at least 8). Outside [0, 16], or a stored value
+  /// needing more bits: the load fails (status FAILED). Default 0.
   SoSFInt32 bitsUsed;
+  /// RAW: voxels along x, y, z, each 1..65536, at most 2^31 in all (else the load fails). Default
+  /// 0 0 0.
   SoSFVec3i32 dimensions;
+  /// RAW: voxel size in mm along x, y, z, each finite and > 0 (else the load fails). Default 1 1 1.
   SoSFVec3f spacing;
+  /// ByteOrder enum: RAW byte order. Default LITTLE.
   SoSFEnum byteOrder;
+  /// RAW: bytes before the voxels (of the uncompressed stream for .gz), >= 0 (negative: the load
+  /// fails). Default 0.
   SoSFInt32 headerSize;
+  /// RAW: data value = rescaleSlope * sample + rescaleIntercept; finite and > 0 (else the load
+  /// fails). Default 1.
   SoSFFloat rescaleSlope;
+  /// RAW: the intercept of that rescale, data units (-1024 for CT stored unsigned), finite.
+  /// Default 0.
   SoSFFloat rescaleIntercept;
+  /// Phantom voxels per axis, 8..512 (spacing 250 mm / size; outside: the load fails). Default
+  /// 128.
   SoSFInt32 phantomSize;
+  /// PhantomCoverage enum: what the phantom's scan covers. Default CTA.
   SoSFEnum phantomCoverage;
+  /// Bins of `histogram`, 1..65536. Outside: in a new load the load fails (the previous volume
+  /// stays); when only the bins changed, errorMessage names the problem, a warning is posted and
+  /// the previous histogram stays (status unchanged). Default 256.
   SoSFInt32 histogramBins;
   SoSFBool asynchronous; ///< TRUE: load on a worker thread, the traversal does not wait. Default FALSE.
   SoSFTrigger cancel;    ///< Stops a running asynchronous load (status FAILED, previous volume kept).
 
   // Outputs (read-only).
+  /// Output: "NONE", "PHANTOM", "LOADED", "LOADING" or "FAILED" (see the file description).
+  /// Default "NONE".
   SoSFString status;
+  /// Output: why the last attempt failed (the reader's message, naming the file), "" after a
+  /// success. Default "".
   SoSFString errorMessage;
+  /// Output: smallest and largest data value present (Volume::minValue, maxValue; HU for CT).
+  /// Default 0 0.
   SoSFVec2f dataRange;
+  /// Output: "HU" for Hounsfield units (phantom, CT DICOM), else "". Default "".
   SoSFString dataUnit;
+  /// Output: voxel counts per bin, histogramBins entries over histogramRange. Default empty.
   SoMFFloat histogram;
+  /// Output: the data values the bins span: dataRange, or [min, min + 1] for a constant volume.
+  /// Default 0 0.
   SoSFVec2f histogramRange;
+  /// Output: texture coordinates [0, 1]^3 to the centred, oriented box in LPS mm
+  /// (shapetf::orientedModelMatrix). Default identity.
   SoSFMatrix modelMatrix;
+  /// Output: texture coordinates to LPS mm with the file's origin (shapetf::volumePatientMatrix).
+  /// Default identity.
   SoSFMatrix patientMatrix;
+  /// Output: dims of the current volume. Default 0 0 0.
   SoSFVec3i32 loadedDimensions;
+  /// Output: spacing of the current volume, mm. Default 1 1 1.
   SoSFVec3f loadedSpacing;
   SoSFFloat progress; ///< Fraction done of the running or last load, 0..1 (read-only). Default 0.
 
@@ -194,12 +263,15 @@ public:
       std::function<shapetf::Volume(const shapetf::VolumeLoadOptions& options, const shapetf::ProgressCallback& progress)>;
 
   /// Loads now if an input changed since the last attempt (waiting for a running asynchronous load);
-  /// the current volume (NULL before the first successful load).
+  /// the current volume (NULL before the first successful load). As update(): a pending load runs
+  /// on the calling thread whatever `asynchronous` says.
   std::shared_ptr<const shapetf::Volume> getVolume();
   /// Counts successful loads; 0 before the first.
   std::uint64_t getRevision() const { return revision_; }
-  /// Loads now if an input changed since the last attempt, and waits for a running asynchronous
-  /// load to end (in both modes the outputs are final on return). True when the node has a volume.
+  /// Loads now, on the calling thread, if an input changed since the last attempt (a running
+  /// asynchronous load for older inputs is then cancelled and its result dropped), and waits for a
+  /// running asynchronous load to end (in both modes the outputs are final on return). True when
+  /// the node has a volume (a failed load keeps the previous one).
   bool update();
   /// What a traversal does first: starts the load an input change asked for now, on the worker when
   /// `asynchronous` is TRUE (returning at once), else as update().
@@ -212,24 +284,40 @@ public:
   bool isLoading() const { return job_ != nullptr; }
   /// Called with the fraction done of file loads; returning false cancels (a failure that keeps the
   /// previous volume). Synchronous loads call it during the read; asynchronous ones from
-  /// pollLoading(), on the thread of the sensor queue. Empty by default.
+  /// pollLoading(), on the thread of the sensor queue, when the fraction has changed. The phantom
+  /// reports no fractions. Empty by default.
   void setProgressCallback(shapetf::ProgressCallback callback) { progress_ = std::move(callback); }
   /// Replaces the file reader (an empty function restores shapetf::loadVolume()); see VolumeReader.
-  /// Takes effect from the next load.
+  /// Takes effect from the next load (a running one keeps its reader). Not used for the phantom.
   void setVolumeReader(VolumeReader reader) { reader_ = std::move(reader); }
 
+  /// startLoading(), then sets SoLoadedVolumeElement to (this node, the current volume, revision)
+  /// in the action's state; with an asynchronous load running, the current volume is the previous
+  /// one (NULL before the first).
   void doAction(SoAction* action) override;
+  /// As doAction().
   void GLRender(SoGLRenderAction* action) override;
+  /// As doAction().
   void callback(SoCallbackAction* action) override;
+  /// As doAction() (the node adds no geometry of its own).
   void getBoundingBox(SoGetBoundingBoxAction* action) override;
+  /// As doAction().
   void pick(SoPickAction* action) override;
+  /// A change of an input field marks the node stale (outputs set by the node do not); a touch of
+  /// `cancel` cancels the running asynchronous load. Every notification goes on to the parents,
+  /// except one from `progress`, which only reaches that field's own sensors and connections.
   void notify(SoNotList* list) override;
+  /// Reads the fields and remembers the folder of the .iv file being read (when it is a file on
+  /// disk; a memory buffer gives none), from which a relative fileName is resolved.
   SbBool readInstance(SoInput* in, unsigned short flags) override;
   /// copy() keeps the folder of the .iv file the original was read from, so that a relative
-  /// fileName still finds its file from the copy.
+  /// fileName still finds its file from the copy. The volume is not copied: the copy loads its own
+  /// at its first traversal.
   void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 protected:
+  /// Stops polling, then cancels a running asynchronous load and waits for its worker to stop (at
+  /// the reader's next progress report).
   ~SoLoadRaw() override;
 
 private:

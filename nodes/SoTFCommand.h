@@ -67,32 +67,65 @@
 class SoFieldSensor;
 class SoSensor;
 
+/// Applies English commands to an SoTFParams1D; see the file description.
 class SHAPETF_EXPORT SoTFCommand : public SoNode {
   SO_NODE_HEADER(SoTFCommand);
 
 public:
+  /// Registers the class with Coin, and SoTFParams1D and SoPCA (ShapeTF::init() calls it; further
+  /// calls return at once).
   static void initClass();
+  /// A node with the defaults of the File format block; attaches the sensor on `command`.
   SoTFCommand();
   SoTFCommand(const SoTFCommand&) = delete;
   SoTFCommand& operator=(const SoTFCommand&) = delete;
 
+  /// The SoTFParams1D the command edits in place; another node type (or NULL) refuses the command
+  /// with a status naming the type. Default NULL.
   SoSFNode params;
+  /// The command text; each write (even of the same text) schedules a run, "" does nothing.
+  /// Default "".
   SoSFString command;
+  /// An optional SoPCA (another node type is ignored). With a model, "reset" goes to its mean, and
+  /// `constrain` uses it; a model whose parameter count is not 5 x the trapezoids refuses every
+  /// command. Default NULL.
   SoSFNode pca;
+  /// TRUE: the changed TF is replaced by the nearest output of the model in `pca`; without a
+  /// model every command is refused. Default FALSE.
   SoSFBool constrain;
+  /// Path of a tissue vocabulary file; "" uses the built-in one. Read again at every command; a
+  /// file that cannot be read refuses the command ("vocabulary ..." in status). Default "".
   SoSFString vocabulary;
+  /// Output: what the last command did, or why it changed nothing; starts with the command in
+  /// quotes. Default "".
   SoSFString status;
+  /// Output: whether the last command changed the description (see the file description). Only
+  /// written when its value changes, so it notifies once per change. Default FALSE.
   SoSFBool accepted;
+  /// Output: with `constrain`, the distance of the command's own result to the model's subspace
+  /// (parameter units); reset to 0 at the start of every command. Default 0.
   SoSFFloat unconstrainedDistance;
+  /// Output: with `constrain`, the distance of the constrained TF to the subspace; 0 otherwise.
+  /// Default 0.
   SoSFFloat constrainedDistance;
+  /// Output: with `constrain`, how far the constraint moved the command's result (parameter
+  /// units); 0 otherwise. Default 0.
   SoSFFloat constraintMove;
 
-  /// Runs `text` now (what the sensor does with `command`); returns `accepted`.
+  /// Runs `text` now (what the sensor does with `command`, here also for ""), on the calling
+  /// thread (Coin's: it reads and writes other nodes); sets the outputs and returns `accepted`.
+  /// The description is changed only when the command succeeds, through
+  /// SoTFParams1D::setFromModel(). Refusals (no SoTFParams1D, an unreadable vocabulary, a
+  /// command not understood or not applicable, a model that does not fit) are reported in
+  /// `status` and `accepted`, not thrown.
   bool apply(const std::string& text);
 
 protected:
+  /// Releases the snapshot's reference on the last `params` node.
   ~SoTFCommand() override;
+  /// Reads the fields and unschedules the sensor: a command stored in a file is not run.
   SbBool readInstance(SoInput* in, unsigned short flags) override;
+  /// Copies the fields and unschedules the sensor: copy() does not run the command either.
   void copyContents(const SoFieldContainer* from, SbBool copyConnections) override;
 
 private:

@@ -48,29 +48,53 @@
 #include <Inventor/nodes/SoNode.h>
 #include <Inventor/nodes/SoSubNode.h>
 
+/// One primitive of a 1D transfer function as a Coin data node; see the file description.
 class SHAPETF_EXPORT SoTrapezoid : public SoNode {
   SO_NODE_HEADER(SoTrapezoid);
 
 public:
+  /// Registers the class with Coin (ShapeTF::init() calls it; further calls return at once).
   static void initClass();
+  /// A node with the defaults of the File format block (those of shapetf::Trapezoid).
   SoTrapezoid();
 
+  /// Start of the rising slope (opacity 0), normalized position; valid in [0, upperLeft]. Not
+  /// clamped. Default 0.25.
   SoSFFloat lowerLeft;
+  /// End of the falling slope (opacity 0); valid in [upperRight, 1] (1 for a ramp). Not clamped.
+  /// Default 0.75.
   SoSFFloat lowerRight;
+  /// Start of the plateau; valid in [lowerLeft, upperRight]. Not clamped. Default 0.375.
   SoSFFloat upperLeft;
+  /// End of the plateau; valid in [upperLeft, lowerRight] (1 for a ramp). Not clamped. Default
+  /// 0.625.
   SoSFFloat upperRight;
+  /// Opacity of the plateau (per unit distance, as the LUT's), valid in [0, 1]. Not clamped.
+  /// Default 1.
   SoSFFloat height;
+  /// TRUE: a ramp, valid only with upperRight = lowerRight = 1. Default FALSE.
   SoSFBool isSimple;
+  /// FALSE: the primitive does not enter the LUT (it stays in the description and the parameter
+  /// vector). Default TRUE.
   SoSFBool active;
+  /// Six colours (RGB in [0, 1]) at lowerLeft, the middle of the left slope, upperLeft,
+  /// upperRight, the middle of the right slope and lowerRight. Fewer: the last one repeats (black
+  /// when empty); more: the extra ones are ignored. Default six times white.
   SoMFColor colors;
+  /// TRUE: the colour comes from SoTFParams1D::globalLUT instead of `colors`. Default FALSE.
   SoSFBool useGlobalColors;
+  /// What the primitive shows ("bone", "vessels"); a label, not a PCA parameter. Default "".
   SoSFString tissue;
 
-  /// The fields as a plain value (colours completed to six as documented above).
+  /// The fields as a plain value (colours completed to six as documented above; values copied as
+  /// they are, invalid ones included).
   shapetf::Trapezoid toModel() const;
-  /// Writes every field from `t`; fields whose value is unchanged do not notify.
+  /// Writes every field from `t`; fields whose value is unchanged (exact comparison, so a NaN
+  /// always counts as changed) do not notify. `colors` is written as exactly six entries when any
+  /// differs or its count is not six.
   void setFromModel(const shapetf::Trapezoid& t);
 
 protected:
+  /// Nodes are reference-counted: unref() destroys them.
   ~SoTrapezoid() override;
 };
