@@ -9,9 +9,12 @@
 namespace ShapeTF {
 
 OffscreenImageRenderer::OffscreenImageRenderer(int width, int height) : width_(width), height_(height) {
-  if (width < 1 || height < 1) {
+  // SbViewportRegion holds its size in shorts: a larger side would wrap, and render() would then
+  // copy width * height * 3 bytes out of a buffer made for the wrapped size.
+  if (width < 1 || height < 1 || width > kMaxOffscreenImageSide || height > kMaxOffscreenImageSide) {
     throw shapetf::Error("offscreen image size " + std::to_string(width) + " x " + std::to_string(height) +
-                         " must be at least 1 x 1");
+                         " is outside 1 x 1 .. " + std::to_string(kMaxOffscreenImageSide) + " x " +
+                         std::to_string(kMaxOffscreenImageSide));
   }
   std::string error;
   // Without EGL, Coin's GLX path may still work (a machine with a display); render() reports it.

@@ -18,14 +18,19 @@ class SoOffscreenRenderer;
 
 namespace ShapeTF {
 
+/// Largest width or height of an OffscreenImageRenderer: Coin's SbViewportRegion holds its size in
+/// shorts. (The GL implementation may refuse smaller sizes; render() then throws.)
+constexpr int kMaxOffscreenImageSide = 32767;
+
 /// One offscreen RGB image of a fixed size, rendered again and again from scene graphs. Not
 /// thread-safe: use it on one thread, with Coin initialised (ShapeTF::init()).
 class SHAPETF_EXPORT OffscreenImageRenderer {
 public:
   /// An RGB renderer of width x height pixels with a black background. Throws shapetf::Error
-  /// ("offscreen image size W x H must be at least 1 x 1") when a side is below 1. Calls
-  /// enableHeadlessRendering() and goes on when EGL is missing (Coin's own GLX path may still work
-  /// on a machine with a display); a machine where neither works fails in render().
+  /// ("offscreen image size W x H is outside 1 x 1 .. 32767 x 32767") when a side is below 1 or
+  /// above kMaxOffscreenImageSide. Calls enableHeadlessRendering() and goes on when EGL is missing
+  /// (Coin's own GLX path may still work on a machine with a display); a machine where neither
+  /// works fails in render().
   OffscreenImageRenderer(int width, int height);
   /// Frees the SoOffscreenRenderer (and with it its GL context).
   ~OffscreenImageRenderer();
