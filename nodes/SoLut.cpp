@@ -5,6 +5,7 @@
 
 #include <Inventor/actions/SoCallbackAction.h>
 #include <Inventor/actions/SoGLRenderAction.h>
+#include <Inventor/actions/SoPickAction.h>
 #include <Inventor/errors/SoDebugError.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@ void SoLut::initClass() {
   SO_NODE_INIT_CLASS(SoLut, SoNode, "Node");
   SO_ENABLE(SoGLRenderAction, SoLutElement);
   SO_ENABLE(SoCallbackAction, SoLutElement);
+  SO_ENABLE(SoPickAction, SoLutElement);
 }
 
 SoLut::SoLut() {
@@ -112,6 +114,8 @@ void SoLut::doAction(SoAction* action) {
 void SoLut::GLRender(SoGLRenderAction* action) { doAction(action); }
 
 void SoLut::callback(SoCallbackAction* action) { doAction(action); }
+
+void SoLut::pick(SoPickAction* action) { doAction(action); }
 
 std::shared_ptr<const shapetf::Classification> SoLut::rebuild2D(const std::vector<shapetf::Rgb>& c, const std::vector<float>& a,
                                                                 std::string& warnings) {

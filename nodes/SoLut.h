@@ -11,7 +11,9 @@
 ///   dataRange = USE TF.dataRange
 /// }
 /// \endcode
-/// It sets SoLutElement for the renderers that follow it (SoVolumeSlicer), as a plain table; the
+/// It sets SoLutElement for the renderers that follow it (SoVolumeSlicer), as a plain table, in
+/// SoGLRenderAction, SoCallbackAction and the pick actions (SoRayPickAction: the volume nodes pick
+/// in the classified volume); the
 /// table is rebuilt only when a field changes, and its revision then changes (so a renderer
 /// re-uploads only its LUT texture, never the volume).
 ///
@@ -111,6 +113,8 @@ public:
   void GLRender(SoGLRenderAction* action) override;
   /// As doAction().
   void callback(SoCallbackAction* action) override;
+  /// As doAction() (SoRayPickAction reaches it through SoNode::rayPick()).
+  void pick(SoPickAction* action) override;
   /// Marks the table for a rebuild when a field changed.
   void notify(SoNotList* list) override;
 

@@ -42,9 +42,6 @@ SbMatrix toSbMatrix(const shapetf::Matrix4& m) {
                   m[2][3], m[3][0], m[3][1], m[3][2], m[3][3]);
 }
 
-// SoLut sets its table for GL rendering and SoCallbackAction only; a pick needs it as well.
-void lutForPick(SoAction* action, SoNode* node) { node->doAction(action); }
-
 std::shared_ptr<const shapetf::Volume> currentVolume(SoState* state) {
   if (!state || !state->isElementEnabled(SoLoadedVolumeElement::getClassStackIndex())) return nullptr;
   auto volume = SoLoadedVolumeElement::getVolume(state);
@@ -68,7 +65,6 @@ void SoTFVolumeShape::initClass() {
   SO_ENABLE(SoGetPrimitiveCountAction, SoLoadedVolumeElement);
   SO_ENABLE(SoRayPickAction, SoLoadedVolumeElement);
   SO_ENABLE(SoRayPickAction, SoLutElement);
-  SoRayPickAction::addMethod(SoLut::getClassTypeId(), lutForPick);
 }
 
 SoTFVolumeShape::SoTFVolumeShape() {
@@ -227,7 +223,19 @@ bool SoTFVolumeShape::beginVolumeRender(SoGLRenderAction* action) {
     if (!action->handleTransparency(FALSE)) renderBox(action, style == SoDrawStyleElement::POINTS);
     return false;
   }
-  // A transparent shape: with the DELAYED_* and SORTED_OBJECT_* types Coin draws it after the
-  // opaque shapes; with the others in place, as every transparent shape.
-  return !action->handleTransparency(TRUE);
+  // The volume composites itself over what the frame holds, so it must come after every opaque
+  // shape. Coin's own passes for transparent shapes (DELAYED_*, SORTED_OBJECT_*) and its delayed
+  // paths come after the opaque pass: draw there.
+  if (action->isRenderingTranspPaths() || action->isRenderingDelayedPaths()) {
+    action->handleTransparency(TRUE); // the blending state Coin sets for transparent shapes
+    return true;
+  }
+  if (action->handleTransparency(TRUE)) return false; // Coin delays it to its transparent pass
+  // Depth peeling traverses the scene once per layer and draws no delayed paths; the volume is no
+  // surface a layer could hold, so it is drawn in place into every layer (see the header).
+  if (action->getTransparencyType() == SoGLRenderAction::SORTED_LAYERS_BLEND) return true;
+  // Coin draws transparent shapes in place with this type: delay the volume ourselves. The path
+  // must be a copy; the action's current path changes as the traversal goes on.
+  action->addDelayedPath(action->getCurPath()->copy());
+  return false;
 }

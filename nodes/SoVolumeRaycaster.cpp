@@ -3,6 +3,7 @@
 #include <ShapeTF/internal/RaycastContexts.h>
 #include <ShapeTF/internal/RaycastRenderer.h>
 
+#include <ShapeTF/core/Classification2D.h>
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/elements/SoLutElement.h>
@@ -91,6 +92,22 @@ void SoVolumeRaycaster::postFrameWarnings() {
   frameWarnings_.clear();
 }
 
+void SoVolumeRaycaster::warnTwoDimensionalTable(const shapetf::Classification& table, std::uint64_t revision) {
+  // SoLut hands a 2D table on with its value envelope in the 1D entries, which is what the rays
+  // classify with; said once per LUT change (a new revision), not per frame.
+  const shapetf::Classification2D* twoD = table.gradientTable.get();
+  if (!twoD || twoD->empty() || revision == warned2DRevision_) return;
+  warned2DRevision_ = revision;
+  const SbName& name = getName();
+  SoDebugError::postWarning("SoVolumeRaycaster",
+                            "SoVolumeRaycaster%s%s%s: the SoLut above it holds a 2D table (gradientEntries %d, %d value "
+                            "entries); the ray caster has no 2D classification and draws the table's value envelope "
+                            "(per value the largest opacity over all gradient magnitudes, as a 1D TF). Use "
+                            "SoVolumeSlicer for a 2D TF",
+                            name.getLength() ? " '" : "", name.getString(), name.getLength() ? "'" : "",
+                            twoD->gradientEntries, twoD->valueEntries);
+}
+
 float SoVolumeRaycaster::checkedField(const SoSFFloat& field, const char* name, float lo, float hi, float fallback) {
   const float v = field.getValue();
   const float used = std::isfinite(v) ? std::clamp(v, lo, hi) : fallback;
@@ -109,6 +126,7 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
   const auto volume = SoLoadedVolumeElement::getVolume(state);
   const auto table = SoLutElement::getTable(state);
   if (!volume || volume->empty() || !table || table->empty()) return;
+  warnTwoDimensionalTable(*table, SoLutElement::getRevision(state));
 
   shapetf::internal::RaycastRequest request;
   request.volume = volume;

@@ -66,7 +66,9 @@
 ///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
 ///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.
 ///
-/// Without a volume, without a LUT or with an empty LUT it draws nothing.
+/// Without a volume, without a LUT or with an empty LUT it draws nothing. A 2D table of the SoLut
+/// (gradientEntries > 1) is drawn with its value envelope (per value the largest opacity over the
+/// gradient magnitudes), with a warning (SoDebugError) once per LUT change.
 ///
 /// File format / defaults:
 /// \code
@@ -150,6 +152,7 @@ private:
   float checkedField(const SoSFFloat& field, const char* name, float lo, float hi, float fallback);
   void warn(const std::string& message);
   void postFrameWarnings();
+  void warnTwoDimensionalTable(const shapetf::Classification& table, std::uint64_t revision);
 
   std::unique_ptr<shapetf::internal::RaycastContexts> contexts_;
   std::unique_ptr<shapetf::RayCaster> caster_;
@@ -159,4 +162,5 @@ private:
   std::string lastRenderer_;
   std::string frameWarnings_;
   std::string lastWarning_;
+  std::uint64_t warned2DRevision_ = 0; // the LUT revision whose 2D table was last warned about
 };
