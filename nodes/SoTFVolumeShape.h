@@ -20,13 +20,22 @@
 ///   - SoGLRenderAction: with SoDrawStyle LINES or POINTS (or SoComplexity type BOUNDING_BOX) the
 ///     box's edges or corners are drawn in the current base colour (unlit), line width and point
 ///     size, as opaque geometry, and the volume is not; INVISIBLE draws nothing; FILLED draws the
-///     volume, as a transparent shape (SoGLRenderAction::handleTransparency): with the
-///     transparency types DELAYED_* and SORTED_OBJECT_* (SORTED_OBJECT_BLEND is the default of
-///     Coin 4's SoGLRenderAction as measured with SoOffscreenRenderer) it is drawn with the
-///     transparent shapes after all opaque ones, so opaque geometry that follows it in the graph
-///     is drawn first and hides it where it is in front; with SCREEN_DOOR, BLEND, ADD, NONE and
-///     SORTED_LAYERS_BLEND it is drawn in place, as Coin draws every transparent shape there
-///     (opaque geometry after it is then drawn over it).
+///     volume after all opaque geometry, so opaque geometry that follows it in the graph is drawn
+///     first and hides it where it is in front, the volume compositing over it with the frame's
+///     depth. With the transparency types DELAYED_* and SORTED_OBJECT_* (SORTED_OBJECT_BLEND is
+///     the default of Coin 4's SoGLRenderAction as measured with SoOffscreenRenderer) Coin draws
+///     it with its transparent shapes (SoGLRenderAction::handleTransparency); with SCREEN_DOOR,
+///     ADD, BLEND and NONE, where Coin draws transparent shapes in place, the node adds a copy of
+///     its path as a delayed path (SoGLRenderAction::addDelayedPath), drawn after the whole
+///     traversal. SORTED_LAYERS_BLEND (depth peeling) cannot be exact: Coin draws the scene once
+///     per layer into a cleared frame, blends the layers only after the last traversal and draws
+///     no delayed paths, so no moment has the whole scene's opaque depth in the buffer while the
+///     nearest layer can still take the volume, which is no surface a layer could hold. The
+///     volume is drawn in place into every layer: opaque geometry before it in the graph stops
+///     it, geometry after it is drawn over it, and since Coin blends the layers with SRC_ALPHA
+///     (for straight colours) its premultiplied colour C of opacity A adds up to
+///     C (1 - (1 - A)^layers) over the layers (4 by default, COIN_NUM_SORTED_LAYERS_PASSES).
+///     Where the GL cannot peel, Coin itself falls back to SORTED_OBJECT_BLEND (with a warning).
 ///
 /// Fields:
 ///   - pickThreshold (SoSFFloat): the LUT opacity (alpha in [0, 1] of the table, not corrected for

@@ -15,7 +15,7 @@
 /// corrected for the real step); it composites front to back, stops early once opaque, and
 /// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
-/// node ends them (its depth is read back; with Coin's delayed and sorted transparency types the
+/// node ends them (its depth is read back; with every transparency type but SORTED_LAYERS_BLEND the
 /// node is drawn after the scene's opaque geometry wherever it stands, SoTFVolumeShape), so the volume shows in front of and behind other
 /// geometry correctly. The result is blended "over" what is drawn; no depth is written.
 ///
@@ -59,9 +59,9 @@
 /// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
 /// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
 /// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
-/// and corners instead of the volume, and the volume is drawn as a transparent shape: with Coin's
-/// delayed and sorted transparency types after the scene's opaque geometry, wherever the node
-/// stands in the graph.
+/// and corners instead of the volume, and the volume is drawn as a transparent shape after the
+/// scene's opaque geometry, wherever the node stands in the graph (every transparency type but
+/// SORTED_LAYERS_BLEND, see SoTFVolumeShape).
 ///
 ///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
 ///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.

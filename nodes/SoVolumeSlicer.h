@@ -21,8 +21,8 @@
 /// corrected for each fragment's own distance between slices along its ray (perspective cameras
 /// included; a LUT alpha is that of a layer opacityUnitDistance thick). Active SoClipPlanes clip the
 /// volume (the first 8); opaque geometry drawn before the volume hides what is behind it (slices
-/// stop at the frame's depth); the volume writes no depth, and with Coin's delayed and sorted
-/// transparency types it is drawn after the scene's opaque geometry wherever it stands in the
+/// stop at the frame's depth); the volume writes no depth, and with every transparency type but
+/// SORTED_LAYERS_BLEND it is drawn after the scene's opaque geometry wherever it stands in the
 /// graph (SoTFVolumeShape), so opaque geometry after it in the graph is handled alike. Slices are accumulated in a float buffer and composited over what is already drawn. See
 /// core/Compositing.h, core/Classification.h and core/PreIntegratedTable.h for the exact
 /// definitions, which the CPU reference (core/ReferenceCompositor.h) repeats.
@@ -91,9 +91,9 @@
 /// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
 /// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
 /// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
-/// and corners instead of the volume, and the volume is drawn as a transparent shape: with Coin's
-/// delayed and sorted transparency types after the scene's opaque geometry, wherever the node
-/// stands in the graph.
+/// and corners instead of the volume, and the volume is drawn as a transparent shape after the
+/// scene's opaque geometry, wherever the node stands in the graph (every transparency type but
+/// SORTED_LAYERS_BLEND, see SoTFVolumeShape).
 ///
 ///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
 ///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.
