@@ -15,7 +15,7 @@
 /// corrected for the real step); it composites front to back, stops early once opaque, and
 /// leaps over cells of 8^3 voxels that the LUT makes transparent (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
-/// node ends them (its depth is read back; with Coin's delayed and sorted transparency types the
+/// node ends them (its depth is read back; with every transparency type but SORTED_LAYERS_BLEND the
 /// node is drawn after the scene's opaque geometry wherever it stands, SoTFVolumeShape), so the volume shows in front of and behind other
 /// geometry correctly. The result is blended "over" what is drawn; no depth is written.
 ///
@@ -59,14 +59,16 @@
 /// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
 /// first sample whose LUT opacity reaches pickThreshold and returns an SoTFVolumeDetail (voxel
 /// index, value in data units, RGBA, position), SoDrawStyle LINES and POINTS draw the box's edges
-/// and corners instead of the volume, and the volume is drawn as a transparent shape: with Coin's
-/// delayed and sorted transparency types after the scene's opaque geometry, wherever the node
-/// stands in the graph.
+/// and corners instead of the volume, and the volume is drawn as a transparent shape after the
+/// scene's opaque geometry, wherever the node stands in the graph (every transparency type but
+/// SORTED_LAYERS_BLEND, see SoTFVolumeShape).
 ///
 ///   - pickThreshold (SoSFFloat, from SoTFVolumeShape): LUT alpha in [0, 1] at which a pick ray
 ///     stops (also alpha > 0); outside or NaN: clamped (NaN to 0) with a warning. Default 0.1.
 ///
-/// Without a volume, without a LUT or with an empty LUT it draws nothing.
+/// Without a volume, without a LUT or with an empty LUT it draws nothing. A 2D table of the SoLut
+/// (gradientEntries > 1) is drawn with its value envelope (per value the largest opacity over the
+/// gradient magnitudes), with a warning (SoDebugError) once per LUT change.
 ///
 /// File format / defaults:
 /// \code
@@ -150,6 +152,7 @@ private:
   float checkedField(const SoSFFloat& field, const char* name, float lo, float hi, float fallback);
   void warn(const std::string& message);
   void postFrameWarnings();
+  void warnTwoDimensionalTable(const shapetf::Classification& table, std::uint64_t revision);
 
   std::unique_ptr<shapetf::internal::RaycastContexts> contexts_;
   std::unique_ptr<shapetf::RayCaster> caster_;
@@ -159,4 +162,5 @@ private:
   std::string lastRenderer_;
   std::string frameWarnings_;
   std::string lastWarning_;
+  std::uint64_t warned2DRevision_ = 0; // the LUT revision whose 2D table was last warned about
 };
