@@ -4,14 +4,16 @@
 #include <ShapeTF/core/PcaModel.h>
 #include <ShapeTF/core/PcaOutput.h>
 #include <ShapeTF/core/Trapezoid.h>
+#include <ShapeTF/core/Trapezoid2D.h>
 
 #include <algorithm>
 #include <cmath>
 
 namespace shapetf {
+namespace {
 
-LooReport leaveOneOut(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps, double dataMin,
-                      double dataMax) {
+LooReport run(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps, double dataMin,
+              double dataMax, int stride, double gradientSpan) {
   const int n = static_cast<int>(tfs.size());
   if (n < 3) {
     throw Error("leave-one-out needs at least three TFs (two to train on), got " + std::to_string(n));
@@ -30,9 +32,14 @@ LooReport leaveOneOut(const std::vector<std::vector<float>>& tfs, const std::vec
       }
     }
   }
-  if (ramps.size() * Trapezoid::kParameterCount != p) {
-    throw Error("leave-one-out: " + std::to_string(ramps.size()) + " trapezoid flags for " + std::to_string(p) +
-                " parameters");
+  const size_t flags = static_cast<size_t>(rampFlagsPerPrimitive(stride));
+  if (p % static_cast<size_t>(stride) != 0 || ramps.size() * static_cast<size_t>(stride) != p * flags) {
+    if (stride == Trapezoid::kParameterCount) {
+      throw Error("leave-one-out: " + std::to_string(ramps.size()) + " trapezoid flags for " + std::to_string(p) +
+                  " parameters");
+    }
+    throw Error("leave-one-out (2D): " + std::to_string(ramps.size()) + " ramp flags for " + std::to_string(p) +
+                " parameters (9 per primitive, 2 flags each: isSimple, gradientIsSimple)");
   }
   if (!(std::isfinite(dataMin) && std::isfinite(dataMax) && dataMin < dataMax)) {
     throw Error("leave-one-out: data range [" + std::to_string(dataMin) + ", " + std::to_string(dataMax) +
@@ -45,7 +52,7 @@ LooReport leaveOneOut(const std::vector<std::vector<float>>& tfs, const std::vec
     training.reserve((n - 1) * p);
     for (int j = 0; j < n; ++j)
       if (j != held) training.insert(training.end(), tfs[j].begin(), tfs[j].end());
-    const PcaModel model = fitPcaModel(training, n - 1, static_cast<int>(p), 1.0);
+    const PcaModel model = fitPcaModel(training, n - 1, static_cast<int>(p), 1.0, stride);
     LooFold fold;
     fold.heldOut = held;
     fold.rank = model.rank();
@@ -57,34 +64,61 @@ LooReport leaveOneOut(const std::vector<std::vector<float>>& tfs, const std::vec
       e.components = k;
       for (size_t i = 0; i < p; ++i) {
         const double diff = std::abs(static_cast<double>(rebuilt[i]) - tfs[held][i]);
-        if (i % Trapezoid::kParameterCount == 4) e.heightError = std::max(e.heightError, diff);
-        else e.edgeError = std::max(e.edgeError, diff * span);
+        const size_t entry = i % static_cast<size_t>(stride);
+        if (entry == 4) e.heightError = std::max(e.heightError, diff);
+        else if (entry < 4) e.edgeError = std::max(e.edgeError, diff * span);
+        else e.gradientError = std::max(e.gradientError, diff * gradientSpan);
       }
       fold.errors.push_back(e);
     }
     report.folds.push_back(std::move(fold));
   }
+  report.summary = summarizeFolds(report.folds);
+  return report;
+}
+
+} // namespace
+
+std::vector<LooSummaryRow> summarizeFolds(const std::vector<LooFold>& folds) {
   int largest = 0;
-  for (const auto& f : report.folds) largest = std::max(largest, f.rank);
+  for (const auto& f : folds) largest = std::max(largest, f.rank);
+  std::vector<LooSummaryRow> summary;
   for (int k = 0; k <= largest; ++k) {
     LooSummaryRow row;
     row.components = k;
-    for (const auto& f : report.folds) {
+    for (const auto& f : folds) {
       if (f.rank < k) continue;
-      const LooError& e = f.errors[k];
+      const LooError& e = f.errors[static_cast<size_t>(k)];
       ++row.folds;
       row.meanEdgeError += e.edgeError;
       row.meanHeightError += e.heightError;
+      row.meanGradientError += e.gradientError;
       row.maxEdgeError = std::max(row.maxEdgeError, e.edgeError);
       row.maxHeightError = std::max(row.maxHeightError, e.heightError);
+      row.maxGradientError = std::max(row.maxGradientError, e.gradientError);
     }
     if (row.folds > 0) {
       row.meanEdgeError /= row.folds;
       row.meanHeightError /= row.folds;
+      row.meanGradientError /= row.folds;
     }
-    report.summary.push_back(row);
+    summary.push_back(row);
   }
-  return report;
+  return summary;
+}
+
+LooReport leaveOneOut(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps, double dataMin,
+                      double dataMax) {
+  return run(tfs, ramps, dataMin, dataMax, Trapezoid::kParameterCount, 0.0);
+}
+
+LooReport leaveOneOut2D(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps, double dataMin,
+                        double dataMax, double gradientMin, double gradientMax) {
+  if (!(std::isfinite(gradientMin) && std::isfinite(gradientMax) && gradientMin < gradientMax)) {
+    throw Error("leave-one-out: gradient range [" + std::to_string(gradientMin) + ", " + std::to_string(gradientMax) +
+                "] is not finite with min < max");
+  }
+  return run(tfs, ramps, dataMin, dataMax, Trapezoid2D::kParameterCount, gradientMax - gradientMin);
 }
 
 } // namespace shapetf

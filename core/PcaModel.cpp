@@ -59,11 +59,15 @@ void computeEigenpairs(PcaModel& m) {
   if (!(largest > 0.0) || !std::isfinite(largest)) return;
   m.eigenvalues.resize(r);
   m.eigenvectors.resize(static_cast<size_t>(r) * p);
+  std::vector<bool> constant(static_cast<size_t>(p));
+  for (int i = 0; i < p; ++i) constant[static_cast<size_t>(i)] = (d.row(i).array() == 0.0).all();
   for (int c = 0; c < r; ++c) {
     const double v = values(c);
     m.eigenvalues[c] = (v > kZeroEigenvalue * largest) ? v : 0.0;
     double* out = &m.eigenvectors[static_cast<size_t>(c) * p];
-    for (int i = 0; i < p; ++i) out[i] = vectors(i, c);
+    // A constant parameter has an exactly zero row in D: its components are solver noise (about
+    // 1e-17), which would move an entry at exactly 0 (a gradient band from 0) below 0.
+    for (int i = 0; i < p; ++i) out[i] = constant[static_cast<size_t>(i)] ? 0.0 : vectors(i, c);
     fixSign(out, p);
   }
   m.percentages = variancePercentages(m.eigenvalues);
@@ -97,7 +101,12 @@ int componentsToKeep(const std::vector<double>& percentages, double informationP
   return static_cast<int>(std::count_if(percentages.begin(), percentages.end(), [](double v) { return v > 0.0; }));
 }
 
-PcaModel fitPcaModel(const std::vector<float>& data, int numTFs, int numParams, double informationPercentage) {
+PcaModel fitPcaModel(const std::vector<float>& data, int numTFs, int numParams, double informationPercentage,
+                     int stride) {
+  if (stride != 5 && stride != 9) {
+    throw Error("PCA: " + std::to_string(stride) +
+                " parameters per primitive is neither 5 (a 1D TF) nor 9 (a 2D TF)");
+  }
   if (numTFs < 0 || numParams < 0) {
     throw Error("PCA: numTFs " + std::to_string(numTFs) + " and numParamsPerTF " + std::to_string(numParams) +
                 " must not be negative");
@@ -119,10 +128,11 @@ PcaModel fitPcaModel(const std::vector<float>& data, int numTFs, int numParams, 
   PcaModel m;
   m.numTFs = numTFs;
   m.numParams = numParams;
+  m.stride = stride;
   m.data.assign(data.begin(), data.end());
-  if (numTFs > 0 && numParams % 5 == 0) {
+  if (numTFs > 0 && numParams % stride == 0) {
     m.minHeight = m.maxHeight = m.data[4];
-    for (size_t e = 4; e < m.data.size(); e += 5) {
+    for (size_t e = 4; e < m.data.size(); e += static_cast<size_t>(stride)) {
       m.minHeight = std::min(m.minHeight, m.data[e]);
       m.maxHeight = std::max(m.maxHeight, m.data[e]);
     }

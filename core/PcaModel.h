@@ -38,14 +38,18 @@ namespace shapetf {
 struct SHAPETF_EXPORT PcaModel {
   int numTFs = 0;    ///< n, stored TFs
   int numParams = 0; ///< p, parameters per TF
+  /// Parameters per primitive of the description the vectors come from: 5 for a 1D TF
+  /// (core/TransferFunction.h), 9 for a 2D TF (core/TransferFunction2D.h: the 1D five, then the
+  /// four gradient positions). The height is entry 4 of each primitive in both.
+  int stride = 5;
   std::vector<double> data;        ///< numTFs * numParams, TF after TF
   std::vector<double> mean;        ///< numParams (empty when numTFs == 0)
   std::vector<double> dataAdjust;  ///< numTFs * numParams, D
   std::vector<double> eigenvalues; ///< descending, >= 0; empty when there is no variance
   std::vector<double> eigenvectors; ///< eigenvalues.size() * numParams, unit length, sign fixed
   std::vector<double> percentages; ///< eigenvalues.size(), sum 100
-  /// Smallest and largest height (entry 5i+4) over the stored TFs when numParams is a multiple
-  /// of 5, in opacity units; 0 and 1 otherwise or with no TFs.
+  /// Smallest and largest height (entry stride * i + 4) over the stored TFs when numParams is a
+  /// multiple of stride, in opacity units; 0 and 1 otherwise or with no TFs.
   double minHeight = 0.0;
   double maxHeight = 1.0; ///< see minHeight
 
@@ -66,9 +70,11 @@ struct SHAPETF_EXPORT PcaModel {
 /// Fits mean, D, eigenpairs and percentages, then selectComponents(model, informationPercentage).
 /// `data` holds numTFs parameter vectors of numParams entries, TF after TF. Throws shapetf::Error
 /// naming the value for a negative count, numParams == 0 with TFs present, data.size() !=
-/// numTFs * numParams, or a non-finite entry (naming TF and parameter).
+/// numTFs * numParams, or a non-finite entry (naming TF and parameter). `stride` is the number of
+/// parameters per primitive (5 for 1D, 9 for 2D TFs; another value is refused, naming it); it only
+/// decides where the heights are (minHeight, maxHeight) and how outputs are repaired.
 SHAPETF_EXPORT PcaModel fitPcaModel(const std::vector<float>& data, int numTFs, int numParams,
-                                    double informationPercentage = 0.95);
+                                    double informationPercentage = 0.95, int stride = 5);
 
 /// Re-selects k, the feature vector and the row ranges of Y for a new informationPercentage
 /// (the eigenpairs stay). A value outside (0, 1] or NaN keeps no components (k = 0) and says so

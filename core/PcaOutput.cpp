@@ -2,6 +2,7 @@
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/Trapezoid.h>
+#include <ShapeTF/core/Trapezoid2D.h>
 #include <ShapeTF/core/TrapezoidValidity.h>
 
 #include <algorithm>
@@ -18,6 +19,14 @@ std::string number(double v) {
 }
 
 void checkRamps(const PcaModel& m, const std::vector<bool>& ramps) {
+  if (m.stride == Trapezoid2D::kParameterCount) {
+    if (ramps.size() * Trapezoid2D::kParameterCount != static_cast<size_t>(m.numParams) * 2) {
+      throw Error("PCA output: " + std::to_string(ramps.size()) +
+                  " ramp flags (isSimple and gradientIsSimple of each primitive) for a 2D model of " +
+                  std::to_string(m.numParams) + " parameters (" + std::to_string(m.numParams / 9 * 2) + " flags needed)");
+    }
+    return;
+  }
   if (ramps.size() * Trapezoid::kParameterCount != static_cast<size_t>(m.numParams)) {
     throw Error("PCA output: the description has " + std::to_string(ramps.size()) + " trapezoids (" +
                 std::to_string(ramps.size() * Trapezoid::kParameterCount) + " parameters), the model " +
@@ -25,7 +34,42 @@ void checkRamps(const PcaModel& m, const std::vector<bool>& ramps) {
   }
 }
 
+// One 2D primitive of t (9 entries at q) limited and repaired into o.
+void rebuildPrimitive2D(const PcaModel& m, size_t k, const double* q, bool ramp, bool gradientRamp, float* o,
+                        std::vector<std::string>* adjustments) {
+  Trapezoid2D z;
+  z.value.isSimple = ramp;
+  z.value.lowerLeft = static_cast<float>(q[0]);
+  z.value.lowerRight = static_cast<float>(q[1]);
+  z.value.upperLeft = static_cast<float>(q[2]);
+  z.value.upperRight = static_cast<float>(q[3]);
+  const double limited = std::clamp(q[4], m.minHeight, m.maxHeight);
+  if (limited != q[4] && adjustments) {
+    adjustments->push_back("primitive " + std::to_string(k) + ": height " + number(q[4]) + " limited to " +
+                           number(limited) + " (stored heights span [" + number(m.minHeight) + ", " +
+                           number(m.maxHeight) + "])");
+  }
+  z.value.height = static_cast<float>(limited);
+  z.gradientLowerLeft = static_cast<float>(q[5]);
+  z.gradientLowerRight = static_cast<float>(q[6]);
+  z.gradientUpperLeft = static_cast<float>(q[7]);
+  z.gradientUpperRight = static_cast<float>(q[8]);
+  z.gradientIsSimple = gradientRamp;
+  const auto violations = checkTrapezoid2D(z);
+  if (!violations.empty()) {
+    if (adjustments)
+      adjustments->push_back("primitive " + std::to_string(k) + " repaired (" + describeViolations(violations) + ")");
+    z = repairTrapezoid2D(z);
+  }
+  const float values[9] = {z.value.lowerLeft, z.value.lowerRight, z.value.upperLeft, z.value.upperRight,
+                           z.value.height, z.gradientLowerLeft, z.gradientLowerRight, z.gradientUpperLeft,
+                           z.gradientUpperRight};
+  std::copy(values, values + 9, o);
+}
+
 } // namespace
+
+int rampFlagsPerPrimitive(int stride) { return stride == Trapezoid2D::kParameterCount ? 2 : 1; }
 
 std::vector<float> meanSliders(const PcaModel& m) {
   std::vector<float> s(m.numEigenvectors, 0.5f);
@@ -68,6 +112,11 @@ std::vector<float> reconstructFromCoefficients(const PcaModel& m, const std::vec
     for (int i = 0; i < m.numParams; ++i) t[i] += v[c] * u[i];
   }
   std::vector<float> out(t.size());
+  if (m.stride == Trapezoid2D::kParameterCount) {
+    for (size_t k = 0; k * 2 < ramps.size(); ++k)
+      rebuildPrimitive2D(m, k, &t[k * 9], ramps[2 * k], ramps[2 * k + 1], &out[k * 9], adjustments);
+    return out;
+  }
   for (size_t k = 0; k < ramps.size(); ++k) {
     const double* q = &t[k * Trapezoid::kParameterCount];
     Trapezoid z;

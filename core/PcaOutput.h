@@ -3,10 +3,16 @@
 /// The output TF of a PCA model (thesis 6.2, 6.3, with the mean of 5.3.3 added back):
 ///   v_j = finalDataMins_j + s_j * (finalDataMaxs_j - finalDataMins_j)   for slider s_j in [0, 1],
 ///   t   = M + P v.
-/// t is a parameter vector ([lowerLeft, lowerRight, upperLeft, upperRight, height] per trapezoid).
+/// t is a parameter vector ([lowerLeft, lowerRight, upperLeft, upperRight, height] per trapezoid;
+/// for a 2D model, PcaModel::stride 9, the four gradient positions follow each height).
 /// Before it is used, each height is limited to [minHeight, maxHeight] of the stored TFs (6.2) and
-/// each trapezoid's positions are replaced by the nearest valid ones (repairTrapezoid()); every
-/// such change is listed in PcaOutput::adjustments so that callers can show it.
+/// each trapezoid's positions are replaced by the nearest valid ones (repairTrapezoid(); for 2D
+/// repairTrapezoid2D() on both axes); every such change is listed in PcaOutput::adjustments so
+/// that callers can show it.
+///
+/// The ramp flags (`ramps` below) are those of the description the output is for: one per
+/// trapezoid (isSimple) for a 1D model, two per primitive (isSimple, then gradientIsSimple) for a
+/// 2D model, primitives in order; rampFlagsPerPrimitive() gives the count.
 ///
 /// The same limiting applies to reconstructions (projection onto the first k components), used
 /// by the leave-one-out validation.
@@ -26,11 +32,14 @@ struct PcaOutput {
   std::vector<std::string> adjustments; ///< one sentence per limited height or repaired trapezoid
 };
 
+/// Ramp flags per primitive for a model of `stride` parameters per primitive: 1 for 5, 2 for 9.
+SHAPETF_EXPORT int rampFlagsPerPrimitive(int stride);
+
 /// Sliders that put v at the projection of the mean (v = 0): s_j = -min_j / (max_j - min_j).
 SHAPETF_EXPORT std::vector<float> meanSliders(const PcaModel& model);
 
-/// The output for `sliders`. `ramps[i]` is the isSimple flag of trapezoid i of the description
-/// the output is for (ramps.size() * 5 must equal numParams). Throws shapetf::Error, naming the
+/// The output for `sliders`. `ramps` are the ramp flags of the description the output is for (see
+/// above: numParams / 5 flags for 1D, 2 * numParams / 9 for 2D). Throws shapetf::Error, naming the
 /// value, when the model has no components, the slider count differs from numEigenvectors, a
 /// slider is NaN or outside [0, 1], or the ramp count does not fit.
 SHAPETF_EXPORT PcaOutput pcaOutput(const PcaModel& model, const std::vector<float>& sliders,

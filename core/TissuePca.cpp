@@ -10,21 +10,25 @@
 namespace shapetf {
 namespace {
 
-constexpr int kP = Trapezoid::kParameterCount;
-
-std::vector<bool> subRamps(const std::vector<bool>& ramps, const std::vector<int>& trapezoids) {
+// The ramp flags of `trapezoids` (flagsPer flags per primitive, core/PcaOutput.h).
+std::vector<bool> subRamps(const std::vector<bool>& ramps, const std::vector<int>& trapezoids, int flagsPer) {
   std::vector<bool> out;
-  for (int i : trapezoids) out.push_back(ramps.at(static_cast<size_t>(i)));
+  for (int i : trapezoids)
+    for (int f = 0; f < flagsPer; ++f) out.push_back(ramps.at(static_cast<size_t>(i) * flagsPer + f));
   return out;
 }
 
 } // namespace
 
 std::vector<TissueModel> fitTissueModels(const std::vector<float>& data, int numTFs, int numParams,
-                                         const std::vector<std::string>& tissues, double informationPercentage) {
+                                         const std::vector<std::string>& tissues, double informationPercentage,
+                                         int stride) {
+  const int kP = stride;
+  if (stride != 5 && stride != 9)
+    throw Error("per-tissue models: " + std::to_string(stride) + " parameters per primitive is neither 5 (1D) nor 9 (2D)");
   if (numTFs <= 0 || numParams <= 0 || numParams % kP != 0)
     throw Error("per-tissue models: " + std::to_string(numTFs) + " TFs of " + std::to_string(numParams) +
-                " parameters (a positive multiple of 5 is needed)");
+                " parameters (a positive multiple of " + std::to_string(kP) + " is needed)");
   const int count = numParams / kP;
   if (data.size() != static_cast<size_t>(numTFs) * numParams)
     throw Error("per-tissue models: data has " + std::to_string(data.size()) + " values, " + std::to_string(numTFs) +
@@ -61,15 +65,17 @@ std::vector<TissueModel> fitTissueModels(const std::vector<float>& data, int num
     for (int j = 0; j < numTFs; ++j) {
       const std::vector<float> tf(data.begin() + static_cast<long>(j) * numParams,
                                   data.begin() + static_cast<long>(j + 1) * numParams);
-      const std::vector<float> part = tissueParameters(tf, m.trapezoids);
+      const std::vector<float> part = tissueParameters(tf, m.trapezoids, kP);
       sub.insert(sub.end(), part.begin(), part.end());
     }
-    m.model = fitPcaModel(sub, numTFs, p, informationPercentage);
+    m.model = fitPcaModel(sub, numTFs, p, informationPercentage, kP);
   }
   return out;
 }
 
-std::vector<float> tissueParameters(const std::vector<float>& tf, const std::vector<int>& trapezoids) {
+std::vector<float> tissueParameters(const std::vector<float>& tf, const std::vector<int>& trapezoids, int stride) {
+  const int kP = stride;
+  if (kP <= 0) throw Error("tissue parameters: stride " + std::to_string(stride) + " is not positive");
   std::vector<float> out;
   for (int i : trapezoids) {
     if (i < 0 || static_cast<size_t>(i + 1) * kP > tf.size())
@@ -82,7 +88,7 @@ std::vector<float> tissueParameters(const std::vector<float>& tf, const std::vec
 
 double tissueSliderOf(const TissueModel& m, const std::vector<float>& tf) {
   if (m.model.numEigenvectors <= 0) return 0.0;
-  const double v = projectOntoModel(m.model, tissueParameters(tf, m.trapezoids), 1)[0];
+  const double v = projectOntoModel(m.model, tissueParameters(tf, m.trapezoids, m.model.stride), 1)[0];
   const double lo = m.model.finalDataMins[0];
   const double hi = m.model.finalDataMaxs[0];
   return hi > lo ? (v - lo) / (hi - lo) : 0.0;
@@ -92,12 +98,14 @@ void applyTissueSlider(const TissueModel& m, float s, const std::vector<bool>& r
                        std::vector<std::string>* adjustments) {
   if (m.model.numEigenvectors <= 0) throw Error("tissue \"" + m.tissue + "\" has no model component (" + m.model.status + ")");
   if (!(s >= 0.0f && s <= 1.0f)) throw Error("tissue slider for \"" + m.tissue + "\" " + std::to_string(s) + " is outside [0, 1]");
-  if (ramps.size() * kP != tf.size())
+  const int kP = m.model.stride;
+  const int flagsPer = rampFlagsPerPrimitive(kP);
+  if (ramps.size() * kP != tf.size() * flagsPer)
     throw Error("tissue slider: " + std::to_string(ramps.size()) + " ramp flags for a TF of " + std::to_string(tf.size()) +
                 " parameters");
   std::vector<float> sliders = meanSliders(m.model);
   sliders[0] = s;
-  const PcaOutput o = pcaOutput(m.model, sliders, subRamps(ramps, m.trapezoids));
+  const PcaOutput o = pcaOutput(m.model, sliders, subRamps(ramps, m.trapezoids, flagsPer));
   for (size_t k = 0; k < m.trapezoids.size(); ++k)
     std::copy(o.parameters.begin() + static_cast<long>(k) * kP, o.parameters.begin() + static_cast<long>(k + 1) * kP,
               tf.begin() + static_cast<long>(m.trapezoids[k]) * kP);
@@ -105,11 +113,17 @@ void applyTissueSlider(const TissueModel& m, float s, const std::vector<bool>& r
     for (const auto& a : o.adjustments) adjustments->push_back(m.tissue + " " + a);
 }
 
-LooReport leaveOneOutPerTissue(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps,
-                               const std::vector<std::string>& tissues, double dataMin, double dataMax) {
-  if (tissues.size() != ramps.size())
+namespace {
+
+// Per-tissue leave-one-out; gradientMin < gradientMax selects the 2D form (9 per primitive).
+LooReport perTissue(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps,
+                    const std::vector<std::string>& tissues, double dataMin, double dataMax, bool twoD,
+                    double gradientMin, double gradientMax) {
+  const int flagsPer = twoD ? 2 : 1;
+  const int kP = twoD ? 9 : 5;
+  if (tissues.size() * flagsPer != ramps.size())
     throw Error("per-tissue leave-one-out: " + std::to_string(tissues.size()) + " tissue names for " +
-                std::to_string(ramps.size()) + " trapezoids");
+                std::to_string(ramps.size() / flagsPer) + (twoD ? " primitives" : " trapezoids"));
   std::vector<std::string> order;
   for (size_t i = 0; i < tissues.size(); ++i) {
     if (tissues[i].empty())
@@ -123,8 +137,9 @@ LooReport leaveOneOutPerTissue(const std::vector<std::vector<float>>& tfs, const
     for (size_t i = 0; i < tissues.size(); ++i)
       if (tissues[i] == name) own.push_back(static_cast<int>(i));
     std::vector<std::vector<float>> sub;
-    for (const auto& tf : tfs) sub.push_back(tissueParameters(tf, own));
-    parts.push_back(leaveOneOut(sub, subRamps(ramps, own), dataMin, dataMax));
+    for (const auto& tf : tfs) sub.push_back(tissueParameters(tf, own, kP));
+    parts.push_back(twoD ? leaveOneOut2D(sub, subRamps(ramps, own, flagsPer), dataMin, dataMax, gradientMin, gradientMax)
+                         : leaveOneOut(sub, subRamps(ramps, own, flagsPer), dataMin, dataMax));
   }
   LooReport report;
   for (size_t f = 0; f < tfs.size(); ++f) {
@@ -139,32 +154,27 @@ LooReport leaveOneOutPerTissue(const std::vector<std::vector<float>>& tfs, const
         const LooError& pe = pf.errors[static_cast<size_t>(std::min(k, pf.rank))];
         e.edgeError = std::max(e.edgeError, pe.edgeError);
         e.heightError = std::max(e.heightError, pe.heightError);
+        e.gradientError = std::max(e.gradientError, pe.gradientError);
       }
       fold.errors.push_back(e);
     }
     report.folds.push_back(std::move(fold));
   }
-  int largest = 0;
-  for (const auto& f : report.folds) largest = std::max(largest, f.rank);
-  for (int k = 0; k <= largest; ++k) {
-    LooSummaryRow row;
-    row.components = k;
-    for (const auto& f : report.folds) {
-      if (f.rank < k) continue;
-      const LooError& e = f.errors[static_cast<size_t>(k)];
-      ++row.folds;
-      row.meanEdgeError += e.edgeError;
-      row.meanHeightError += e.heightError;
-      row.maxEdgeError = std::max(row.maxEdgeError, e.edgeError);
-      row.maxHeightError = std::max(row.maxHeightError, e.heightError);
-    }
-    if (row.folds > 0) {
-      row.meanEdgeError /= row.folds;
-      row.meanHeightError /= row.folds;
-    }
-    report.summary.push_back(row);
-  }
+  report.summary = summarizeFolds(report.folds);
   return report;
+}
+
+} // namespace
+
+LooReport leaveOneOutPerTissue(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps,
+                               const std::vector<std::string>& tissues, double dataMin, double dataMax) {
+  return perTissue(tfs, ramps, tissues, dataMin, dataMax, false, 0.0, 1.0);
+}
+
+LooReport leaveOneOutPerTissue2D(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps,
+                                 const std::vector<std::string>& tissues, double dataMin, double dataMax,
+                                 double gradientMin, double gradientMax) {
+  return perTissue(tfs, ramps, tissues, dataMin, dataMax, true, gradientMin, gradientMax);
 }
 
 } // namespace shapetf

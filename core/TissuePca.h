@@ -5,7 +5,7 @@
 /// slider can move the vessels without touching the bone.
 ///
 /// The stored TFs name their trapezoids (Trapezoid::tissue); `tissues` holds numTFs * T names
-/// (T = numParams / 5), TF after TF. The naming must be consistent: trapezoid i carries the same
+/// (T = numParams / stride, stride 5 for 1D and 9 for 2D TFs), TF after TF. The naming must be consistent: trapezoid i carries the same
 /// name in every stored TF; otherwise fitting is refused with an Error naming the TF, the
 /// trapezoid and both names. A tissue may own several trapezoids; unnamed trapezoids belong to no
 /// tissue model. Tissue j's model is fitPcaModel() over the 5 * |trapezoids_j| entries of its
@@ -29,24 +29,27 @@ namespace shapetf {
 struct TissueModel {
   std::string tissue;          ///< the tissue name (SoTrapezoid::tissue)
   std::vector<int> trapezoids; ///< indices of its trapezoids in the TF
-  PcaModel model;              ///< over 5 * trapezoids.size() parameters
+  PcaModel model;              ///< over model.stride * trapezoids.size() parameters
 };
 
 /// The per-tissue models, tissues in order of first appearance among trapezoids. Throws
 /// shapetf::Error for a size mismatch (data, tissues), inconsistent names, or no named trapezoid.
+/// `stride`: parameters per primitive, 5 (1D) or 9 (2D).
 SHAPETF_EXPORT std::vector<TissueModel> fitTissueModels(const std::vector<float>& data, int numTFs, int numParams,
                                                         const std::vector<std::string>& tissues,
-                                                        double informationPercentage);
+                                                        double informationPercentage, int stride = 5);
 
-/// The entries of `trapezoids` in parameter vector `tf`, in order.
-SHAPETF_EXPORT std::vector<float> tissueParameters(const std::vector<float>& tf, const std::vector<int>& trapezoids);
+/// The entries of `trapezoids` in parameter vector `tf` (`stride` entries per primitive), in order.
+SHAPETF_EXPORT std::vector<float> tissueParameters(const std::vector<float>& tf, const std::vector<int>& trapezoids,
+                                                   int stride = 5);
 
 /// The slider value of `tf`'s tissue on its first component (its projection, not limited to
 /// [0, 1]); 0 when the model has no component.
 SHAPETF_EXPORT double tissueSliderOf(const TissueModel& model, const std::vector<float>& tf);
 
 /// Writes tissue `model`'s output for slider `s` into its trapezoids of parameter vector `tf`;
-/// `ramps` are the isSimple flags of all trapezoids of the TF. Other entries stay. Throws
+/// `ramps` are the ramp flags of all trapezoids of the TF (core/PcaOutput.h: one per trapezoid for
+/// 1D, isSimple and gradientIsSimple per primitive for 2D). Other entries stay. Throws
 /// shapetf::Error when the model has no component, s is outside [0, 1] or a size does not fit.
 SHAPETF_EXPORT void applyTissueSlider(const TissueModel& model, float s, const std::vector<bool>& ramps,
                                       std::vector<float>& tf, std::vector<std::string>* adjustments = nullptr);
@@ -59,5 +62,12 @@ SHAPETF_EXPORT void applyTissueSlider(const TissueModel& model, float s, const s
 SHAPETF_EXPORT LooReport leaveOneOutPerTissue(const std::vector<std::vector<float>>& tfs, const std::vector<bool>& ramps,
                                               const std::vector<std::string>& tissues, double dataMin,
                                               double dataMax);
+
+/// leaveOneOutPerTissue() on 2D TFs (nine parameters and two ramp flags per primitive, as
+/// leaveOneOut2D()); the gradient errors combine like the others.
+SHAPETF_EXPORT LooReport leaveOneOutPerTissue2D(const std::vector<std::vector<float>>& tfs,
+                                                const std::vector<bool>& ramps, const std::vector<std::string>& tissues,
+                                                double dataMin, double dataMax, double gradientMin,
+                                                double gradientMax);
 
 } // namespace shapetf

@@ -4,6 +4,7 @@
 #include <ShapeTF/core/PcaOutput.h>
 #include <ShapeTF/internal/PcaFieldValues.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/sensors/SoFieldSensor.h>
@@ -40,6 +41,7 @@ void markOutputsDefault(SoPCA& n) {
 void SoPCA::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
   SoTFParams1D::initClass();
+  SoTFParams2D::initClass();
   SO_NODE_INIT_CLASS(SoPCA, SoNode, "Node");
 }
 
@@ -94,11 +96,6 @@ SoPCA::SoPCA() {
 
 SoPCA::~SoPCA() = default;
 
-SoTFParams1D* SoPCA::connectedParams() const {
-  SoNode* n = params.getValue();
-  return n && n->isOfType(SoTFParams1D::getClassTypeId()) ? static_cast<SoTFParams1D*>(n) : nullptr;
-}
-
 void SoPCA::refuse(const std::string& message) {
   Busy busy(this);
   status.setValue(message.c_str());
@@ -109,8 +106,13 @@ std::string SoPCA::storedSetProblem() const {
   const int n = numTFs.getValue();
   const int p = numParamsPerTF.getValue();
   if (n < 0 || p < 0) return "numTFs " + std::to_string(n) + " or numParamsPerTF " + std::to_string(p) + " is negative";
-  if (n > 0 && (p == 0 || p % 5 != 0))
-    return "numParamsPerTF " + std::to_string(p) + " is not a positive multiple of 5 (five per trapezoid)";
+  const int stride = getParametersPerPrimitive();
+  if (n > 0 && (p == 0 || p % stride != 0)) {
+    if (stride == 5)
+      return "numParamsPerTF " + std::to_string(p) + " is not a positive multiple of 5 (five per trapezoid)";
+    return "numParamsPerTF " + std::to_string(p) + " is not a positive multiple of 9 (nine per primitive" +
+           (connectedParams2D() ? " of the connected SoTFParams2D)" : ")");
+  }
   if (static_cast<long>(data.getNum()) != static_cast<long>(n) * p)
     return "data has " + std::to_string(data.getNum()) + " values, numTFs " + std::to_string(n) +
            " x numParamsPerTF " + std::to_string(p) + " needs " + std::to_string(static_cast<long>(n) * p);
@@ -161,13 +163,16 @@ void SoPCA::writeCoefficients() {
 void SoPCA::refit(bool keepSliders, bool warnOnProblem) {
   Busy busy(this);
   const std::string problem = storedSetProblem();
+  fittedStride_ = getParametersPerPrimitive();
   model_ = shapetf::PcaModel();
+  model_.stride = fittedStride_;
   if (problem.empty()) {
     try {
       model_ = shapetf::fitPcaModel(getFloats(data), numTFs.getValue(), numParamsPerTF.getValue(),
-                                    informationPercentage.getValue());
+                                    informationPercentage.getValue(), fittedStride_);
     } catch (const shapetf::Error& e) {
       model_ = shapetf::PcaModel();
+      model_.stride = fittedStride_;
       model_.status = e.what();
     }
   } else {

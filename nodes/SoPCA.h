@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// SoPCA: the statistical TF model learned from expert TFs (thesis 5.3, 6.2-6.4, SoRadPCA). It
-/// stores parameter vectors read from a connected SoTFParams1D, fits a PCA model to them
+/// stores parameter vectors read from a connected description, an SoTFParams1D or an SoTFParams2D
+/// (2D TFs over value x gradient magnitude, issue 16), fits a PCA model to them
 /// (shapetf::fitPcaModel(), core/PcaModel.h) and turns a few sliders back into a whole TF, which
-/// it writes into the same SoTFParams1D in place, so that editors and an SoLUT1D holding that
-/// description follow at once.
+/// it writes into the same description in place, so that editors and an SoLUT1D or SoLUT2D
+/// holding that description follow at once.
 ///
 /// A data node: it is never traversed for rendering; put it anywhere (or nowhere) in the graph.
 /// Every action is a field change: one SoFieldSensor per input, slider and trigger field runs the
@@ -16,14 +17,25 @@
 ///
 /// Notation: n = numTFs, p = numParamsPerTF, k = numEigenvectors, r = min(n, p) (0 without a
 /// model). Parameter vectors have five entries per trapezoid, [lowerLeft, lowerRight, upperLeft,
-/// upperRight, height], positions normalized to SoTFParams1D::dataRange, heights in opacity.
+/// upperRight, height], positions normalized to SoTFParams1D::dataRange, heights in opacity. With
+/// an SoTFParams2D they have nine per primitive: those five, then [gradientLowerLeft,
+/// gradientLowerRight, gradientUpperLeft, gradientUpperRight] normalized to its gradientRange
+/// (core/TransferFunction2D.h).
+///
+/// The stride (parameters per primitive, getParametersPerPrimitive()) comes from the description
+/// node: 5 for an SoTFParams1D, 9 for an SoTFParams2D. With no description (or another node) in
+/// `params` it is 5, unless numParamsPerTF is a multiple of 9 and not of 5. Heights are entry 4 of
+/// each primitive in both forms. A stored set whose numParamsPerTF is not a multiple of the stride
+/// fits no model, and `status` names numParamsPerTF and both counts; a description connected later
+/// with another stride is noticed at the next action or slider change, which refits first.
 ///
 /// Input fields (the stored set; the model is refitted whenever one changes):
-///   - params (SoSFNode): the SoTFParams1D read by `save` and written by `applySaved`, `perform`
-///     and slider changes. Default NULL.
+///   - params (SoSFNode): the SoTFParams1D or SoTFParams2D read by `save` and written by
+///     `applySaved`, `perform` and slider changes. Default NULL.
 ///   - numTFs (SoSFInt32): n, the number of stored TFs (columns of the matrix of observations).
 ///     Default 0.
-///   - numParamsPerTF (SoSFInt32): p, parameters per stored TF, a multiple of 5. Default 0.
+///   - numParamsPerTF (SoSFInt32): p, parameters per stored TF, a multiple of the stride (5 per
+///     trapezoid of an SoTFParams1D, 9 per primitive of an SoTFParams2D). Default 0.
 ///   - data (SoMFFloat): the stored parameter vectors, n * p values, TF after TF. Default [ ].
 ///   - tfNames (SoMFString): n unique names, one per stored TF. Default [ ].
 ///   - informationPercentage (SoSFFloat): fraction of the variance to keep, in (0, 1]; decides k.
@@ -54,8 +66,9 @@
 ///     t = M + P v (heights limited, trapezoids repaired) into `params`. A value outside [0, 1] or
 ///     a count other than k writes nothing and says so in `status`.
 ///   - save (SoSFTrigger): stores the parameter vector of `params` as "TF 1", "TF 2", ... (the
-///     first unused). Refused, changing nothing, when `params` is not an SoTFParams1D with valid
-///     trapezoids, when its parameter count differs from p, or when an identical TF is stored.
+///     first unused). Refused, changing nothing, when `params` is not an SoTFParams1D or
+///     SoTFParams2D with valid primitives (both axes for 2D), when its parameter count differs from
+///     p (the message names both counts), or when an identical TF is stored.
 ///   - clearAll (SoSFTrigger): removes every stored TF.
 ///   - remove (SoSFTrigger): removes stored TF `selected`.
 ///   - rename (SoSFTrigger): renames stored TF `selected` to `newName` (non-empty, unused).
@@ -66,7 +79,7 @@
 ///   - newName (SoSFString): the name `rename` gives. Default "".
 /// Per-tissue models (core/TissuePca.h; the global model above is unaffected by them):
 ///   - primitiveTissues (SoMFString): input, the tissue name (SoTrapezoid::tissue) of each trapezoid
-///     of each stored TF, n * p / 5 names, TF after TF; `save` appends the saved description's
+///     of each stored TF, n * p / stride names, TF after TF; `save` appends the saved description's
 ///     names, `remove` and `clearAll` drop them. Empty (files written before it existed) means no
 ///     names: TFs saved later pad the older ones with "". Default [ ].
 ///   - perTissue (SoSFBool): also fit one model per tissue name over that tissue's parameters.
@@ -145,9 +158,7 @@
 class SoFieldSensor;
 class SoSensor;
 class SoTFParams1D;
-namespace shapetf {
-struct TransferFunction;
-}
+class SoTFParams2D;
 
 /// The statistical TF model learned from expert TFs (thesis 5.3, 6.2-6.4); see the file description.
 class SHAPETF_EXPORT SoPCA : public SoNode {
@@ -161,11 +172,12 @@ public:
   SoPCA(const SoPCA&) = delete;
   SoPCA& operator=(const SoPCA&) = delete;
 
-  /// The SoTFParams1D read by `save` and written by the actions and the sliders. Default NULL.
+  /// The SoTFParams1D or SoTFParams2D read by `save` and written by the actions and the sliders.
+  /// Default NULL.
   SoSFNode params;
   /// n, the number of stored TFs. Default 0.
   SoSFInt32 numTFs;
-  /// p, parameters per stored TF, a multiple of 5. Default 0.
+  /// p, parameters per stored TF, a multiple of the stride (5 for 1D, 9 for 2D). Default 0.
   SoSFInt32 numParamsPerTF;
   /// Fraction of the variance to keep, in (0, 1]; decides k. Default 0.95.
   SoSFFloat informationPercentage;
@@ -217,7 +229,7 @@ public:
   SoSFString newName;
   /// Output: the last message (model summary, adjustment or refusal).
   SoSFString status;
-  /// Tissue name of each trapezoid of each stored TF, n * p / 5 names (may be empty). Default [ ].
+  /// Tissue name of each primitive of each stored TF, n * p / stride names (may be empty). Default [ ].
   SoMFString primitiveTissues;
   /// Also fit one model per tissue name. Default FALSE.
   SoSFBool perTissue;
@@ -241,6 +253,10 @@ public:
 
   /// Stored TF `index` as a parameter vector (empty when out of range or the set is inconsistent).
   std::vector<float> getStoredTF(int index) const;
+
+  /// The stride: 9 when `params` holds an SoTFParams2D, 5 when it holds an SoTFParams1D; otherwise
+  /// 5, or 9 when numParamsPerTF is a positive multiple of 9 and not of 5.
+  int getParametersPerPrimitive() const;
 
 protected:
   ~SoPCA() override;
@@ -274,6 +290,22 @@ private:
   static void fieldChanged(void* data, SoSensor* sensor);
   void react(const SoField* field);
   SoTFParams1D* connectedParams() const;
+  SoTFParams2D* connectedParams2D() const;
+  // The connected description (SoPCADescription.cpp): its parameter vector, ramp flags (one per
+  // trapezoid for 1D, isSimple and gradientIsSimple per primitive for 2D), primitive tissue
+  // names and every problem that keeps it from being saved. False, with `problems` saying why,
+  // when neither kind is connected.
+  bool readDescription(std::vector<float>& vec, std::vector<bool>& ramps, std::vector<std::string>& tissueNames,
+                       std::vector<std::string>& problems) const;
+  // Writes a parameter vector into the connected description in place; false with `error` set
+  // when none is connected or it refuses the vector.
+  bool writeDescription(const std::vector<float>& vec, std::string& error);
+  // The ramp flags of the connected description (empty when none).
+  std::vector<bool> descriptionRamps() const;
+  // "SoTFParams1D" or "SoTFParams2D" for messages.
+  std::string descriptionKind() const;
+  // Refits when the description's stride differs from the one the model was fitted with.
+  void followStride();
   void refuse(const std::string& message);
   void doSave();
   void doClearAll();
@@ -291,7 +323,7 @@ private:
   // Per-tissue models (SoPCATissues.cpp).
   void refitTissues(bool keepSliders);
   void writeTissueOutput();
-  void appendTissuesOf(const shapetf::TransferFunction& tf, int storedBefore, int trapezoidCount);
+  void appendTissuesOf(const std::vector<std::string>& names, int storedBefore, int trapezoidCount);
   void removeTissuesOf(int index, int storedBefore, int trapezoidCount);
 
   shapetf::PcaModel model_;
@@ -299,6 +331,7 @@ private:
   std::vector<int> sliderTissues_;      // index into tissueModels_ of each entry of `tissues`
   std::vector<float> appliedTissueSliders_; // the tissueSliders last written or set by a refit
   int busyDepth_ = 0;
+  int fittedStride_ = 5; // the stride model_ and tissueModels_ were fitted with
   // One immediate sensor per watched field, and whether it was already scheduled (a pending user
   // change) when the outermost Busy began. Declared after the fields, so destroyed before them.
   std::vector<std::unique_ptr<SoFieldSensor>> sensors_;

@@ -5,11 +5,7 @@
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/PcaOutput.h>
-#include <ShapeTF/core/TransferFunction.h>
-#include <ShapeTF/core/TrapezoidValidity.h>
 #include <ShapeTF/internal/PcaFieldValues.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
-#include <ShapeTF/nodes/SoTrapezoid.h>
 
 #include <algorithm>
 #include <string>
@@ -20,6 +16,8 @@ using ShapeTF::internal::joinSentences;
 using ShapeTF::internal::setFloats;
 
 void SoPCA::react(const SoField* f) {
+  // A description of the other dimension connected since the last fit: refit with its stride first.
+  if (f != &data && f != &numTFs && f != &numParamsPerTF && f != &tfNames) followStride();
   if (f == &save) doSave();
   else if (f == &clearAll) doClearAll();
   else if (f == &remove) doRemove();
@@ -35,20 +33,13 @@ void SoPCA::react(const SoField* f) {
 }
 
 void SoPCA::doSave() {
-  SoTFParams1D* p = connectedParams();
-  if (!p) {
-    refuse(params.getValue() ? "save refused: params holds a " +
-                                   std::string(params.getValue()->getTypeId().getName().getString()) +
-                                   ", not an SoTFParams1D"
-                             : "save refused: no SoTFParams1D is connected to params");
-    return;
-  }
+  std::vector<float> vec;
+  std::vector<bool> ramps;
+  std::vector<std::string> names;
   std::vector<std::string> problems;
-  const shapetf::TransferFunction tf = p->toModel(&problems);
-  if (tf.trapezoids.empty()) problems.push_back("the description has no trapezoids");
-  for (size_t i = 0; i < tf.trapezoids.size(); ++i) {
-    const auto v = shapetf::checkTrapezoid(tf.trapezoids[i]);
-    if (!v.empty()) problems.push_back("trapezoid " + std::to_string(i) + ": " + shapetf::describeViolations(v));
+  if (!readDescription(vec, ramps, names, problems)) {
+    refuse("save refused: " + joinSentences(problems));
+    return;
   }
   if (!problems.empty()) {
     refuse("save refused: the connected description is not valid (" + joinSentences(problems) + ")");
@@ -59,13 +50,19 @@ void SoPCA::doSave() {
     refuse("save refused: the stored set is unusable (" + setProblem + ")");
     return;
   }
-  const std::vector<float> vec = shapetf::parameterVector(tf);
+  const int stride = getParametersPerPrimitive();
   const int n = numTFs.getValue();
   const int count = static_cast<int>(vec.size());
   if (n > 0 && count != numParamsPerTF.getValue()) {
-    refuse("save refused: the description has " + std::to_string(count) + " parameters (" +
-           std::to_string(tf.trapezoids.size()) + " trapezoids), the stored TFs have " +
-           std::to_string(numParamsPerTF.getValue()));
+    if (stride == 5) {
+      refuse("save refused: the description has " + std::to_string(count) + " parameters (" +
+             std::to_string(count / 5) + " trapezoids), the stored TFs have " +
+             std::to_string(numParamsPerTF.getValue()));
+    } else {
+      refuse("save refused: the connected SoTFParams2D has " + std::to_string(count) + " parameters (" +
+             std::to_string(count / stride) + " primitives x 9), numParamsPerTF of the stored TFs is " +
+             std::to_string(numParamsPerTF.getValue()));
+    }
     return;
   }
   for (int j = 0; j < n; ++j) {
@@ -81,7 +78,7 @@ void SoPCA::doSave() {
   }
   {
     Busy busy(this);
-    appendTissuesOf(tf, n, count / 5);
+    appendTissuesOf(names, n, count / stride);
     data.setValues(n * count, count, vec.data());
     tfNames.set1Value(n, SbString(name.c_str()));
     numParamsPerTF.setValue(count);
@@ -115,7 +112,7 @@ void SoPCA::doRemove() {
   {
     Busy busy(this);
     const int p = numParamsPerTF.getValue();
-    removeTissuesOf(i, n, p / 5);
+    removeTissuesOf(i, n, p / getParametersPerPrimitive());
     data.deleteValues(i * p, p);
     tfNames.deleteValues(i, 1);
     numTFs.setValue(n - 1);
@@ -145,19 +142,16 @@ void SoPCA::doApplySaved() {
   const int i = selected.getValue();
   const std::vector<float> tf = getStoredTF(i);
   if (tf.empty()) return refuse("applySaved refused: selected " + std::to_string(i) + " is not a usable stored TF");
-  SoTFParams1D* p = connectedParams();
-  if (!p) return refuse("applySaved refused: no SoTFParams1D is connected to params");
   std::string error;
   Busy busy(this);
-  if (!p->setParameterVector(tf, &error)) return refuse("applySaved refused: " + error);
+  if (!writeDescription(tf, error)) return refuse("applySaved refused: " + error);
   status.setValue(("applied \"" + std::string(tfNames[i].getString()) + "\"").c_str());
 }
 
 void SoPCA::writeOutput() {
-  SoTFParams1D* p = connectedParams();
-  if (!p) return refuse("output not written: no SoTFParams1D is connected to params");
-  std::vector<bool> ramps;
-  for (int i = 0; i < p->getNumTrapezoids(); ++i) ramps.push_back(p->getTrapezoid(i)->isSimple.getValue() != FALSE);
+  if (!connectedParams() && !connectedParams2D())
+    return refuse("output not written: no SoTFParams1D is connected to params (nor an SoTFParams2D)");
+  const std::vector<bool> ramps = descriptionRamps();
   shapetf::PcaOutput out;
   try {
     out = shapetf::pcaOutput(model_, getFloats(sliders), ramps);
@@ -166,7 +160,7 @@ void SoPCA::writeOutput() {
   }
   Busy busy(this);
   std::string error;
-  if (!p->setParameterVector(out.parameters, &error)) return refuse("output not written: " + error);
+  if (!writeDescription(out.parameters, error)) return refuse("output not written: " + error);
   setFloats(finalDataAdjust, out.coefficients);
   std::string text = "output written";
   if (!out.adjustments.empty()) text += " (" + joinSentences(out.adjustments) + ")";

@@ -4,9 +4,6 @@
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/PcaOutput.h>
-#include <ShapeTF/core/TransferFunction.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
-#include <ShapeTF/nodes/SoTrapezoid.h>
 
 #include <Inventor/errors/SoDebugError.h>
 
@@ -31,8 +28,7 @@ const shapetf::TissueModel* SoPCA::getTissueModel(int index) const {
   return &tissueModels_[static_cast<size_t>(sliderTissues_[static_cast<size_t>(index)])];
 }
 
-void SoPCA::appendTissuesOf(const shapetf::TransferFunction& tf, int storedBefore, int trapezoidCount) {
-  const std::vector<std::string> names = shapetf::trapezoidTissues(tf);
+void SoPCA::appendTissuesOf(const std::vector<std::string>& names, int storedBefore, int trapezoidCount) {
   const bool anyNamed = std::any_of(names.begin(), names.end(), [](const std::string& s) { return !s.empty(); });
   if (!anyNamed && primitiveTissues.getNum() == 0) return; // unnamed TFs keep the list empty
   // Older TFs saved before names were kept (or read from a file without them) get "".
@@ -73,7 +69,7 @@ void SoPCA::refitTissues(bool keepSliders) {
       try {
         const float* d = data.getValues(0);
         tissueModels_ = shapetf::fitTissueModels(std::vector<float>(d, d + data.getNum()), n, numParamsPerTF.getValue(),
-                                                 tissueList, informationPercentage.getValue());
+                                                 tissueList, informationPercentage.getValue(), fittedStride_);
       } catch (const shapetf::Error& e) {
         text = e.what();
       }
@@ -118,14 +114,15 @@ void SoPCA::writeTissueOutput() {
     if (!(s[i] >= 0.0f && s[i] <= 1.0f))
       return refuseTissue("tissueSliders not applied: tissueSliders[" + std::to_string(i) + "] " + std::to_string(s[i]) +
                           " is outside [0, 1]");
-  SoTFParams1D* p = connectedParams();
-  if (!p) return refuseTissue("tissueSliders not applied: no SoTFParams1D is connected to params");
-  std::vector<float> vec = p->getParameterVector();
+  std::vector<float> vec;
+  std::vector<bool> ramps;
+  std::vector<std::string> names;
+  std::vector<std::string> problems;
+  if (!readDescription(vec, ramps, names, problems))
+    return refuseTissue("tissueSliders not applied: no SoTFParams1D is connected to params (nor an SoTFParams2D)");
   if (static_cast<int>(vec.size()) != numParamsPerTF.getValue())
     return refuseTissue("tissueSliders not applied: the description has " + std::to_string(vec.size()) +
                         " parameters, the stored TFs " + std::to_string(numParamsPerTF.getValue()));
-  std::vector<bool> ramps;
-  for (int i = 0; i < p->getNumTrapezoids(); ++i) ramps.push_back(p->getTrapezoid(i)->isSimple.getValue() != FALSE);
   std::vector<std::string> adjustments;
   std::string moved;
   try {
@@ -139,7 +136,7 @@ void SoPCA::writeTissueOutput() {
     return refuseTissue(std::string("tissueSliders not applied: ") + e.what());
   }
   std::string error;
-  if (!p->setParameterVector(vec, &error)) return refuseTissue("tissueSliders not applied: " + error);
+  if (!writeDescription(vec, error)) return refuseTissue("tissueSliders not applied: " + error);
   appliedTissueSliders_ = s;
   std::string text = moved.empty() ? "tissue sliders unchanged" : "moved " + moved;
   for (const auto& a : adjustments) text += "; " + a;

@@ -44,8 +44,5 @@ int runConvert(const std::vector<std::string>& args);
 
 /// Whether `path` reads and holds an SoTFParams2D (a 2D TF); false for a file that does not read.
 bool holds2DTransferFunction(const std::string& path);
-/// `pca train` on 2D files (PcaTrain2D.cpp), the options already parsed by `pca train`.
-int runPcaTrain2D(const std::vector<std::string>& files, const std::string& output, double keep, bool json,
-                  bool perTissue);
 
 } // namespace shapetf::cli
