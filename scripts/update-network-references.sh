@@ -7,7 +7,7 @@ set -eu
 build="${1:-build}"
 src="$(cd "$(dirname "$0")/.." && pwd)"
 "$build/tests/shapetf_networks_tests" "*renders like its reference*" > /dev/null 2>&1 || true
-for name in basic advanced pca tf2d; do
+for name in basic advanced pca tf2d pca2d; do
   image="$(ls -t "$build"/test-tmp/network-"$name"-*/network-"$name".png | head -n 1)"
   cp "$image" "$src/tests/reference/network-$name.png"
   echo "updated tests/reference/network-$name.png from $image"
