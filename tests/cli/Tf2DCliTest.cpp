@@ -1,6 +1,6 @@
-// `shapetf convert --to 2d`, `shapetf pca train` and `shapetf lut` on 2D TF files (issue 16):
-// lossless conversion (every 2D LUT row is the 1D LUT), refusals that name file and value and
-// leave the output alone, and 1D/2D mixing refused.
+// `shapetf convert --to 2d`, `shapetf pca train/apply/loo` and `shapetf lut` on 2D TF files
+// (issue 16): lossless conversion (every 2D LUT row is the 1D LUT), refusals that name file and
+// value and leave the output alone, an SoPCA over 2D files, and 1D/2D mixing refused.
 #include <catch2/catch.hpp>
 
 #include "support/TestSupport.h"
@@ -8,10 +8,14 @@
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/LutSampler2D.h>
 #include <ShapeTF/nodes/IvFile.h>
+#include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid2D.h>
 
+#include <Inventor/nodes/SoSeparator.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -114,11 +118,12 @@ TEST_CASE("convert refuses bad input by name and leaves the output file as it wa
   }
 }
 
-TEST_CASE("pca train reads 2D files: converted files give the 1D figures, bands add variance", "[cli][tf2d][pca]") {
+TEST_CASE("pca train reads 2D files into an SoPCA: converted files give the 1D figures, bands add variance",
+          "[cli][tf2d][pca]") {
   const std::string dir = shapetf::test::makeTempDir("pca-2d");
   std::vector<std::string> args = {"pca", "train"};
   for (int i = 1; i <= 12; ++i) args.push_back(converted(dir, i, false));
-  args.insert(args.end(), {"-o", dir + "/mean.iv"});
+  args.insert(args.end(), {"-o", dir + "/model.iv"});
   auto r = runShapetf(args);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
@@ -126,26 +131,71 @@ TEST_CASE("pca train reads 2D files: converted files give the 1D figures, bands 
   // percentages, are the 1D ones.
   CHECK(r.out.find("trained on 12 2D TFs of 18 parameters (2 primitives x 9)") != std::string::npos);
   CHECK(r.out.find("95.62") != std::string::npos);
+  // The model file holds an SoPCA over the 2D vectors, its description an SoTFParams2D at the mean.
   std::string error;
-  SoTFParams2D* mean = SoTFParams2D::readFile(dir + "/mean.iv", &error);
+  SoSeparator* root = ShapeTF::readIvFile(dir + "/model.iv", &error);
   INFO(error);
+  REQUIRE(root);
+  root->ref();
+  auto* pca = static_cast<SoPCA*>(ShapeTF::findFirstNode(root, SoPCA::getClassTypeId()));
+  REQUIRE(pca);
+  CHECK(pca->numParamsPerTF.getValue() == 18);
+  CHECK(pca->tfNames[0] == "c1");
+  auto* mean = dynamic_cast<SoTFParams2D*>(pca->params.getValue());
   REQUIRE(mean);
   CHECK(mean->getTrapezoid(1)->tissue.getValue() == "vessels");
-  mean->unref();
+  for (int i = 0; i < 18; ++i) CHECK(mean->getParameterVector()[i] == Approx(pca->mean[i]).margin(1e-6));
+  root->unref();
 
   std::vector<std::string> bandArgs = {"pca", "train", "--json"};
   for (int i = 1; i <= 12; ++i) bandArgs.push_back(converted(dir, i, true));
-  bandArgs.insert(bandArgs.end(), {"-o", dir + "/mean-banded.iv"});
+  bandArgs.insert(bandArgs.end(), {"-o", dir + "/model-banded.iv"});
   r = runShapetf(bandArgs);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   CHECK(r.out.find("\"dimension\": 2") != std::string::npos);
   CHECK(r.out.find("\"numParamsPerTF\": 18") != std::string::npos);
-  mean = SoTFParams2D::readFile(dir + "/mean-banded.iv", &error);
+  std::vector<float> meanBanded;
+  root = ShapeTF::readIvFile(dir + "/model-banded.iv", &error);
+  REQUIRE(root);
+  root->ref();
+  pca = static_cast<SoPCA*>(ShapeTF::findFirstNode(root, SoPCA::getClassTypeId()));
+  REQUIRE(pca);
+  mean = dynamic_cast<SoTFParams2D*>(pca->params.getValue());
   REQUIRE(mean);
   // The mean band: upperRight 0.10 + 0.01 * mean(i) = 0.165.
   CHECK(mean->getTrapezoid(1)->gradientUpperRight.getValue() == Approx(0.165f).margin(1e-6));
-  mean->unref();
+  meanBanded = mean->getParameterVector();
+  root->unref();
+
+  // apply writes the 2D output; loo reports the gradient error; --per-tissue fits the vessels.
+  r = runShapetf({"pca", "apply", dir + "/model-banded.iv", "--slider", "1", "--slider", "0.5", "-o", dir + "/applied.iv"});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  SoTFParams2D* applied = SoTFParams2D::readFile(dir + "/applied.iv", &error);
+  INFO(error);
+  REQUIRE(applied);
+  CHECK(applied->check().empty());
+  CHECK(applied->getParameterVector() != meanBanded);
+  applied->unref();
+  std::vector<std::string> loo = {"pca", "loo"};
+  for (int i = 1; i <= 4; ++i) loo.push_back(converted(dir, i, true));
+  r = runShapetf(loo);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.out.find("leave-one-out on 4 2D TFs of 18 parameters (2 primitives x 9)") != std::string::npos);
+  CHECK(r.out.find("max gradient") != std::string::npos);
+  loo.push_back("--per-tissue");
+  r = runShapetf(loo);
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  CHECK(r.out.find("(trapezoids: bone, vessels)") != std::string::npos);
+  bandArgs.insert(bandArgs.end() - 2, "--per-tissue");
+  bandArgs.erase(std::find(bandArgs.begin(), bandArgs.end(), "--json"));
+  r = runShapetf(bandArgs);
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  CHECK(r.out.find("per-tissue models: bone: no model") != std::string::npos);
 }
 
 TEST_CASE("pca train refuses mixed dimensions and different primitive counts, naming the files", "[cli][tf2d][pca]") {
@@ -171,12 +221,13 @@ TEST_CASE("pca train refuses mixed dimensions and different primitive counts, na
   r = runShapetf({"pca", "train", a, three, "-o", dir + "/m.iv"});
   CHECK(r.exitCode == 2);
   CHECK(r.err.find(three + ": has 3 2D primitives (27 parameters), " + a + " has 2 (18)") != std::string::npos);
-  r = runShapetf({"pca", "train", a, b, "--per-tissue", "-o", dir + "/m.iv"});
-  CHECK(r.exitCode == 2);
-  CHECK(r.err.find("per-tissue models are for 1D TFs only so far") != std::string::npos);
   r = runShapetf({"pca", "loo", a, b, three});
   CHECK(r.exitCode == 2);
-  CHECK(r.err.find("only `pca train` reads 2D TFs so far") != std::string::npos);
+  CHECK(r.err.find(three + ": has 3 2D primitives (27 parameters), " + a + " has 2 (18)") != std::string::npos);
+  r = runShapetf({"pca", "loo", ctaPath(1), ctaPath(2), a});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err.find(a + ": is a 2D TF (SoTFParams2D, 9 parameters per primitive), " + ctaPath(1) + " a 1D one") !=
+        std::string::npos);
   CHECK_FALSE(std::ifstream(dir + "/m.iv").good());
 }
 
@@ -251,4 +302,75 @@ TEST_CASE("shapetf check lists the violations of a 2D file on both axes", "[cli]
   r = runShapetf({"check", shapetf::test::sourcePath("iv/tf/2d/cta_01_2d.iv")});
   CHECK(r.exitCode == 0);
   CHECK(r.out.find("valid (2 2D primitives)") != std::string::npos);
+}
+
+TEST_CASE("pca expert-2d is deterministic, keeps the value axis and puts the band between vessels and bone edges",
+          "[cli][tf2d][pca]") {
+  const std::string dir = shapetf::test::makeTempDir("expert-2d");
+  // A 48^3 phantom keeps this cheap; the shipped set is made at 256^3 (scripts/make-cta-2d-tfs.sh).
+  const std::vector<std::string> args = {"pca", "expert-2d", ctaPath(1), ctaPath(2), "-d", dir, "--phantom-size", "48"};
+  auto r = runShapetf(args);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const std::string first = shapetf::test::readTextFile(dir + "/cta_01_2d.iv");
+  const std::string second = shapetf::test::readTextFile(dir + "/cta_02_2d.iv");
+  r = runShapetf(args);
+  REQUIRE(r.exitCode == 0);
+  CHECK(shapetf::test::readTextFile(dir + "/cta_01_2d.iv") == first);
+  CHECK(first.find("# CTA_01 as a 2D expert TF") != std::string::npos);
+  CHECK(first.find("Measured on the 48^3 CTA head phantom") != std::string::npos);
+  std::string error;
+  for (int i = 1; i <= 2; ++i) {
+    SoTFParams2D* p = SoTFParams2D::readFile(dir + (i == 1 ? "/cta_01_2d.iv" : "/cta_02_2d.iv"), &error);
+    INFO(error);
+    REQUIRE(p);
+    SoTFParams1D* one = shapetf::test::loadTransferFunction(ctaPath(i), &error);
+    REQUIRE(one);
+    const std::vector<float> v1 = one->getParameterVector();
+    const std::vector<float> v2 = p->getParameterVector();
+    one->unref();
+    for (int k = 0; k < 2; ++k)
+      for (int e = 0; e < 5; ++e) CHECK(v2[k * 9 + e] == v1[k * 5 + e]);
+    // Bone: the whole gradient range; vessels: from 0, plateau end below the zero, both in range.
+    CHECK(v2[5] == 0.0f);
+    CHECK(v2[6] == 1.0f);
+    CHECK(v2[14] == 0.0f);
+    CHECK(v2[16] == 0.0f);
+    CHECK(v2[17] > 0.1f);
+    CHECK(v2[17] < v2[15]);
+    CHECK(v2[15] < 1.0f);
+    CHECK(p->check().empty());
+    p->unref();
+  }
+  // The shipped set's headers say how each file was made.
+  for (int i = 1; i <= 12; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "iv/tf/2d/cta_%02d_2d.iv", i);
+    const std::string text = shapetf::test::readTextFile(shapetf::test::sourcePath(name));
+    INFO(name);
+    CHECK(text.find("`shapetf pca expert-2d`") != std::string::npos);
+    CHECK(text.find("Measured on the 256^3 CTA head phantom") != std::string::npos);
+  }
+  // Refusals name the file.
+  r = runShapetf({"pca", "expert-2d", ctaPath(1), "-d", dir, "--phantom-size", "7"});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err.find("--phantom-size 7 is not a whole number in [8, 512]") != std::string::npos);
+  r = runShapetf({"pca", "expert-2d", shapetf::test::sourcePath("iv/tf/2d/cta_01_2d.iv"), "-d", dir});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err.find("cta_01_2d.iv: is a 2D TF already") != std::string::npos);
+  r = runShapetf({"pca", "expert-2d", ctaPath(1)});
+  CHECK(r.exitCode == 2);
+  CHECK(r.err.find("no output folder given (-d DIR)") != std::string::npos);
+}
+
+TEST_CASE("pca expert-2d at 256^3 remakes the shipped cta_01_2d.iv and cta_07_2d.iv byte for byte", "[cli][tf2d][pca]") {
+  const std::string dir = shapetf::test::makeTempDir("expert-2d-256");
+  auto r = runShapetf({"pca", "expert-2d", ctaPath(1), ctaPath(7), "-d", dir});
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  for (const char* name : {"cta_01_2d.iv", "cta_07_2d.iv"}) {
+    INFO(name);
+    CHECK(shapetf::test::readTextFile(dir + "/" + name) ==
+          shapetf::test::readTextFile(shapetf::test::sourcePath(std::string("iv/tf/2d/") + name)));
+  }
 }
