@@ -22,7 +22,10 @@ const char* kLooHelp =
     "HU for CT) and the largest height error (opacity), then a summary per k (mean and max).\n"
     "  --per-tissue  validate per-tissue models instead (each tissue reconstructed from min(k, its\n"
     "                rank) components of its own model) and print the global summary beside it;\n"
-    "                every trapezoid must be named, the same in every file\n";
+    "                every trapezoid must be named, the same in every file\n"
+    "2D files (SoTFParams2D, nine parameters per primitive) are read too, all of one dimension; their\n"
+    "report adds the largest gradient-position error in units of the first file's gradientRange\n"
+    "(HU/mm).\n";
 
 struct Ranges {
   double dataMin = 0.0, dataMax = 1.0, gradientMin = 0.0, gradientMax = 1.0;
