@@ -14,6 +14,7 @@
 #include <ShapeTF/nodes/SoTFParams2D.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
