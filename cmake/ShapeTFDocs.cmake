@@ -9,7 +9,6 @@ set(SHAPETF_DOCS_PENDING
     core/Compositing.h
     core/EditorLayout.h
     core/EditorView.h
-    core/LeaveOneOut.h
     core/PreIntegratedTable.h
     core/RayCaster.h
     core/RayCastView.h
