@@ -201,7 +201,7 @@ TEST_CASE("foreign nodes in the description are skipped and named", "[coin][node
   REQUIRE(problems.size() == 4);
   CHECK(problems[0].find("trapezoids[1] is Cube") != std::string::npos);
   CHECK(problems[1].find("globalLUT is Sphere") != std::string::npos);
-  CHECK(problems[2].find("dataRange") != std::string::npos);
+  CHECK(problems[2] == "SoTFParams1D.dataRange 5 5 is not a finite range with min < max: using -1024 3072");
   CHECK(problems[3].find("bitsUsed 40") != std::string::npos);
   CHECK(tf.dataMin == -1024.0f);
   CHECK(tf.bitsUsed == 12);
