@@ -1,6 +1,7 @@
 #include <ShapeTF/core/HeadPhantom.h>
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/internal/PhantomBlur.h>
 
 #include <algorithm>
 #include <array>
@@ -23,12 +24,9 @@ constexpr int kVesselSubsamples = 4;
 // Half the diagonal of a unit cube: beyond this distance from a plane the voxel is on one side.
 constexpr float kHalfDiagonal = 0.8661f;
 
-// Until the final rounding the image is kept in the output's own 16 bits as fixed point, 1/16 HU
-// over -1024..3071 HU: one buffer instead of a float copy (the cost of a big phantom is mostly
-// touching memory), at most 1/32 HU off per step.
-using Fixed = std::uint16_t;
-Fixed toFixed(float hu) { return static_cast<Fixed>(std::clamp(std::lround((hu + 1024.0f) * 16.0f), 0l, 65535l)); }
-float fromFixed(Fixed f) { return static_cast<float>(f) / 16.0f - 1024.0f; }
+using internal::Fixed;
+using internal::fromFixed;
+using internal::toFixed;
 
 struct Vec {
   float x, y, z;
@@ -212,69 +210,6 @@ bool vesselHu(Vec p, const std::vector<Capsule>& all, const std::pair<std::size_
   return found;
 }
 
-// Blurs `len` rows of `inner` contiguous values, `stride` apart, along the row index in place,
-// edges replicated. The original values of the last radius + 1 rows are kept in a ring, so that
-// every pass reads contiguous rows.
-void blurRows(Fixed* d, int len, std::size_t inner, std::size_t stride, const std::vector<float>& w, int radius,
-              std::vector<float>& ring, std::vector<float>& out) {
-  const std::size_t slots = static_cast<std::size_t>(radius) + 1;
-  ring.resize(slots * inner);
-  out.resize(inner);
-  for (int k = 0; k < len; ++k) {
-    Fixed* row = d + static_cast<std::size_t>(k) * stride;
-    std::transform(row, row + inner, ring.data() + (static_cast<std::size_t>(k) % slots) * inner, fromFixed);
-    std::fill(out.begin(), out.end(), 0.0f);
-    for (int t = -radius; t <= radius; ++t) {
-      const int q = std::clamp(k + t, 0, len - 1);
-      const float wt = w[static_cast<std::size_t>(t + radius)];
-      if (q <= k) {
-        const float* src = ring.data() + (static_cast<std::size_t>(q) % slots) * inner;
-        for (std::size_t i = 0; i < inner; ++i) out[i] += wt * src[i];
-      } else {
-        const Fixed* src = d + static_cast<std::size_t>(q) * stride;
-        for (std::size_t i = 0; i < inner; ++i) out[i] += wt * fromFixed(src[i]);
-      }
-    }
-    std::transform(out.begin(), out.end(), row, toFixed);
-  }
-}
-
-// Separable Gaussian blur in place of the box lo..hi (inclusive) of a size^3 field, edges
-// replicated. Outside the box the field is air, which the blur leaves as it is: the box is the
-// tissue's extent plus the kernel radius.
-void blur(std::vector<Fixed>& field, int size, float fwhmVoxels, std::array<int, 3> lo, std::array<int, 3> hi) {
-  const double sigma = fwhmVoxels / 2.3548200450309493;
-  const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
-  std::vector<float> w(static_cast<std::size_t>(2 * radius + 1));
-  double sum = 0.0;
-  for (int i = -radius; i <= radius; ++i) sum += std::exp(-0.5 * i * i / (sigma * sigma));
-  for (int i = -radius; i <= radius; ++i)
-    w[static_cast<std::size_t>(i + radius)] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)) / sum);
-  for (int d = 0; d < 3; ++d) {
-    lo[d] = std::max(0, lo[d] - radius);
-    hi[d] = std::min(size - 1, hi[d] + radius);
-    if (lo[d] > hi[d]) return;
-  }
-  const std::size_t n = static_cast<std::size_t>(size);
-  const int len[3] = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
-  const std::size_t width = static_cast<std::size_t>(len[0]);
-  const auto at = [&](int i, int j, int k) { return field.data() + (static_cast<std::size_t>(k) * n + j) * n + i; };
-  std::vector<float> line(width), ring, out;
-  for (int k = lo[2]; k <= hi[2]; ++k) // x: each line is contiguous
-    for (int j = lo[1]; j <= hi[1]; ++j) {
-      Fixed* d = at(lo[0], j, k);
-      std::transform(d, d + width, line.begin(), fromFixed);
-      for (int i = 0; i < len[0]; ++i) {
-        float acc = 0.0f;
-        for (int t = -radius; t <= radius; ++t)
-          acc += w[static_cast<std::size_t>(t + radius)] * line[static_cast<std::size_t>(std::clamp(i + t, 0, len[0] - 1))];
-        d[i] = toFixed(acc);
-      }
-    }
-  for (int k = lo[2]; k <= hi[2]; ++k) blurRows(at(lo[0], lo[1], k), len[1], width, n, w, radius, ring, out);     // y
-  for (int j = lo[1]; j <= hi[1]; ++j) blurRows(at(lo[0], j, lo[2]), len[2], width, n * n, w, radius, ring, out); // z
-}
-
 } // namespace
 
 Volume makeHeadPhantom(int size, std::uint32_t seed) {
@@ -395,7 +330,7 @@ HeadPhantomImage makeHeadPhantomImage(const HeadPhantomOptions& options) {
     first = last;
   }
 
-  if (options.psfFwhmVoxels > 0.0f) blur(hu, size, options.psfFwhmVoxels, lo, hi);
+  if (options.psfFwhmVoxels > 0.0f) internal::blurPhantom(hu, size, options.psfFwhmVoxels, lo, hi);
 
   for (std::size_t at = 0; at < n; ++at) {
     int v = static_cast<int>(std::lround(fromFixed(hu[at])));
