@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "AutosaveController.h"
 #include "EditorPanel.h"
 #include "CommandPanel.h"
 #include "PcaPanel.h"
@@ -25,9 +26,6 @@
 #include <QFileDialog>
 #include <QDir>
 #include <QFileInfo>
-#include <ShapeTF/nodes/SessionAutosave.h>
-#include <ShapeTF/nodes/SoPCA.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
 #include <QSaveFile>
 #include <QTimer>
 #include <QGLWidget>
@@ -238,31 +236,23 @@ bool MainWindow::openVolume(const QString& path) {
   return true;
 }
 
-bool MainWindow::openTransferFunction(const QString& path) {
+bool MainWindow::runTfFileAction(const QString& path, bool save) {
   SoTFEditorGUI* gui = network_.gui();
   if (!gui) return false;
   gui->tfFile = path.toStdString().c_str();
-  gui->loadTF.touch();
+  (save ? gui->saveTF : gui->loadTF).touch();
+  const QString status = QString::fromUtf8(gui->status.getValue().getString());
   if (gui->failed.getValue()) {
-    showError(QString::fromUtf8(gui->status.getValue().getString()));
+    showError(status);
     return false;
   }
-  showMessage(QString::fromUtf8(gui->status.getValue().getString()));
+  showMessage(status);
   return true;
 }
 
-bool MainWindow::saveTransferFunction(const QString& path) {
-  SoTFEditorGUI* gui = network_.gui();
-  if (!gui) return false;
-  gui->tfFile = path.toStdString().c_str();
-  gui->saveTF.touch();
-  if (gui->failed.getValue()) {
-    showError(QString::fromUtf8(gui->status.getValue().getString()));
-    return false;
-  }
-  showMessage(QString::fromUtf8(gui->status.getValue().getString()));
-  return true;
-}
+bool MainWindow::openTransferFunction(const QString& path) { return runTfFileAction(path, false); }
+
+bool MainWindow::saveTransferFunction(const QString& path) { return runTfFileAction(path, true); }
 
 bool MainWindow::saveNetwork(const QString& path) {
   std::string error;
@@ -347,53 +337,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::startAutosave(const QString& dir, bool restoreWithoutAsking) {
-  autosave_ = std::make_unique<ShapeTF::SessionAutosave>(dir.toStdString());
-  if (autosave_->hasRecovery()) {
-    const bool restore =
-        restoreWithoutAsking ||
-        (interactive_ && QMessageBox::question(this, tr("Restore the autosave?"),
-                                               tr("ShapeTF did not end cleanly last time. Restore the transfer "
-                                                  "function and the PCA set it was working on?")) == QMessageBox::Yes);
-    if (restore) restoreAutosave();
-  }
-  std::string error;
-  if (!autosave_->begin(&error)) {
-    showError(tr("Autosave is off: %1").arg(QString::fromStdString(error)));
-    autosave_.reset();
-    return;
-  }
-  auto* timer = new QTimer(this);
-  connect(timer, &QTimer::timeout, this, &MainWindow::autosaveNow);
-  timer->start(2000);
-  autosaveNow();
-}
-
-void MainWindow::autosaveNow() {
-  std::string error;
-  if (autosave_ && !autosave_->save(network_.description(), network_.pca(), &error)) {
-    showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(error)));
-  }
-}
-
-void MainWindow::restoreAutosave() {
-  SoTFParams1D* tf = nullptr;
-  SoPCA* pca = nullptr;
-  std::string error;
-  if (!autosave_->readRecovery(&tf, &pca, &error)) {
-    showError(tr("The autosave could not be read: %1").arg(QString::fromStdString(error)));
-    return;
-  }
-  SoTFParams1D* description = network_.description();
-  if (pca && network_.pca()) {
-    // The PCA's stored TFs and model; it keeps pointing at the network's own description.
-    network_.pca()->copyFieldValues(pca);
-    network_.pca()->params = description;
-  }
-  if (tf && description) description->setFromModel(tf->toModel());
-  if (tf) tf->unref();
-  if (pca) pca->unref();
-  showMessage(tr("Restored the autosave of the last session"));
-  std::fprintf(stderr, "shapetf-view: Restored the autosave of the last session (%s)\n", autosave_->autosavePath().c_str());
+  autosave_ = std::make_unique<AutosaveController>(*this, network_, interactive_);
+  if (!autosave_->start(dir, restoreWithoutAsking)) autosave_.reset();
 }
 
 void MainWindow::buildPresetsMenu() {

@@ -16,9 +16,6 @@
 
 class QEvent;
 class QLabel;
-namespace ShapeTF {
-class SessionAutosave;
-}
 class QProgressBar;
 class QTabWidget;
 class SoError;
@@ -26,6 +23,7 @@ class SoQtRenderArea;
 
 namespace shapetf::view {
 
+class AutosaveController;
 class CommandPanel;
 class EditorPanel;
 class PcaPanel;
@@ -87,8 +85,8 @@ private:
   static void coinMessage(const SoError* error, void* data);
   // The render area's raw events, before the scene sees them: mouse moves update the readout.
   static SbBool viewEvent(void* data, QEvent* event);
-  void autosaveNow();
-  void restoreAutosave();
+  // Loads (save false) or saves the editor's TF through its tfFile / loadTF / saveTF fields.
+  bool runTfFileAction(const QString& path, bool save);
 
   bool interactive_;
   Network network_;
@@ -102,7 +100,7 @@ private:
   QLabel* pickLabel_ = nullptr;
   void (*oldHandler_)(const SoError*, void*) = nullptr;
   void* oldHandlerData_ = nullptr;
-  std::unique_ptr<ShapeTF::SessionAutosave> autosave_;
+  std::unique_ptr<AutosaveController> autosave_;
   PresetMenu* presets_ = nullptr;
 };
 
