@@ -2,6 +2,7 @@
 // perspective cameras, opacityUnitDistance; each against the CPU reference of the same scene.
 #include <catch2/catch.hpp>
 
+#include "CubeFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
@@ -15,20 +16,15 @@
 #include <Inventor/SbLine.h>
 #include <Inventor/SbPlane.h>
 #include <Inventor/SbViewVolume.h>
-#include <Inventor/nodes/SoBaseColor.h>
 #include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoClipPlane.h>
-#include <Inventor/nodes/SoCube.h>
-#include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoRotation.h>
 #include <Inventor/nodes/SoSeparator.h>
-#include <Inventor/nodes/SoTranslation.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 using shapetf::test::SliceScene;
 
@@ -155,53 +151,17 @@ TEST_CASE("an opaque cube drawn before the volume hides it and is hidden by it",
   scene.setTable(shapetf::test::phantomTable(0.6f));
   scene.slicer->numSlices = 60;
   // A flat green cube through the middle of the volume, offset towards one side.
-  auto* cubeGroup = new SoSeparator;
-  auto* model = new SoLightModel;
-  model->model = SoLightModel::BASE_COLOR;
-  cubeGroup->addChild(model);
-  auto* color = new SoBaseColor;
-  color->rgb.setValue(0.1f, 0.8f, 0.2f);
-  cubeGroup->addChild(color);
-  auto* move = new SoTranslation;
-  const shapetf::Vec3 centre{10.0f, -5.0f, 15.0f};
-  move->translation.setValue(centre.x, centre.y, centre.z);
-  cubeGroup->addChild(move);
-  auto* cube = new SoCube;
-  const float half = 60.0f;
-  cube->width = cube->height = cube->depth = 2 * half;
-  cubeGroup->addChild(cube);
+  const shapetf::test::CubeFixture cube{{10.0f, -5.0f, 15.0f}, 60.0f};
+  SoSeparator* cubeGroup = cube.makeNode();
   scene.root->insertChild(cubeGroup, 1);
 
   // The cube alone (the frame the volume is composited over) and its entry distance per ray.
-  auto* cubeOnly = new SoSeparator;
-  cubeOnly->ref();
-  cubeOnly->addChild(scene.camera);
-  cubeOnly->addChild(cubeGroup);
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
-  const auto background = renderer.render(cubeOnly);
-  cubeOnly->unref();
-  const auto view = ShapeTF::referenceView(*scene.camera, kSize, kSize);
+  const auto background = shapetf::test::CubeFixture::renderAlone(renderer, scene.camera, cubeGroup);
   shapetf::ReferenceOptions options;
   options.backgroundImage = &background;
-  options.depthLimit = [&view, centre, half](int x, int y) {
-    const shapetf::Ray r = view.rayThroughPixel(x, y);
-    float t0 = -std::numeric_limits<float>::infinity(), t1 = std::numeric_limits<float>::infinity();
-    for (int a = 0; a < 3; ++a) {
-      const float lo = centre[a] - half, hi = centre[a] + half;
-      if (r.direction[a] == 0.0f) {
-        if (r.origin[a] < lo || r.origin[a] > hi) return std::numeric_limits<float>::infinity();
-        continue;
-      }
-      float u = (lo - r.origin[a]) / r.direction[a], v = (hi - r.origin[a]) / r.direction[a];
-      if (u > v) std::swap(u, v);
-      t0 = std::max(t0, u);
-      t1 = std::min(t1, v);
-    }
-    return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
-  };
-  int cubePixels = 0;
-  for (std::size_t i = 0; i < background.size(); i += 3) cubePixels += background[i + 1] > 100 ? 1 : 0;
-  REQUIRE(cubePixels > kSize * kSize / 10);
+  options.depthLimit = cube.entryDistance(ShapeTF::referenceView(*scene.camera, kSize, kSize));
+  REQUIRE(shapetf::test::CubeFixture::cubePixels(background) > kSize * kSize / 10);
 
   for (auto path : {SoVolumeSlicer::TEXTURE_3D, SoVolumeSlicer::TEXTURE_2D}) {
     scene.slicer->textureMode = path;
@@ -215,9 +175,7 @@ TEST_CASE("an opaque cube drawn before the volume hides it and is hidden by it",
     noDepth.depthLimit = nullptr;
     const auto over = scene.reference(noDepth, nullptr, nullptr);
     CHECK(shapetf::psnr(gl, over) < p - 10.0);
-    int covered = 0;
-    for (std::size_t i = 0; i < gl.size(); i += 3) covered += background[i + 1] > 100 && gl[i] > background[i] + 20 ? 1 : 0;
-    CHECK(covered > 50);
+    CHECK(shapetf::test::CubeFixture::coveredPixels(gl, background) > 50);
   }
 }
 

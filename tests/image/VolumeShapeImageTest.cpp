@@ -4,6 +4,7 @@
 // and against the same box drawn by an SoCube.
 #include <catch2/catch.hpp>
 
+#include "CubeFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
@@ -26,11 +27,9 @@
 #include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
-#include <Inventor/nodes/SoTranslation.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 using shapetf::test::SliceScene;
 
@@ -49,24 +48,6 @@ void save(const std::string& name, const std::vector<std::uint8_t>& a, const std
   shapetf::writePng(dir + "/expected.png", kSize, kSize, 3, b, true);
 }
 
-// A flat green, unlit cube of edge 2 * half at `centre`.
-SoSeparator* greenCube(const shapetf::Vec3& centre, float half) {
-  auto* group = new SoSeparator;
-  auto* model = new SoLightModel;
-  model->model = SoLightModel::BASE_COLOR;
-  group->addChild(model);
-  auto* color = new SoBaseColor;
-  color->rgb.setValue(0.1f, 0.8f, 0.2f);
-  group->addChild(color);
-  auto* move = new SoTranslation;
-  move->translation.setValue(centre.x, centre.y, centre.z);
-  group->addChild(move);
-  auto* cube = new SoCube;
-  cube->width = cube->height = cube->depth = 2 * half;
-  group->addChild(cube);
-  return group;
-}
-
 int countPixels(const std::vector<std::uint8_t>& rgb, bool (*test)(const std::uint8_t*)) {
   int n = 0;
   for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) n += test(&rgb[i]) ? 1 : 0;
@@ -79,40 +60,18 @@ TEST_CASE("an opaque cube AFTER the volume in the graph is drawn first and hides
   SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
   scene.setTable(shapetf::test::phantomTable(0.6f));
   scene.slicer->numSlices = 50;
-  const shapetf::Vec3 centre{10.0f, -5.0f, 15.0f};
-  const float half = 60.0f;
-  SoSeparator* cube = greenCube(centre, half);
+  const shapetf::test::CubeFixture box{{10.0f, -5.0f, 15.0f}, 60.0f};
+  SoSeparator* cube = box.makeNode();
   cube->ref();
   scene.root->addChild(cube); // after the slicer
 
-  auto* cubeOnly = new SoSeparator;
-  cubeOnly->ref();
-  cubeOnly->addChild(scene.camera);
-  cubeOnly->addChild(cube);
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
-  const auto background = renderer.render(cubeOnly);
-  cubeOnly->unref();
-  REQUIRE(countPixels(background, [](const std::uint8_t* p) { return p[1] > 100; }) > kSize * kSize / 10);
+  const auto background = shapetf::test::CubeFixture::renderAlone(renderer, scene.camera, cube);
+  REQUIRE(shapetf::test::CubeFixture::cubePixels(background) > kSize * kSize / 10);
 
-  const auto view = ShapeTF::referenceView(*scene.camera, kSize, kSize);
   shapetf::ReferenceOptions options;
   options.backgroundImage = &background;
-  options.depthLimit = [&view, centre, half](int x, int y) {
-    const shapetf::Ray r = view.rayThroughPixel(x, y);
-    float t0 = -std::numeric_limits<float>::infinity(), t1 = std::numeric_limits<float>::infinity();
-    for (int a = 0; a < 3; ++a) {
-      const float lo = centre[a] - half, hi = centre[a] + half;
-      if (r.direction[a] == 0.0f) {
-        if (r.origin[a] < lo || r.origin[a] > hi) return std::numeric_limits<float>::infinity();
-        continue;
-      }
-      float u = (lo - r.origin[a]) / r.direction[a], v = (hi - r.origin[a]) / r.direction[a];
-      if (u > v) std::swap(u, v);
-      t0 = std::max(t0, u);
-      t1 = std::min(t1, v);
-    }
-    return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
-  };
+  options.depthLimit = box.entryDistance(ShapeTF::referenceView(*scene.camera, kSize, kSize));
   const auto reference = scene.reference(options, nullptr, nullptr);
   const auto slicerAfter = renderer.render(scene.root);
   const double p = shapetf::psnr(slicerAfter, reference);
@@ -136,10 +95,7 @@ TEST_CASE("an opaque cube AFTER the volume in the graph is drawn first and hides
     CHECK(pt >= 38.0);
   }
   // Drawn in place (before the cube), the volume would be painted over by the whole cube.
-  int covered = 0;
-  for (std::size_t i = 0; i < slicerAfter.size(); i += 3)
-    covered += background[i + 1] > 100 && slicerAfter[i] > background[i] + 20 ? 1 : 0;
-  CHECK(covered > 30);
+  CHECK(shapetf::test::CubeFixture::coveredPixels(slicerAfter, background) > 30);
 
   // The ray caster: the same frame whether the cube is before or after it in the graph.
   auto* raycaster = new SoVolumeRaycaster;

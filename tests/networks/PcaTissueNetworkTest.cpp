@@ -4,9 +4,9 @@
 // editor (Coin only; the rendering is checked against the reference in TestNetworks.cpp).
 #include <catch2/catch.hpp>
 
+#include "NetworkFixture.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFCommand.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
@@ -20,29 +20,14 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-template <class T>
-T* named(const char* name) {
-  SoNode* n = SoNode::getByName(name);
-  INFO(name);
-  REQUIRE(n);
-  REQUIRE(n->isOfType(T::getClassTypeId()));
-  return static_cast<T*>(n);
-}
-
-} // namespace
+using shapetf::test::NetworkFixture;
 
 TEST_CASE("networks: pca.iv names bone and vessels, and its vessels slider moves the vessels only",
           "[networks][tissue]") {
-  std::string error;
-  SoSeparator* root = ShapeTF::readIvFile(shapetf::test::sourcePath("iv/networks/pca.iv"), &error);
-  INFO(error);
-  REQUIRE(root);
-  root->ref();
-  auto* tf = named<SoTFParams1D>("TF");
-  auto* pca = named<SoPCA>("PCA");
-  auto* editor = named<SoTransferEditor>("Editor");
+  NetworkFixture net("pca");
+  auto* tf = NetworkFixture::get<SoTFParams1D>("TF");
+  auto* pca = NetworkFixture::get<SoPCA>("PCA");
+  auto* editor = NetworkFixture::get<SoTransferEditor>("Editor");
   const shapetf::TransferFunction model = tf->toModel();
   REQUIRE(model.trapezoids.size() == 2);
   CHECK(model.trapezoids[0].tissue == "bone");
@@ -82,5 +67,4 @@ TEST_CASE("networks: pca.iv names bone and vessels, and its vessels slider moves
   editor->undo.touch();
   CHECK(tf->getParameterVector() == moved);
   command->unref();
-  root->unref();
 }

@@ -3,12 +3,11 @@
 // arrives at the other end.
 #include <catch2/catch.hpp>
 
+#include "NetworkFixture.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/engines/SoLUT1D.h>
-#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoPCA.h>
@@ -18,84 +17,19 @@
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
-#include <ShapeTF/render/OffscreenImageRenderer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSwitch.h>
-
-#include <simage.h>
 
 #include <cstdint>
 #include <vector>
 
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 150;
-
-struct Net {
-  explicit Net(const std::string& name) {
-    std::string error;
-    std::vector<std::string> warnings;
-    root = ShapeTF::readIvFile(shapetf::test::sourcePath("iv/networks/" + name + ".iv"), &error, &warnings);
-    INFO(error);
-    REQUIRE(root);
-    root->ref();
-    std::string all;
-    for (const auto& w : warnings) all += w + "\n";
-    INFO(all);
-    CHECK(warnings.empty());
-  }
-  ~Net() { root->unref(); }
-  Net(const Net&) = delete;
-  Net& operator=(const Net&) = delete;
-  template <class T>
-  T* get(const char* name) {
-    SoNode* n = SoNode::getByName(name);
-    INFO(name);
-    REQUIRE(n);
-    REQUIRE(n->isOfType(T::getClassTypeId()));
-    return static_cast<T*>(n);
-  }
-  SoSeparator* root = nullptr;
-};
-
-// RGB rows bottom to top, as OffscreenImageRenderer returns them; empty when unreadable.
-std::vector<std::uint8_t> readPng(const std::string& path, int& w, int& h) {
-  int components = 0;
-  unsigned char* data = simage_read_image(path.c_str(), &w, &h, &components);
-  if (!data) return {};
-  std::vector<std::uint8_t> rgb(std::size_t(w) * h * 3);
-  for (int i = 0; i < w * h; ++i) {
-    for (int c = 0; c < 3; ++c) rgb[std::size_t(i) * 3 + c] = data[i * components + std::min(c, components - 1)];
-  }
-  simage_free_image(data);
-  return rgb;
-}
-
-std::vector<std::uint8_t> render(SoNode* root) {
-  ShapeTF::OffscreenImageRenderer renderer(kWidth, kHeight);
-  return renderer.render(root);
-}
-
-// Renders the network and compares it with its reference; the image is also written to the build
-// tree (a new reference is made by copying it to tests/reference after looking at it).
-void checkAgainstReference(SoNode* root, const std::string& name) {
-  const std::vector<std::uint8_t> image = render(root);
-  const std::string actual = shapetf::test::makeTempDir("network-" + name) + "/network-" + name + ".png";
-  shapetf::writePng(actual, kWidth, kHeight, 3, image, true);
-  int w = 0, h = 0;
-  const std::string reference = shapetf::test::sourcePath("tests/reference/network-" + name + ".png");
-  const std::vector<std::uint8_t> expected = readPng(reference, w, h);
-  INFO("reference " << reference << ", this run's image " << actual);
-  REQUIRE(!expected.empty());
-  REQUIRE(w == kWidth);
-  REQUIRE(h == kHeight);
-  const double db = shapetf::psnr(image, expected);
-  INFO("PSNR " << db << " dB");
-  CHECK(db > 30.0);
-}
+using Net = shapetf::test::NetworkFixture;
+using shapetf::test::checkAgainstReference;
+using shapetf::test::renderNetwork;
 
 void checkLutConnections(Net& net) {
   auto* tf = net.get<SoTFParams1D>("TF");
@@ -146,7 +80,7 @@ void checkLutConnections(Net& net) {
 
 TEST_CASE("networks: basic.iv renders like its reference", "[networks]") {
   Net net("basic");
-  checkAgainstReference(net.root, "basic");
+  checkAgainstReference(renderNetwork(net.root), "basic");
 }
 
 TEST_CASE("networks: basic.iv connections (params, arrayColor, arrayAlpha, bitsUsed, histogram)", "[networks]") {
@@ -156,7 +90,7 @@ TEST_CASE("networks: basic.iv connections (params, arrayColor, arrayAlpha, bitsU
 
 TEST_CASE("networks: advanced.iv renders like its reference", "[networks]") {
   Net net("advanced");
-  checkAgainstReference(net.root, "advanced");
+  checkAgainstReference(renderNetwork(net.root), "advanced");
 }
 
 TEST_CASE("networks: advanced.iv connections (LUT, GUI node, interaction quality)", "[networks]") {
@@ -192,14 +126,14 @@ TEST_CASE("networks: pca.iv renders like its reference, and its slider drives TF
   CHECK(pca->numEigenvectors.getValue() == 1);
   REQUIRE(pca->percentages.getNum() >= 1);
   CHECK(pca->percentages[0] == Approx(95.62f).margin(0.01f)); // thesis Table 7.3: 95.6247
-  checkAgainstReference(net.root, "pca");
+  checkAgainstReference(renderNetwork(net.root), "pca");
 
   pca->sliders.set1Value(0, 0.1f);
   const std::vector<float> low = tf->getParameterVector();
-  const std::vector<std::uint8_t> imageLow = render(net.root);
+  const std::vector<std::uint8_t> imageLow = renderNetwork(net.root);
   pca->sliders.set1Value(0, 0.9f);
   const std::vector<float> high = tf->getParameterVector();
-  const std::vector<std::uint8_t> imageHigh = render(net.root);
+  const std::vector<std::uint8_t> imageHigh = renderNetwork(net.root);
   REQUIRE(low.size() == 10);
   CHECK(low != high);
   // The bone ramp is the same in all twelve TFs: only the vessel trapezoid moves.

@@ -4,28 +4,24 @@
 // the bone surfaces lose their red veil while the vessels stay red.
 #include <catch2/catch.hpp>
 
+#include "NetworkFixture.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/LutSampler2D.h>
 #include <ShapeTF/core/PngWriter.h>
-#include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/engines/SoLUT2D.h>
-#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoGradientVolume.h>
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
-#include <ShapeTF/render/OffscreenImageRenderer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
-
-#include <simage.h>
 
 #include <cstdint>
 #include <string>
@@ -33,36 +29,7 @@
 
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 150;
-
-SoSeparator* readNetwork(const std::string& relative) {
-  std::string error;
-  std::vector<std::string> warnings;
-  SoSeparator* root = ShapeTF::readIvFile(shapetf::test::sourcePath(relative), &error, &warnings);
-  INFO(error);
-  REQUIRE(root);
-  root->ref();
-  std::string all;
-  for (const auto& w : warnings) all += w + "\n";
-  INFO(all);
-  CHECK(warnings.empty());
-  return root;
-}
-
-template <class T>
-T* named(const char* name) {
-  SoNode* n = SoNode::getByName(name);
-  INFO(name);
-  REQUIRE(n);
-  REQUIRE(n->isOfType(T::getClassTypeId()));
-  return static_cast<T*>(n);
-}
-
-std::vector<std::uint8_t> render(SoNode* root) {
-  ShapeTF::OffscreenImageRenderer renderer(kWidth, kHeight);
-  return renderer.render(root);
-}
+using shapetf::test::NetworkFixture;
 
 // Pixels a viewer calls red: red clearly above green and blue (vessels, or the veil of bone edges
 // classified as vessel). White bone and grey shades are not.
@@ -73,18 +40,6 @@ int redPixels(const std::vector<std::uint8_t>& rgb) {
     if (r >= 60 && r >= g + 40 && r >= b + 40) ++n;
   }
   return n;
-}
-
-std::vector<std::uint8_t> readPng(const std::string& path, int& w, int& h) {
-  int components = 0;
-  unsigned char* data = simage_read_image(path.c_str(), &w, &h, &components);
-  if (!data) return {};
-  std::vector<std::uint8_t> rgb(std::size_t(w) * h * 3);
-  for (int i = 0; i < w * h; ++i) {
-    for (int c = 0; c < 3; ++c) rgb[std::size_t(i) * 3 + c] = data[i * components + std::min(c, components - 1)];
-  }
-  simage_free_image(data);
-  return rgb;
 }
 
 // The 1D CTA_1 (iv/tf/cta_01.iv) through SoLUT1D -> SoLut -> the same slicer settings, at the
@@ -118,9 +73,9 @@ SoSeparator* oneDimensionalScene(SoNode* camera, SoNode* loader) {
 } // namespace
 
 TEST_CASE("networks: tf2d.iv connects SoTFParams2D through SoLUT2D to SoLut as core's sampleLut2D", "[networks][tf2d]") {
-  SoSeparator* root = readNetwork("iv/networks/tf2d.iv");
-  auto* tf = named<SoTFParams2D>("TF");
-  auto* lut = named<SoLut>("Lut");
+  NetworkFixture net("tf2d");
+  auto* tf = NetworkFixture::get<SoTFParams2D>("TF");
+  auto* lut = NetworkFixture::get<SoLut>("Lut");
   auto* engine = static_cast<SoLUT2D*>(SoBase::getNamedBase("LUT2D", SoLUT2D::getClassTypeId()));
   REQUIRE(engine);
 
@@ -163,27 +118,26 @@ TEST_CASE("networks: tf2d.iv connects SoTFParams2D through SoLUT2D to SoLut as c
   CHECK(lut->arrayColor.getNum() == 1024 * 64);
   tf->gradientRange = SbVec2f(0, 800);
   CHECK(lut->gradientRange.getValue() == SbVec2f(0, 800));
-  root->unref();
 }
 
 TEST_CASE("networks: tf2d.iv renders like its reference, without the red veil of 1D CTA_1 on the bone",
           "[networks][tf2d]") {
-  SoSeparator* root = readNetwork("iv/networks/tf2d.iv");
-  const std::vector<std::uint8_t> image2D = render(root);
-  const std::string dir = shapetf::test::makeTempDir("network-tf2d");
-  shapetf::writePng(dir + "/network-tf2d.png", kWidth, kHeight, 3, image2D, true);
+  NetworkFixture net("tf2d");
+  const std::vector<std::uint8_t> image2D = shapetf::test::renderNetwork(net.root);
+  const std::string dir = shapetf::test::checkAgainstReference(image2D, "tf2d");
 
   // The gradient the slicer used is SoGradientVolume's, of the loader's phantom.
-  auto* gradient = named<SoGradientVolume>("Gradient");
-  auto* loader = named<SoLoadRaw>("Loader");
+  auto* gradient = NetworkFixture::get<SoGradientVolume>("Gradient");
+  auto* loader = NetworkFixture::get<SoLoadRaw>("Loader");
   REQUIRE(gradient->getGradient());
   REQUIRE(loader->getVolume());
   CHECK(gradient->getGradient()->dims == loader->getVolume()->dims);
   CHECK(gradient->gradientUnit.getValue() == "HU/mm");
 
-  SoSeparator* scene1D = oneDimensionalScene(named<SoPerspectiveCamera>("Camera3D"), loader);
-  const std::vector<std::uint8_t> image1D = render(scene1D);
-  shapetf::writePng(dir + "/network-tf2d-1d.png", kWidth, kHeight, 3, image1D, true);
+  SoSeparator* scene1D = oneDimensionalScene(NetworkFixture::get<SoPerspectiveCamera>("Camera3D"), loader);
+  const std::vector<std::uint8_t> image1D = shapetf::test::renderNetwork(scene1D);
+  shapetf::writePng(dir + "/network-tf2d-1d.png", shapetf::test::kNetworkWidth, shapetf::test::kNetworkHeight, 3,
+                    image1D, true);
   scene1D->unref();
 
   const int red1D = redPixels(image1D), red2D = redPixels(image2D);
@@ -191,16 +145,4 @@ TEST_CASE("networks: tf2d.iv renders like its reference, without the red veil of
   // The 1D TF paints the bone surfaces red; the 2D one keeps red for the vessels only.
   CHECK(red2D * 3 < red1D);
   CHECK(red2D > 50);
-
-  int w = 0, h = 0;
-  const std::string reference = shapetf::test::sourcePath("tests/reference/network-tf2d.png");
-  const std::vector<std::uint8_t> expected = readPng(reference, w, h);
-  INFO("reference " << reference);
-  REQUIRE(!expected.empty());
-  REQUIRE(w == kWidth);
-  REQUIRE(h == kHeight);
-  const double db = shapetf::psnr(image2D, expected);
-  INFO("PSNR " << db << " dB");
-  CHECK(db > 30.0);
-  root->unref();
 }
