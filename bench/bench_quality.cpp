@@ -12,16 +12,16 @@
 // to the finished frame for table sizes 256, 512, 1024. Volumes that are missing are skipped.
 // Usage: bench_quality [FRAMES] [--only phantom|cta|aneurism] [--no-tables] [--no-quality]
 
+#include "BenchScene.h"
+
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
-#include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/io/VolumeLoader.h>
-#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
@@ -29,10 +29,7 @@
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
-#include <Inventor/actions/SoGLRenderAction.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -50,51 +47,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr int kSize = 384;
 
-struct Source {
-  std::shared_ptr<const shapetf::Volume> volume;
-};
-
-void setVolume(void* data, SoAction* action) {
-  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
-    return;
-  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
-}
-
-void quiet(const SoError* error, void*) {
-  const std::string text = error->getDebugString().getString();
-  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
-}
-
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 const char* pathName(int path) { return path == SoVolumeSlicer::TEXTURE_3D ? "3D" : "2D"; }
 
 void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, int frames, bool tables, bool quality) {
-  Source source{std::move(volume)};
-  std::string error;
-  SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
-  if (!tfRoot) {
-    std::printf("%s: skipped, %s\n", name, error.c_str());
-    return;
-  }
-  tfRoot->ref();
-  auto* params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(tfRoot, SoTFParams1D::getClassTypeId()));
-  auto* engine = new SoLUT1D;
-  engine->ref();
-  engine->params.setValue(params);
-  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  shapetf::bench::VolumeSource source{std::move(volume)};
+  SoSeparator* tfRoot = nullptr;
+  SoTFParams1D* params = shapetf::bench::readTransferFunction(name, tfPath, tfRoot);
+  if (!params) return;
+  SoLUT1D* engine = nullptr;
+  SoLut* lut = shapetf::bench::sampledLut(params, engine);
   auto* root = new SoSeparator;
   root->ref();
   const shapetf::Box box = shapetf::volumeBox(*source.volume);
   root->addChild(ShapeTF::makeOrbitCamera(box, 30.0f, 20.0f, kSize, kSize));
-  auto* callback = new SoCallback;
-  callback->setCallback(setVolume, &source);
-  root->addChild(callback);
-  auto* lut = new SoLut;
-  lut->arrayColor.connectFrom(&engine->arrayColor);
-  lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
-  lut->bitsUsed.connectFrom(&params->bitsUsed);
-  lut->dataRange.connectFrom(&params->dataRange);
+  root->addChild(source.makeNode());
   root->addChild(lut);
   auto* slicer = new SoVolumeSlicer;
   root->addChild(slicer);
@@ -238,7 +206,7 @@ std::shared_ptr<const shapetf::Volume> load(const shapetf::VolumeLoadOptions& op
 
 int main(int argc, char** argv) {
   ShapeTF::init();
-  SoDebugError::setHandlerCallback(quiet, nullptr);
+  SoDebugError::setHandlerCallback(shapetf::bench::quietCoinMessages, nullptr);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   int frames = 6;
   bool tables = true, quality = true;

@@ -12,14 +12,14 @@
 //                      [--volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16|int16] --tf TF.iv]
 // Missing data files are skipped with a note.
 
+#include "BenchScene.h"
+
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/SliceGeometry.h>
-#include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/io/VolumeLoader.h>
-#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
@@ -28,10 +28,7 @@
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
-#include <Inventor/actions/SoGLRenderAction.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoSwitch.h>
@@ -49,21 +46,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Source {
-  std::shared_ptr<const shapetf::Volume> volume;
-};
-
-void setVolume(void* data, SoAction* action) {
-  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
-    return;
-  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
-}
-
-void quiet(const SoError* error, void*) {
-  const std::string text = error->getDebugString().getString();
-  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
-}
 
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
@@ -84,37 +66,18 @@ struct Config {
 };
 
 void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, const std::string& tfPath, const Config& cfg) {
-  Source source{std::move(volume)};
-  std::string error;
-  SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
-  if (!tfRoot) {
-    std::printf("%s: skipped, %s\n", name, error.c_str());
-    return;
-  }
-  tfRoot->ref();
-  auto* params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(tfRoot, SoTFParams1D::getClassTypeId()));
-  if (!params) {
-    std::printf("%s: skipped, %s holds no SoTFParams1D\n", name, tfPath.c_str());
-    tfRoot->unref();
-    return;
-  }
-  auto* engine = new SoLUT1D;
-  engine->ref();
-  engine->params.setValue(params);
-  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  shapetf::bench::VolumeSource source{std::move(volume)};
+  SoSeparator* tfRoot = nullptr;
+  SoTFParams1D* params = shapetf::bench::readTransferFunction(name, tfPath, tfRoot);
+  if (!params) return;
+  SoLUT1D* engine = nullptr;
+  SoLut* lut = shapetf::bench::sampledLut(params, engine);
 
   const shapetf::Box box = shapetf::volumeBox(*source.volume);
   auto* root = new SoSeparator;
   root->ref();
   root->addChild(ShapeTF::makeOrbitCamera(box, 20.0f, 15.0f, cfg.size, cfg.size));
-  auto* callback = new SoCallback;
-  callback->setCallback(setVolume, &source);
-  root->addChild(callback);
-  auto* lut = new SoLut;
-  lut->arrayColor.connectFrom(&engine->arrayColor);
-  lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
-  lut->bitsUsed.connectFrom(&params->bitsUsed);
-  lut->dataRange.connectFrom(&params->dataRange);
+  root->addChild(source.makeNode());
   root->addChild(lut);
   auto* which = new SoSwitch;
   root->addChild(which);
@@ -233,7 +196,7 @@ std::shared_ptr<const shapetf::Volume> load(const shapetf::VolumeLoadOptions& o,
 
 int main(int argc, char** argv) {
   ShapeTF::init();
-  SoDebugError::setHandlerCallback(quiet, nullptr);
+  SoDebugError::setHandlerCallback(shapetf::bench::quietCoinMessages, nullptr);
   Config cfg;
   std::string only, volumeFile, tfFile, rawType = "uint16";
   std::array<std::int64_t, 3> rawDims{{0, 0, 0}};

@@ -6,13 +6,13 @@
 // voxel bytes. A frame is render() + getBuffer() (SoOffscreenRenderer reads pixels lazily).
 // Volumes that are missing are skipped with a note. Usage: bench_render [FRAMES]
 
+#include "BenchScene.h"
+
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/SliceGeometry.h>
-#include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/io/VolumeLoader.h>
-#include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
@@ -20,10 +20,7 @@
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
-#include <Inventor/actions/SoGLRenderAction.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -37,21 +34,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Source {
-  std::shared_ptr<const shapetf::Volume> volume;
-};
-
-void setVolume(void* data, SoAction* action) {
-  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
-    return;
-  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
-}
-
-void quiet(const SoError* error, void*) {
-  const std::string text = error->getDebugString().getString();
-  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
-}
-
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 void bench(const char* name, const shapetf::VolumeLoadOptions& load, const std::string& tfPath, int frames) {
@@ -59,35 +41,21 @@ void bench(const char* name, const shapetf::VolumeLoadOptions& load, const std::
     std::printf("%s: skipped, %s is not there\n", name, load.fileName.c_str());
     return;
   }
-  Source source;
+  shapetf::bench::VolumeSource source;
   const auto t0 = Clock::now();
   source.volume = std::make_shared<const shapetf::Volume>(shapetf::loadVolume(load));
   const double loadSeconds = seconds(t0, Clock::now());
-  std::string error;
-  SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
-  if (!tfRoot) {
-    std::printf("%s: skipped, %s\n", name, error.c_str());
-    return;
-  }
-  tfRoot->ref();
-  auto* params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(tfRoot, SoTFParams1D::getClassTypeId()));
-  auto* engine = new SoLUT1D;
-  engine->ref();
-  engine->params.setValue(params);
-  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  SoSeparator* tfRoot = nullptr;
+  SoTFParams1D* params = shapetf::bench::readTransferFunction(name, tfPath, tfRoot);
+  if (!params) return;
+  SoLUT1D* engine = nullptr;
+  SoLut* lut = shapetf::bench::sampledLut(params, engine);
 
   auto* root = new SoSeparator;
   root->ref();
   auto* camera = ShapeTF::makeOrbitCamera(shapetf::volumeBox(*source.volume), 20.0f, 15.0f, 512, 512);
   root->addChild(camera);
-  auto* callback = new SoCallback;
-  callback->setCallback(setVolume, &source);
-  root->addChild(callback);
-  auto* lut = new SoLut;
-  lut->arrayColor.connectFrom(&engine->arrayColor);
-  lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
-  lut->bitsUsed.connectFrom(&params->bitsUsed);
-  lut->dataRange.connectFrom(&params->dataRange);
+  root->addChild(source.makeNode());
   root->addChild(lut);
   auto* slicer = new SoVolumeSlicer;
   root->addChild(slicer);
@@ -152,7 +120,7 @@ void bench(const char* name, const shapetf::VolumeLoadOptions& load, const std::
 
 int main(int argc, char** argv) {
   ShapeTF::init();
-  SoDebugError::setHandlerCallback(quiet, nullptr);
+  SoDebugError::setHandlerCallback(shapetf::bench::quietCoinMessages, nullptr);
   const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 8;
   const std::string data = SHAPETF_DATA_DIR, src = SHAPETF_SOURCE_DIR;
   std::printf("bench_render: 512x512, %d frames per setting, camera turning 3 degrees a frame\n", frames);

@@ -9,20 +9,18 @@
 //     in one run while the camera turns 2 degrees a frame; medians. A frame is render() + getBuffer().
 // Usage: bench_tf2d [FRAMES] [REPEATS]   (defaults 5 and 3)
 
+#include "BenchScene.h"
+
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Classification2D.h>
 #include <ShapeTF/core/GradientVolume.h>
 #include <ShapeTF/core/HeadPhantom.h>
-#include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
-#include <Inventor/actions/SoGLRenderAction.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -48,21 +46,6 @@ double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-struct Source {
-  std::shared_ptr<const shapetf::Volume> volume;
-};
-
-void setVolume(void* data, SoAction* action) {
-  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
-    return;
-  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
-}
-
-void quiet(const SoError* error, void*) {
-  const std::string text = error->getDebugString().getString();
-  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
 }
 
 // Vessels 150..500 HU red, bone above 900 HU a faint ramp; in 2D the vessel range only below
@@ -96,7 +79,7 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   ShapeTF::init();
-  SoDebugError::setHandlerCallback(quiet, nullptr);
+  SoDebugError::setHandlerCallback(shapetf::bench::quietCoinMessages, nullptr);
   std::printf("threads: %u hardware\n", std::thread::hardware_concurrency());
 
   const shapetf::Volume phantom256 = shapetf::makeHeadPhantom(256);
@@ -141,7 +124,7 @@ int main(int argc, char** argv) {
   }
 
   constexpr int w = 512;
-  Source source{std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128))};
+  shapetf::bench::VolumeSource source{std::make_shared<const shapetf::Volume>(shapetf::makeHeadPhantom(128))};
   const float top = shapetf::computeGradientMagnitude(*source.volume).maxValue;
   SoSeparator* roots[2];
   SoVolumeSlicer* slicers[2];
@@ -151,9 +134,7 @@ int main(int argc, char** argv) {
     roots[k] = new SoSeparator;
     roots[k]->ref();
     roots[k]->addChild(camera);
-    auto* cb = new SoCallback;
-    cb->setCallback(setVolume, &source);
-    roots[k]->addChild(cb);
+    roots[k]->addChild(source.makeNode());
     auto* lut = new SoLut;
     fillLut(lut, k == 0 ? 1 : 256, top, 0.15f * top);
     roots[k]->addChild(lut);

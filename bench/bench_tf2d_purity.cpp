@@ -19,21 +19,19 @@
 // Usage: bench_tf2d_purity [--size N] [--image PATH]   (N: phantom voxels per axis, default 128;
 // PATH: a PNG of the 1D and the 2D primitive side by side, rendered by SoVolumeSlicer)
 
+#include "BenchScene.h"
+
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/Classification2D.h>
 #include <ShapeTF/core/GradientVolume.h>
 #include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/PngWriter.h>
-#include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
-#include <Inventor/actions/SoGLRenderAction.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -218,16 +216,6 @@ void exact(Primitive& p, const shapetf::HeadPhantomImage& img, const shapetf::Vo
   p.coverage = vessels > 0 ? reached / vessels : 0;
 }
 
-struct Source {
-  std::shared_ptr<const shapetf::Volume> volume;
-};
-
-void setVolume(void* data, SoAction* action) {
-  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
-    return;
-  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
-}
-
 void setLut(SoLut* lut, const shapetf::Classification& t) {
   const bool twoD = t.gradientTable != nullptr;
   const std::vector<float>& rgba = twoD ? t.gradientTable->rgba : t.rgba;
@@ -249,13 +237,11 @@ void setLut(SoLut* lut, const shapetf::Classification& t) {
 
 void picture(const std::string& path, const shapetf::Volume& volume, const Primitive& p1, const Primitive& p2, float top) {
   constexpr int w = 384;
-  Source source{std::make_shared<const shapetf::Volume>(volume)};
+  shapetf::bench::VolumeSource source{std::make_shared<const shapetf::Volume>(volume)};
   auto* root = new SoSeparator;
   root->ref();
   root->addChild(ShapeTF::makeOrbitCamera(shapetf::volumeBox(volume), 180.0f, 60.0f, w, w));
-  auto* cb = new SoCallback;
-  cb->setCallback(setVolume, &source);
-  root->addChild(cb);
+  root->addChild(source.makeNode());
   auto* lut = new SoLut;
   root->addChild(lut);
   auto* slicer = new SoVolumeSlicer;
@@ -275,11 +261,6 @@ void picture(const std::string& path, const shapetf::Volume& volume, const Primi
   std::printf("wrote %s (left 1D, right 2D, coverage target %.0f %%)\n", path.c_str(), 100 * kTargets[2]);
 }
 
-void quiet(const SoError* error, void*) {
-  const std::string text = error->getDebugString().getString();
-  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -294,7 +275,7 @@ int main(int argc, char** argv) {
     }
   }
   ShapeTF::init();
-  SoDebugError::setHandlerCallback(quiet, nullptr);
+  SoDebugError::setHandlerCallback(shapetf::bench::quietCoinMessages, nullptr);
   shapetf::HeadPhantomOptions o;
   o.size = size;
   const shapetf::HeadPhantomImage img = shapetf::makeHeadPhantomImage(o);
