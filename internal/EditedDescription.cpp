@@ -2,7 +2,9 @@
 
 #include <ShapeTF/core/TrapezoidValidity.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoTrapezoid2D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/errors/SoDebugError.h>
@@ -17,32 +19,82 @@ EditedDescription::EditedDescription(SoTransferEditor* editor)
 
 EditedDescription::~EditedDescription() { sensor_->unschedule(); }
 
-SoTFParams1D* EditedDescription::node() {
+SoNode* EditedDescription::node() {
   SoNode* node = editor_->params.getValue();
   if (!node) return nullptr;
-  if (node->isOfType(SoTFParams1D::getClassTypeId())) return static_cast<SoTFParams1D*>(node);
+  if (node->isOfType(SoTFParams1D::getClassTypeId()) || node->isOfType(SoTFParams2D::getClassTypeId())) return node;
   if (reportedBadParams_ != node) {
     reportedBadParams_ = node;
-    SoDebugError::post("SoTransferEditor", "params holds an %s, not an SoTFParams1D: nothing to draw or edit",
+    SoDebugError::post("SoTransferEditor",
+                       "params holds an %s, not an SoTFParams1D or SoTFParams2D: nothing to draw or edit",
                        node->getTypeId().getName().getString());
   }
   return nullptr;
 }
 
-bool EditedDescription::read(TransferFunction& raw, TransferFunction& repaired) {
-  SoTFParams1D* desc = node();
-  if (!desc) {
-    raw = TransferFunction{};
-    repaired = raw;
+SoTFParams2D* EditedDescription::node2D() {
+  SoNode* n = node();
+  return n && n->isOfType(SoTFParams2D::getClassTypeId()) ? static_cast<SoTFParams2D*>(n) : nullptr;
+}
+
+int EditedDescription::units() {
+  SoNode* n = node();
+  if (!n) return SoTFParams1D::HOUNSFIELD;
+  if (SoTFParams2D* d = node2D()) return d->units.getValue();
+  return static_cast<SoTFParams1D*>(n)->units.getValue();
+}
+
+int EditedDescription::gradientUnits() {
+  SoTFParams2D* d = node2D();
+  return d ? d->gradientUnits.getValue() : SoTFParams2D::HOUNSFIELD_PER_MM;
+}
+
+SoMFNode* EditedDescription::trapezoidList() {
+  SoNode* n = node();
+  if (!n) return nullptr;
+  if (SoTFParams2D* d = node2D()) return &d->trapezoids;
+  return &static_cast<SoTFParams1D*>(n)->trapezoids;
+}
+
+SoSFNode* EditedDescription::globalLUTField() {
+  SoNode* n = node();
+  if (!n) return nullptr;
+  if (SoTFParams2D* d = node2D()) return &d->globalLUT;
+  return &static_cast<SoTFParams1D*>(n)->globalLUT;
+}
+
+SoTrapezoid* EditedDescription::trapezoidNode(int index) {
+  SoNode* n = node();
+  if (!n) return nullptr;
+  if (SoTFParams2D* d = node2D()) return d->getTrapezoid(index);
+  return static_cast<SoTFParams1D*>(n)->getTrapezoid(index);
+}
+
+bool EditedDescription::load(TransferFunction2D& raw, std::vector<std::string>& problems) {
+  SoNode* n = node();
+  if (!n) {
+    raw = TransferFunction2D{};
+    raw.primitives.clear();
     return false;
   }
+  if (SoTFParams2D* d = node2D()) {
+    raw = d->toModel(&problems);
+  } else {
+    raw = toTransferFunction2D(static_cast<SoTFParams1D*>(n)->toModel(&problems));
+  }
+  return true;
+}
+
+bool EditedDescription::read2D(TransferFunction2D& raw, TransferFunction2D& repaired) {
   std::vector<std::string> problems;
-  raw = desc->toModel(&problems);
+  const bool found = load(raw, problems);
   repaired = raw;
-  for (std::size_t i = 0; i < raw.trapezoids.size(); ++i) {
-    const auto violations = checkTrapezoid(raw.trapezoids[i]);
+  if (!found) return false;
+  const bool twoD = is2D();
+  for (std::size_t i = 0; i < raw.primitives.size(); ++i) {
+    const auto violations = twoD ? checkTrapezoid2D(raw.primitives[i]) : checkTrapezoid(raw.primitives[i].value);
     if (violations.empty()) continue;
-    repaired.trapezoids[i] = repairTrapezoid(raw.trapezoids[i]);
+    repaired.primitives[i] = repairTrapezoid2D(raw.primitives[i]);
     problems.push_back("trapezoid " + std::to_string(i) + " is invalid (" + describeViolations(violations) +
                        "): drawn repaired; the first drag of it stores the repaired shape");
   }
@@ -55,40 +107,63 @@ bool EditedDescription::read(TransferFunction& raw, TransferFunction& repaired) 
   return true;
 }
 
-void EditedDescription::ownEdit(const std::function<void(SoTFParams1D&)>& change) {
-  SoTFParams1D* desc = node();
-  if (!desc) return;
+bool EditedDescription::read(TransferFunction& raw, TransferFunction& repaired) {
+  TransferFunction2D raw2D, repaired2D;
+  const bool found = read2D(raw2D, repaired2D);
+  raw = found ? valueAxis(raw2D) : TransferFunction{};
+  repaired = found ? valueAxis(repaired2D) : TransferFunction{};
+  return found;
+}
+
+TransferFunction2D EditedDescription::snapshot() {
+  TransferFunction2D raw;
+  std::vector<std::string> ignored;
+  load(raw, ignored);
+  return raw;
+}
+
+void EditedDescription::ownEdit(const std::function<void()>& change) {
+  if (!node()) return;
   editing_ = true;
-  change(*desc);
+  change();
   editing_ = false;
   takeBaseline();
 }
 
-void EditedDescription::write(const TransferFunction& tf) {
-  ownEdit([&](SoTFParams1D& desc) { desc.setFromModel(tf); });
-}
-
-void EditedDescription::writeTrapezoid(int index, const Trapezoid& t) {
-  ownEdit([&](SoTFParams1D& desc) {
-    if (SoTrapezoid* node = desc.getTrapezoid(index)) node->setFromModel(t);
+void EditedDescription::write(const TransferFunction2D& tf) {
+  ownEdit([&] {
+    if (SoTFParams2D* d = node2D())
+      d->setFromModel(tf);
+    else
+      static_cast<SoTFParams1D*>(node())->setFromModel(valueAxis(tf));
   });
 }
 
-void EditedDescription::record(const TransferFunction& before) { history_.record(before); }
+void EditedDescription::writeTrapezoid(int index, const Trapezoid& t) {
+  ownEdit([&] {
+    if (SoTrapezoid* n = trapezoidNode(index)) n->setFromModel(t);
+  });
+}
 
-bool EditedDescription::step(bool forward, TransferFunction& current) {
+void EditedDescription::writePrimitive(int index, const Trapezoid2D& t) {
+  SoTFParams2D* d = node2D();
+  if (!d) return writeTrapezoid(index, t.value);
+  ownEdit([&] {
+    if (SoTrapezoid2D* n = d->getTrapezoid(index)) n->setFromModel2D(t);
+  });
+}
+
+void EditedDescription::record(const TransferFunction2D& before) { history_.record(before); }
+
+bool EditedDescription::step(bool forward) {
   flushOutsideChange();
-  TransferFunction repaired;
-  read(current, repaired);
+  TransferFunction2D current = snapshot();
   if (!(forward ? history_.redo(current) : history_.undo(current))) return false;
   write(current);
   return true;
 }
 
-void EditedDescription::takeBaseline() {
-  TransferFunction repaired;
-  read(baseline_, repaired);
-}
+void EditedDescription::takeBaseline() { baseline_ = snapshot(); }
 
 void EditedDescription::paramsChanged() {
   SoNode* now = editor_->params.getValue();
@@ -109,9 +184,9 @@ void EditedDescription::flushOutsideChange() {
   if (!pending_) return;
   pending_ = false;
   sensor_->unschedule();
-  const TransferFunction before = baseline_;
+  const TransferFunction2D before = baseline_;
   takeBaseline();
-  if (!sameTransferFunction(before, baseline_)) history_.record(before);
+  if (!sameTransferFunction2D(before, baseline_)) history_.record(before);
 }
 
 void EditedDescription::outsideChangeDone(void* data, SoSensor*) {

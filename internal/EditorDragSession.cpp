@@ -1,11 +1,14 @@
 #include "EditorDragSession.h"
+#include "EditorPlaneScene.h"
 #include "EditorReadout.h"
 #include "TransferEditorController.h"
 
 #include <ShapeTF/core/ColorBarEditing.h>
+#include <ShapeTF/core/Editor2DLayout.h>
 #include <ShapeTF/core/EditorLayout.h>
+#include <ShapeTF/core/TrapezoidEditing2D.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <algorithm>
@@ -13,12 +16,20 @@
 
 namespace shapetf::internal {
 
+std::string EditorDragSession::planeText(const TransferFunction2D& tf, int index) {
+  TransferEditorController& c = controller_;
+  const AxisUnits u = c.units();
+  return describePrimitive2D(tf, index, u == AxisUnits::Normalized, u == AxisUnits::Scalar,
+                             c.doc_.gradientUnits() == SoTFParams2D::NORMALIZED_GRADIENT);
+}
+
 void EditorDragSession::handleDragStarted(const HandleId& id) {
   TransferEditorController& c = controller_;
   SoTransferEditor* editor = c.editor_;
   c.doc_.flushOutsideChange(); // a change made before the press is a step of its own
-  TransferFunction repaired;
-  c.doc_.read(startRaw_, repaired);
+  TransferFunction2D repaired2D;
+  c.doc_.read2D(startRaw_, repaired2D);
+  const TransferFunction repaired = valueAxis(repaired2D);
   dragging_ = true;
   switch (id.kind) {
     case HandleId::Part:
@@ -38,6 +49,14 @@ void EditorDragSession::handleDragStarted(const HandleId& id) {
       break;
     case HandleId::Scroll: startValue_ = c.view().scroll; break;
     case HandleId::Zoom: startValue_ = c.view().zoom; break;
+    case HandleId::Plane:
+      if (id.index < static_cast<int>(repaired2D.primitives.size())) {
+        startPrimitive_ = repaired2D.primitives[id.index];
+        if (editor->selected.getValue() != id.index) c.select(id.index);
+        c.showReadout(planeText(repaired2D, id.index));
+        c.refresh();
+      }
+      break;
   }
 }
 
@@ -49,6 +68,20 @@ void EditorDragSession::handleDragged(const HandleId& id, const SbVec3f& delta) 
   TransferFunction raw, repaired;
   c.doc_.read(raw, repaired);
   switch (id.kind) {
+    case HandleId::Plane: {
+      TransferFunction2D raw2D, repaired2D;
+      c.doc_.read2D(raw2D, repaired2D);
+      if (id.index >= static_cast<int>(repaired2D.primitives.size())) break;
+      const float dp = delta[0] / v.zoom, dq = delta[1] / (layout::kPlaneTop - layout::kPlaneBottom);
+      const Trapezoid2D t = projectPlaneHandle(startPrimitive_, planeHandle(id.plane), dp, dq);
+      if (t != raw2D.primitives[id.index]) {
+        c.doc_.writePrimitive(id.index, t);
+        c.stale_ = true;
+      }
+      repaired2D.primitives[id.index] = t;
+      c.showReadout(planeText(repaired2D, id.index));
+      break;
+    }
     case HandleId::Part: {
       if (id.index >= static_cast<int>(repaired.trapezoids.size())) break;
       // The valid position nearest to the pointer's request: a blocked component slides along
@@ -60,8 +93,8 @@ void EditorDragSession::handleDragged(const HandleId& id, const SbVec3f& delta) 
       break;
     }
     case HandleId::ColorPosition: {
-      SoTFParams1D* desc = c.doc_.node();
-      SoNode* g = desc ? desc->globalLUT.getValue() : nullptr;
+      SoSFNode* field = c.doc_.globalLUTField();
+      SoNode* g = field ? field->getValue() : nullptr;
       if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) break;
       ColorBar bar = repaired.globalColors;
       // Like the trapezoid parts: the nearest valid position, so a triangle slides up to its
@@ -74,7 +107,7 @@ void EditorDragSession::handleDragged(const HandleId& id, const SbVec3f& delta) 
       const float target = lo <= hi ? std::clamp(startValue_ + dx, lo, hi) : startValue_;
       if (dragColorPosition(bar, id.index, target, 0.0f) && !(bar == raw.globalColors)) {
         // The whole (repaired) bar, so colours stay paired with their positions.
-        c.doc_.ownEdit([&](SoTFParams1D&) { static_cast<SoGlobalLUT*>(g)->setFromModel(bar); });
+        c.doc_.ownEdit([&] { static_cast<SoGlobalLUT*>(g)->setFromModel(bar); });
         c.stale_ = true;
       }
       break;
@@ -98,9 +131,7 @@ void EditorDragSession::handleDragFinished(const HandleId&) {
   if (!dragging_) return;
   dragging_ = false;
   TransferEditorController& c = controller_;
-  TransferFunction raw, repaired;
-  c.doc_.read(raw, repaired);
-  if (!sameTransferFunction(startRaw_, raw)) c.doc_.record(startRaw_); // a whole drag: one step
+  if (!sameTransferFunction2D(startRaw_, c.doc_.snapshot())) c.doc_.record(startRaw_); // a whole drag: one step
   c.refresh();
 }
 

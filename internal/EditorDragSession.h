@@ -1,12 +1,16 @@
 #pragma once
 // What a drag of one of SoTransferEditor's draggers does: a trapezoid part moves to the valid
 // position nearest to the pointer's request, a colour position slides between its neighbours,
-// the scroll thumb and zoom knob set the view. A whole drag is one undo step. Internal, not
+// the scroll thumb and zoom knob set the view, a plane handle moves a 2D primitive on both axes
+// (core/TrapezoidEditing2D.h). A whole drag is one undo step. Internal, not
 // installed.
 
 #include "EditorHandles.h"
 
 #include <ShapeTF/core/TransferFunction.h>
+#include <ShapeTF/core/TransferFunction2D.h>
+
+#include <string>
 
 namespace shapetf::internal {
 
@@ -25,10 +29,13 @@ public:
   void handleDragFinished(const HandleId& id) override;
 
 private:
+  /// The read-out while a plane handle is dragged.
+  std::string planeText(const TransferFunction2D& tf, int index);
   TransferEditorController& controller_;
   bool dragging_ = false;
-  TransferFunction startRaw_;
+  TransferFunction2D startRaw_;
   Trapezoid startTrapezoid_;
+  Trapezoid2D startPrimitive_;
   float startValue_ = 0.0f;
 };
 

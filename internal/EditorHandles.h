@@ -1,12 +1,16 @@
 #pragma once
 // The draggers of SoTransferEditor (thesis Figure 4.7): seven per trapezoid (four edge points,
-// three lines), a triangle per global colour position, the scroll-bar thumb and the zoom knob.
+// three lines), a triangle per global colour position, the scroll-bar thumb and the zoom knob,
+// and with a 2D description those of the plane (EditorPlaneHandles).
 // EditorHandles creates them, places them from plain values and forwards their drag callbacks to a
 // listener (the editor), which decides what a motion does. Internal, not installed.
 
 #include <ShapeTF/core/EditorView.h>
 #include <ShapeTF/core/TrapezoidEditing.h>
 #include <ShapeTF/core/TransferFunction.h>
+#include <ShapeTF/core/TransferFunction2D.h>
+
+#include "EditorPlaneHandles.h"
 
 #include <Inventor/SbLinear.h>
 
@@ -25,12 +29,14 @@ class SoTFDragger;
 namespace shapetf::internal {
 
 struct HandleId {
-  enum Kind { Part, ColorPosition, Scroll, Zoom };
+  enum Kind { Part, ColorPosition, Scroll, Zoom, Plane };
   Kind kind = Part;
   int index = -1; ///< trapezoid or colour position
   TrapezoidPart part = TrapezoidPart::LowerLeft;
+  int plane = 0; ///< for Plane: the handle number in planeHandle() order
   friend bool operator==(const HandleId& a, const HandleId& b) {
-    return a.kind == b.kind && a.index == b.index && (a.kind != Part || a.part == b.part);
+    return a.kind == b.kind && a.index == b.index && (a.kind != Part || a.part == b.part) &&
+           (a.kind != Plane || a.plane == b.plane);
   }
 };
 
@@ -60,8 +66,9 @@ public:
   EditorHandles& operator=(const EditorHandles&) = delete;
   ~EditorHandles();
 
-  /// Recreates the draggers when the counts differ from the current ones (never during a drag).
-  void rebuild(int trapezoids, int colorPositions);
+  /// Recreates the draggers when the counts differ from the current ones (never during a drag);
+  /// `planePrimitives` primitives get plane handles (0 for a 1D description).
+  void rebuild(int trapezoids, int colorPositions, int planePrimitives = 0);
   int trapezoidCount() const { return static_cast<int>(trapezoids_.size()); }
   int colorPositionCount() const { return static_cast<int>(triangles_.size()); }
 
@@ -69,6 +76,8 @@ public:
   /// `focus` (the keyboard's part of the selected trapezoid) gets an outline.
   void layout(const TransferFunction& tf, const EditorView& view, int selected, TrapezoidPart focus,
               bool showGlobalBar);
+  /// Places the plane's draggers for `tf` (repaired); nothing without plane handles.
+  void layoutPlane(const TransferFunction2D& tf, const EditorView& view, int selected);
 
   /// Decides, for the press `action` carries, which dragger takes it: of the draggers Coin picks
   /// within its pick radius, the nearest to the pointer (in pixels of `viewport`, positions
@@ -117,6 +126,7 @@ private:
   std::vector<SoTFDragger*> triangles_;
   SoTFDragger* scrollThumb_ = nullptr;
   SoTFDragger* zoomKnob_ = nullptr;
+  std::unique_ptr<EditorPlaneHandles> plane_;
   std::vector<std::unique_ptr<Binding>> bindings_;
   SoSeparator* focus_ = nullptr;
   // The press being handled: the chosen dragger and the picked point that starts it.

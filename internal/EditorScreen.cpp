@@ -14,9 +14,17 @@ bool EditorScreen::setPixels(const SbVec2s& pixels) {
   return true;
 }
 
+bool EditorScreen::setTop(float top) {
+  if (top == top_) return false;
+  top_ = top;
+  return true;
+}
+
 void EditorScreen::fitCamera(SoOrthographicCamera* camera) {
   namespace L = layout;
-  const float w = L::kViewRight - L::kViewLeft, h = L::kViewTop - L::kViewBottom;
+  const float w = L::kViewRight - L::kViewLeft, h = top_ - L::kViewBottom;
+  const SbVec3f centreAt(0.5f * (L::kViewLeft + L::kViewRight), 0.5f * (L::kViewBottom + top_), 5.0f);
+  if (camera->position.getValue() != centreAt) camera->position = centreAt;
   const float aspect = static_cast<float>(pixels_[0]) / pixels_[1];
   const float height = aspect >= 1.0f ? std::max(h, w / aspect) : std::max(w, h * aspect);
   if (camera->height.getValue() != height) camera->height = height;

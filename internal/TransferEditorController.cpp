@@ -1,11 +1,15 @@
 #include "TransferEditorController.h"
 #include "EditorAxis.h"
+#include "EditorPlaneScene.h"
 #include "EditorReadout.h"
 #include "EditorScene.h"
 #include "EditorTissueLabels.h"
+#include <ShapeTF/core/Editor2DLayout.h>
 #include <ShapeTF/core/EditorLayout.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoTrapezoid2D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/SbLine.h>
@@ -96,18 +100,29 @@ void TransferEditorController::syncSelectionFields() {
 
 void TransferEditorController::refresh() {
   stale_ = false;
-  TransferFunction raw, tf;
-  doc_.read(raw, tf);
+  TransferFunction2D raw2D, tf2D;
+  doc_.read2D(raw2D, tf2D);
+  const bool twoD = doc_.is2D();
+  const TransferFunction tf = valueAxis(tf2D);
   const int n = static_cast<int>(tf.trapezoids.size());
-  if (!drag_.dragging()) handles_->rebuild(n, static_cast<int>(tf.globalColors.positions.size()));
+  if (screen_.setTop(twoD ? layout::kView2DTop : layout::kViewTop)) {
+    screen_.fitCamera(editor_->getCamera());
+    decorStale_ = true;
+  }
+  if (!drag_.dragging())
+    handles_->rebuild(n, static_cast<int>(tf.globalColors.positions.size()), twoD ? n : 0);
   // Trapezoids removed elsewhere move the selection, which is not an error.
   if (editor_->selected.getValue() >= n) select(n - 1);
   const int sel = editor_->selected.getValue();
   const EditorView v = view();
   handles_->layout(tf, v, sel, static_cast<TrapezoidPart>(editor_->selectedPart.getValue()),
                    editor_->showGlobalBar.getValue() != FALSE);
-  SoTFParams1D* desc = doc_.node();
-  const AxisUnits units = desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
+  if (twoD) handles_->layoutPlane(tf2D, v, sel);
+  SoNode* desc = doc_.node();
+  const AxisUnits units = this->units();
+  // A 2D description: the 1D view's curve and LUT bar show the profile at the selected band.
+  const float profileAt = twoD && sel >= 0 && sel < n ? gradientBandCentre(tf2D.primitives[sel]) : 0.0f;
+  const bool decorWasStale = decorStale_;
   if (decorStale_) {
     decorStale_ = false;
     readoutStale_ = true;
@@ -122,7 +137,8 @@ void TransferEditorController::refresh() {
     h.logScale = editor_->logHistogram.getValue() != FALSE;
     buildHistogram(static_cast<SoSeparator*>(editor_->getAnyPart("histogramGroup", TRUE)), h, tf, v);
   }
-  sampleLut(tf, 1 << tf.bitsUsed, lut_);
+  sampleLut(twoD ? profileAtGradient(tf2D, profileAt) : tf, 1 << tf.bitsUsed, lut_);
+  buildPlaneView(twoD ? &tf2D : nullptr, sel, profileAt, v, decorWasStale);
   ColorBarInput bars;
   bars.tf = &tf;
   bars.lut = desc ? &lut_ : nullptr;
@@ -140,9 +156,56 @@ void TransferEditorController::refresh() {
   syncSelectionFields();
 }
 
-AxisUnits TransferEditorController::units() {
-  SoTFParams1D* desc = doc_.node();
-  return desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
+AxisUnits TransferEditorController::units() { return axisUnits(doc_.units()); }
+
+void TransferEditorController::buildPlaneView(const TransferFunction2D* tf, int selected, float profileAt,
+                                              const EditorView& v, bool backdrop) {
+  auto* group = static_cast<SoSeparator*>(editor_->getAnyPart("planeGroup", TRUE));
+  if (!tf) {
+    if (group->getNumChildren() > 0) group->removeAllChildren();
+    return;
+  }
+  if (group->getNumChildren() != 2) {
+    group->removeAllChildren();
+    group->addChild(new SoSeparator); // the backdrop: histogram, frame, axis (rebuilt with the decor)
+    group->addChild(new SoSeparator); // the footprints (every refresh)
+    backdrop = true;
+  }
+  PlaneInput in;
+  in.tf = tf;
+  const SoMFFloat& h = editor_->jointHistogram;
+  in.counts.assign(h.getValues(0), h.getValues(0) + h.getNum());
+  const SbVec2i32 size = editor_->jointSize.getValue();
+  in.valueBins = size[0];
+  in.gradientBins = size[1];
+  SbVec2f vr = editor_->jointValueRange.getValue(), gr = editor_->jointGradientRange.getValue();
+  if (vr[0] == 0.0f && vr[1] == 0.0f) vr.setValue(tf->dataMin, tf->dataMax);
+  if (gr[0] == 0.0f && gr[1] == 0.0f) gr.setValue(tf->gradientMin, tf->gradientMax);
+  in.valueMin = vr[0];
+  in.valueMax = vr[1];
+  in.gradientMin = gr[0];
+  in.gradientMax = gr[1];
+  in.selected = selected;
+  in.profileAt = selected >= 0 ? profileAt : -1.0f;
+  in.normalizedGradient = doc_.gradientUnits() == SoTFParams2D::NORMALIZED_GRADIENT;
+  if (backdrop) buildPlaneBackdrop(static_cast<SoSeparator*>(group->getChild(0)), in, v, screen_.metrics());
+  buildPlaneFootprints(static_cast<SoSeparator*>(group->getChild(1)), in, v, screen_.metrics());
+}
+
+void TransferEditorController::checkJointHistogram() {
+  const SbVec2i32 size = editor_->jointSize.getValue();
+  const int n = editor_->jointHistogram.getNum();
+  if (n == 0 && size[0] == 0 && size[1] == 0) return;
+  if (size[0] <= 0 || size[1] <= 0 || static_cast<long long>(size[0]) * size[1] != n)
+    warn("jointHistogram has " + std::to_string(n) + " counts but jointSize is " + std::to_string(size[0]) + " x " +
+         std::to_string(size[1]) + ": no joint histogram is drawn");
+  for (SoSFVec2f* f : {&editor_->jointValueRange, &editor_->jointGradientRange}) {
+    const SbVec2f r = f->getValue();
+    if (r[0] == 0.0f && r[1] == 0.0f) continue;
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1]))
+      warn(std::string(f == &editor_->jointValueRange ? "jointValueRange " : "jointGradientRange ") +
+           std::to_string(r[0]) + " " + std::to_string(r[1]) + " is not a range with min < max: no joint histogram is drawn");
+  }
 }
 
 void TransferEditorController::setViewport(const SbViewportRegion& viewport) {
@@ -192,6 +255,7 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
   doc_.flushOutsideChange();
   TransferFunction before, repaired;
   doc_.read(before, repaired);
+  const TransferFunction2D snapshot = doc_.snapshot();
   const int sel = editor_->selected.getValue();
   if (sel < 0 || sel >= static_cast<int>(repaired.trapezoids.size())) return false;
   const auto part = static_cast<TrapezoidPart>(editor_->selectedPart.getValue());
@@ -201,7 +265,7 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
   showReadout(describePart(repaired, units(), sel, part));
   if (t == before.trapezoids[sel]) return true;
   writeTrapezoid(sel, t);
-  doc_.record(before);
+  doc_.record(snapshot);
   TransferFunction after = repaired;
   after.trapezoids[sel] = t;
   showReadout(describePart(after, units(), sel, part));
@@ -274,43 +338,47 @@ void TransferEditorController::fieldChanged(SoField* f) {
     return refresh();
   }
   if (f == &e.histogram || f == &e.histogramRange || f == &e.logHistogram) decorStale_ = true;
+  if (f == &e.jointHistogram || f == &e.jointSize || f == &e.jointValueRange || f == &e.jointGradientRange) {
+    checkJointHistogram();
+    decorStale_ = true;
+  }
   stale_ = true;
 }
 
 void TransferEditorController::addTrapezoid() {
-  SoTFParams1D* desc = doc_.node();
-  if (!desc) return error("addTrapezoid: params holds no SoTFParams1D");
-  TransferFunction before, repaired;
-  doc_.read(before, repaired);
+  SoMFNode* list = doc_.trapezoidList();
+  if (!list) return error("addTrapezoid: params holds no SoTFParams1D or SoTFParams2D");
+  const TransferFunction2D before = doc_.snapshot();
   const EditorView v = view();
-  auto* node = new SoTrapezoid;
+  // A 2D description gets a primitive over the whole gradient range (its 1D trapezoid).
+  SoTrapezoid* node = doc_.is2D() ? new SoTrapezoid2D : new SoTrapezoid;
   node->setFromModel(newTrapezoidInView(v.visibleStart(), v.visibleWidth()));
-  doc_.ownEdit([&](SoTFParams1D& d) { d.trapezoids.set1Value(d.trapezoids.getNum(), node); });
+  doc_.ownEdit([&] { list->set1Value(list->getNum(), node); });
   doc_.record(before);
-  select(desc->getNumTrapezoids() - 1);
+  select(static_cast<int>(before.primitives.size()));
   refresh();
 }
 
 void TransferEditorController::removeSelected() {
-  SoTFParams1D* desc = doc_.node();
+  SoMFNode* list = doc_.trapezoidList();
+  const TransferFunction2D before = doc_.snapshot();
   const int sel = editor_->selected.getValue();
-  const int n = desc ? desc->getNumTrapezoids() : 0;
-  if (!desc || sel < 0 || sel >= n) return warn("removeSelected: no trapezoid is selected");
-  TransferFunction before, repaired;
-  doc_.read(before, repaired);
-  SoTrapezoid* victim = desc->getTrapezoid(sel);
-  doc_.ownEdit([&](SoTFParams1D& d) { d.trapezoids.deleteValues(d.trapezoids.find(victim), 1); });
+  const int n = list ? static_cast<int>(before.primitives.size()) : 0;
+  if (!list || sel < 0 || sel >= n) return warn("removeSelected: no trapezoid is selected");
+  SoTrapezoid* victim = doc_.trapezoidNode(sel);
+  doc_.ownEdit([&] { list->deleteValues(list->find(victim), 1); });
   doc_.record(before);
   select(std::min(sel, n - 2));
   refresh();
 }
 
 void TransferEditorController::stepHistory(bool forward) {
-  if (!doc_.node()) return error(forward ? "redo: params holds no SoTFParams1D" : "undo: params holds no SoTFParams1D");
-  TransferFunction current;
-  if (!doc_.step(forward, current)) return warn(forward ? "redo: nothing to redo" : "undo: nothing to undo");
-  stale_ = true;
-  const int n = static_cast<int>(current.trapezoids.size());
+  if (!doc_.node())
+    return error(forward ? "redo: params holds no SoTFParams1D or SoTFParams2D"
+                         : "undo: params holds no SoTFParams1D or SoTFParams2D");
+  if (!doc_.step(forward)) return warn(forward ? "redo: nothing to redo" : "undo: nothing to undo");
+  stale_ = decorStale_ = true;
+  const int n = static_cast<int>(doc_.snapshot().primitives.size());
   if (editor_->selected.getValue() >= n) select(n - 1);
   refresh();
 }
@@ -335,6 +403,7 @@ void TransferEditorController::propertyWritten(SoField* f) {
   SoTransferEditor& e = *editor_;
   TransferFunction before, repaired;
   doc_.read(before, repaired);
+  const TransferFunction2D snapshot = doc_.snapshot();
   const int sel = e.selected.getValue();
   if (sel < 0 || sel >= static_cast<int>(before.trapezoids.size())) {
     SbName name;
@@ -365,7 +434,7 @@ void TransferEditorController::propertyWritten(SoField* f) {
   }
   if (t == before.trapezoids[sel]) return;
   writeTrapezoid(sel, t);
-  doc_.record(before);
+  doc_.record(snapshot);
   refresh();
 }
 

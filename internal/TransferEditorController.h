@@ -12,7 +12,7 @@
 #include <Inventor/SbViewVolume.h>
 #include <Inventor/SbViewportRegion.h>
 
-#include <ShapeTF/core/EditHistory.h>
+#include <ShapeTF/core/EditHistory2D.h>
 #include <ShapeTF/core/EditorView.h>
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/TransferFunction.h>
@@ -22,7 +22,6 @@
 
 class SoField;
 class SoHandleEventAction;
-class SoTFParams1D;
 class SoTransferEditor;
 
 namespace shapetf::internal {
@@ -65,7 +64,7 @@ public:
   /// Keyboard: selects the next (previous) part, on to the next (previous) primitive after the
   /// last (first); true when there is a primitive.
   bool cycleFocus(bool forward);
-  const EditHistory& history() const { return doc_.history(); }
+  const EditHistory2D& history() const { return doc_.history(); }
   /// Records an outside change of the description not yet recorded (EditedDescription).
   void flushOutsideChange() { doc_.flushOutsideChange(); }
 
@@ -85,6 +84,11 @@ private:
   /// Shows `text` as the read-out (drawn and in the readout field).
   void showReadout(const std::string& text);
   AxisUnits units();
+  /// The 2D plane (tf NULL: a 1D description, the plane is removed).
+  /// `backdrop`: the histogram and axis are redrawn too (else only the footprints).
+  void buildPlaneView(const TransferFunction2D* tf, int selected, float profileAt, const EditorView& v, bool backdrop);
+  /// Warns when the joint histogram's fields do not fit together (it is then not drawn).
+  void checkJointHistogram();
 
   SoTransferEditor* editor_;
   EditedDescription doc_;

@@ -8,6 +8,7 @@
 #include <ShapeTF/draggers/SoTFScrollBarDragger.h>
 #include <ShapeTF/draggers/SoTFTriangleDragger.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 
 #include <Inventor/actions/SoCallbackAction.h>
 #include <Inventor/actions/SoGLRenderAction.h>
@@ -44,6 +45,7 @@ void fieldChangedCB(void* data, SoSensor* sensor) {
 void SoTransferEditor::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
   SoTFParams1D::initClass();
+  SoTFParams2D::initClass();
   SoTFPointDragger::initClass();
   SoTFLineDragger::initClass();
   SoTFTriangleDragger::initClass();
@@ -55,7 +57,8 @@ SoTransferEditor::SoTransferEditor() {
   SO_KIT_CONSTRUCTOR(SoTransferEditor);
   SO_KIT_ADD_CATALOG_ENTRY(topSeparator, SoSeparator, FALSE, this, "", FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(camera, SoOrthographicCamera, FALSE, topSeparator, lightModel, TRUE);
-  SO_KIT_ADD_CATALOG_ENTRY(lightModel, SoLightModel, FALSE, topSeparator, histogramGroup, FALSE);
+  SO_KIT_ADD_CATALOG_ENTRY(lightModel, SoLightModel, FALSE, topSeparator, planeGroup, FALSE);
+  SO_KIT_ADD_CATALOG_ENTRY(planeGroup, SoSeparator, FALSE, topSeparator, histogramGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(histogramGroup, SoSeparator, FALSE, topSeparator, axisGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(axisGroup, SoSeparator, FALSE, topSeparator, colorBarGroup, FALSE);
   SO_KIT_ADD_CATALOG_ENTRY(colorBarGroup, SoSeparator, FALSE, topSeparator, tissueLabelGroup, FALSE);
@@ -68,6 +71,10 @@ SoTransferEditor::SoTransferEditor() {
 #undef SHAPETF_ADD_KIT_FIELD
   SO_KIT_ADD_FIELD(histogram, (0.0f));
   SO_KIT_ADD_FIELD(histogramRange, (0.0f, 0.0f));
+  SO_KIT_ADD_FIELD(jointHistogram, (0.0f));
+  SO_KIT_ADD_FIELD(jointSize, (0, 0));
+  SO_KIT_ADD_FIELD(jointValueRange, (0.0f, 0.0f));
+  SO_KIT_ADD_FIELD(jointGradientRange, (0.0f, 0.0f));
   SO_KIT_DEFINE_ENUM_VALUE(Part, LOWER_LEFT);
   SO_KIT_DEFINE_ENUM_VALUE(Part, UPPER_LEFT);
   SO_KIT_DEFINE_ENUM_VALUE(Part, UPPER_RIGHT);
@@ -78,6 +85,8 @@ SoTransferEditor::SoTransferEditor() {
   SO_KIT_SET_SF_ENUM_TYPE(selectedPart, Part);
   histogram.setNum(0);
   histogram.setDefault(TRUE);
+  jointHistogram.setNum(0);
+  jointHistogram.setDefault(TRUE);
   currentTrapezoidColors.setNum(0);
   currentTrapezoidColors.setDefault(TRUE);
   SO_KIT_INIT_INSTANCE();
@@ -93,7 +102,8 @@ SoTransferEditor::SoTransferEditor() {
 
   controller_ = std::make_unique<shapetf::internal::TransferEditorController>(this);
   setDefaultOnNonWritingFields();
-  SoField* watched[] = {&params, &histogram, &histogramRange, &logHistogram, &selected, &isSimple,
+  SoField* watched[] = {&params, &histogram, &histogramRange, &jointHistogram, &jointSize, &jointValueRange,
+                        &jointGradientRange, &logHistogram, &selected, &isSimple,
                         &active, &useGlobalColors, &currentTrapezoidColors, &addTrapezoid, &removeSelected,
                         &undo, &redo, &zoom, &scroll, &modulateLutByAlpha, &showGlobalBar, &selectedPart};
   for (SoField* f : watched) {
@@ -139,6 +149,7 @@ void SoTransferEditor::setDefaultOnNonWritingFields() {
   topSeparator.setDefault(TRUE);
   camera.setDefault(TRUE);
   lightModel.setDefault(TRUE);
+  planeGroup.setDefault(TRUE);
   histogramGroup.setDefault(TRUE);
   axisGroup.setDefault(TRUE);
   colorBarGroup.setDefault(TRUE);
@@ -175,6 +186,13 @@ SoOrthographicCamera* SoTransferEditor::getCamera() {
 SbVec3f SoTransferEditor::getPartGrabPoint(int index, shapetf::TrapezoidPart part) {
   controller_->refreshIfStale();
   return controller_->handles().grabPoint({shapetf::internal::HandleId::Part, index, part});
+}
+
+SbVec3f SoTransferEditor::getPlaneGrabPoint(int index, const shapetf::PlaneHandle& handle) {
+  controller_->refreshIfStale();
+  const int number = shapetf::planeHandleIndex(handle);
+  if (number < 0) return SbVec3f(0, 0, 0);
+  return controller_->handles().grabPoint({shapetf::internal::HandleId::Plane, index, {}, number});
 }
 
 SbVec3f SoTransferEditor::getColorPositionGrabPoint(int index) {

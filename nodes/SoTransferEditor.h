@@ -1,11 +1,12 @@
 #pragma once
 /// \file
-/// SoTransferEditor: the 1D transfer-function editor of thesis chapter 4 (SoRadTransferEditor),
-/// a nodekit that draws a description and edits it in place with draggers.
+/// SoTransferEditor: the transfer-function editor of thesis chapter 4 (SoRadTransferEditor),
+/// a nodekit that draws a description and edits it in place with draggers; with a 2D description
+/// (issue 16) also its plane of value x gradient magnitude.
 ///
-/// It edits the SoTFParams1D in `params` directly (no copy): everything that holds the same node,
-/// an SoLUT1D, an SoPCA, a renderer, follows every edit through Coin notification, also during a
-/// drag (each motion event writes the trapezoid's fields).
+/// It edits the SoTFParams1D or SoTFParams2D in `params` directly (no copy): everything that holds
+/// the same node, an SoLUT1D or SoLUT2D, an SoPCA, a renderer, follows every edit through Coin
+/// notification, also during a drag (each motion event writes the trapezoid's fields).
 ///
 /// View: the kit contains its own SoOrthographicCamera (part "camera") looking at the rectangle
 /// shapetf::layout::kView{Left,Right,Bottom,Top} (about [-0.1, 1.04] x [-0.32, 0.55]) of its own
@@ -37,14 +38,25 @@
 /// Ctrl+Left/Right (and Left/Right with nothing selected) scroll by a tenth of the view.
 ///
 /// Fields:
-///   - params (SoSFNode): the SoTFParams1D to edit. Anything else is reported (SoDebugError) and
-///     nothing is drawn or edited. Default NULL.
+///   - params (SoSFNode): the SoTFParams1D or SoTFParams2D to edit. Anything else is reported
+///     (SoDebugError) and nothing is drawn or edited. Default NULL.
 ///   - histogram (SoMFFloat): bin counts drawn behind the curves (e.g. connected from SoLoadRaw's
 ///     output of the same name). Non-finite or negative counts count as 0. Default empty (none).
 ///   - histogramRange (SoSFVec2f): data values of the first bin's left edge and the last bin's
 ///     right edge (data units, as SoLoadRaw's output). 0 0 means the description's dataRange.
 ///     Default 0 0.
 ///   - logHistogram (SoSFBool): bars of height log(1 + count) instead of count. Default FALSE.
+///   - jointHistogram (SoMFFloat): the plane's backdrop with a 2D description: counts, index
+///     g * valueBins + v (connect SoGradientVolume's output of the same name). Drawn with grey
+///     log(1 + count) / log(1 + max count); non-finite or negative counts count as 0. Nothing is
+///     drawn (with a warning) when the count of entries is not valueBins * gradientBins. Default
+///     empty.
+///   - jointSize (SoSFVec2i32): valueBins and gradientBins of jointHistogram. Default 0 0.
+///   - jointValueRange (SoSFVec2f): data values of the first value bin's left edge and the last
+///     one's right edge; 0 0 means the description's dataRange. Default 0 0.
+///   - jointGradientRange (SoSFVec2f): gradient magnitudes (HU/mm) of the first gradient bin's
+///     lower edge and the last one's upper edge; 0 0 means the description's gradientRange.
+///     A range that is not finite with min < max draws no histogram, with a warning. Default 0 0.
 ///   - selected (SoSFInt32): index of the selected trapezoid in params' trapezoids (counting
 ///     SoTrapezoid entries only), -1 for none. A value out of range is refused with an error
 ///     message and the previous selection stays. Default -1.
@@ -90,6 +102,25 @@
 ///     the axis units. Default "".
 /// The fields from `params` to `readout` in SHAPETF_TRANSFER_EDITOR_GUI_FIELDS are those an
 /// SoTFEditorGUI mirrors.
+/// 2D view (params holds an SoTFParams2D; core/Editor2DLayout.h, core/TrapezoidEditing2D.h): the
+/// camera then also shows the plane above the 1D view (world y from 0.66, gradient 0, to 1.16,
+/// gradient 1; the top of the shown rectangle moves from 0.56 to 1.24). x is the same visible
+/// value window in both, so zoom and scroll act on both. The plane shows the joint histogram
+/// (below) as a log-grey image, the gradient axis with ticks in the description's gradientUnits,
+/// and each primitive's footprint: the outer rectangle (where its opacity is above 0) thin, the
+/// inner one (both plateaus) thick; amber for the selected one. Every primitive has a body point
+/// at the centre of its inner rectangle: a press selects it, a drag moves it on both axes. The
+/// selected one also has its four value edges and four gradient edges as line draggers (each
+/// moves one position) and the eight corners of its rectangles as point draggers (each moves a
+/// value and a gradient position); every motion keeps thesis 4.2.1's restrictions on each axis,
+/// sliding along a limit as in 1D; heights are edited in the 1D view. The 1D view below shows
+/// the value trapezoids with their 1D draggers as for a 1D description (the keys act there too),
+/// while its curve, its LUT colourbar and the pointer opacity show the profile at the selected
+/// primitive's gradient band (the middle of its gradient plateau, drawn as a dashed line across
+/// the plane): every primitive's value trapezoid times its gradient shape there, i.e. that row of
+/// the 2D LUT. Undo and redo restore both axes. A new trapezoid (addTrapezoid) covers the whole
+/// gradient range.
+///
 /// The global colourbar itself is edited in params' SoGlobalLUT (its colors and positions);
 /// the triangle draggers move its positions, which must stay ascending in [0,1].
 ///
@@ -99,6 +130,10 @@
 ///   params NULL
 ///   histogram [ ]
 ///   histogramRange 0 0
+///   jointHistogram [ ]
+///   jointSize 0 0
+///   jointValueRange 0 0
+///   jointGradientRange 0 0
 ///   logHistogram FALSE
 ///   selected -1
 ///   isSimple FALSE
@@ -118,6 +153,7 @@
 #include <ShapeTF/core/EditHistory.h>
 #include <ShapeTF/core/EditorView.h>
 #include <ShapeTF/core/TrapezoidEditing.h>
+#include <ShapeTF/core/TrapezoidEditing2D.h>
 
 #include <Inventor/SbLinear.h>
 #include <Inventor/fields/SoMFColor.h>
@@ -130,6 +166,7 @@
 #include <Inventor/fields/SoSFNode.h>
 #include <Inventor/fields/SoSFTrigger.h>
 #include <Inventor/fields/SoSFVec2f.h>
+#include <Inventor/fields/SoSFVec2i32.h>
 #include <Inventor/nodekits/SoBaseKit.h>
 #include <Inventor/nodekits/SoSubKit.h>
 
@@ -162,6 +199,7 @@
   X(SoSFFloat, pointerOpacity, (0.0f))                                                                   \
   X(SoSFString, readout, (""))
 
+/// Declares one field of SHAPETF_TRANSFER_EDITOR_GUI_FIELDS (used as its X).
 #define SHAPETF_DECLARE_FIELD(type, name, value) type name;
 
 class SoFieldSensor;
@@ -174,12 +212,14 @@ class EditorHandles;
 class TransferEditorController;
 } // namespace shapetf::internal
 
+/// The transfer-function editor nodekit (1D, and 2D with an SoTFParams2D); see the file description.
 class SHAPETF_EXPORT SoTransferEditor : public SoBaseKit {
   typedef SoBaseKit inherited;
   SO_KIT_HEADER(SoTransferEditor);
   SO_KIT_CATALOG_ENTRY_HEADER(topSeparator);
   SO_KIT_CATALOG_ENTRY_HEADER(camera);
   SO_KIT_CATALOG_ENTRY_HEADER(lightModel);
+  SO_KIT_CATALOG_ENTRY_HEADER(planeGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(histogramGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(axisGroup);
   SO_KIT_CATALOG_ENTRY_HEADER(colorBarGroup);
@@ -188,15 +228,42 @@ class SHAPETF_EXPORT SoTransferEditor : public SoBaseKit {
   SO_KIT_CATALOG_ENTRY_HEADER(handleGroup);
 
 public:
-  /// Parts of a trapezoid, in the order of shapetf::TrapezoidPart.
-  enum Part { LOWER_LEFT, UPPER_LEFT, UPPER_RIGHT, LOWER_RIGHT, LEFT_SLOPE, RIGHT_SLOPE, PLATEAU };
+  /// Parts of a trapezoid, in the order of shapetf::TrapezoidPart (the values of selectedPart).
+  enum Part {
+    LOWER_LEFT,  ///< the lower left point
+    UPPER_LEFT,  ///< the upper left point
+    UPPER_RIGHT, ///< the upper right point
+    LOWER_RIGHT, ///< the lower right point
+    LEFT_SLOPE,  ///< the left slope (both left points)
+    RIGHT_SLOPE, ///< the right slope (both right points)
+    PLATEAU      ///< the plateau (the whole trapezoid, and its height)
+  };
 
+  /// Registers the class and the draggers it uses with Coin (ShapeTF::init() calls it).
   static void initClass();
+  /// An editor with no description (nothing to draw).
   SoTransferEditor();
 
+  /// Histogram bin counts drawn behind the curves; see the file description. Default empty.
   SoMFFloat histogram;
+  /// Data values of the histogram's outer edges; 0 0: the description's dataRange. Default 0 0.
   SoSFVec2f histogramRange;
+  /// The plane's joint histogram, index g * valueBins + v; see the file description. Default empty.
+  SoMFFloat jointHistogram;
+  /// valueBins and gradientBins of jointHistogram. Default 0 0.
+  SoSFVec2i32 jointSize;
+  /// Data values of jointHistogram's outer value edges; 0 0: the dataRange. Default 0 0.
+  SoSFVec2f jointValueRange;
+  /// HU/mm of jointHistogram's outer gradient edges; 0 0: the gradientRange. Default 0 0.
+  SoSFVec2f jointGradientRange;
+  /// \name The fields SoTFEditorGUI mirrors
+  /// params, selected, isSimple, active, useGlobalColors, currentTrapezoidColors, addTrapezoid,
+  /// removeSelected, undo, redo, zoom, scroll, logHistogram, modulateLutByAlpha, showGlobalBar,
+  /// selectedPart, trackPointer and the read-outs pointerInside, pointerValue, pointerOpacity,
+  /// readout (SHAPETF_TRANSFER_EDITOR_GUI_FIELDS); each is described in the file description.
+  ///@{
   SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_DECLARE_FIELD)
+  ///@}
 
   /// Gives `field` the value names of this class's enum field called `name` (for nodes that
   /// mirror it); nothing for another name. Call after SoTransferEditor::initClass().
@@ -209,37 +276,53 @@ public:
   /// The kit's camera (for projecting positions to pixels, e.g. in tests and scripts).
   SoOrthographicCamera* getCamera();
 
-  /// World points (the kit's own 2D units) where a press grabs a dragger: a part of trapezoid
-  /// `index`, the triangle of global colour position `index`, the scroll thumb, the zoom knob.
-  /// (0,0,0) when there is no such dragger.
+  /// World point (the kit's own 2D units) where a press grabs part `part` of trapezoid `index`
+  /// (a point's centre, a line's middle); (0,0,0) when there is no such dragger.
   SbVec3f getPartGrabPoint(int index, shapetf::TrapezoidPart part);
+  /// World point where a press grabs plane handle `handle` of primitive `index` of a 2D
+  /// description (a point's centre, an edge's middle). The edges and corners are shown, and can
+  /// be grabbed, for the selected primitive only; the body for every primitive. (0,0,0) when
+  /// there is no such dragger (a 1D description, no such primitive, a combination that is no
+  /// handle).
+  SbVec3f getPlaneGrabPoint(int index, const shapetf::PlaneHandle& handle);
+  /// World point where a press grabs the triangle of global colour position `index`; (0,0,0)
+  /// when there is none.
   SbVec3f getColorPositionGrabPoint(int index);
+  /// World point where a press grabs the scroll-bar thumb (its centre).
   SbVec3f getScrollGrabPoint();
+  /// World point where a press grabs the zoom knob.
   SbVec3f getZoomGrabPoint();
 
   /// The candidates of the last press under the pointer, best first (see above), as parts of
-  /// trapezoids (index, part); other draggers as index -1. For tests.
+  /// trapezoids (index, part); other draggers (plane handles included) as index -1. For tests.
   std::vector<std::pair<int, shapetf::TrapezoidPart>> getLastPressCandidates() const;
 
-  /// Steps in the edit history; an outside change not yet recorded (see undo above) is recorded
-  /// first.
+  /// Steps undo can go back in the edit history; an outside change not yet recorded (see undo
+  /// above) is recorded first.
   std::size_t getUndoCount() const;
+  /// Steps redo can go forward; an outside change not yet recorded is recorded first.
   std::size_t getRedoCount() const;
 
   /// Internal: the behaviour behind the fields (internal/TransferEditorController.h).
   shapetf::internal::TransferEditorController* controller() { return controller_.get(); }
 
-  SoTransferEditor(const SoTransferEditor&) = delete;
-  SoTransferEditor& operator=(const SoTransferEditor&) = delete;
+  SoTransferEditor(const SoTransferEditor&) = delete;            ///< Nodes are not copied by value.
+  SoTransferEditor& operator=(const SoTransferEditor&) = delete; ///< Nodes are not copied by value.
 
+  /// Fits the camera to the viewport and brings the drawing up to date, then renders the parts.
   void GLRender(SoGLRenderAction* action) override;
+  /// Keys (see above), then the press is given to the nearest dragger, other events to the parts.
   void handleEvent(SoHandleEventAction* action) override;
+  /// Picks the parts as they are drawn now.
   void rayPick(SoRayPickAction* action) override;
+  /// The bounding box of the parts as they are drawn now.
   void getBoundingBox(SoGetBoundingBoxAction* action) override;
+  /// Traverses the parts as they are drawn now.
   void callback(SoCallbackAction* action) override;
 
 protected:
   ~SoTransferEditor() override;
+  /// The parts and the read-outs are rebuilt from the fields: files carry only the fields.
   void setDefaultOnNonWritingFields() override;
   /// A copy gets draggers of its own, bound to its own behaviour (Coin's kit copy would share
   /// the original's drag callbacks).

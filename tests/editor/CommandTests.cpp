@@ -106,7 +106,7 @@ TEST_CASE("params of another type or empty: no crash, a clear message", "[editor
   editor->ref();
   editor->params = new SoCube;
   editor->update();
-  CHECK(messages.contains("not an SoTFParams1D: nothing to draw or edit"));
+  CHECK(messages.contains("not an SoTFParams1D or SoTFParams2D: nothing to draw or edit"));
   CHECK(messages.contains("Cube"));
   editor->addTrapezoid.touch();
   CHECK(messages.contains("addTrapezoid: params holds no SoTFParams1D"));
