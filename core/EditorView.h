@@ -23,17 +23,24 @@
 
 namespace shapetf {
 
-constexpr float kMinZoom = 1.0f;
-constexpr float kMaxZoom = 21.0f;
+constexpr float kMinZoom = 1.0f;  ///< Smallest zoom: the whole data range.
+constexpr float kMaxZoom = 21.0f; ///< Largest zoom: 1/21 of the data range.
 
-enum class AxisUnits { Hounsfield, Normalized, Scalar };
+/// Units of the data axis (see the file description).
+enum class AxisUnits {
+  Hounsfield, ///< data values, dataMin .. dataMax
+  Normalized, ///< normalized positions 0 .. 1
+  Scalar      ///< scalars 0 .. 2^bitsUsed - 1
+};
 
+/// The visible window of the editor: zoom and scroll (see the file description).
 struct EditorView {
-  float zoom = 1.0f;
-  float scroll = 0.0f;
+  float zoom = 1.0f;   ///< Magnification in [kMinZoom, kMaxZoom]. Default 1.
+  float scroll = 0.0f; ///< Window position in [0, 1], 0 the left end. Default 0.
 
-  /// Normalized position at the left edge of the view, and the visible width (1/zoom).
+  /// Normalized position at the left edge of the view.
   float visibleStart() const { return scroll * (1.0f - 1.0f / zoom); }
+  /// The visible width in normalized positions (1/zoom).
   float visibleWidth() const { return 1.0f / zoom; }
   /// View x of normalized position p (outside [0,1] when p is not visible).
   float toView(float p) const { return (p - visibleStart()) * zoom; }
@@ -54,10 +61,11 @@ SHAPETF_EXPORT double toAxisValue(const TransferFunction& tf, AxisUnits units, d
 /// Normalized position of display value v (inverse of toAxisValue).
 SHAPETF_EXPORT double fromAxisValue(const TransferFunction& tf, AxisUnits units, double v);
 
+/// One tick of the data axis.
 struct AxisTick {
   float position = 0.0f; ///< normalized position of the tick
   double value = 0.0;    ///< its value in the axis units
-  std::string label;
+  std::string label;     ///< its label, without needless decimals
 };
 
 /// Ticks on the visible window: a round step (1, 2 or 5 times a power of ten in the axis units)

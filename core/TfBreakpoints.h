@@ -24,19 +24,23 @@
 
 namespace shapetf {
 
+/// A point of the piecewise-linear opacity.
 struct OpacityBreakpoint {
-  double p = 0.0;
-  double alpha = 0.0;
+  double p = 0.0;     ///< normalized position in [0, 1]
+  double alpha = 0.0; ///< the LUT opacity there
 };
 
+/// A point of the colour polyline.
 struct ColorBreakpoint {
-  double p = 0.0;
-  Rgb color;
+  double p = 0.0; ///< normalized position entry / size
+  Rgb color;      ///< the LUT entry's colour
 };
 
+/// The exact breakpoints of the LUT opacity of `tf` (see the file description), ascending in p.
 SHAPETF_EXPORT std::vector<OpacityBreakpoint> opacityBreakpoints(const TransferFunction& tf);
 
-/// Throws shapetf::Error for an empty LUT or a tolerance that is not a finite number >= 0.
+/// The fewest entries of `lut` whose linear interpolation is within `tolerance` of every entry's
+/// colour in each channel (see the file description). Throws shapetf::Error for an empty LUT or a tolerance that is not a finite number >= 0.
 SHAPETF_EXPORT std::vector<ColorBreakpoint> colorPolyline(const Lut& lut, double tolerance);
 
 } // namespace shapetf

@@ -30,16 +30,27 @@
 
 namespace shapetf {
 
-enum class TrapezoidPart { LowerLeft, UpperLeft, UpperRight, LowerRight, LeftSlope, RightSlope, Plateau };
+/// The draggable parts of a trapezoid (thesis Figure 4.7); their motion is in the file description.
+enum class TrapezoidPart {
+  LowerLeft,  ///< the lower left point (lowerLeft)
+  UpperLeft,  ///< the upper left point (upperLeft and the height)
+  UpperRight, ///< the upper right point (upperRight and the height)
+  LowerRight, ///< the lower right point (lowerRight)
+  LeftSlope,  ///< the left slope (lowerLeft and upperLeft together)
+  RightSlope, ///< the right slope (upperRight and lowerRight together)
+  Plateau     ///< the plateau (all four positions, and the height)
+};
 
+/// Number of TrapezoidPart values.
 constexpr int kTrapezoidPartCount = 7;
 
 /// Name of a part, e.g. "upperLeft", "plateau" (for messages).
 SHAPETF_EXPORT const char* partName(TrapezoidPart part);
 
-/// Whether `part` of `t` can move at all, and in which directions (a ramp's right points and
-/// slope are fixed horizontally; LowerRight and RightSlope of a ramp do not move).
+/// Whether `part` of `t` moves horizontally (a ramp's right points and slope are fixed
+/// horizontally; LowerRight and RightSlope of a ramp do not move at all).
 SHAPETF_EXPORT bool partMovesX(const Trapezoid& t, TrapezoidPart part);
+/// Whether `part` of `t` changes the height (the upper points and the plateau).
 SHAPETF_EXPORT bool partMovesHeight(const Trapezoid& t, TrapezoidPart part);
 
 /// The unconstrained result of moving `part` of `start` by (dx, dh), following the motion rules
@@ -55,9 +66,12 @@ SHAPETF_EXPORT bool dragPart(Trapezoid& current, const Trapezoid& start, Trapezo
 /// [dhMin, dhMax], each range containing 0. An axis the part does not move along has the range
 /// [0, 0]. For an invalid `start` the ranges may be empty (min > max).
 struct PartLimits {
-  float dxMin = 0.0f, dxMax = 0.0f;
-  float dhMin = 0.0f, dhMax = 0.0f;
+  float dxMin = 0.0f; ///< smallest valid dx (<= 0)
+  float dxMax = 0.0f; ///< largest valid dx (>= 0)
+  float dhMin = 0.0f; ///< smallest valid dh (<= 0)
+  float dhMax = 0.0f; ///< largest valid dh (>= 0)
 };
+/// The limits of the motions of `part` of `start` (see PartLimits).
 SHAPETF_EXPORT PartLimits partLimits(const Trapezoid& start, TrapezoidPart part);
 
 /// The valid trapezoid nearest to movePart(start, part, dx, dh) among the motions of `part`:
