@@ -1,11 +1,15 @@
 // SoTransferEditor with a 2D description rendered offscreen (EGL): the joint histogram's grey is
 // in the plane where its counts are, the selected primitive's footprint outline is amber where
 // its edges are, another's is grey-blue. With SHAPETF_EDITOR_2D_IMAGE set
-// (scripts/make-editor-image.sh) iv/tf/2d/cta_01_2d.iv is also rendered at 960 x 720 with a CT-like
-// joint histogram (the arches of material boundaries) and written there as a PNG.
+// (scripts/make-editor-image.sh) iv/tf/2d/cta_01_2d.iv is also rendered at 960 x 720 over the joint
+// histogram of the 256^3 head phantom (core/HeadPhantom.h, gradients of core/GradientVolume.h)
+// and written there as a PNG.
 #include <support/TestSupport.h>
 
 #include <ShapeTF/core/Editor2DLayout.h>
+#include <ShapeTF/core/GradientVolume.h>
+#include <ShapeTF/core/HeadPhantom.h>
+#include <ShapeTF/core/JointHistogram.h>
 #include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
@@ -51,26 +55,6 @@ bool anyNear(const std::vector<std::array<int, 3>>& pixels, int r, int g, int b,
     if (std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[2] - b) <= tolerance)
       return true;
   return false;
-}
-
-// The arches material boundaries make in a value x gradient histogram (Kindlmann and Durkin):
-// between values a and b the gradient peaks halfway; plus the materials themselves at low gradient.
-std::vector<float> ctJointHistogram(int vb, int gb, float vmin, float vmax, float gmax) {
-  std::vector<float> h(std::size_t(vb) * gb, 0.0f);
-  auto add = [&](float v, float g, float w) {
-    const int i = static_cast<int>((v - vmin) / (vmax - vmin) * vb), j = static_cast<int>(g / gmax * gb);
-    if (i >= 0 && i < vb && j >= 0 && j < gb) h[std::size_t(j) * vb + i] += w;
-  };
-  const float materials[4][2] = {{-1000, 9000}, {40, 5000}, {200, 600}, {1200, 900}};
-  for (const auto& m : materials)
-    for (int k = 0; k < 400; ++k) add(m[0] + 30.0f * std::sin(k * 0.37f), 60.0f * (k % 20) / 20.0f, m[1] / 400);
-  const float arches[3][3] = {{-1000, 40, 900}, {40, 1200, 700}, {200, 1200, 750}};
-  for (const auto& a : arches)
-    for (int k = 0; k <= 600; ++k) {
-      const float t = k / 600.0f, v = a[0] + t * (a[1] - a[0]);
-      add(v, a[2] * 4 * t * (1 - t), 8.0f);
-    }
-  return h;
 }
 
 Frame render(SoSeparator* root, SoTransferEditor* editor, int w, int h) {
@@ -143,10 +127,11 @@ TEST_CASE("the editor's 2D plane: histogram grey and footprint outlines where ex
     REQUIRE(loaded);
     editor->params = loaded;
     loaded->unref();
-    const int vb = 256, gb = 128;
-    const std::vector<float> h = ctJointHistogram(vb, gb, -1024, 3072, 1000);
-    editor->jointHistogram.setValues(0, static_cast<int>(h.size()), h.data());
-    editor->jointSize.setValue(vb, gb);
+    const Volume phantom = makeHeadPhantom(256);
+    const JointHistogram h = computeJointHistogram(phantom, computeGradientMagnitude(phantom), 512, 200, -1024.0f,
+                                                   3072.0f, 0.0f, 1000.0f);
+    editor->jointHistogram.setValues(0, static_cast<int>(h.counts.size()), h.counts.data());
+    editor->jointSize.setValue(h.valueBins, h.gradientBins);
     editor->zoom = 2.5f;
     editor->scroll = 0.2f;
     editor->selected = 1;
