@@ -167,3 +167,17 @@ TEST_CASE("2D: a new trapezoid covers the whole gradient range, removal and undo
   rig.editor->undo.touch();
   CHECK(rig.model().primitives == test::sampleTransferFunction2D().primitives);
 }
+
+TEST_CASE("2D: zoom acts on the plane's value axis, not on its gradient axis", "[editor][dragger][2d]") {
+  EditorRig2D rig(test::sampleTransferFunction2D());
+  rig.editor->zoom = 3.0f;
+  rig.editor->scroll = 0.0f; // the window 0 .. 1/3 holds primitive A
+  rig.editor->selected = 0;
+  const Trapezoid2D before = rig.model().primitives[0];
+  rig.dragPlane(0, planeHandle(12), SbVec2s(9, 10)); // inner corner upperLeft / gradientUpperLeft
+  const Trapezoid2D t = rig.model().primitives[0];
+  CHECK(t.value.upperLeft == Approx(before.value.upperLeft + dp(rig, 9) / 3.0).margin(1e-5));
+  CHECK(t.gradientUpperLeft == Approx(before.gradientUpperLeft + dq(rig, 10)).margin(1e-5));
+  // The footprint is drawn at view x: the grab point of the value edge lowerLeft at (0.1 - 0) * 3.
+  CHECK(rig.editor->getPlaneGrabPoint(0, {K::ValueEdge, P::LowerLeft, P::Plateau})[0] == Approx(0.3f));
+}
