@@ -220,21 +220,40 @@ void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
   SbLine ray;
   viewVolume().projectPointToLine(normalized, ray);
   const SbVec3f world = ray.getPosition();
-  const bool inside = world[0] >= 0.0f && world[0] <= 1.0f && world[1] >= 0.0f && world[1] <= layout::kCurveHeight;
+  const bool inX = world[0] >= 0.0f && world[0] <= 1.0f;
+  const bool inCurve = inX && world[1] >= 0.0f && world[1] <= layout::kCurveHeight;
+  const bool inPlane = inX && world[1] >= layout::kPlaneBottom && world[1] <= layout::kPlaneTop && doc_.is2D();
+  const bool inside = inCurve || inPlane;
   if (bool(editor_->pointerInside.getValue()) != inside) editor_->pointerInside = inside;
   editor_->pointerInside.setDefault(TRUE);
   if (!inside) return showReadout("");
-  TransferFunction raw, tf;
-  doc_.read(raw, tf);
+  TransferFunction2D raw, tf2D;
+  doc_.read2D(raw, tf2D);
+  const TransferFunction tf = valueAxis(tf2D);
   const float p = view().toPosition(world[0]);
   const float value = static_cast<float>(toAxisValue(tf, units(), p));
   const int n = lut_.size();
-  const float alpha = n > 0 ? lut_.alpha[std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1)] : 0.0f;
+  const int entry = n > 0 ? std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1) : 0;
+  float alpha = n > 0 ? lut_.alpha[entry] : 0.0f;
+  std::string gradientText;
+  if (inPlane) {
+    // The 2D opacity at the LUT entry's value and the pointer's gradient (alpha = max, as SoLUT2D).
+    const float q = layout::planeQ(world[1]);
+    alpha = 0.0f;
+    for (const Trapezoid2D& t : tf2D.primitives)
+      if (t.value.active) alpha = std::max(alpha, trapezoid2DAlpha(t, n > 0 ? float(entry) / n : p, q));
+    char text[48];
+    if (doc_.gradientUnits() == SoTFParams2D::NORMALIZED_GRADIENT)
+      std::snprintf(text, sizeof text, ", gradient %.3f", q);
+    else
+      std::snprintf(text, sizeof text, ", gradient %.0f HU/mm", tf2D.toGradientValue(q));
+    gradientText = text;
+  }
   if (editor_->pointerValue.getValue() != value) editor_->pointerValue = value;
   if (editor_->pointerOpacity.getValue() != alpha) editor_->pointerOpacity = alpha;
   editor_->pointerValue.setDefault(TRUE);
   editor_->pointerOpacity.setDefault(TRUE);
-  showReadout(pointerText(tf, units(), p, alpha));
+  showReadout(pointerText(tf, units(), p, alpha) + gradientText);
 }
 
 void TransferEditorController::beginPress(SoHandleEventAction* action, const SbViewportRegion& viewport, bool cycle) {

@@ -93,10 +93,13 @@
 ///     keeps the pointer read-outs as they are (the dragged part's values are still shown).
 ///     Default TRUE.
 /// Read-outs (outputs, set by the editor, never written to files):
-///   - pointerInside (SoSFBool): the pointer is over the curve area. Default FALSE.
+///   - pointerInside (SoSFBool): the pointer is over the curve area (or, with a 2D description,
+///     over the plane). Default FALSE.
 ///   - pointerValue (SoSFFloat): the data value under the pointer in the axis units (HU,
 ///     0..1 or scalars, as the axis). Default 0.
-///   - pointerOpacity (SoSFFloat): the opacity of the resulting LUT at that value. Default 0.
+///   - pointerOpacity (SoSFFloat): the opacity of the resulting LUT at that value (over the plane:
+///     of the 2D LUT at that value and the pointer's gradient magnitude, which the read-out adds).
+///     Default 0.
 ///   - readout (SoSFString): the line drawn at the top right of the editor: pointer value and
 ///     opacity, or while a part is dragged (or moved by a key) its new positions and height in
 ///     the axis units. Default "".

@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <string>
+
 using namespace shapetf;
 using shapetf::test::EditorRig2D;
 
@@ -180,4 +182,23 @@ TEST_CASE("2D: zoom acts on the plane's value axis, not on its gradient axis", "
   CHECK(t.gradientUpperLeft == Approx(before.gradientUpperLeft + dq(rig, 10)).margin(1e-5));
   // The footprint is drawn at view x: the grab point of the value edge lowerLeft at (0.1 - 0) * 3.
   CHECK(rig.editor->getPlaneGrabPoint(0, {K::ValueEdge, P::LowerLeft, P::Plateau})[0] == Approx(0.3f));
+}
+
+TEST_CASE("2D: over the plane the read-outs give the 2D opacity and the gradient", "[editor][2d]") {
+  EditorRig2D rig(test::sampleTransferFunction2D());
+  rig.editor->selected = 0;
+  rig.hover(SbVec3f(0.7f, layout::planeY(0.15f), 0.0f)); // B's inner rectangle
+  CHECK(rig.editor->pointerInside.getValue());
+  CHECK(rig.editor->pointerOpacity.getValue() == Approx(0.8).margin(1e-4));
+  // The pointer lands on a whole pixel: about 150 HU/mm, give or take one pixel's 5 HU/mm.
+  const std::string text = rig.editor->readout.getValue().getString();
+  INFO(text);
+  CHECK((text.find("gradient 14") != std::string::npos || text.find("gradient 15") != std::string::npos));
+  CHECK(text.find(" HU/mm") != std::string::npos);
+  rig.hover(SbVec3f(0.7f, layout::planeY(0.6f), 0.0f)); // above B's band, outside A's values
+  CHECK(rig.editor->pointerOpacity.getValue() == 0.0f);
+  rig.hover(SbVec3f(0.25f, layout::planeY(0.35f) + 0.01f, 0.0f)); // A's inner rectangle
+  CHECK(rig.editor->pointerOpacity.getValue() == Approx(0.6).margin(1e-4));
+  rig.hover(SbVec3f(0.5f, 0.5f * (layout::kPlaneBottom + 0.56f), 0.0f)); // between the views
+  CHECK_FALSE(rig.editor->pointerInside.getValue());
 }
