@@ -180,6 +180,7 @@ void TransferEditorController::buildPlaneView(const TransferFunction2D* tf, int 
   in.selected = selected;
   in.profileAt = selected >= 0 ? profileAt : -1.0f;
   in.normalizedGradient = doc_.gradientUnits() == SoTFParams2D::NORMALIZED_GRADIENT;
+  if (backdrop) checkJointHistogram();
   if (backdrop) buildPlaneBackdrop(static_cast<SoSeparator*>(group->getChild(0)), in, v, screen_.metrics());
   buildPlaneFootprints(static_cast<SoSeparator*>(group->getChild(1)), in, v, screen_.metrics());
 }
@@ -187,17 +188,24 @@ void TransferEditorController::buildPlaneView(const TransferFunction2D* tf, int 
 void TransferEditorController::checkJointHistogram() {
   const SbVec2i32 size = editor_->jointSize.getValue();
   const int n = editor_->jointHistogram.getNum();
-  if (n == 0 && size[0] == 0 && size[1] == 0) return;
-  if (size[0] <= 0 || size[1] <= 0 || static_cast<long long>(size[0]) * size[1] != n)
-    warn("jointHistogram has " + std::to_string(n) + " counts but jointSize is " + std::to_string(size[0]) + " x " +
-         std::to_string(size[1]) + ": no joint histogram is drawn");
+  std::string problems;
+  if (!(n == 0 && size[0] == 0 && size[1] == 0) &&
+      (size[0] <= 0 || size[1] <= 0 || static_cast<long long>(size[0]) * size[1] != n))
+    problems += "jointHistogram has " + std::to_string(n) + " counts but jointSize is " + std::to_string(size[0]) +
+                " x " + std::to_string(size[1]) + ": no joint histogram is drawn\n";
   for (SoSFVec2f* f : {&editor_->jointValueRange, &editor_->jointGradientRange}) {
     const SbVec2f r = f->getValue();
     if (r[0] == 0.0f && r[1] == 0.0f) continue;
-    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1]))
-      warn(std::string(f == &editor_->jointValueRange ? "jointValueRange " : "jointGradientRange ") +
-           std::to_string(r[0]) + " " + std::to_string(r[1]) + " is not a range with min < max: no joint histogram is drawn");
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1])) {
+      char text[64];
+      std::snprintf(text, sizeof text, " %g %g", r[0], r[1]);
+      problems += std::string(f == &editor_->jointValueRange ? "jointValueRange" : "jointGradientRange") + text +
+                  " is not a range with min < max: no joint histogram is drawn\n";
+    }
   }
+  // Once per change of the problems, not at every redraw.
+  if (problems != jointProblems_ && !problems.empty()) warn(problems.substr(0, problems.size() - 1));
+  jointProblems_ = problems;
 }
 
 void TransferEditorController::setViewport(const SbViewportRegion& viewport) {
@@ -349,10 +357,9 @@ void TransferEditorController::fieldChanged(SoField* f) {
     return refresh();
   }
   if (f == &e.histogram || f == &e.histogramRange || f == &e.logHistogram) decorStale_ = true;
-  if (f == &e.jointHistogram || f == &e.jointSize || f == &e.jointValueRange || f == &e.jointGradientRange) {
-    checkJointHistogram();
+  // Checked when next drawn (checkJointHistogram()): an engine writes these fields one by one.
+  if (f == &e.jointHistogram || f == &e.jointSize || f == &e.jointValueRange || f == &e.jointGradientRange)
     decorStale_ = true;
-  }
   stale_ = true;
 }
 

@@ -87,7 +87,8 @@ private:
   /// The 2D plane (tf NULL: a 1D description, the plane is removed).
   /// `backdrop`: the histogram and axis are redrawn too (else only the footprints).
   void buildPlaneView(const TransferFunction2D* tf, int selected, float profileAt, const EditorView& v, bool backdrop);
-  /// Warns when the joint histogram's fields do not fit together (it is then not drawn).
+  /// Warns (once per change) when the joint histogram's fields do not fit together (it is then
+  /// not drawn); called when the plane's backdrop is rebuilt, after all of them are written.
   void checkJointHistogram();
 
   SoTransferEditor* editor_;
@@ -102,6 +103,7 @@ private:
   int lastSelected_ = -1;
   EditorScreen screen_;
   std::string readoutShown_;
+  std::string jointProblems_; // the joint histogram's problems last warned about
   bool readoutStale_ = true;
 };
 

@@ -84,7 +84,22 @@ TEST_CASE("2D fields: a joint histogram whose size does not fit is refused with 
   const float counts[5] = {1, 2, 3, 4, 5};
   rig.editor->jointHistogram.setValues(0, 5, counts);
   rig.editor->jointSize.setValue(3, 2);
-  CHECK(messages.contains("jointHistogram has 5 counts but jointSize is 3 x 2"));
+  rig.editor->update(); // checked when drawn: an engine writes the fields one by one
+  CHECK(messages.count("jointHistogram has 5 counts but jointSize is 3 x 2") == 1);
+  rig.editor->update();
+  rig.editor->zoom = 2.0f; // a redraw of the backdrop does not repeat the warning
+  rig.editor->update();
+  CHECK(messages.count("jointHistogram has 5 counts") == 1);
   rig.editor->jointGradientRange.setValue(500, 100);
-  CHECK(messages.contains("jointGradientRange 500"));
+  rig.editor->update();
+  CHECK(messages.contains("jointGradientRange 500 100 is not a range"));
+  // Written in the order an engine writes them, the histogram first, nothing is reported.
+  messages.clear();
+  const float six[6] = {1, 2, 3, 4, 5, 6};
+  rig.editor->jointGradientRange.setValue(0, 0);
+  rig.editor->jointHistogram.setValues(0, 6, six);
+  rig.editor->jointHistogram.setNum(6);
+  rig.editor->jointSize.setValue(2, 3);
+  rig.editor->update();
+  CHECK(messages.all().empty());
 }
