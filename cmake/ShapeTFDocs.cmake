@@ -7,15 +7,10 @@ find_program(SHAPETF_DOXYGEN doxygen)
 set(SHAPETF_DOCS_PENDING
     core/Classification.h
     core/Compositing.h
-    core/EditorLayout.h
-    core/EditorView.h
     core/PreIntegratedTable.h
     core/RayCaster.h
     core/RayCastView.h
     core/ReferenceCompositor.h
-    core/TfBreakpoints.h
-    core/TrapezoidEditing.h
-    nodes/SoTransferEditor.h
     nodes/SoVolumeRaycaster.h
     nodes/SoVolumeSlicer.h
 )

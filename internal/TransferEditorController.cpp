@@ -1,11 +1,16 @@
 #include "TransferEditorController.h"
+#include "EditorFieldWrites.h"
 #include "EditorAxis.h"
+#include "EditorPlaneScene.h"
 #include "EditorReadout.h"
 #include "EditorScene.h"
 #include "EditorTissueLabels.h"
+#include <ShapeTF/core/Editor2DLayout.h>
 #include <ShapeTF/core/EditorLayout.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
+#include <ShapeTF/nodes/SoTrapezoid2D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/SbLine.h>
@@ -20,15 +25,6 @@
 
 namespace shapetf::internal {
 namespace {
-
-/// Sets an editor field without running the command it stands for.
-template <class Field, class Value>
-void setIfChanged(Field& field, const Value& value) {
-  if (!(field.getValue() == value)) field.setValue(value);
-}
-
-void warn(const std::string& message) { SoDebugError::postWarning("SoTransferEditor", "%s", message.c_str()); }
-void error(const std::string& message) { SoDebugError::post("SoTransferEditor", "%s", message.c_str()); }
 
 AxisUnits axisUnits(int units) {
   switch (units) {
@@ -96,18 +92,29 @@ void TransferEditorController::syncSelectionFields() {
 
 void TransferEditorController::refresh() {
   stale_ = false;
-  TransferFunction raw, tf;
-  doc_.read(raw, tf);
+  TransferFunction2D raw2D, tf2D;
+  doc_.read2D(raw2D, tf2D);
+  const bool twoD = doc_.is2D();
+  const TransferFunction tf = valueAxis(tf2D);
   const int n = static_cast<int>(tf.trapezoids.size());
-  if (!drag_.dragging()) handles_->rebuild(n, static_cast<int>(tf.globalColors.positions.size()));
+  if (screen_.setTop(twoD ? layout::kView2DTop : layout::kViewTop)) {
+    screen_.fitCamera(editor_->getCamera());
+    decorStale_ = true;
+  }
+  if (!drag_.dragging())
+    handles_->rebuild(n, static_cast<int>(tf.globalColors.positions.size()), twoD ? n : 0);
   // Trapezoids removed elsewhere move the selection, which is not an error.
   if (editor_->selected.getValue() >= n) select(n - 1);
   const int sel = editor_->selected.getValue();
   const EditorView v = view();
   handles_->layout(tf, v, sel, static_cast<TrapezoidPart>(editor_->selectedPart.getValue()),
                    editor_->showGlobalBar.getValue() != FALSE);
-  SoTFParams1D* desc = doc_.node();
-  const AxisUnits units = desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
+  if (twoD) handles_->layoutPlane(tf2D, v, sel);
+  SoNode* desc = doc_.node();
+  const AxisUnits units = this->units();
+  // A 2D description: the 1D view's curve and LUT bar show the profile at the selected band.
+  const float profileAt = twoD && sel >= 0 && sel < n ? gradientBandCentre(tf2D.primitives[sel]) : 0.0f;
+  const bool decorWasStale = decorStale_;
   if (decorStale_) {
     decorStale_ = false;
     readoutStale_ = true;
@@ -122,7 +129,8 @@ void TransferEditorController::refresh() {
     h.logScale = editor_->logHistogram.getValue() != FALSE;
     buildHistogram(static_cast<SoSeparator*>(editor_->getAnyPart("histogramGroup", TRUE)), h, tf, v);
   }
-  sampleLut(tf, 1 << tf.bitsUsed, lut_);
+  sampleLut(twoD ? profileAtGradient(tf2D, profileAt) : tf, 1 << tf.bitsUsed, lut_);
+  buildPlaneView(twoD ? &tf2D : nullptr, sel, profileAt, v, decorWasStale);
   ColorBarInput bars;
   bars.tf = &tf;
   bars.lut = desc ? &lut_ : nullptr;
@@ -140,9 +148,64 @@ void TransferEditorController::refresh() {
   syncSelectionFields();
 }
 
-AxisUnits TransferEditorController::units() {
-  SoTFParams1D* desc = doc_.node();
-  return desc ? axisUnits(desc->units.getValue()) : AxisUnits::Hounsfield;
+AxisUnits TransferEditorController::units() { return axisUnits(doc_.units()); }
+
+void TransferEditorController::buildPlaneView(const TransferFunction2D* tf, int selected, float profileAt,
+                                              const EditorView& v, bool backdrop) {
+  auto* group = static_cast<SoSeparator*>(editor_->getAnyPart("planeGroup", TRUE));
+  if (!tf) {
+    if (group->getNumChildren() > 0) group->removeAllChildren();
+    return;
+  }
+  if (group->getNumChildren() != 2) {
+    group->removeAllChildren();
+    group->addChild(new SoSeparator); // the backdrop: histogram, frame, axis (rebuilt with the decor)
+    group->addChild(new SoSeparator); // the footprints (every refresh)
+    backdrop = true;
+  }
+  PlaneInput in;
+  in.tf = tf;
+  const SoMFFloat& h = editor_->jointHistogram;
+  in.counts.assign(h.getValues(0), h.getValues(0) + h.getNum());
+  const SbVec2i32 size = editor_->jointSize.getValue();
+  in.valueBins = size[0];
+  in.gradientBins = size[1];
+  SbVec2f vr = editor_->jointValueRange.getValue(), gr = editor_->jointGradientRange.getValue();
+  if (vr[0] == 0.0f && vr[1] == 0.0f) vr.setValue(tf->dataMin, tf->dataMax);
+  if (gr[0] == 0.0f && gr[1] == 0.0f) gr.setValue(tf->gradientMin, tf->gradientMax);
+  in.valueMin = vr[0];
+  in.valueMax = vr[1];
+  in.gradientMin = gr[0];
+  in.gradientMax = gr[1];
+  in.selected = selected;
+  in.profileAt = selected >= 0 ? profileAt : -1.0f;
+  in.normalizedGradient = doc_.gradientUnits() == SoTFParams2D::NORMALIZED_GRADIENT;
+  if (backdrop) checkJointHistogram();
+  if (backdrop) buildPlaneBackdrop(static_cast<SoSeparator*>(group->getChild(0)), in, v, screen_.metrics());
+  buildPlaneFootprints(static_cast<SoSeparator*>(group->getChild(1)), in, v, screen_.metrics());
+}
+
+void TransferEditorController::checkJointHistogram() {
+  const SbVec2i32 size = editor_->jointSize.getValue();
+  const int n = editor_->jointHistogram.getNum();
+  std::string problems;
+  if (!(n == 0 && size[0] == 0 && size[1] == 0) &&
+      (size[0] <= 0 || size[1] <= 0 || static_cast<long long>(size[0]) * size[1] != n))
+    problems += "jointHistogram has " + std::to_string(n) + " counts but jointSize is " + std::to_string(size[0]) +
+                " x " + std::to_string(size[1]) + ": no joint histogram is drawn\n";
+  for (SoSFVec2f* f : {&editor_->jointValueRange, &editor_->jointGradientRange}) {
+    const SbVec2f r = f->getValue();
+    if (r[0] == 0.0f && r[1] == 0.0f) continue;
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1])) {
+      char text[64];
+      std::snprintf(text, sizeof text, " %g %g", r[0], r[1]);
+      problems += std::string(f == &editor_->jointValueRange ? "jointValueRange" : "jointGradientRange") + text +
+                  " is not a range with min < max: no joint histogram is drawn\n";
+    }
+  }
+  // Once per change of the problems, not at every redraw.
+  if (problems != jointProblems_ && !problems.empty()) warn(problems.substr(0, problems.size() - 1));
+  jointProblems_ = problems;
 }
 
 void TransferEditorController::setViewport(const SbViewportRegion& viewport) {
@@ -165,21 +228,40 @@ void TransferEditorController::pointerMoved(const SbVec2f& normalized) {
   SbLine ray;
   viewVolume().projectPointToLine(normalized, ray);
   const SbVec3f world = ray.getPosition();
-  const bool inside = world[0] >= 0.0f && world[0] <= 1.0f && world[1] >= 0.0f && world[1] <= layout::kCurveHeight;
+  const bool inX = world[0] >= 0.0f && world[0] <= 1.0f;
+  const bool inCurve = inX && world[1] >= 0.0f && world[1] <= layout::kCurveHeight;
+  const bool inPlane = inX && world[1] >= layout::kPlaneBottom && world[1] <= layout::kPlaneTop && doc_.is2D();
+  const bool inside = inCurve || inPlane;
   if (bool(editor_->pointerInside.getValue()) != inside) editor_->pointerInside = inside;
   editor_->pointerInside.setDefault(TRUE);
   if (!inside) return showReadout("");
-  TransferFunction raw, tf;
-  doc_.read(raw, tf);
+  TransferFunction2D raw, tf2D;
+  doc_.read2D(raw, tf2D);
+  const TransferFunction tf = valueAxis(tf2D);
   const float p = view().toPosition(world[0]);
   const float value = static_cast<float>(toAxisValue(tf, units(), p));
   const int n = lut_.size();
-  const float alpha = n > 0 ? lut_.alpha[std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1)] : 0.0f;
+  const int entry = n > 0 ? std::clamp(static_cast<int>(std::floor(p * n)), 0, n - 1) : 0;
+  float alpha = n > 0 ? lut_.alpha[entry] : 0.0f;
+  std::string gradientText;
+  if (inPlane) {
+    // The 2D opacity at the LUT entry's value and the pointer's gradient (alpha = max, as SoLUT2D).
+    const float q = layout::planeQ(world[1]);
+    alpha = 0.0f;
+    for (const Trapezoid2D& t : tf2D.primitives)
+      if (t.value.active) alpha = std::max(alpha, trapezoid2DAlpha(t, n > 0 ? float(entry) / n : p, q));
+    char text[48];
+    if (doc_.gradientUnits() == SoTFParams2D::NORMALIZED_GRADIENT)
+      std::snprintf(text, sizeof text, ", gradient %.3f", q);
+    else
+      std::snprintf(text, sizeof text, ", gradient %.0f HU/mm", tf2D.toGradientValue(q));
+    gradientText = text;
+  }
   if (editor_->pointerValue.getValue() != value) editor_->pointerValue = value;
   if (editor_->pointerOpacity.getValue() != alpha) editor_->pointerOpacity = alpha;
   editor_->pointerValue.setDefault(TRUE);
   editor_->pointerOpacity.setDefault(TRUE);
-  showReadout(pointerText(tf, units(), p, alpha));
+  showReadout(pointerText(tf, units(), p, alpha) + gradientText);
 }
 
 void TransferEditorController::beginPress(SoHandleEventAction* action, const SbViewportRegion& viewport, bool cycle) {
@@ -192,6 +274,7 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
   doc_.flushOutsideChange();
   TransferFunction before, repaired;
   doc_.read(before, repaired);
+  const TransferFunction2D snapshot = doc_.snapshot();
   const int sel = editor_->selected.getValue();
   if (sel < 0 || sel >= static_cast<int>(repaired.trapezoids.size())) return false;
   const auto part = static_cast<TrapezoidPart>(editor_->selectedPart.getValue());
@@ -201,7 +284,7 @@ bool TransferEditorController::nudge(int entries, int heightSteps) {
   showReadout(describePart(repaired, units(), sel, part));
   if (t == before.trapezoids[sel]) return true;
   writeTrapezoid(sel, t);
-  doc_.record(before);
+  doc_.record(snapshot);
   TransferFunction after = repaired;
   after.trapezoids[sel] = t;
   showReadout(describePart(after, units(), sel, part));
@@ -274,116 +357,10 @@ void TransferEditorController::fieldChanged(SoField* f) {
     return refresh();
   }
   if (f == &e.histogram || f == &e.histogramRange || f == &e.logHistogram) decorStale_ = true;
+  // Checked when next drawn (checkJointHistogram()): an engine writes these fields one by one.
+  if (f == &e.jointHistogram || f == &e.jointSize || f == &e.jointValueRange || f == &e.jointGradientRange)
+    decorStale_ = true;
   stale_ = true;
-}
-
-void TransferEditorController::addTrapezoid() {
-  SoTFParams1D* desc = doc_.node();
-  if (!desc) return error("addTrapezoid: params holds no SoTFParams1D");
-  TransferFunction before, repaired;
-  doc_.read(before, repaired);
-  const EditorView v = view();
-  auto* node = new SoTrapezoid;
-  node->setFromModel(newTrapezoidInView(v.visibleStart(), v.visibleWidth()));
-  doc_.ownEdit([&](SoTFParams1D& d) { d.trapezoids.set1Value(d.trapezoids.getNum(), node); });
-  doc_.record(before);
-  select(desc->getNumTrapezoids() - 1);
-  refresh();
-}
-
-void TransferEditorController::removeSelected() {
-  SoTFParams1D* desc = doc_.node();
-  const int sel = editor_->selected.getValue();
-  const int n = desc ? desc->getNumTrapezoids() : 0;
-  if (!desc || sel < 0 || sel >= n) return warn("removeSelected: no trapezoid is selected");
-  TransferFunction before, repaired;
-  doc_.read(before, repaired);
-  SoTrapezoid* victim = desc->getTrapezoid(sel);
-  doc_.ownEdit([&](SoTFParams1D& d) { d.trapezoids.deleteValues(d.trapezoids.find(victim), 1); });
-  doc_.record(before);
-  select(std::min(sel, n - 2));
-  refresh();
-}
-
-void TransferEditorController::stepHistory(bool forward) {
-  if (!doc_.node()) return error(forward ? "redo: params holds no SoTFParams1D" : "undo: params holds no SoTFParams1D");
-  TransferFunction current;
-  if (!doc_.step(forward, current)) return warn(forward ? "redo: nothing to redo" : "undo: nothing to undo");
-  stale_ = true;
-  const int n = static_cast<int>(current.trapezoids.size());
-  if (editor_->selected.getValue() >= n) select(n - 1);
-  refresh();
-}
-
-void TransferEditorController::selectionWritten() {
-  TransferFunction raw, repaired;
-  doc_.read(raw, repaired);
-  const int n = static_cast<int>(raw.trapezoids.size());
-  const int wanted = editor_->selected.getValue();
-  if (wanted < -1 || wanted >= n) {
-    error("selected " + std::to_string(wanted) + " is out of range: the description has " + std::to_string(n) +
-          " trapezoid(s), use 0.." + std::to_string(n - 1) + " or -1 for none; keeping " +
-          std::to_string(lastSelected_));
-    select(lastSelected_ < n ? lastSelected_ : -1);
-  } else {
-    lastSelected_ = wanted;
-  }
-  refresh();
-}
-
-void TransferEditorController::propertyWritten(SoField* f) {
-  SoTransferEditor& e = *editor_;
-  TransferFunction before, repaired;
-  doc_.read(before, repaired);
-  const int sel = e.selected.getValue();
-  if (sel < 0 || sel >= static_cast<int>(before.trapezoids.size())) {
-    SbName name;
-    e.getFieldName(f, name);
-    warn(std::string("no trapezoid is selected: the write to ") + name.getString() + " is ignored");
-    syncSelectionFields();
-    return;
-  }
-  Trapezoid t = repaired.trapezoids[sel];
-  if (f == &e.isSimple) {
-    const bool want = e.isSimple.getValue() != FALSE;
-    if (want != t.isSimple) t = want ? toRamp(t) : fromRamp(t);
-  } else if (f == &e.active) {
-    t.active = e.active.getValue() != FALSE;
-  } else if (f == &e.useGlobalColors) {
-    t.useGlobalColors = e.useGlobalColors.getValue() != FALSE;
-  } else {
-    if (e.currentTrapezoidColors.getNum() != Trapezoid::kColorCount) {
-      warn("currentTrapezoidColors needs " + std::to_string(Trapezoid::kColorCount) + " colours, got " +
-           std::to_string(e.currentTrapezoidColors.getNum()) + ": ignored");
-      syncSelectionFields();
-      return;
-    }
-    for (int i = 0; i < Trapezoid::kColorCount; ++i) {
-      const SbColor& c = e.currentTrapezoidColors[i];
-      t.colors[i] = {c[0], c[1], c[2]};
-    }
-  }
-  if (t == before.trapezoids[sel]) return;
-  writeTrapezoid(sel, t);
-  doc_.record(before);
-  refresh();
-}
-
-void TransferEditorController::viewWritten(SoField* f) {
-  EditorView v;
-  v.zoom = editor_->zoom.getValue();
-  v.scroll = editor_->scroll.getValue();
-  const auto problems = checkView(v);
-  if (!problems.empty()) {
-    const EditorView fixed = repairView(v);
-    warn((f == &editor_->zoom ? problems.front() : problems.back()) + ": clamped");
-    syncing_ = true;
-    setIfChanged(editor_->zoom, fixed.zoom);
-    setIfChanged(editor_->scroll, fixed.scroll);
-    syncing_ = false;
-  }
-  decorStale_ = true;
-  refresh();
 }
 
 } // namespace shapetf::internal
