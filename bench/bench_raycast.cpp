@@ -216,6 +216,21 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
     }
     std::printf("  interacting %-12s %.1f ms median = %.1f frames/s\n", names[r], stats(t).median, 1000.0 / stats(t).median);
   }
+  // A slider drag (a PCA slider, an editor handle): interacting, and the TF changes every frame
+  // (the trapezoid's height here, as a PCA weight moves the trapezoids), the camera still.
+  for (int r = 0; r < 3; ++r) {
+    which->whichChild = r;
+    turn(0);
+    std::vector<double> t;
+    for (int f = 0; f < cfg.frames; ++f) {
+      const auto start = Clock::now();
+      first->height = first->height.getValue() * (f % 2 ? 1.25f : 0.8f);
+      renderer.render(root);
+      t.push_back(ms(start, Clock::now()));
+    }
+    std::printf("  interacting, TF change every frame %-12s %.1f ms median = %.1f frames/s\n", names[r], stats(t).median,
+                1000.0 / stats(t).median);
+  }
   root->unref();
   engine->unref();
   tfRoot->unref();

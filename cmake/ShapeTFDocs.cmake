@@ -6,7 +6,7 @@
 find_program(SHAPETF_DOXYGEN doxygen)
 set(SHAPETF_DOCS_PENDING
     core/BrickGrid.h core/Classification.h core/Compositing.h core/EditorLayout.h core/EditorView.h
-    core/LeaveOneOut.h core/PreIntegratedTable.h core/RayCaster.h core/RayCastView.h
+    core/LeaveOneOut.h core/PreIntegratedTable.h
     core/ReferenceCompositor.h core/TextureBrickLayout.h core/TfBreakpoints.h core/TfCommand.h
     core/TransferFunction.h core/Trapezoid.h core/TrapezoidEditing.h core/Vec3.h core/Volume.h
     io/DicomReader.h io/NiftiReader.h io/PresetConversion.h io/RawReader.h io/VolumeLoader.h

@@ -25,7 +25,8 @@ PositionRange storedValuePositions(const Classification& table, const Volume& vo
   return storedValuePositions(table, volume, *lo, *hi);
 }
 
-PreIntegratedTable::PreIntegratedTable(const Classification& table, double positionMin, double positionMax, int size) {
+PreIntegratedTable::PreIntegratedTable(const Classification& table, double positionMin, double positionMax, int size,
+                                       ThreadPool* pool) {
   lutSize_ = table.size();
   if (lutSize_ == 0) return;
   if (!std::isfinite(positionMin) || !std::isfinite(positionMax)) {
@@ -71,7 +72,7 @@ PreIntegratedTable::PreIntegratedTable(const Classification& table, double posit
   }
   grid_.resize(4 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   // Row by row in memory order (a mirrored write per entry would stride through 16 MiB at 1024).
-  for (int j = 0; j < n; ++j) {
+  auto row = [&](int j) {
     const auto uj = static_cast<std::size_t>(j);
     const double* back = &integral[4 * uj];
     float* row = &grid_[4 * uj * static_cast<std::size_t>(n)];
@@ -88,6 +89,11 @@ PreIntegratedTable::PreIntegratedTable(const Classification& table, double posit
       const double inverse = 1.0 / (x[uj] - x[ui]);
       for (int k = 0; k < 4; ++k) out[k] = static_cast<float>((back[k] - front[k]) * inverse);
     }
+  };
+  if (pool) {
+    pool->run(n, row);
+  } else {
+    for (int j = 0; j < n; ++j) row(j);
   }
 }
 

@@ -42,6 +42,7 @@
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Classification.h>
+#include <ShapeTF/core/ThreadPool.h>
 #include <ShapeTF/core/Volume.h>
 
 #include <vector>
@@ -74,7 +75,10 @@ public:
   /// Builds the grid for positions [positionMin, positionMax] from `table` in O(size^2 + LUT
   /// size). size is clamped to [kMinSize, kMaxSize]; an inverted range is swapped and an empty one
   /// widened to one entry; an empty LUT gives an empty table; non-finite positions give [0, 1].
-  PreIntegratedTable(const Classification& table, double positionMin, double positionMax, int size);
+  /// With a pool the grid's rows are computed on its threads (the same values: every entry is
+  /// computed alone).
+  PreIntegratedTable(const Classification& table, double positionMin, double positionMax, int size,
+                     ThreadPool* pool = nullptr);
 
   /// Grid points per axis; 0 for an empty table.
   int size() const { return size_; }

@@ -48,20 +48,31 @@ namespace shapetf {
 
 /// The half-space a x + b y + c z + d >= 0 (object space) is kept.
 struct ClipPlane {
-  float a = 0.0f, b = 0.0f, c = 1.0f, d = 0.0f;
+  float a = 0.0f; ///< x coefficient of the plane's normal
+  float b = 0.0f; ///< y coefficient
+  float c = 1.0f; ///< z coefficient
+  float d = 0.0f; ///< offset, millimetres times the normal's length
 };
 
+/// One image's rays: its size, the inverse matrix that unprojects it, and what cuts the rays.
 struct RayCastView {
+  /// Image width, pixels (<= 0: an empty image).
   int width = 0;
+  /// Image height, pixels (<= 0: an empty image).
   int height = 0;
+  /// Inverse of model * view * projection (Coin layout), normalized device coordinates to object space.
   Matrix4 ndcToObject{};
   /// Empty, or width * height window depths (rows bottom to top) of opaque geometry.
   std::vector<float> depth;
+  /// The active clip planes, object space; every one cuts every ray.
   std::vector<ClipPlane> clipPlanes;
 };
 
+/// How the rays are sampled, classified and composited (the definition above).
 struct RayCastParameters {
+  /// ALPHA (front to back), MIP or AIP.
   CompositingMode mode = CompositingMode::Alpha;
+  /// Headlight Blinn-Phong from central differences (ALPHA only; off by default).
   ShadingParameters shading;
   /// Distance between samples in units of the smallest voxel spacing, > 0.
   float sampleDistance = 1.0f;
@@ -69,6 +80,7 @@ struct RayCastParameters {
   float terminationThreshold = 0.99f;
   /// Leap over cells of the occupancy grid that the table makes fully transparent.
   bool skipEmptySpace = true;
+  /// Shift each ray's samples by jitterOffset(x, y) of a step.
   bool jitter = false;
   /// ALPHA only (MIP and AIP always classify post): one sample's LUT entry, or the slab between
   /// consecutive samples.
@@ -86,7 +98,6 @@ struct RaySegment {
   float opacityRatio = 1.0f; ///< step / smallest spacing
   int count = 0;      ///< samples; 0 when the ray misses
   float aipWeight = 0.0f; ///< h / D
-
 };
 
 /// p (u, v, z) through ndcToObject, divided by w.

@@ -10,12 +10,6 @@
 namespace shapetf {
 namespace {
 
-using raycast::F4;
-using raycast::trilinear;
-
-constexpr int kTile = 16;
-constexpr int kPad = 2;
-
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -154,7 +148,7 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
   const int size = PreIntegratedTable::chooseSize(range.max - range.min, quality);
   if (preReady_ && size == preSize_) return pre_;
   const auto start = Clock::now();
-  pre_ = PreIntegratedTable(*table_, range.min, range.max, size);
+  pre_ = PreIntegratedTable(*table_, range.min, range.max, size, &pool_);
   buildQuads();
   preReady_ = true;
   preSize_ = size;
@@ -168,24 +162,22 @@ void RayCaster::buildQuads() {
   quads_.clear();
   const int n = pre_.size();
   if (n < 2) return;
-  // Cell (i, j) of the grid: its four corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) as 16
-  // halves, 32 bytes, never across a cache line once the start is 32-byte aligned (16 halves of
-  // slack for that).
-  const std::size_t cells = static_cast<std::size_t>(n - 1) * static_cast<std::size_t>(n - 1);
-  quads_.assign(cells * 16 + 16, 0);
+  // The grid as halves, row-major as grid(): a bilinear lookup reads two 16-byte pieces, points
+  // (i, j), (i + 1, j) and the same of row j + 1. A quarter of the floats' bytes, and a quarter of
+  // a copy with each cell's four corners together (which needed one cache line per lookup but
+  // held every point four times: 8 MiB at 512 points, past the caches); the lookups of a ray
+  // stay near the diagonal (consecutive samples have similar values), so the rows they touch
+  // are in cache.
+  const std::vector<float>& grid = pre_.grid();
+  quads_.assign(grid.size() + 16, 0);
   const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(std::uint16_t)) % 16;
   quadStart_ = misalign ? 16 - misalign : 0;
-  // Each grid point is converted once (it serves four cells), then copied.
-  const std::vector<float>& grid = pre_.grid();
-  std::vector<std::uint16_t> halves(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i) halves[i] = raycast::toHalf(grid[i]);
   std::uint16_t* q = quads_.data() + quadStart_;
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i, q += 16) {
-      const std::uint16_t* c = halves.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i));
-      std::copy(c, c + 8, q);
-      std::copy(c + 4 * static_cast<std::size_t>(n), c + 4 * static_cast<std::size_t>(n) + 8, q + 8);
-    }
+  const std::size_t rowLength = 4 * static_cast<std::size_t>(n);
+  pool_.run(n, [&](int j) {
+    const std::size_t from = static_cast<std::size_t>(j) * rowLength;
+    for (std::size_t i = from; i < from + rowLength; ++i) q[i] = raycast::toHalf(grid[i]);
+  });
 }
 
 void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std::vector<std::uint8_t>& rgba) {
@@ -207,196 +199,6 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
   for (auto s : samples) statistics_.samples += s;
   statistics_.frameSeconds = since(start);
   ++statistics_.frames;
-}
-
-template <typename T>
-void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* vol, std::uint8_t* rgba,
-                           std::uint64_t& samples) const {
-  const Volume& v = *volume_;
-  const Box box = volumeBox(v);
-  const float voxel = std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]));
-  const float inv[3] = {1.0f / v.spacing[0], 1.0f / v.spacing[1], 1.0f / v.spacing[2]};
-  const std::ptrdiff_t sy = paddedDims_[0], sz = static_cast<std::ptrdiff_t>(paddedDims_[0]) * paddedDims_[1];
-  const float qmin = kPad - 0.5f;
-  const auto counts = cells_.counts();
-  const float invCell = 1.0f / static_cast<float>(kCellSize);
-  const std::uint8_t* distance = distance_.data();
-  const bool skip = p.skipEmptySpace && !distance_.empty();
-  const float* lut = lut_.data();
-  const float lutLast = static_cast<float>(table_->size() - 1);
-  const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
-  const bool alpha = p.mode == CompositingMode::Alpha, mip = p.mode == CompositingMode::Mip;
-  const bool shade = alpha && p.shading.enabled;
-  const float threshold = p.terminationThreshold;
-  const ShadingParameters& sh = p.shading;
-  const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
-  // Headlight factors at a sample; false where the gradient defines no normal.
-  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) {
-    const float gx = (trilinear(vol, sy, sz, qx + 1, qy, qz) - trilinear(vol, sy, sz, qx - 1, qy, qz)) * gradientScale[0];
-    const float gy = (trilinear(vol, sy, sz, qx, qy + 1, qz) - trilinear(vol, sy, sz, qx, qy - 1, qz)) * gradientScale[1];
-    const float gz = (trilinear(vol, sy, sz, qx, qy, qz + 1) - trilinear(vol, sy, sz, qx, qy, qz - 1)) * gradientScale[2];
-    const float gl = std::sqrt(gx * gx + gy * gy + gz * gz);
-    if (!(gl >= sh.gradientThreshold)) return false;
-    const float nl = std::fabs(gx * toEye[0] + gy * toEye[1] + gz * toEye[2]) / gl;
-    light = sh.ambient + sh.diffuse * nl;
-    spec = sh.specular * std::pow(nl, sh.shininess);
-    return true;
-  };
-  const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
-  const int gridSize = pre ? pre_.size() : 0;
-  // Grid cell (ix, iy) with its four corners, in halves (buildQuads).
-  const std::uint16_t* quads = pre ? quads_.data() + quadStart_ : nullptr;
-  const std::ptrdiff_t quadRow = 16 * static_cast<std::ptrdiff_t>(gridSize - 1);
-  const float gridLast = static_cast<float>(gridSize - 1);
-  const float gridMin = static_cast<float>(pre_.positionMin());
-  const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
-
-  const int tilesX = (view.width + kTile - 1) / kTile;
-  const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-  const int x1 = std::min(view.width, x0 + kTile), y1 = std::min(view.height, y0 + kTile);
-  std::uint64_t taken = 0;
-  for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const RaySegment s = raySegment(view, box, voxel, p, x, y);
-      if (s.count == 0) continue;
-      float q0[3], dq[3];
-      for (int a = 0; a < 3; ++a) {
-        q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
-        dq[a] = s.direction[a] * s.step * inv[a];
-      }
-      const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
-                            dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
-      int nextCheck = 0;
-      const float ratio = s.opacityRatio;
-      const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
-      const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
-      float C0 = 0, C1 = 0, C2 = 0, A = 0;
-      F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
-      int previousK = -2;
-      float previous = 0.0f; // table position of sample previousK
-      for (int k = 0; k < s.count; ++k) {
-        // Inside the box by construction (the segment is); rounding stays well within the two
-        // padding voxels, so no clamping.
-        const float kf = static_cast<float>(k);
-        const float qx = q0[0] + kf * dq[0];
-        const float qy = q0[1] + kf * dq[1];
-        const float qz = q0[2] + kf * dq[2];
-        if (skip && k >= nextCheck) {
-          // Box coordinates in voxels, then the cell.
-          const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
-          int c[3];
-          for (int a = 0; a < 3; ++a)
-            c[a] = std::clamp(static_cast<int>(b[a] * invCell), 0, counts[static_cast<std::size_t>(a)] - 1);
-          const int empty = distance[(static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0]];
-          // An empty cell: the block of cells [c - (d - 1), c + d) is empty, leave it. A visible
-          // cell: sample it without further look-ups up to its far face. Either way the steps to
-          // that face along the ray give the next sample to look at.
-          const int below = empty ? empty - 1 : 0, above = empty ? empty : 1;
-          float steps = 1e30f;
-          for (int a = 0; a < 3; ++a) {
-            if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + above) * kCellSize) - b[a]) * idq[a]);
-            else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - below) * kCellSize) - b[a]) * idq[a]);
-          }
-          const int jump = static_cast<int>(std::min(std::ceil(steps), 1e9f));
-          if (empty) {
-            if (jump > 1) k += jump - 1;
-            continue;
-          }
-          nextCheck = k + std::max(jump, 1);
-        }
-        ++taken;
-        const float value = trilinear(vol, sy, sz, qx, qy, qz);
-        if (pre) {
-          const float back = mapScale * value + mapOffset;
-          float front = back;
-          if (k > 0 && previousK == k - 1) {
-            front = previous;
-          } else if (k > 0) {
-            // After a leap: the sample before, exactly as the lattice has it.
-            const float kb = static_cast<float>(k - 1);
-            front = mapScale * trilinear(vol, sy, sz, q0[0] + kb * dq[0], q0[1] + kb * dq[1], q0[2] + kb * dq[2]) + mapOffset;
-          }
-          previousK = k;
-          previous = back;
-          const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
-          const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
-          const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
-          const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-          const std::uint16_t* cell = quads + quadRow * iy + 16 * ix;
-          // The bilinear lookup of the means (E_r, E_g, E_b, S), all four at once.
-          F4 a0, a1, b0, b1;
-          raycast::loadHalves(cell, a0, a1);
-          raycast::loadHalves(cell + 8, b0, b1);
-          const F4 vfx = raycast::splat(fx);
-          const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
-          const F4 m = lo + (hi - lo) * raycast::splat(fy);
-          const float extinction = raycast::lane3(m);
-          if (!(extinction > 0.0f)) continue;
-          // core/PreIntegratedTable.h slabFromMeans, in float: rgb = min(E weight, alpha).
-          const float tau = extinction * ratio;
-          const float ac = raycast::opacityFromDepth(tau);
-          const float weight = tau > 1e-12f ? ac / extinction : ratio;
-          float slab[4];
-          raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
-          slab[3] = ac;
-          if (shade) {
-            float light = 1.0f, spec = 0.0f;
-            if (lighting(qx, qy, qz, toEye, light, spec)) {
-              for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
-            }
-          }
-          // Front to back: (C, A) += (1 - A) slab.
-          acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
-          A = raycast::lane3(acc);
-          if (A >= threshold) break;
-          continue;
-        }
-        const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
-        const int i = static_cast<int>(xl);
-        const float f = xl - static_cast<float>(i);
-        const float* e = lut + 4 * i;
-        const float a = e[3] + (e[7] - e[3]) * f;
-        if (alpha && a <= 0.0f) continue; // most samples: no colour needed
-        float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
-        if (alpha) {
-          float light = 1.0f, spec = 0.0f;
-          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
-            r = std::min(1.0f, r * light + spec);
-            g = std::min(1.0f, g * light + spec);
-            bl = std::min(1.0f, bl * light + spec);
-          }
-          const float ac = !correct ? a : (a >= 1.0f ? 1.0f : 1.0f - std::exp2(ratio * std::log2(1.0f - a)));
-          const float t = (1.0f - A) * ac;
-          C0 += t * r;
-          C1 += t * g;
-          C2 += t * bl;
-          A += t;
-          if (A >= threshold) break;
-        } else if (mip) {
-          C0 = std::max(C0, r * a);
-          C1 = std::max(C1, g * a);
-          C2 = std::max(C2, bl * a);
-          A = std::max(A, a);
-        } else {
-          C0 += r * a * s.aipWeight;
-          C1 += g * a * s.aipWeight;
-          C2 += bl * a * s.aipWeight;
-          A += a * s.aipWeight;
-        }
-      }
-      if (pre) {
-        float c[4];
-        raycast::store4(c, acc);
-        C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
-      }
-      std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
-      o[0] = toByte(C0);
-      o[1] = toByte(C1);
-      o[2] = toByte(C2);
-      o[3] = toByte(A);
-    }
-  }
-  samples = taken;
 }
 
 std::vector<std::uint8_t> overBackground(const std::vector<std::uint8_t>& rgba, Rgb background) {

@@ -33,6 +33,7 @@
 
 namespace shapetf {
 
+/// What the last preparations and frames of a RayCaster cost and did (RayCaster::statistics()).
 struct RayCasterStatistics {
   /// Wall time of the last volume preparation (padded copy + cell min/max), seconds.
   double volumeSeconds = 0.0;
@@ -40,29 +41,40 @@ struct RayCasterStatistics {
   double tableSeconds = 0.0;
   /// Wall time of the last render(), seconds.
   double frameSeconds = 0.0;
-  /// Wall time of the last pre-integrated table build, seconds.
+  /// Wall time of the last pre-integrated table build (the grid and its quad copy), seconds.
   double preIntegrationSeconds = 0.0;
+  /// Volume preparations so far (one per new volume or revision).
   std::uint64_t volumePreparations = 0;
+  /// Table preparations so far (one per new table or revision, and per volume preparation).
   std::uint64_t tablePreparations = 0;
   /// Pre-integrated tables built (once per table or quality change, on the first such frame).
   std::uint64_t preIntegrations = 0;
   /// Grid points per axis of the current pre-integrated table (0: none built).
   int preIntegratedSize = 0;
+  /// render() calls that drew (with a volume, a table and a non-empty image).
   std::uint64_t frames = 0;
   /// Samples classified in the last frame.
   std::uint64_t samples = 0;
+  /// Occupancy cells of the volume (kCellSize^3 voxels each).
   int cells = 0;
+  /// Cells the current table leaves visible.
   int occupiedCells = 0;
 };
 
+/// The fast CPU ray caster; see the file description. One render() at a time per caster.
 class SHAPETF_EXPORT RayCaster {
 public:
+  /// Edge of an occupancy cell, voxels.
   static constexpr int kCellSize = 4;
 
-  /// threads <= 0: std::thread::hardware_concurrency().
+  /// A caster rendering on `threads` threads, the caller's included; threads <= 0:
+  /// std::thread::hardware_concurrency().
   explicit RayCaster(int threads = 0);
+  /// Stops the thread pool.
   ~RayCaster();
+  /// Not copyable (it owns a thread pool and per-volume copies).
   RayCaster(const RayCaster&) = delete;
+  /// Not copyable.
   RayCaster& operator=(const RayCaster&) = delete;
 
   /// Keeps the volume; prepares it again only when the pointer or the revision differs.
@@ -74,24 +86,34 @@ public:
   /// top. Without a volume or a table the image is transparent.
   void render(const RayCastView& view, const RayCastParameters& parameters, std::vector<std::uint8_t>& rgba);
 
+  /// Costs and counts of the preparations and the last frame.
   const RayCasterStatistics& statistics() const { return statistics_; }
   /// The occupancy cells (kCellSize^3 voxels, x fastest) and which of them the current table
   /// leaves visible (empty without a volume or table), e.g. for a GPU occupancy texture;
   /// occupancyGeneration() changes whenever they do.
   const BrickGrid& cells() const { return cells_; }
+  /// Per cell (the order of cells()): 1 when the current table leaves it visible, else 0.
   const std::vector<char>& occupancy() const { return occupied_; }
   /// Per cell: 0 when visible, else the chessboard distance to the nearest visible cell (at most
   /// 255; 255 also when no cell is visible).
   const std::vector<std::uint8_t>& cellDistance() const { return distance_; }
+  /// Changes whenever occupancy() and cellDistance() do.
   std::uint64_t occupancyGeneration() const { return occupancyGeneration_; }
   /// The pre-integrated table of the current table for `quality` (built on first use after a
   /// table change, over the values the cells hold); empty without a volume or table.
   const PreIntegratedTable& preIntegratedTable(float quality);
+  /// Threads a render() uses, the caller's included.
   int threadCount() const { return pool_.threadCount(); }
 
 private:
+  // Tiles of kTile^2 pixels are the thread pool's work items; kPad replicated voxels around the
+  // volume copy spare the sample loop all clamping.
+  static constexpr int kTile = 16;
+  static constexpr int kPad = 2;
+
   void prepareTable();
   void buildQuads();
+  // The sample loop over one tile (core/RayCasterTile.cpp), for 8- and 16-bit copies.
   template <typename T>
   void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;

@@ -161,5 +161,113 @@ inline float opacityFromDepth(float x) {
   return -(two * q + (two - 1.0f));
 }
 
+/// Four consecutive samples of one ray, batched (core/RayCasterTile.cpp): the sample loop's work
+/// for four samples at once, lane i for sample i, with the very operations of the one-sample
+/// functions above (so a batch gives exactly their bits; the core test checks it).
+#if defined(__SSE2__)
+/// The lanes (a0, a1, a2, a3).
+inline F4 set4(float a0, float a1, float a2, float a3) { return {_mm_set_ps(a3, a2, a1, a0)}; }
+/// Lane-wise max(a, b), as std::max for numbers (b where a is NaN).
+inline F4 max4(F4 a, F4 b) { return {_mm_max_ps(b.v, a.v)}; }
+/// Lane-wise truncation towards zero, as a float (as static_cast<float>(static_cast<int>(a))).
+inline F4 trunc4(F4 a) { return {_mm_cvtepi32_ps(_mm_cvttps_epi32(a.v))}; }
+/// The lanes truncated to int into out[4].
+inline void storeInt4(int* out, F4 a) { _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_cvttps_epi32(a.v)); }
+/// Lane-wise a / b.
+inline F4 operator/(F4 a, F4 b) { return {_mm_div_ps(a.v, b.v)}; }
+#else
+/// The lanes (a0, a1, a2, a3).
+inline F4 set4(float a0, float a1, float a2, float a3) { return {{a0, a1, a2, a3}}; }
+/// Lane-wise max(a, b), as std::max for numbers (b where a is NaN).
+inline F4 max4(F4 a, F4 b) {
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] < b.v[i] ? b.v[i] : a.v[i];
+  return r;
+}
+/// Lane-wise truncation towards zero, as a float.
+inline F4 trunc4(F4 a) {
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = static_cast<float>(static_cast<int>(a.v[i]));
+  return r;
+}
+/// The lanes truncated to int into out[4].
+inline void storeInt4(int* out, F4 a) {
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<int>(a.v[i]);
+}
+/// Lane-wise a / b.
+inline F4 operator/(F4 a, F4 b) { return {{a.v[0] / b.v[0], a.v[1] / b.v[1], a.v[2] / b.v[2], a.v[3] / b.v[3]}}; }
+#endif
+
+/// trilinear() at four points, one per lane (all >= 0 and inside the padded volume).
+template <typename T>
+inline F4 trilinear4(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, F4 qx, F4 qy, F4 qz) {
+  int ix[4], iy[4], iz[4];
+  storeInt4(ix, qx);
+  storeInt4(iy, qy);
+  storeInt4(iz, qz);
+  const F4 fx = qx - trunc4(qx), fy = qy - trunc4(qy), fz = qz - trunc4(qz);
+  // Per lane the x-neighbour pair of each of the four rows (b, b + sy, b + sz, b + sz + sy), as
+  // one 32-bit word: low value, high value.
+  std::uint32_t pair[4][4];
+  for (int i = 0; i < 4; ++i) {
+    const T* b = volume + ix[i] + iy[i] * sy + iz[i] * sz;
+    const T* rows[4] = {b, b + sy, b + sz, b + sz + sy};
+    for (int r = 0; r < 4; ++r) {
+      if constexpr (sizeof(T) == 2) {
+        std::memcpy(&pair[r][i], rows[r], 4);
+      } else {
+        pair[r][i] = static_cast<std::uint32_t>(rows[r][0]) | (static_cast<std::uint32_t>(rows[r][1]) << 16);
+      }
+    }
+  }
+  F4 c[4]; // c00 c10 c01 c11, each across the lanes
+  for (int r = 0; r < 4; ++r) {
+#if defined(__SSE2__)
+    const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pair[r]));
+    const F4 left{_mm_cvtepi32_ps(_mm_and_si128(w, _mm_set1_epi32(0xffff)))};
+    const F4 right{_mm_cvtepi32_ps(_mm_srli_epi32(w, 16))};
+#else
+    F4 left, right;
+    for (int i = 0; i < 4; ++i) {
+      left.v[i] = static_cast<float>(pair[r][i] & 0xffffu);
+      right.v[i] = static_cast<float>(pair[r][i] >> 16);
+    }
+#endif
+    c[r] = left + (right - left) * fx;
+  }
+  const F4 c0 = c[0] + (c[1] - c[0]) * fy, c1 = c[2] + (c[3] - c[2]) * fy;
+  return c0 + (c1 - c0) * fz;
+}
+
+/// opacityFromDepth() in each lane.
+inline F4 opacityFromDepth4(F4 x) {
+#if defined(__SSE2__)
+  // Negation flips the sign bit, as the scalar unary minus does (0 - x would differ at zero).
+  const __m128 sign = _mm_set1_ps(-0.0f);
+  const __m128 negative = _mm_xor_ps(x.v, sign);
+  const __m128i n = _mm_cvttps_epi32(_mm_sub_ps(_mm_mul_ps(negative, _mm_set1_ps(1.44269504f)), _mm_set1_ps(0.5f)));
+  const F4 nf{_mm_cvtepi32_ps(n)};
+  const F4 r = (F4{negative} - nf * splat(0.693145752f)) - nf * splat(1.42860677e-6f);
+  const F4 q =
+      r * (splat(1.0f) +
+           r * (splat(0.5f) +
+                r * (splat(1.66666667e-1f) +
+                     r * (splat(4.16666667e-2f) + r * (splat(8.33333333e-3f) + r * (splat(1.38888889e-3f) + r * splat(1.98412698e-4f)))))));
+  // 2^n from its bits; lanes from 80 on (or NaN) have no valid n and are replaced by 1 below.
+  const __m128 two = _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(n, _mm_set1_epi32(127)), 23));
+  const __m128 general = _mm_xor_ps(_mm_add_ps(_mm_mul_ps(two, q.v), _mm_sub_ps(two, _mm_set1_ps(1.0f))), sign);
+  const __m128 minusQ = _mm_xor_ps(q.v, sign);
+  const __m128 zero = _mm_castsi128_ps(_mm_cmpeq_epi32(n, _mm_setzero_si128()));
+  __m128 out = _mm_or_ps(_mm_and_ps(zero, minusQ), _mm_andnot_ps(zero, general));
+  const __m128 small = _mm_cmplt_ps(x.v, _mm_set1_ps(80.0f)); // false for NaN too
+  out = _mm_or_ps(_mm_and_ps(small, out), _mm_andnot_ps(small, _mm_set1_ps(1.0f)));
+  return {out};
+#else
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = opacityFromDepth(x.v[i]);
+  return r;
+#endif
+}
+
 } // namespace raycast
 } // namespace shapetf

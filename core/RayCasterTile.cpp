@@ -1,0 +1,280 @@
+// The CPU ray caster's sample loop (RayCaster::renderTile): one 16 x 16 tile of rays. The
+// preparation (padded volume, occupancy, tables) is core/RayCaster.cpp.
+//
+// Pre-integrated ALPHA, the default and the costly case, runs in batches of four consecutive
+// samples of a ray: within a visible run of samples (up to the far face of a visible cell, or the
+// whole ray without leaping) the positions, the trilinear fetches, the table coordinates and the
+// slab opacities of four samples are computed as 4-lane vectors, and only the front-to-back
+// "over" stays one sample at a time. One sample's work is a serial chain of dependent loads and
+// arithmetic (volume, interpolation, table, interpolation, exponential); four independent chains
+// side by side let the out-of-order core overlap them, and the vector lanes share the
+// instructions. Every lane does the one-sample functions' very operations (core/RayCasterSimd.h),
+// so the image is the same bytes; samples computed past a ray's termination inside its last batch
+// are discarded (at most three per ray) and not counted.
+
+#include <ShapeTF/core/RayCaster.h>
+
+#include <ShapeTF/core/RayCasterSimd.h>
+#include <ShapeTF/core/SliceGeometry.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shapetf {
+namespace {
+
+using raycast::F4;
+using raycast::splat;
+
+inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
+
+} // namespace
+
+template <typename T>
+void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* vol, std::uint8_t* rgba,
+                           std::uint64_t& samples) const {
+  const Volume& v = *volume_;
+  const Box box = volumeBox(v);
+  const float voxel = std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]));
+  const float inv[3] = {1.0f / v.spacing[0], 1.0f / v.spacing[1], 1.0f / v.spacing[2]};
+  const std::ptrdiff_t sy = paddedDims_[0], sz = static_cast<std::ptrdiff_t>(paddedDims_[0]) * paddedDims_[1];
+  const float qmin = kPad - 0.5f;
+  const auto counts = cells_.counts();
+  const float invCell = 1.0f / static_cast<float>(kCellSize);
+  const std::uint8_t* distance = distance_.data();
+  const bool skip = p.skipEmptySpace && !distance_.empty();
+  const float* lut = lut_.data();
+  const float lutLast = static_cast<float>(table_->size() - 1);
+  const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
+  const bool alpha = p.mode == CompositingMode::Alpha, mip = p.mode == CompositingMode::Mip;
+  const bool shade = alpha && p.shading.enabled;
+  const float threshold = p.terminationThreshold;
+  const ShadingParameters& sh = p.shading;
+  const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
+  // The sample fetch at padded voxel coordinates, one sample and four (the linear path: trilinear
+  // with GL's conventions; another interpolation would branch here).
+  auto fetch = [&](float qx, float qy, float qz) { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
+  auto fetch4 = [&](F4 qx, F4 qy, F4 qz) { return raycast::trilinear4(vol, sy, sz, qx, qy, qz); };
+  // Headlight factors at a sample; false where the gradient defines no normal.
+  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) {
+    const float gx = (fetch(qx + 1, qy, qz) - fetch(qx - 1, qy, qz)) * gradientScale[0];
+    const float gy = (fetch(qx, qy + 1, qz) - fetch(qx, qy - 1, qz)) * gradientScale[1];
+    const float gz = (fetch(qx, qy, qz + 1) - fetch(qx, qy, qz - 1)) * gradientScale[2];
+    const float gl = std::sqrt(gx * gx + gy * gy + gz * gz);
+    if (!(gl >= sh.gradientThreshold)) return false;
+    const float nl = std::fabs(gx * toEye[0] + gy * toEye[1] + gz * toEye[2]) / gl;
+    light = sh.ambient + sh.diffuse * nl;
+    spec = sh.specular * std::pow(nl, sh.shininess);
+    return true;
+  };
+  const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
+  const int gridSize = pre ? pre_.size() : 0;
+  // Grid cell (ix, iy) with its four corners, in halves (buildQuads).
+  const std::uint16_t* quads = pre ? quads_.data() + quadStart_ : nullptr;
+  const std::ptrdiff_t quadRow = 4 * static_cast<std::ptrdiff_t>(gridSize);
+  const float gridLast = static_cast<float>(gridSize - 1);
+  const float gridMin = static_cast<float>(pre_.positionMin());
+  const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
+
+  const int tilesX = (view.width + kTile - 1) / kTile;
+  const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+  const int x1 = std::min(view.width, x0 + kTile), y1 = std::min(view.height, y0 + kTile);
+  std::uint64_t taken = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const RaySegment s = raySegment(view, box, voxel, p, x, y);
+      if (s.count == 0) continue;
+      float q0[3], dq[3];
+      for (int a = 0; a < 3; ++a) {
+        q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
+        dq[a] = s.direction[a] * s.step * inv[a];
+      }
+      const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
+                            dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
+      int nextCheck = 0;
+      const float ratio = s.opacityRatio;
+      const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
+      const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
+      float C0 = 0, C1 = 0, C2 = 0, A = 0;
+      F4 acc = splat(0.0f); // pre-integrated ALPHA: (C, A)
+      int previousK = -2;
+      float previous = 0.0f; // table position of sample previousK
+      for (int k = 0; k < s.count; ++k) {
+        // Inside the box by construction (the segment is); rounding stays well within the two
+        // padding voxels, so no clamping.
+        const float kf = static_cast<float>(k);
+        const float qx = q0[0] + kf * dq[0];
+        const float qy = q0[1] + kf * dq[1];
+        const float qz = q0[2] + kf * dq[2];
+        if (skip && k >= nextCheck) {
+          // Box coordinates in voxels, then the cell.
+          const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
+          int c[3];
+          for (int a = 0; a < 3; ++a)
+            c[a] = std::clamp(static_cast<int>(b[a] * invCell), 0, counts[static_cast<std::size_t>(a)] - 1);
+          const int empty = distance[(static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0]];
+          // An empty cell: the block of cells [c - (d - 1), c + d) is empty, leave it. A visible
+          // cell: sample it without further look-ups up to its far face. Either way the steps to
+          // that face along the ray give the next sample to look at.
+          const int below = empty ? empty - 1 : 0, above = empty ? empty : 1;
+          float steps = 1e30f;
+          for (int a = 0; a < 3; ++a) {
+            if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + above) * kCellSize) - b[a]) * idq[a]);
+            else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - below) * kCellSize) - b[a]) * idq[a]);
+          }
+          const int jump = static_cast<int>(std::min(std::ceil(steps), 1e9f));
+          if (empty) {
+            if (jump > 1) k += jump - 1;
+            continue;
+          }
+          nextCheck = k + std::max(jump, 1);
+        }
+        if (pre) {
+          // The visible run [k, end) in batches of four; sample 0's slab has front = back, after
+          // a leap the front is the sample before, exactly as the lattice has it.
+          const int end = skip ? std::min(nextCheck, s.count) : s.count;
+          bool haveFront = k > 0;
+          float front = previous;
+          if (k > 0 && previousK != k - 1) {
+            const float kb = static_cast<float>(k - 1);
+            front = mapScale * fetch(q0[0] + kb * dq[0], q0[1] + kb * dq[1], q0[2] + kb * dq[2]) + mapOffset;
+          }
+          bool done = false;
+          for (int b = k; b < end && !done; b += 4) {
+            const int n = std::min(4, end - b);
+            // Lanes past the run repeat its last sample (inside the volume; their results unused).
+            const F4 kv = raycast::min4(raycast::set4(static_cast<float>(b), static_cast<float>(b + 1), static_cast<float>(b + 2),
+                                                      static_cast<float>(b + 3)),
+                                        splat(static_cast<float>(end - 1)));
+            const F4 px = splat(q0[0]) + kv * splat(dq[0]), py = splat(q0[1]) + kv * splat(dq[1]),
+                     pz = splat(q0[2]) + kv * splat(dq[2]);
+            const F4 back = splat(mapScale) * fetch4(px, py, pz) + splat(mapOffset);
+            float bk[4];
+            raycast::store4(bk, back);
+            const F4 fr = raycast::set4(haveFront ? front : bk[0], bk[0], bk[1], bk[2]);
+            // std::clamp((x - gridMin) gridScale, 0, gridLast), then the cell below, at most the last.
+            const F4 gx = raycast::max4(raycast::min4((fr - splat(gridMin)) * splat(gridScale), splat(gridLast)), splat(0.0f));
+            const F4 gy = raycast::max4(raycast::min4((back - splat(gridMin)) * splat(gridScale), splat(gridLast)), splat(0.0f));
+            const F4 cx = raycast::min4(raycast::trunc4(gx), splat(gridLast - 1.0f));
+            const F4 cy = raycast::min4(raycast::trunc4(gy), splat(gridLast - 1.0f));
+            int ix[4], iy[4];
+            raycast::storeInt4(ix, cx);
+            raycast::storeInt4(iy, cy);
+            float fx[4], fy[4];
+            raycast::store4(fx, gx - cx);
+            raycast::store4(fy, gy - cy);
+            // The bilinear lookup of the means (E_r, E_g, E_b, S) per sample.
+            F4 m[4];
+            float extinction[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            for (int i = 0; i < n; ++i) {
+              const std::uint16_t* cell = quads + quadRow * iy[i] + 4 * ix[i];
+              F4 a0, a1, b0, b1;
+              raycast::loadHalves(cell, a0, a1);
+              raycast::loadHalves(cell + quadRow, b0, b1);
+              const F4 vfx = splat(fx[i]);
+              const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
+              m[i] = lo + (hi - lo) * splat(fy[i]);
+              extinction[i] = raycast::lane3(m[i]);
+            }
+            // core/PreIntegratedTable.h slabFromMeans, in float: alpha = 1 - e^-tau,
+            // rgb = min(E weight, alpha), weight = alpha / S (ratio where tau is tiny).
+            const F4 e = raycast::load4(extinction);
+            const F4 tau = e * splat(ratio);
+            const F4 ac = raycast::opacityFromDepth4(tau);
+            float taus[4], acs[4], weights[4];
+            raycast::store4(taus, tau);
+            raycast::store4(acs, ac);
+            raycast::store4(weights, ac / e);
+            float qxs[4], qys[4], qzs[4];
+            if (shade) {
+              raycast::store4(qxs, px);
+              raycast::store4(qys, py);
+              raycast::store4(qzs, pz);
+            }
+            for (int i = 0; i < n; ++i) {
+              ++taken;
+              if (!(extinction[i] > 0.0f)) continue;
+              const float weight = taus[i] > 1e-12f ? weights[i] : ratio;
+              float slab[4];
+              raycast::store4(slab, raycast::min4(m[i] * splat(weight), splat(acs[i])));
+              slab[3] = acs[i];
+              if (shade) {
+                float light = 1.0f, spec = 0.0f;
+                if (lighting(qxs[i], qys[i], qzs[i], toEye, light, spec)) {
+                  for (int c = 0; c < 3; ++c) slab[c] = std::min(acs[i], slab[c] * light + spec * acs[i]);
+                }
+              }
+              // Front to back: (C, A) += (1 - A) slab.
+              acc = acc + splat(1.0f - A) * raycast::load4(slab);
+              A = raycast::lane3(acc);
+              if (A >= threshold) {
+                done = true;
+                break;
+              }
+            }
+            front = bk[n - 1];
+            haveFront = true;
+          }
+          if (done) break;
+          previousK = end - 1;
+          previous = front;
+          k = end - 1;
+          continue;
+        }
+        ++taken;
+        const float value = fetch(qx, qy, qz);
+        const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
+        const int i = static_cast<int>(xl);
+        const float f = xl - static_cast<float>(i);
+        const float* e = lut + 4 * i;
+        const float a = e[3] + (e[7] - e[3]) * f;
+        if (alpha && a <= 0.0f) continue; // most samples: no colour needed
+        float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
+        if (alpha) {
+          float light = 1.0f, spec = 0.0f;
+          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
+            r = std::min(1.0f, r * light + spec);
+            g = std::min(1.0f, g * light + spec);
+            bl = std::min(1.0f, bl * light + spec);
+          }
+          const float ac = !correct ? a : (a >= 1.0f ? 1.0f : 1.0f - std::exp2(ratio * std::log2(1.0f - a)));
+          const float t = (1.0f - A) * ac;
+          C0 += t * r;
+          C1 += t * g;
+          C2 += t * bl;
+          A += t;
+          if (A >= threshold) break;
+        } else if (mip) {
+          C0 = std::max(C0, r * a);
+          C1 = std::max(C1, g * a);
+          C2 = std::max(C2, bl * a);
+          A = std::max(A, a);
+        } else {
+          C0 += r * a * s.aipWeight;
+          C1 += g * a * s.aipWeight;
+          C2 += bl * a * s.aipWeight;
+          A += a * s.aipWeight;
+        }
+      }
+      if (pre) {
+        float c[4];
+        raycast::store4(c, acc);
+        C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
+      }
+      std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+      o[0] = toByte(C0);
+      o[1] = toByte(C1);
+      o[2] = toByte(C2);
+      o[3] = toByte(A);
+    }
+  }
+  samples = taken;
+}
+
+// render() (core/RayCaster.cpp) uses both voxel types.
+template void RayCaster::renderTile<std::uint8_t>(const RayCastView&, const RayCastParameters&, int, const std::uint8_t*,
+                                                  std::uint8_t*, std::uint64_t&) const;
+template void RayCaster::renderTile<std::uint16_t>(const RayCastView&, const RayCastParameters&, int, const std::uint16_t*,
+                                                   std::uint8_t*, std::uint64_t&) const;
+
+} // namespace shapetf
