@@ -72,6 +72,9 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
   paddedDims_ = {{0, 0, 0}};
   cells_ = BrickGrid();
   tableReady_ = false;
+  gradients_.clear();
+  gradients_.shrink_to_fit();
+  gradientsTried_ = false;
   if (volume_ && !volume_->empty()) {
     const auto& d = volume_->dims;
     for (std::size_t a = 0; a < 3; ++a) paddedDims_[a] = d[a] + 2 * kPad;
@@ -180,6 +183,35 @@ void RayCaster::buildQuads() {
   });
 }
 
+void RayCaster::buildGradients() {
+  gradientsTried_ = true;
+  gradients_.clear();
+  const auto start = Clock::now();
+  const auto [lo, hi] = std::minmax_element(volume_->voxels.begin(), volume_->voxels.end());
+  if (*hi - *lo > 32767) return;
+  const std::ptrdiff_t nx = paddedDims_[0], ny = paddedDims_[1], nz = paddedDims_[2];
+  const std::ptrdiff_t sy = nx, sz = nx * ny;
+  gradients_.assign(4 * static_cast<std::size_t>(sz * nz), 0);
+  // Every voxel but the outermost layer of the padding (which no fetch reads).
+  auto slice = [&](const auto* v, std::ptrdiff_t z) {
+    for (std::ptrdiff_t y = 1; y + 1 < ny; ++y) {
+      std::ptrdiff_t i = z * sz + y * sy + 1;
+      std::int16_t* g = gradients_.data() + 4 * i;
+      for (std::ptrdiff_t x = 1; x + 1 < nx; ++x, ++i, g += 4) {
+        g[0] = static_cast<std::int16_t>(static_cast<int>(v[i + 1]) - static_cast<int>(v[i - 1]));
+        g[1] = static_cast<std::int16_t>(static_cast<int>(v[i + sy]) - static_cast<int>(v[i - sy]));
+        g[2] = static_cast<std::int16_t>(static_cast<int>(v[i + sz]) - static_cast<int>(v[i - sz]));
+      }
+    }
+  };
+  pool_.run(static_cast<int>(nz - 2), [&](int z) {
+    if (!padded8_.empty()) slice(padded8_.data(), z + 1);
+    else slice(padded_.data(), z + 1);
+  });
+  statistics_.gradientSeconds = since(start);
+  ++statistics_.gradientBuilds;
+}
+
 void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std::vector<std::uint8_t>& rgba) {
   const auto start = Clock::now();
   const int w = std::max(0, view.width), h = std::max(0, view.height);
@@ -187,6 +219,7 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
   if (!tableReady_ || w == 0 || h == 0 || !(p.sampleDistance > 0.0f)) return;
   if (p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated)
     preIntegratedTable(p.preIntegrationQuality);
+  if (p.mode == CompositingMode::Alpha && p.shading.enabled && !gradientsTried_) buildGradients();
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
   std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);
   std::uint8_t* out = rgba.data();

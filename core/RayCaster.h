@@ -15,7 +15,8 @@
 ///     front (the slab into a visible cell is not transparent even though its front sample is).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
 /// per-sample clamping, gradients included), 8-bit when every value fits; it is rebuilt only when
-/// the volume or its revision changes.
+/// the volume or its revision changes. Shading adds, from its first frame on, the voxels' central
+/// differences as a second copy (8 bytes a voxel).
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>
@@ -59,6 +60,10 @@ struct RayCasterStatistics {
   int cells = 0;
   /// Cells the current table leaves visible.
   int occupiedCells = 0;
+  /// Wall time of the last gradient volume build (on the first shaded frame of a volume), seconds.
+  double gradientSeconds = 0.0;
+  /// Gradient volumes built (once per volume, where its value range fits 16-bit differences).
+  std::uint64_t gradientBuilds = 0;
 };
 
 /// The fast CPU ray caster; see the file description. One render() at a time per caster.
@@ -145,6 +150,14 @@ private:
   std::size_t quadStart_ = 0;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
+  // Shading's central differences per padded voxel, (x, y, z, 0) as 16-bit integers, built on the
+  // first shaded frame of a volume: a sample's gradient is then one trilinear fetch of it instead
+  // of six of the volume (the same value: central differences of trilinear samples one voxel
+  // apart are the trilinear interpolation of the voxels' central differences). Empty where the
+  // value range exceeds 32767 (then the six fetches) or before the first shaded frame.
+  std::vector<std::int16_t> gradients_;
+  bool gradientsTried_ = false;
+  void buildGradients();
 };
 
 /// RGB bytes of a premultiplied RGBA image over a background: C + (1 - A) background.

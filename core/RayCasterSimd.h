@@ -269,5 +269,29 @@ inline F4 opacityFromDepth4(F4 x) {
 #endif
 }
 
+/// Trilinear at padded voxel coordinate (qx, qy, qz) of a volume of four 16-bit signed
+/// components per voxel (x, y, z, unused: core/RayCaster's gradient volume), all four components
+/// as one F4, interpolated along x, then y, then z as trilinear(); sy, sz in voxels.
+inline F4 trilinearVector(const std::int16_t* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, float qx, float qy, float qz) {
+  const int ix = static_cast<int>(qx), iy = static_cast<int>(qy), iz = static_cast<int>(qz);
+  const F4 fx = splat(qx - static_cast<float>(ix)), fy = splat(qy - static_cast<float>(iy)), fz = splat(qz - static_cast<float>(iz));
+  const std::int16_t* b = volume + 4 * (ix + iy * sy + iz * sz);
+  auto corner = [](const std::int16_t* p) {
+#if defined(__SSE2__)
+    const __m128i h = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+    return F4{_mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(h, h), 16))};
+#else
+    return F4{{static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]), static_cast<float>(p[3])}};
+#endif
+  };
+  const std::ptrdiff_t y = 4 * sy, z = 4 * sz;
+  const F4 v000 = corner(b), v100 = corner(b + 4), v010 = corner(b + y), v110 = corner(b + y + 4);
+  const F4 v001 = corner(b + z), v101 = corner(b + z + 4), v011 = corner(b + z + y), v111 = corner(b + z + y + 4);
+  const F4 c00 = v000 + (v100 - v000) * fx, c10 = v010 + (v110 - v010) * fx;
+  const F4 c01 = v001 + (v101 - v001) * fx, c11 = v011 + (v111 - v011) * fx;
+  const F4 c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
+  return c0 + (c1 - c0) * fz;
+}
+
 } // namespace raycast
 } // namespace shapetf

@@ -55,11 +55,25 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   // with GL's conventions; another interpolation would branch here).
   auto fetch = [&](float qx, float qy, float qz) { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
   auto fetch4 = [&](F4 qx, F4 qy, F4 qz) { return raycast::trilinear4(vol, sy, sz, qx, qy, qz); };
+  // Central differences one voxel apart: from the gradient volume where there is one (the same
+  // value, one fetch), else six fetches of the volume.
+  const std::int16_t* gradients = gradients_.empty() ? nullptr : gradients_.data();
+  auto gradient = [&](float qx, float qy, float qz, float* g) {
+    if (gradients) {
+      float d[4];
+      raycast::store4(d, raycast::trilinearVector(gradients, sy, sz, qx, qy, qz));
+      for (int a = 0; a < 3; ++a) g[a] = d[a] * gradientScale[a];
+      return;
+    }
+    g[0] = (fetch(qx + 1, qy, qz) - fetch(qx - 1, qy, qz)) * gradientScale[0];
+    g[1] = (fetch(qx, qy + 1, qz) - fetch(qx, qy - 1, qz)) * gradientScale[1];
+    g[2] = (fetch(qx, qy, qz + 1) - fetch(qx, qy, qz - 1)) * gradientScale[2];
+  };
   // Headlight factors at a sample; false where the gradient defines no normal.
   auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) {
-    const float gx = (fetch(qx + 1, qy, qz) - fetch(qx - 1, qy, qz)) * gradientScale[0];
-    const float gy = (fetch(qx, qy + 1, qz) - fetch(qx, qy - 1, qz)) * gradientScale[1];
-    const float gz = (fetch(qx, qy, qz + 1) - fetch(qx, qy, qz - 1)) * gradientScale[2];
+    float d[3];
+    gradient(qx, qy, qz, d);
+    const float gx = d[0], gy = d[1], gz = d[2];
     const float gl = std::sqrt(gx * gx + gy * gy + gz * gz);
     if (!(gl >= sh.gradientThreshold)) return false;
     const float nl = std::fabs(gx * toEye[0] + gy * toEye[1] + gz * toEye[2]) / gl;
