@@ -1,16 +1,8 @@
-// The CPU ray caster's sample loop (RayCaster::renderTile): one 16 x 16 tile of rays. The
-// preparation (padded volume, occupancy, tables) is core/RayCaster.cpp.
-//
-// Pre-integrated ALPHA, the default and the costly case, runs in batches of four consecutive
-// samples of a ray: within a visible run of samples (up to the far face of a visible cell, or the
-// whole ray without leaping) the positions, the trilinear fetches, the table coordinates and the
-// slab opacities of four samples are computed as 4-lane vectors, and only the front-to-back
-// "over" stays one sample at a time. One sample's work is a serial chain of dependent loads and
-// arithmetic (volume, interpolation, table, interpolation, exponential); four independent chains
-// side by side let the out-of-order core overlap them, and the vector lanes share the
-// instructions. Every lane does the one-sample functions' very operations (core/RayCasterSimd.h),
-// so the image is the same bytes; samples computed past a ray's termination inside its last batch
-// are discarded (at most three per ray) and not counted.
+// The CPU ray caster's sample loop (RayCaster::renderTile): one 16 x 16 tile of rays, one ray and
+// one sample at a time. The preparation (padded volume, occupancy, tables, gradient volume) is
+// core/RayCaster.cpp. (Batches of four consecutive samples as 4-lane vectors gave the same bytes
+// but were 10-25% slower: visible runs between leaps are mostly shorter than four samples, and
+// the lanes' values went through memory; docs/raycasting.md.)
 
 #include <ShapeTF/core/RayCaster.h>
 
@@ -24,7 +16,6 @@ namespace shapetf {
 namespace {
 
 using raycast::F4;
-using raycast::splat;
 
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
 
@@ -51,10 +42,9 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float threshold = p.terminationThreshold;
   const ShadingParameters& sh = p.shading;
   const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
-  // The sample fetch at padded voxel coordinates, one sample and four (the linear path: trilinear
-  // with GL's conventions; another interpolation would branch here).
+  // The sample fetch at padded voxel coordinates (the linear path: trilinear with GL's
+  // conventions; another interpolation would branch here).
   auto fetch = [&](float qx, float qy, float qz) { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
-  auto fetch4 = [&](F4 qx, F4 qy, F4 qz) { return raycast::trilinear4(vol, sy, sz, qx, qy, qz); };
   // Central differences one voxel apart: from the gradient volume where there is one (the same
   // value, one fetch), else six fetches of the volume.
   const std::int16_t* gradients = gradients_.empty() ? nullptr : gradients_.data();
@@ -110,7 +100,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
-      F4 acc = splat(0.0f); // pre-integrated ALPHA: (C, A)
+      F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
       int previousK = -2;
       float previous = 0.0f; // table position of sample previousK
       for (int k = 0; k < s.count; ++k) {
@@ -143,100 +133,49 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           }
           nextCheck = k + std::max(jump, 1);
         }
+        ++taken;
+        const float value = fetch(qx, qy, qz);
         if (pre) {
-          // The visible run [k, end) in batches of four; sample 0's slab has front = back, after
-          // a leap the front is the sample before, exactly as the lattice has it.
-          const int end = skip ? std::min(nextCheck, s.count) : s.count;
-          bool haveFront = k > 0;
-          float front = previous;
-          if (k > 0 && previousK != k - 1) {
+          const float back = mapScale * value + mapOffset;
+          float front = back;
+          if (k > 0 && previousK == k - 1) {
+            front = previous;
+          } else if (k > 0) {
             const float kb = static_cast<float>(k - 1);
             front = mapScale * fetch(q0[0] + kb * dq[0], q0[1] + kb * dq[1], q0[2] + kb * dq[2]) + mapOffset;
           }
-          bool done = false;
-          for (int b = k; b < end && !done; b += 4) {
-            const int n = std::min(4, end - b);
-            // Lanes past the run repeat its last sample (inside the volume; their results unused).
-            const F4 kv = raycast::min4(raycast::set4(static_cast<float>(b), static_cast<float>(b + 1), static_cast<float>(b + 2),
-                                                      static_cast<float>(b + 3)),
-                                        splat(static_cast<float>(end - 1)));
-            const F4 px = splat(q0[0]) + kv * splat(dq[0]), py = splat(q0[1]) + kv * splat(dq[1]),
-                     pz = splat(q0[2]) + kv * splat(dq[2]);
-            const F4 back = splat(mapScale) * fetch4(px, py, pz) + splat(mapOffset);
-            float bk[4];
-            raycast::store4(bk, back);
-            const F4 fr = raycast::set4(haveFront ? front : bk[0], bk[0], bk[1], bk[2]);
-            // std::clamp((x - gridMin) gridScale, 0, gridLast), then the cell below, at most the last.
-            const F4 gx = raycast::max4(raycast::min4((fr - splat(gridMin)) * splat(gridScale), splat(gridLast)), splat(0.0f));
-            const F4 gy = raycast::max4(raycast::min4((back - splat(gridMin)) * splat(gridScale), splat(gridLast)), splat(0.0f));
-            const F4 cx = raycast::min4(raycast::trunc4(gx), splat(gridLast - 1.0f));
-            const F4 cy = raycast::min4(raycast::trunc4(gy), splat(gridLast - 1.0f));
-            int ix[4], iy[4];
-            raycast::storeInt4(ix, cx);
-            raycast::storeInt4(iy, cy);
-            float fx[4], fy[4];
-            raycast::store4(fx, gx - cx);
-            raycast::store4(fy, gy - cy);
-            // The bilinear lookup of the means (E_r, E_g, E_b, S) per sample.
-            F4 m[4];
-            float extinction[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            for (int i = 0; i < n; ++i) {
-              const std::uint16_t* cell = quads + quadRow * iy[i] + 4 * ix[i];
-              F4 a0, a1, b0, b1;
-              raycast::loadHalves(cell, a0, a1);
-              raycast::loadHalves(cell + quadRow, b0, b1);
-              const F4 vfx = splat(fx[i]);
-              const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
-              m[i] = lo + (hi - lo) * splat(fy[i]);
-              extinction[i] = raycast::lane3(m[i]);
+          previousK = k;
+          previous = back;
+          const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
+          const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
+          const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
+          const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
+          const std::uint16_t* cell = quads + quadRow * iy + 4 * ix;
+          F4 a0, a1, b0, b1;
+          raycast::loadHalves(cell, a0, a1);
+          raycast::loadHalves(cell + quadRow, b0, b1);
+          const F4 vfx = raycast::splat(fx);
+          const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
+          const F4 m = lo + (hi - lo) * raycast::splat(fy);
+          const float extinction = raycast::lane3(m);
+          if (!(extinction > 0.0f)) continue;
+          const float tau = extinction * ratio;
+          const float ac = raycast::opacityFromDepth(tau);
+          const float weight = tau > 1e-12f ? ac / extinction : ratio;
+          float slab[4];
+          raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
+          slab[3] = ac;
+          if (shade) {
+            float light = 1.0f, spec = 0.0f;
+            if (lighting(qx, qy, qz, toEye, light, spec)) {
+              for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
             }
-            // core/PreIntegratedTable.h slabFromMeans, in float: alpha = 1 - e^-tau,
-            // rgb = min(E weight, alpha), weight = alpha / S (ratio where tau is tiny).
-            const F4 e = raycast::load4(extinction);
-            const F4 tau = e * splat(ratio);
-            const F4 ac = raycast::opacityFromDepth4(tau);
-            float taus[4], acs[4], weights[4];
-            raycast::store4(taus, tau);
-            raycast::store4(acs, ac);
-            raycast::store4(weights, ac / e);
-            float qxs[4], qys[4], qzs[4];
-            if (shade) {
-              raycast::store4(qxs, px);
-              raycast::store4(qys, py);
-              raycast::store4(qzs, pz);
-            }
-            for (int i = 0; i < n; ++i) {
-              ++taken;
-              if (!(extinction[i] > 0.0f)) continue;
-              const float weight = taus[i] > 1e-12f ? weights[i] : ratio;
-              float slab[4];
-              raycast::store4(slab, raycast::min4(m[i] * splat(weight), splat(acs[i])));
-              slab[3] = acs[i];
-              if (shade) {
-                float light = 1.0f, spec = 0.0f;
-                if (lighting(qxs[i], qys[i], qzs[i], toEye, light, spec)) {
-                  for (int c = 0; c < 3; ++c) slab[c] = std::min(acs[i], slab[c] * light + spec * acs[i]);
-                }
-              }
-              // Front to back: (C, A) += (1 - A) slab.
-              acc = acc + splat(1.0f - A) * raycast::load4(slab);
-              A = raycast::lane3(acc);
-              if (A >= threshold) {
-                done = true;
-                break;
-              }
-            }
-            front = bk[n - 1];
-            haveFront = true;
           }
-          if (done) break;
-          previousK = end - 1;
-          previous = front;
-          k = end - 1;
+          acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
+          A = raycast::lane3(acc);
+          if (A >= threshold) break;
           continue;
         }
-        ++taken;
-        const float value = fetch(qx, qy, qz);
         const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
         const int i = static_cast<int>(xl);
         const float f = xl - static_cast<float>(i);
