@@ -222,14 +222,17 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
     which->whichChild = r;
     turn(0);
     std::vector<double> t;
+    const auto tables = cpu->getCasterStatistics().preIntegrations;
     for (int f = 0; f < cfg.frames; ++f) {
       const auto start = Clock::now();
       first->height = first->height.getValue() * (f % 2 ? 1.25f : 0.8f);
       renderer.render(root);
       t.push_back(ms(start, Clock::now()));
     }
-    std::printf("  interacting, TF change every frame %-12s %.1f ms median = %.1f frames/s\n", names[r], stats(t).median,
-                1000.0 / stats(t).median);
+    std::printf("  interacting, TF change every frame %-12s %.1f ms median = %.1f frames/s%s\n", names[r], stats(t).median,
+                1000.0 / stats(t).median,
+                r == 1 ? (" (" + std::to_string(cpu->getCasterStatistics().preIntegrations - tables) + " pre-integrated tables built)").c_str()
+                       : "");
   }
   root->unref();
   engine->unref();
