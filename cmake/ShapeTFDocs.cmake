@@ -8,8 +8,6 @@ set(SHAPETF_DOCS_PENDING
     core/Classification.h
     core/Compositing.h
     core/PreIntegratedTable.h
-    core/RayCaster.h
-    core/RayCastView.h
     core/ReferenceCompositor.h
     nodes/SoVolumeRaycaster.h
     nodes/SoVolumeSlicer.h

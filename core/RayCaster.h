@@ -15,7 +15,8 @@
 ///     front (the slab into a visible cell is not transparent even though its front sample is).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
 /// per-sample clamping, gradients included), 8-bit when every value fits; it is rebuilt only when
-/// the volume or its revision changes.
+/// the volume or its revision changes. Shading adds, from its first frame on, the voxels' central
+/// differences as a second copy (8 bytes a voxel).
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>
@@ -33,6 +34,7 @@
 
 namespace shapetf {
 
+/// What the last preparations and frames of a RayCaster cost and did (RayCaster::statistics()).
 struct RayCasterStatistics {
   /// Wall time of the last volume preparation (padded copy + cell min/max), seconds.
   double volumeSeconds = 0.0;
@@ -40,29 +42,44 @@ struct RayCasterStatistics {
   double tableSeconds = 0.0;
   /// Wall time of the last render(), seconds.
   double frameSeconds = 0.0;
-  /// Wall time of the last pre-integrated table build, seconds.
+  /// Wall time of the last pre-integrated table build (the grid and its quad copy), seconds.
   double preIntegrationSeconds = 0.0;
+  /// Volume preparations so far (one per new volume or revision).
   std::uint64_t volumePreparations = 0;
+  /// Table preparations so far (one per new table or revision, and per volume preparation).
   std::uint64_t tablePreparations = 0;
   /// Pre-integrated tables built (once per table or quality change, on the first such frame).
   std::uint64_t preIntegrations = 0;
   /// Grid points per axis of the current pre-integrated table (0: none built).
   int preIntegratedSize = 0;
+  /// render() calls that drew (with a volume, a table and a non-empty image).
   std::uint64_t frames = 0;
   /// Samples classified in the last frame.
   std::uint64_t samples = 0;
+  /// Occupancy cells of the volume (kCellSize^3 voxels each).
   int cells = 0;
+  /// Cells the current table leaves visible.
   int occupiedCells = 0;
+  /// Wall time of the last gradient volume build (on the first shaded frame of a volume), seconds.
+  double gradientSeconds = 0.0;
+  /// Gradient volumes built (once per volume, where its value range fits 16-bit differences).
+  std::uint64_t gradientBuilds = 0;
 };
 
+/// The fast CPU ray caster; see the file description. One render() at a time per caster.
 class SHAPETF_EXPORT RayCaster {
 public:
+  /// Edge of an occupancy cell, voxels.
   static constexpr int kCellSize = 4;
 
-  /// threads <= 0: std::thread::hardware_concurrency().
+  /// A caster rendering on `threads` threads, the caller's included; threads <= 0:
+  /// std::thread::hardware_concurrency().
   explicit RayCaster(int threads = 0);
+  /// Stops the thread pool.
   ~RayCaster();
+  /// Not copyable (it owns a thread pool and per-volume copies).
   RayCaster(const RayCaster&) = delete;
+  /// Not copyable.
   RayCaster& operator=(const RayCaster&) = delete;
 
   /// Keeps the volume; prepares it again only when the pointer or the revision differs.
@@ -74,24 +91,34 @@ public:
   /// top. Without a volume or a table the image is transparent.
   void render(const RayCastView& view, const RayCastParameters& parameters, std::vector<std::uint8_t>& rgba);
 
+  /// Costs and counts of the preparations and the last frame.
   const RayCasterStatistics& statistics() const { return statistics_; }
   /// The occupancy cells (kCellSize^3 voxels, x fastest) and which of them the current table
   /// leaves visible (empty without a volume or table), e.g. for a GPU occupancy texture;
   /// occupancyGeneration() changes whenever they do.
   const BrickGrid& cells() const { return cells_; }
+  /// Per cell (the order of cells()): 1 when the current table leaves it visible, else 0.
   const std::vector<char>& occupancy() const { return occupied_; }
   /// Per cell: 0 when visible, else the chessboard distance to the nearest visible cell (at most
   /// 255; 255 also when no cell is visible).
   const std::vector<std::uint8_t>& cellDistance() const { return distance_; }
+  /// Changes whenever occupancy() and cellDistance() do.
   std::uint64_t occupancyGeneration() const { return occupancyGeneration_; }
   /// The pre-integrated table of the current table for `quality` (built on first use after a
   /// table change, over the values the cells hold); empty without a volume or table.
   const PreIntegratedTable& preIntegratedTable(float quality);
+  /// Threads a render() uses, the caller's included.
   int threadCount() const { return pool_.threadCount(); }
 
 private:
+  // Tiles of kTile^2 pixels are the thread pool's work items; kPad replicated voxels around the
+  // volume copy spare the sample loop all clamping.
+  static constexpr int kTile = 16;
+  static constexpr int kPad = 2;
+
   void prepareTable();
   void buildQuads();
+  // The sample loop over one tile (core/RayCasterTile.cpp), for 8- and 16-bit copies.
   template <typename T>
   void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;
@@ -123,6 +150,14 @@ private:
   std::size_t quadStart_ = 0;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
+  // Shading's central differences per padded voxel, (x, y, z, 0) as 16-bit integers, built on the
+  // first shaded frame of a volume: a sample's gradient is then one trilinear fetch of it instead
+  // of six of the volume (the same value: central differences of trilinear samples one voxel
+  // apart are the trilinear interpolation of the voxels' central differences). Empty where the
+  // value range exceeds 32767 (then the six fetches) or before the first shaded frame.
+  std::vector<std::int16_t> gradients_;
+  bool gradientsTried_ = false;
+  void buildGradients();
 };
 
 /// RGB bytes of a premultiplied RGBA image over a background: C + (1 - A) background.
