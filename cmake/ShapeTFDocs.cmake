@@ -5,14 +5,14 @@
 # SHAPETF_DOCS_PENDING, whose members are not yet all documented (docs/getting-started.md).
 find_program(SHAPETF_DOXYGEN doxygen)
 set(SHAPETF_DOCS_PENDING
-    core/BrickGrid.h core/Classification.h core/Compositing.h core/EditorLayout.h core/EditorView.h
-    core/LeaveOneOut.h core/PreIntegratedTable.h core/RayCaster.h core/RayCastView.h
-    core/ReferenceCompositor.h core/TextureBrickLayout.h core/TfBreakpoints.h core/TfCommand.h
+    core/BrickGrid.h core/EditorLayout.h core/EditorView.h
+    core/LeaveOneOut.h core/RayCaster.h core/RayCastView.h
+    core/TextureBrickLayout.h core/TfBreakpoints.h core/TfCommand.h
     core/TransferFunction.h core/Trapezoid.h core/TrapezoidEditing.h core/Vec3.h core/Volume.h
     io/DicomReader.h io/NiftiReader.h io/PresetConversion.h io/RawReader.h io/VolumeLoader.h
     io/VolumeLoadOptions.h io/VolumePropertyPreset.h io/VoxelConversion.h nodes/SoLoadRaw.h
-    nodes/SoTFCommand.h nodes/SoTransferEditor.h nodes/SoTrapezoid.h nodes/SoVolumeRaycaster.h
-    nodes/SoVolumeSlicer.h render/OffscreenImageRenderer.h)
+    nodes/SoTFCommand.h nodes/SoTransferEditor.h nodes/SoTrapezoid.h
+    render/OffscreenImageRenderer.h)
 set(SHAPETF_DOCUMENTED_HEADERS ShapeTF.h)
 foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
   file(GLOB dir_headers RELATIVE "${CMAKE_SOURCE_DIR}" CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.h")

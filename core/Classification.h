@@ -31,25 +31,32 @@ struct Classification2D;
 struct Classification {
   /// 4 floats per entry: r, g, b, alpha, all in [0,1].
   std::vector<float> rgba;
-  float dataMin = -1024.0f;
-  float dataMax = 3072.0f;
+  float dataMin = -1024.0f; ///< data value of entry 0 (e.g. HU)
+  float dataMax = 3072.0f;  ///< data value one past the last entry (entry N)
   /// A 2D table over value x gradient magnitude (core/Classification2D.h), NULL for a 1D TF; then
   /// rgba holds its value envelope, which renderers that cannot classify in 2D use.
   std::shared_ptr<const Classification2D> gradientTable;
 
+  /// Entries N.
   int size() const { return static_cast<int>(rgba.size() / 4); }
+  /// True without entries (renderers then draw nothing).
   bool empty() const { return rgba.empty(); }
 };
 
 /// x = scale * s + offset, the table position of stored value s.
 struct LutIndexMap {
-  double scale = 1.0;
-  double offset = 0.0;
+  double scale = 1.0;  ///< table entries per stored-value unit
+  double offset = 0.0; ///< table position of stored value 0
+  /// The table position of stored value s.
   double operator()(double s) const { return scale * s + offset; }
 };
 
+/// A colour with opacity; premultiplied or not as each function says.
 struct Rgba {
-  float r = 0.0f, g = 0.0f, b = 0.0f, a = 0.0f;
+  float r = 0.0f; ///< red
+  float g = 0.0f; ///< green
+  float b = 0.0f; ///< blue
+  float a = 0.0f; ///< opacity (or, for PreIntegratedTable::meanExtinction, mean extinction)
 };
 
 /// The table from a sampled Lut (see sampleLut) and its data range. Colour and alpha arrays of
@@ -71,6 +78,7 @@ SHAPETF_EXPORT float correctOpacity(float alpha, float ratio);
 /// that empty-space skipping can be updated on every TF change without touching the voxels.
 class SHAPETF_EXPORT OpacityRangeQuery {
 public:
+  /// Builds the prefix counts of `table`'s entries with alpha > 0, O(N).
   explicit OpacityRangeQuery(const Classification& table);
   /// Entries first..last inclusive, clamped to the table (empty range: false).
   bool anyOpaque(int first, int last) const;

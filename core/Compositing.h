@@ -24,24 +24,46 @@
 /// differences of the data one voxel apart (scaled by the spacing), two-sided:
 /// c' = c * (ambient + diffuse * |n.l|) + specular * |n.h|^shininess, h = l for a headlight;
 /// where the gradient is too small to define a normal (below gradientThreshold, in stored-value
-/// units per millimetre) c stays unshaded.
+/// units per millimetre) c stays unshaded. With Interpolation::Cubic the normal is the analytic
+/// gradient of the cubic B-spline (core/CubicSampling.h) at the sample instead, in the same units.
+///
+/// Reconstruction (Interpolation): every sample value, linear or cubic, follows core/CubicSampling.h
+/// or GL's trilinear filter; the choice applies to every mode, both classifications and shading.
 
 namespace shapetf {
 
-enum class CompositingMode { Alpha, Mip, Aip };
+/// What a ray accumulates (see the file description).
+enum class CompositingMode {
+  Alpha, ///< emission-absorption ("over")
+  Mip,   ///< maximum intensity projection
+  Aip    ///< average intensity projection
+};
 
 /// How Alpha compositing classifies: Post, one sample per slice (core/Classification.h), or
 /// PreIntegrated, the slab between the samples half a slice in front of and behind the slice
 /// (core/PreIntegratedTable.h). Mip and Aip always classify post.
-enum class ClassificationMode { Post, PreIntegrated };
+enum class ClassificationMode {
+  Post,         ///< one LUT entry per sample
+  PreIntegrated ///< the pre-integrated slab between two samples
+};
 
+/// How the renderers reconstruct the volume between voxel centres: Linear (trilinear, GL's
+/// filter: C0, 8 voxels a sample) or Cubic (the uniform cubic B-spline of core/CubicSampling.h:
+/// C2, no overshoot, 64 voxels a sample, 8 trilinear fetches on the GPU; it removes the
+/// voxel-grid rings of narrow TF bands at sharp edges, docs/rendering.md).
+enum class Interpolation {
+  Linear, ///< trilinear
+  Cubic   ///< cubic B-spline (core/CubicSampling.h)
+};
+
+/// Blinn-Phong headlight shading parameters (see the file description).
 struct ShadingParameters {
-  bool enabled = false;
-  float ambient = 0.3f;
-  float diffuse = 0.7f;
-  float specular = 0.25f;
-  float shininess = 16.0f;
-  float gradientThreshold = 1e-3f;
+  bool enabled = false;            ///< shade at all (Alpha only)
+  float ambient = 0.3f;            ///< light factor where the normal faces away
+  float diffuse = 0.7f;            ///< weight of |n.l|
+  float specular = 0.25f;          ///< weight of the highlight |n.h|^shininess
+  float shininess = 16.0f;         ///< highlight exponent
+  float gradientThreshold = 1e-3f; ///< smallest gradient length (stored value / 65535 per mm) that defines a normal
 };
 
 } // namespace shapetf

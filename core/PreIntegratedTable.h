@@ -51,8 +51,8 @@ namespace shapetf {
 /// The table positions that a volume's stored values can reach (its present values, through the
 /// LUT's index map), ascending; a single value gives a range one LUT entry wide around it.
 struct PositionRange {
-  double min = 0.0;
-  double max = 1.0;
+  double min = 0.0; ///< the smallest table position
+  double max = 1.0; ///< the largest table position
 };
 
 /// From the smallest and largest stored value present (found by a pass over the voxels).
@@ -61,12 +61,16 @@ SHAPETF_EXPORT PositionRange storedValuePositions(const Classification& table, c
 SHAPETF_EXPORT PositionRange storedValuePositions(const Classification& table, const Volume& volume, double storedMin,
                                                   double storedMax);
 
+/// The size x size grid of a LUT's slab means, and the exact slab integrals (see the file
+/// description).
 class SHAPETF_EXPORT PreIntegratedTable {
 public:
   /// Extinction of an entry of alpha 1 (then alpha after one reference thickness is
   /// 1 - e^-40, indistinguishable from 1).
   static constexpr double kMaxExtinction = 40.0;
+  /// The smallest grid size (two grid points per axis).
   static constexpr int kMinSize = 2;
+  /// The largest grid size (4096^2 x 4 floats, 256 MiB).
   static constexpr int kMaxSize = 4096;
 
   /// An empty table (size() 0).
@@ -78,8 +82,11 @@ public:
 
   /// Grid points per axis; 0 for an empty table.
   int size() const { return size_; }
+  /// True for a table without a grid (default-constructed or from an empty LUT).
   bool empty() const { return size_ == 0; }
+  /// The table position of grid point 0.
   double positionMin() const { return positionMin_; }
+  /// The table position of grid point size() - 1.
   double positionMax() const { return positionMax_; }
   /// Grid coordinate (0 .. size - 1) of table position x, clamped to the grid.
   double gridCoordinate(double x) const;

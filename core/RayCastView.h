@@ -75,6 +75,8 @@ struct RayCastParameters {
   ClassificationMode classification = ClassificationMode::Post;
   /// Grid size of the pre-integrated table, in [0, 1] (PreIntegratedTable::chooseSize).
   float preIntegrationQuality = 0.5f;
+  /// Reconstruction of every sample and of the shading gradient (core/CubicSampling.h for Cubic).
+  Interpolation interpolation = Interpolation::Linear;
 };
 
 /// One pixel's ray and the samples it takes.

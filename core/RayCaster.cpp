@@ -198,7 +198,9 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
   std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);
   std::uint8_t* out = rgba.data();
-  if (!padded8_.empty()) {
+  if (p.interpolation == Interpolation::Cubic) {
+    renderCubicTiles(view, p, tiles, out, samples); // core/RayCasterCubic.cpp
+  } else if (!padded8_.empty()) {
     pool_.run(tiles, [&](int t) { renderTile(view, p, t, padded8_.data(), out, samples[static_cast<std::size_t>(t)]); });
   } else {
     pool_.run(tiles, [&](int t) { renderTile(view, p, t, padded_.data(), out, samples[static_cast<std::size_t>(t)]); });

@@ -14,8 +14,12 @@
 ///     pre-integration the first sample after a leap also takes the one before it as its slab's
 ///     front (the slab into a visible cell is not transparent even though its front sample is).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
-/// per-sample clamping, gradients included), 8-bit when every value fits; it is rebuilt only when
-/// the volume or its revision changes.
+/// per-sample clamping, gradients and the cubic B-spline's 4^3 voxels included), 8-bit when every
+/// value fits; it is rebuilt only when the volume or its revision changes.
+/// RayCastParameters::interpolation Cubic samples with core/CubicSampling.h (values and shading
+/// gradients, core/RayCasterCubic.cpp): same lattice, termination and leaping, with a cell empty
+/// for it only at chessboard distance >= 2 (its samples read two voxels beyond a cell, the cells'
+/// ranges hold one).
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>
@@ -95,6 +99,12 @@ private:
   template <typename T>
   void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;
+  // The cubic B-spline path (core/RayCasterCubic.cpp).
+  void renderCubicTiles(const RayCastView& view, const RayCastParameters& p, int tiles, std::uint8_t* rgba,
+                        std::vector<std::uint64_t>& samples);
+  template <typename T>
+  void renderTileCubic(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
+                       std::uint64_t& samples) const;
 
   ThreadPool pool_;
   std::shared_ptr<const Volume> volume_;

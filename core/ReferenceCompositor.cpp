@@ -1,6 +1,7 @@
 #include <ShapeTF/core/ReferenceCompositor.h>
 
 #include <ShapeTF/core/Classification2D.h>
+#include <ShapeTF/core/CubicSampling.h>
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RayCastView.h>
@@ -16,13 +17,18 @@ float minSpacing(const Volume& v) { return std::min(v.spacing[0], std::min(v.spa
 
 // Blinn-Phong with a headlight as Compositing.h defines it, on a premultiplied colour; `toEye` is
 // the unit vector to the viewer.
-Rgba shade(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s) {
+Rgba shade(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s, Interpolation interpolation) {
   Vec3 g;
+  const Vec3 cubic = interpolation == Interpolation::Cubic ? gradientCubic(volume, t) : Vec3{};
   for (int a = 0; a < 3; ++a) {
+    const float spacing = volume.spacing[static_cast<std::size_t>(a)];
+    if (interpolation == Interpolation::Cubic) {
+      g[a] = cubic[a] / spacing;
+      continue;
+    }
     Vec3 step;
     step[a] = 1.0f / static_cast<float>(volume.dims[static_cast<std::size_t>(a)]);
-    g[a] = (sampleTrilinear(volume, t + step) - sampleTrilinear(volume, t - step)) /
-           (2.0f * volume.spacing[static_cast<std::size_t>(a)]);
+    g[a] = (sampleTrilinear(volume, t + step) - sampleTrilinear(volume, t - step)) / (2.0f * spacing);
   }
   // Stored values are compared in normalized 16-bit units, as the GL texture holds them.
   g = g * (1.0f / 65535.0f);
@@ -84,8 +90,10 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
           ? table.gradientTable.get()
           : nullptr;
   // One sample's classification, in 1D or 2D.
+  const bool cubic = options.interpolation == Interpolation::Cubic;
+  auto sample = [&](Vec3 tc) { return cubic ? sampleCubic(volume, tc) : sampleTrilinear(volume, tc); };
   auto classifyAt = [&](Vec3 tc) {
-    const double x = map(sampleTrilinear(volume, tc));
+    const double x = map(sample(tc));
     if (!table2D) return classify(table, x);
     const double m = options.gradient->valueOffset + static_cast<double>(options.gradient->valueScale) * sampleTrilinear(*options.gradient, tc);
     return classify2D(*table2D, x, m);
@@ -141,9 +149,9 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
               if (pre) {
                 const int m = std::max(1, options.subSlabs);
                 const float part = (s1 - s0) / static_cast<float>(m);
-                double previous = map(sampleTrilinear(volume, textureCoordinate(box, origin + unitDir * s0)));
+                double previous = map(sample(textureCoordinate(box, origin + unitDir * s0)));
                 for (int i = 1; i <= m; ++i) {
-                  const double next = map(sampleTrilinear(volume, textureCoordinate(box, origin + unitDir * (s0 + part * i))));
+                  const double next = map(sample(textureCoordinate(box, origin + unitDir * (s0 + part * i))));
                   const Rgba q = integrals.slab(previous, next, part / reference);
                   c = {c.r + (1 - c.a) * q.r, c.g + (1 - c.a) * q.g, c.b + (1 - c.a) * q.b, c.a + (1 - c.a) * q.a};
                   previous = next;
@@ -153,7 +161,7 @@ std::vector<std::uint8_t> compositeReference(const Volume& volume, const Classif
                 const float a = correctOpacity(sample.a, ratio);
                 c = {sample.r * a, sample.g * a, sample.b * a, a};
               }
-              if (shading.enabled && c.a > 0.0f) c = shade(volume, tc, c, unitDir * -1.0f, shading);
+              if (shading.enabled && c.a > 0.0f) c = shade(volume, tc, c, unitDir * -1.0f, shading, options.interpolation);
               C[0] = c.r + (1 - c.a) * C[0];
               C[1] = c.g + (1 - c.a) * C[1];
               C[2] = c.b + (1 - c.a) * C[2];

@@ -27,14 +27,16 @@
 
 namespace shapetf {
 
+/// A ray in the volume's object space.
 struct Ray {
-  Vec3 origin;
+  Vec3 origin;    ///< where it starts (millimetres)
   Vec3 direction; ///< need not be unit length
 };
 
+/// The pixels of a reference image and their rays.
 struct ReferenceView {
-  int width = 0;
-  int height = 0;
+  int width = 0;  ///< pixels per row
+  int height = 0; ///< rows
   /// The ray through the centre of pixel (x, y), y counted from the bottom row, in the volume's
   /// object space (the space of volumeBox()).
   std::function<Ray(int x, int y)> rayThroughPixel;
@@ -42,6 +44,7 @@ struct ReferenceView {
 
 /// What a scene adds to the volume: everything optional.
 struct ReferenceOptions {
+  /// Alpha: one LUT entry per plane crossing (Post) or the slab around it (PreIntegrated).
   ClassificationMode classification = ClassificationMode::Post;
   /// Pre-integrated: each slab is classified as this many shorter slabs (at least 1).
   int subSlabs = 1;
@@ -64,6 +67,10 @@ struct ReferenceOptions {
   /// mode, and Alpha classifies post even when PreIntegrated is asked (as SoVolumeSlicer does).
   /// NULL, or a 1D table: the 1D table (for a 2D table, its value envelope).
   const Volume* gradient = nullptr;
+  /// Reconstruction of every sample value and of the shading normal: trilinear, or the cubic
+  /// B-spline of core/CubicSampling.h (value and analytic gradient), as SoVolumeSlicer's
+  /// interpolation field. The 2D classification's gradient magnitude stays trilinear.
+  Interpolation interpolation = Interpolation::Linear;
 };
 
 /// The image as RGB bytes, rows bottom to top (the layout of SoOffscreenRenderer::getBuffer()).

@@ -1,5 +1,6 @@
 #include <ShapeTF/core/ReferenceRayCaster.h>
 
+#include <ShapeTF/core/CubicSampling.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
@@ -9,9 +10,15 @@
 
 namespace shapetf {
 
-Rgba shadeReference(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s) {
+Rgba shadeReference(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s,
+                    Interpolation interpolation) {
   Vec3 g;
+  const Vec3 cubic = interpolation == Interpolation::Cubic ? gradientCubic(volume, t) : Vec3{};
   for (int a = 0; a < 3; ++a) {
+    if (interpolation == Interpolation::Cubic) {
+      g[a] = cubic[a] / volume.spacing[static_cast<std::size_t>(a)];
+      continue;
+    }
     Vec3 step;
     step[a] = 1.0f / static_cast<float>(volume.dims[static_cast<std::size_t>(a)]);
     g[a] = (sampleTrilinear(volume, t + step) - sampleTrilinear(volume, t - step)) /
@@ -49,14 +56,14 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
       for (int k = 0; k < s.count; ++k) {
         const Vec3 pos = s.origin + s.direction * (s.first + static_cast<float>(k) * s.step);
         const Vec3 tc = textureCoordinate(box, pos);
-        const double position = map(sampleTrilinear(volume, tc));
+        const double position = map(p.interpolation == Interpolation::Cubic ? sampleCubic(volume, tc) : sampleTrilinear(volume, tc));
         if (pre) {
           // The slab from the previous sample (none before sample 0: front = back).
           const Rgba q = integrals.lookup(k > 0 ? previous : position, position, s.opacityRatio);
           previous = position;
           if (!(q.a > 0.0f)) continue;
           Rgba c{q.r / q.a, q.g / q.a, q.b / q.a, q.a};
-          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading);
+          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading, p.interpolation);
           const double t = 1.0 - C[3];
           C[0] += t * c.r * q.a;
           C[1] += t * c.g * q.a;
@@ -67,7 +74,7 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
         Rgba c = classify(table, position);
         if (p.mode == CompositingMode::Alpha) {
           if (c.a <= 0.0f) continue;
-          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading);
+          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading, p.interpolation);
           const double a = correctOpacity(c.a, s.opacityRatio);
           const double t = (1.0 - C[3]) * a;
           C[0] += t * c.r;

@@ -2,7 +2,7 @@
 /// \file
 /// The CPU reference of ray casting: every pixel's ray is sampled exactly as core/RayCastView.h
 /// defines (samples at t0 + (k + j) h), with the plain trilinear sampler of
-/// core/ReferenceCompositor.h, the table of core/Classification.h and the shading of
+/// core/ReferenceCompositor.h (or, for RayCastParameters::interpolation Cubic, core/CubicSampling.h), the table of core/Classification.h and the shading of
 /// core/Compositing.h, composited front to back over all samples: no early termination and no
 /// empty-space leaping (the fast caster's shortcuts), so tests can measure what those cost.
 /// PreIntegrated classification looks each slab up (PreIntegratedTable::lookup, in double) in a
@@ -26,7 +26,9 @@ SHAPETF_EXPORT std::vector<std::uint8_t> rayCastReference(const Volume& volume, 
                                                           Rgb background);
 
 /// Blinn-Phong with a headlight (core/Compositing.h) of colour c at texture coordinate t, from
-/// central differences of trilinear samples one voxel apart; `toEye` is unit.
-SHAPETF_EXPORT Rgba shadeReference(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s);
+/// central differences of trilinear samples one voxel apart (Linear) or the analytic gradient of
+/// the cubic B-spline (Cubic, core/CubicSampling.h); `toEye` is unit.
+SHAPETF_EXPORT Rgba shadeReference(const Volume& volume, Vec3 t, Rgba c, Vec3 toEye, const ShadingParameters& s,
+                                   Interpolation interpolation = Interpolation::Linear);
 
 } // namespace shapetf

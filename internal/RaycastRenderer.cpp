@@ -155,6 +155,11 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
             " 3D textures (over GL_MAX_3D_TEXTURE_SIZE or the brick limit); the GPU ray caster takes one";
     ok = false;
   }
+  const RaycastProgram* program = &shaders_.raycast;
+  if (ok && r.parameters.interpolation == Interpolation::Cubic) {
+    program = shaders_.cubic(error);
+    ok = program != nullptr;
+  }
   if (ok) {
     glActiveTexture(GL_TEXTURE1);
     lut_.update(*r.table, r.tableRevision, r.statistics);
@@ -197,7 +202,7 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     glBindTexture(GL_TEXTURE_3D, occupancy_);
     glActiveTexture(GL_TEXTURE4);
     glBindTexture(GL_TEXTURE_2D, table ? preTable_ : 0);
-    const RaycastProgram& p = shaders_.raycast;
+    const RaycastProgram& p = *program;
     glUseProgram(p.program);
     glUniformMatrix4fv(p.ndcToObject, 1, GL_FALSE, &view.ndcToObject[0][0]);
     glUniform4f(p.viewport, static_cast<float>(r.viewport[0]), static_cast<float>(r.viewport[1]),

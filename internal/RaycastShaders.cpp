@@ -1,7 +1,11 @@
 #include <ShapeTF/internal/RaycastShaders.h>
 
+#include <vector>
+
 namespace shapetf::internal {
 namespace {
+
+const char* kVersion = "#version 130\n";
 
 const char* kQuadVertex = R"(#version 130
 out vec2 uv;
@@ -19,7 +23,7 @@ void main() { gl_FragColor = texture(image, uv); }
 
 // Mirrors core/RayCastView.cpp (segment, lattice, jitter hash) and core/RayCaster.cpp (leaping,
 // classification, shading, compositing); see those for the reasons.
-const char* kRaycastFragment = R"(#version 130
+const char* kRaycastFragment = R"(
 uniform mat4 ndcToObject;
 uniform vec4 viewport;
 uniform vec3 boxMin;
@@ -91,7 +95,66 @@ vec4 classify(float s) {
   return mix(lutEntry(i), lutEntry(min(i + 1, lutSize - 1)), x - float(i));
 }
 
+#ifdef CUBIC
+// The cubic B-spline of core/CubicSampling.h from 8 trilinear fetches (the two-fetch form per
+// axis: a pair of same-signed weights w_k, w_k+1 is one linear fetch between voxels k and k + 1 at
+// fraction w_k+1 / (w_k + w_k+1), weighted by their sum); clamp-to-edge gives its border.
+vec3 cubicSize() { return vec3(textureSize(volume, 0)); }
+float fetch8(vec3 g0, vec3 g1, vec3 h0, vec3 h1) {
+  return g0.z * (g0.y * (g0.x * texture(volume, h0).r + g1.x * texture(volume, vec3(h1.x, h0.y, h0.z)).r) +
+                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h0.z)).r + g1.x * texture(volume, vec3(h1.x, h1.y, h0.z)).r)) +
+         g1.z * (g0.y * (g0.x * texture(volume, vec3(h0.x, h0.y, h1.z)).r + g1.x * texture(volume, vec3(h1.x, h0.y, h1.z)).r) +
+                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h1.z)).r + g1.x * texture(volume, h1).r));
+}
+void cubicTaps(vec3 tc, out vec3 i, out vec3 a) {
+  vec3 u = tc * cubicSize() - 0.5;
+  i = floor(u);
+  a = u - i;
+}
+void valueTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
+  vec3 b = 1.0 - a, a2 = a * a, a3 = a2 * a;
+  vec3 w0 = b * b * b / 6.0, w1 = (3.0 * a3 - 6.0 * a2 + 4.0) / 6.0, w3 = a3 / 6.0;
+  vec3 w2 = 1.0 - w0 - w1 - w3;
+  g0 = w0 + w1;
+  g1 = w2 + w3;
+  vec3 size = cubicSize();
+  h0 = (i - 0.5 + w1 / g0) / size;
+  h1 = (i + 1.5 + w3 / g1) / size;
+}
+void derivativeTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
+  vec3 b = 1.0 - a, a2 = a * a;
+  vec3 d1 = 0.5 * (3.0 * a2 - 4.0 * a), d3 = 0.5 * a2;
+  g0 = -0.5 * b * b + d1; // d0 + d1 <= -1/2
+  g1 = -g0;
+  vec3 size = cubicSize();
+  h0 = (i - 0.5 + d1 / g0) / size;
+  h1 = (i + 1.5 + d3 / g1) / size;
+}
+float value(vec3 tc) {
+  vec3 i, a, g0, g1, h0, h1;
+  cubicTaps(tc, i, a);
+  valueTaps(i, a, g0, g1, h0, h1);
+  return fetch8(g0, g1, h0, h1) * texelRange;
+}
+// Twice the analytic gradient per voxel: the scale of the linear path's central differences.
+vec3 gradientAt(vec3 tc) {
+  vec3 i, a, g0, g1, h0, h1, e0, e1, k0, k1;
+  cubicTaps(tc, i, a);
+  valueTaps(i, a, g0, g1, h0, h1);
+  derivativeTaps(i, a, e0, e1, k0, k1);
+  return 2.0 * texelRange * vec3(fetch8(vec3(e0.x, g0.yz), vec3(e1.x, g1.yz), vec3(k0.x, h0.yz), vec3(k1.x, h1.yz)),
+                                 fetch8(vec3(g0.x, e0.y, g0.z), vec3(g1.x, e1.y, g1.z), vec3(h0.x, k0.y, h0.z), vec3(h1.x, k1.y, h1.z)),
+                                 fetch8(vec3(g0.xy, e0.z), vec3(g1.xy, e1.z), vec3(h0.xy, k0.z), vec3(h1.xy, k1.z)));
+}
+#else
 float value(vec3 tc) { return texture(volume, tc).r * texelRange; }
+vec3 gradientAt(vec3 tc) {
+  vec3 invDims = 1.0 / dims;
+  return vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
+              value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
+              value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z)));
+}
+#endif
 
 void main() {
   vec2 pix = gl_FragCoord.xy - viewport.xy;
@@ -158,6 +221,10 @@ void main() {
     if (skip && k >= nextCheck) {
       ivec3 c = min(ivec3(b / cellSize), cellCounts - 1);
       int empty = int(texelFetch(occupancy, c, 0).r * 255.0 + 0.5);
+#ifdef CUBIC
+      // Cubic samples read one voxel beyond the cells' ranges: empty only at distance >= 2.
+      empty = empty > 1 ? empty - 1 : 0;
+#endif
       vec3 lo = vec3(c - (empty > 0 ? empty - 1 : 0)) * cellSize;
       vec3 hi = vec3(c + (empty > 0 ? empty : 1)) * cellSize;
       float steps = 1e30;
@@ -190,9 +257,7 @@ void main() {
       float weight = tau > 1e-6 ? a / m.a : ratio;
       vec3 rgb = min(m.rgb * weight, vec3(a));
       if (shading) {
-        vec3 g = vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
-                      value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
-                      value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z))) * gradientScale;
+        vec3 g = gradientAt(tc) * gradientScale;
         float gl = length(g);
         if (gl >= gradientThreshold) {
           float nl = abs(dot(g, -dir)) / gl;
@@ -210,9 +275,7 @@ void main() {
     if (mode == 0) {
       if (c.a <= 0.0) continue;
       if (shading) {
-        vec3 g = vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
-                      value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
-                      value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z))) * gradientScale;
+        vec3 g = gradientAt(tc) * gradientScale;
         float gl = length(g);
         if (gl >= gradientThreshold) {
           float nl = abs(dot(g, -dir)) / gl;
@@ -235,9 +298,9 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum type, const char* source, std::string& error) {
+GLuint compile(GLenum type, const std::vector<const char*>& sources, std::string& error) {
   GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
+  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -251,7 +314,7 @@ GLuint compile(GLenum type, const char* source, std::string& error) {
   return shader;
 }
 
-GLuint link(const char* vertex, const char* fragment, std::string& error) {
+GLuint link(const std::vector<const char*>& vertex, const std::vector<const char*>& fragment, std::string& error) {
   const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
   if (!vs || !fs) {
@@ -277,17 +340,7 @@ GLuint link(const char* vertex, const char* fragment, std::string& error) {
   return program;
 }
 
-} // namespace
-
-bool RaycastShaders::build(std::string& error) {
-  if (built()) return true;
-  raycast.program = link(kQuadVertex, kRaycastFragment, error);
-  image = link(kQuadVertex, kImageFragment, error);
-  if (!raycast.program || !image) {
-    release();
-    return false;
-  }
-  RaycastProgram& p = raycast;
+void locate(RaycastProgram& p) {
   const GLuint g = p.program;
   auto at = [g](const char* name) { return glGetUniformLocation(g, name); };
   p.ndcToObject = at("ndcToObject");
@@ -326,14 +379,37 @@ bool RaycastShaders::build(std::string& error) {
   p.preSize = at("preSize");
   p.preMin = at("preMin");
   p.preScale = at("preScale");
+}
+
+} // namespace
+
+bool RaycastShaders::build(std::string& error) {
+  if (built()) return true;
+  raycast.program = link({kQuadVertex}, {kVersion, kRaycastFragment}, error);
+  image = link({kQuadVertex}, {kImageFragment}, error);
+  if (!raycast.program || !image) {
+    release();
+    return false;
+  }
+  locate(raycast);
   imageTexture = glGetUniformLocation(image, "image");
   return true;
 }
 
+const RaycastProgram* RaycastShaders::cubic(std::string& error) {
+  if (raycastCubic_.program) return &raycastCubic_;
+  raycastCubic_.program = link({kQuadVertex}, {kVersion, "#define CUBIC 1\n", kRaycastFragment}, error);
+  if (!raycastCubic_.program) return nullptr;
+  locate(raycastCubic_);
+  return &raycastCubic_;
+}
+
 void RaycastShaders::release() {
   if (raycast.program) glDeleteProgram(raycast.program);
+  if (raycastCubic_.program) glDeleteProgram(raycastCubic_.program);
   if (image) glDeleteProgram(image);
   raycast = RaycastProgram{};
+  raycastCubic_ = RaycastProgram{};
   image = 0;
 }
 

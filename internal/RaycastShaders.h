@@ -26,10 +26,16 @@ public:
   bool build(std::string& error);
   void release();
   bool built() const { return raycast.program != 0 && image != 0; }
+  /// The ray caster with cubic B-spline samples and gradients (built on first use, after
+  /// build()); NULL with the GLSL log in `error`.
+  const RaycastProgram* cubic(std::string& error);
 
   RaycastProgram raycast;
   GLuint image = 0;
   GLint imageTexture = -1;
+
+private:
+  RaycastProgram raycastCubic_;
 };
 
 } // namespace shapetf::internal

@@ -198,8 +198,7 @@ void SliceRenderer::setCommonUniforms(const SliceProgram& p, const SliceRequest&
   glUniform1i(p.jitter, pre && request.jitter ? 1 : 0);
 }
 
-void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& planes) {
-  const SliceProgram& p = shaders_.slices3D;
+void SliceRenderer::draw3D(const SliceRequest& request, const SlicePlanes& planes, const SliceProgram& p) {
   const Volume& v = *request.volume;
   const Box box = volumeBox(v);
   glUseProgram(p.program);
@@ -396,6 +395,11 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
                                  ? viewAlignedPlanes(volumeBox(v), request.viewDirection, request.slices)
                                  : objectAlignedPlanes(volumeBox(v), request.viewDirection, request.slices);
   bool ok = !planes.distances.empty();
+  const SliceProgram* program3D = &shaders_.slices3D;
+  if (ok && request.path == TexturePath::Texture3D && request.interpolation == Interpolation::Cubic) {
+    program3D = shaders_.cubic3D(error);
+    ok = program3D != nullptr;
+  }
   if (ok) updateMargin(request, planes);
   if (ok && !accumulation_.begin(request.depthTest)) {
     error = "the float accumulation frame buffer is not complete on this GL";
@@ -435,7 +439,7 @@ bool SliceRenderer::render(const SliceRequest& request, std::string& error) {
     glBindTexture(GL_TEXTURE_2D, lut_.texture());
     glEnableClientState(GL_VERTEX_ARRAY);
     if (request.path == TexturePath::Texture3D) {
-      draw3D(request, planes);
+      draw3D(request, planes, *program3D);
     } else {
       draw2D(request, planes);
     }

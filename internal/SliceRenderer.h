@@ -44,7 +44,7 @@ private:
   static bool preIntegrating(const SliceRequest& request);
   void updateDrawBoxes(const SliceRequest& request);
   void setCommonUniforms(const SliceProgram& p, const SliceRequest& request, const SlicePlanes& planes);
-  void draw3D(const SliceRequest& request, const SlicePlanes& planes);
+  void draw3D(const SliceRequest& request, const SlicePlanes& planes, const SliceProgram& program);
   void draw2D(const SliceRequest& request, const SlicePlanes& planes);
   // Appends the triangles of plane d through the visible boxes of `boxes`; with `inner`, the
   // parts inside it (laterally, for the 2D path's axis-aligned planes) to innerVertices instead.

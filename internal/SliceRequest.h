@@ -54,6 +54,9 @@ struct SliceRequest {
   /// Thickness (mm, object space) that a LUT alpha stands for; <= 0: the smallest voxel spacing.
   float referenceThickness = 0.0f;
   TexturePath path = TexturePath::Texture3D;
+  /// Reconstruction of the samples and shading gradients; Cubic on the 3D path only (the node
+  /// sends Linear on the 2D path).
+  Interpolation interpolation = Interpolation::Linear;
   ShadingParameters shading;
   int slices = 0;
   /// Viewing direction in the volume's object space (need not be unit length): the camera

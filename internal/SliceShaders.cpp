@@ -199,6 +199,61 @@ vec3 gradient(vec3 t) {
 }
 )";
 
+// The cubic B-spline of core/CubicSampling.h from 8 trilinear fetches (two per axis: a pair of
+// same-signed weights w_k, w_k+1 is one linear fetch at fraction w_k+1 / (w_k + w_k+1) past voxel
+// k, times their sum); clamp-to-edge gives the border. The gradient is the spline's analytic
+// derivative (the derivative weights pair up alike), twice per voxel as the linear differences.
+const char* kSample3DCubic = R"(
+uniform sampler3D volume;
+uniform vec3 voxelStep;
+float fetch8(vec3 g0, vec3 g1, vec3 h0, vec3 h1) {
+  return g0.z * (g0.y * (g0.x * texture(volume, h0).r + g1.x * texture(volume, vec3(h1.x, h0.y, h0.z)).r) +
+                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h0.z)).r + g1.x * texture(volume, vec3(h1.x, h1.y, h0.z)).r)) +
+         g1.z * (g0.y * (g0.x * texture(volume, vec3(h0.x, h0.y, h1.z)).r + g1.x * texture(volume, vec3(h1.x, h0.y, h1.z)).r) +
+                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h1.z)).r + g1.x * texture(volume, h1).r));
+}
+void cubicTaps(vec3 t, out vec3 i, out vec3 a) {
+  vec3 u = t / voxelStep - 0.5;
+  i = floor(u);
+  a = u - i;
+}
+void valueTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
+  vec3 b = 1.0 - a, a2 = a * a, a3 = a2 * a;
+  vec3 w0 = b * b * b / 6.0, w1 = (3.0 * a3 - 6.0 * a2 + 4.0) / 6.0, w3 = a3 / 6.0;
+  vec3 w2 = 1.0 - w0 - w1 - w3;
+  g0 = w0 + w1;
+  g1 = w2 + w3;
+  h0 = (i - 0.5 + w1 / g0) * voxelStep;
+  h1 = (i + 1.5 + w3 / g1) * voxelStep;
+}
+void derivativeTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
+  vec3 b = 1.0 - a, a2 = a * a;
+  vec3 d1 = 0.5 * (3.0 * a2 - 4.0 * a), d3 = 0.5 * a2;
+  g0 = -0.5 * b * b + d1; // d0 + d1 <= -1/2
+  g1 = -g0;
+  h0 = (i - 0.5 + d1 / g0) * voxelStep;
+  h1 = (i + 1.5 + d3 / g1) * voxelStep;
+}
+float sampleAt(vec3 t) {
+  vec3 i, a, g0, g1, h0, h1;
+  cubicTaps(t, i, a);
+  valueTaps(i, a, g0, g1, h0, h1);
+  return fetch8(g0, g1, h0, h1);
+}
+float sampleValue(vec3 t) { return sampleAt(t); }
+uniform sampler3D gradientVolume;
+float sampleGradient(vec3 t) { return texture(gradientVolume, t).r; }
+vec3 gradient(vec3 t) {
+  vec3 i, a, g0, g1, h0, h1, e0, e1, k0, k1;
+  cubicTaps(t, i, a);
+  valueTaps(i, a, g0, g1, h0, h1);
+  derivativeTaps(i, a, e0, e1, k0, k1);
+  return 2.0 * vec3(fetch8(vec3(e0.x, g0.yz), vec3(e1.x, g1.yz), vec3(k0.x, h0.yz), vec3(k1.x, h1.yz)),
+                    fetch8(vec3(g0.x, e0.y, g0.z), vec3(g1.x, e1.y, g1.z), vec3(h0.x, k0.y, h0.z), vec3(h1.x, k1.y, h1.z)),
+                    fetch8(vec3(g0.xy, e0.z), vec3(g1.xy, e1.z), vec3(h0.xy, k0.z), vec3(h1.xy, k1.z)));
+}
+)";
+
 // Rezk-Salama's intermediate slices: bilinear in two neighbouring voxel layers, blended between
 // them (thesis 2.2.2). Post: the renderer binds the two layers around the slice (slice0, slice1).
 // Pre-integrated: a run of four layers (slice0..3 = layers layerBase + layerStride * j, clamped
@@ -390,6 +445,14 @@ bool SliceShaders::build(std::string& error) {
   return true;
 }
 
+const SliceProgram* SliceShaders::cubic3D(std::string& error) {
+  if (slices3DCubic_.program) return &slices3DCubic_;
+  slices3DCubic_.program = link({kSliceVertex}, {kVersion, kSample3DCubic, kSliceFragmentCommon}, error);
+  if (!slices3DCubic_.program) return nullptr;
+  locate(slices3DCubic_);
+  return &slices3DCubic_;
+}
+
 const SliceProgram* SliceShaders::fast2D(int samples, std::string& error) {
   if (samples < 2 || samples > kMaxFastSamples) return nullptr;
   SliceProgram& p = fast2D_[static_cast<std::size_t>(samples - 2)];
@@ -410,6 +473,8 @@ void SliceShaders::release() {
     if (*p) glDeleteProgram(*p);
     *p = 0;
   }
+  if (slices3DCubic_.program) glDeleteProgram(slices3DCubic_.program);
+  slices3DCubic_.program = 0;
   for (SliceProgram& f : fast2D_) {
     if (f.program) glDeleteProgram(f.program);
     f.program = 0;

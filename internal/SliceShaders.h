@@ -41,6 +41,9 @@ public:
   /// each (2..kMaxFastSamples; NULL otherwise or on a GLSL error), built on first use. Its layer
   /// samplers read units kFastFirstUnit..+7.
   const SliceProgram* fast2D(int samples, std::string& error);
+  /// The 3D path's program with cubic B-spline samples and gradients (core/CubicSampling.h),
+  /// built on first use; NULL with the GLSL log in `error`.
+  const SliceProgram* cubic3D(std::string& error);
   static constexpr int kMaxFastSamples = 4;
   static constexpr int kFastFirstUnit = 8;
 
@@ -51,6 +54,7 @@ public:
 
 private:
   SliceProgram fast2D_[kMaxFastSamples - 1];
+  SliceProgram slices3DCubic_;
 };
 
 } // namespace shapetf::internal

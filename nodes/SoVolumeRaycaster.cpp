@@ -59,6 +59,7 @@ SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::int
   SO_NODE_ADD_FIELD(interactiveSampleDistance, (2.0f));
   SO_NODE_ADD_FIELD(interactiveHalfResolution, (TRUE));
   SO_NODE_ADD_FIELD(backend, (AUTO));
+  SO_NODE_ADD_FIELD(interpolation, (LINEAR));
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, ALPHA);
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, MIP);
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, AIP);
@@ -70,6 +71,9 @@ SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::int
   SO_NODE_DEFINE_ENUM_VALUE(Classification, POST);
   SO_NODE_DEFINE_ENUM_VALUE(Classification, PREINTEGRATED);
   SO_NODE_SET_SF_ENUM_TYPE(classification, Classification);
+  SO_NODE_DEFINE_ENUM_VALUE(Interpolation, LINEAR);
+  SO_NODE_DEFINE_ENUM_VALUE(Interpolation, CUBIC);
+  SO_NODE_SET_SF_ENUM_TYPE(interpolation, Interpolation);
 }
 
 SoVolumeRaycaster::~SoVolumeRaycaster() = default;
@@ -131,6 +135,8 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
            std::to_string(p.preIntegrationQuality));
   }
   const bool moving = interacting.getValue() != FALSE;
+  // Dragging draws linear samples: the coarse frames stay as cheap as before (see the header).
+  p.interpolation = interpolation.getValue() == CUBIC && !moving ? shapetf::Interpolation::Cubic : shapetf::Interpolation::Linear;
   p.sampleDistance = moving ? checkedField(interactiveSampleDistance, "interactiveSampleDistance", 0.05f, 16.0f, 2.0f)
                             : checkedField(sampleDistance, "sampleDistance", 0.05f, 16.0f, 1.0f);
 

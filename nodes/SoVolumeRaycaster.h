@@ -54,6 +54,16 @@
 ///   - interactiveHalfResolution (SoSFBool): see interacting. Default TRUE.
 ///   - backend (SoSFEnum Backend): AUTO (the CPU where GL_RENDERER names a software rasterizer such
 ///     as llvmpipe, otherwise the GPU), GPU, CPU. Default AUTO.
+///   - interpolation (SoSFEnum Interpolation): reconstruction of every sample between voxel centres
+///     (ALPHA, MIP, AIP; POST and PREINTEGRATED) and of the shading normal. LINEAR: trilinear.
+///     CUBIC: the uniform cubic B-spline of core/CubicSampling.h (C2, no overshoot, 4^3 voxels a
+///     sample; the GPU reads them as 8 trilinear fetches, the CPU directly; the normal is the
+///     spline's analytic gradient), which removes the voxel-grid "wood-grain" rings of narrow TF
+///     bands at sharp edges (docs/rendering.md, "Voxel-grid rings"); empty-space leaping then
+///     treats a cell as empty only when its neighbours are too. Cost on llvmpipe: several times
+///     the LINEAR frame (that section). Frames while interacting sample LINEAR, so dragging stays
+///     as fast as before. Default LINEAR (the frame-time bound of issue 11; iv/networks/pca.iv
+///     and `shapetf render` ask CUBIC for their still frames).
 ///
 /// The node is a shape (SoTFVolumeShape, nodes/SoTFVolumeShape.h): its bounding box is the
 /// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
@@ -84,6 +94,7 @@
 ///   interactiveSampleDistance 2
 ///   interactiveHalfResolution TRUE
 ///   backend AUTO
+///   interpolation LINEAR
 /// }
 /// \endcode
 
@@ -105,31 +116,67 @@ namespace shapetf::internal {
 class RaycastContexts;
 }
 
+/// Ray-casting volume renderer; see the file description for the fields.
 class SHAPETF_EXPORT SoVolumeRaycaster : public SoTFVolumeShape {
   SO_NODE_HEADER(SoVolumeRaycaster);
 
 public:
-  enum Compositing { ALPHA, MIP, AIP };
-  enum Backend { AUTO, GPU, CPU };
-  enum Classification { POST, PREINTEGRATED };
+  /// Values of the compositing field.
+  enum Compositing {
+    ALPHA, ///< emission-absorption, front to back
+    MIP,   ///< maximum intensity projection
+    AIP    ///< average intensity projection
+  };
+  /// Values of the backend field.
+  enum Backend {
+    AUTO, ///< CPU on a software rasterizer, else GPU
+    GPU,  ///< the GLSL ray caster
+    CPU   ///< core/RayCaster on all cores
+  };
+  /// Values of the classification field.
+  enum Classification {
+    POST,         ///< one LUT entry per sample
+    PREINTEGRATED ///< the slab between consecutive samples (ALPHA)
+  };
+  /// Values of the interpolation field.
+  enum Interpolation {
+    LINEAR, ///< trilinear
+    CUBIC   ///< cubic B-spline, core/CubicSampling.h
+  };
 
+  /// Registers the class (and SoTFVolumeShape).
   static void initClass();
+  /// A node with the defaults of the file description.
   SoVolumeRaycaster();
   SoVolumeRaycaster(const SoVolumeRaycaster&) = delete;
   SoVolumeRaycaster& operator=(const SoVolumeRaycaster&) = delete;
 
+  /// ALPHA, MIP or AIP. Default ALPHA.
   SoSFEnum compositing;
+  /// Voxels between samples along a ray, in [0.05, 16]. Default 1.
   SoSFFloat sampleDistance;
+  /// ALPHA rays stop at this opacity, in [0.5, 1]. Default 0.99.
   SoSFFloat terminationThreshold;
+  /// Leap over transparent cells. Default TRUE.
   SoSFBool skipEmptySpace;
+  /// Blinn-Phong headlight shading (ALPHA). Default FALSE.
   SoSFBool shading;
+  /// PREINTEGRATED or POST (ALPHA only). Default PREINTEGRATED.
   SoSFEnum classification;
+  /// Pre-integrated table resolution in [0, 1]. Default 0.5.
   SoSFFloat preIntegrationQuality;
+  /// Per-pixel offset of the first sample. Default FALSE.
   SoSFBool jitter;
+  /// TRUE while the user drags: coarser steps, half resolution, linear samples. Default FALSE.
   SoSFBool interacting;
+  /// Sample distance while interacting, in [0.05, 16]. Default 2.
   SoSFFloat interactiveSampleDistance;
+  /// Half the pixels per axis while interacting (CPU). Default TRUE.
   SoSFBool interactiveHalfResolution;
+  /// AUTO, GPU or CPU. Default AUTO.
   SoSFEnum backend;
+  /// LINEAR or CUBIC reconstruction of samples and shading gradients (still frames). Default LINEAR.
+  SoSFEnum interpolation;
 
   /// GPU uploads and frames (summed over contexts).
   const shapetf::RenderStatistics& getStatistics() const { return statistics_; }
@@ -139,8 +186,10 @@ public:
   Backend getLastBackend() const { return lastBackend_; }
   /// GL_RENDERER of the context of the last frame (what AUTO decided on).
   const std::string& getLastRendererName() const { return lastRenderer_; }
+  /// GL contexts that hold this node's textures and programs now.
   int getContextCount() const;
 
+  /// Draws the volume (see the file description).
   void GLRender(SoGLRenderAction* action) override;
 
 protected:

@@ -5,6 +5,7 @@
 #include <ShapeTF/elements/SoGradientVolumeElement.h>
 
 #include <ShapeTF/core/SliceGeometry.h>
+#include <ShapeTF/core/BrickGrid.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/elements/SoVolumeOrientationScope.h>
 #include <ShapeTF/elements/SoLutElement.h>
@@ -25,6 +26,27 @@
 #include <cmath>
 
 SO_NODE_SOURCE(SoVolumeSlicer);
+
+namespace {
+
+// `visible` grown by one brick in each of the 26 directions, into `out`.
+const std::vector<char>& dilatedVisibility(const shapetf::BrickGrid& grid, const std::vector<char>& visible, std::vector<char>& out) {
+  const auto n = grid.counts();
+  out.assign(visible.size(), 0);
+  if (visible.size() != static_cast<std::size_t>(n[0]) * n[1] * n[2]) return out;
+  auto index = [&n](int x, int y, int z) { return (static_cast<std::size_t>(z) * n[1] + y) * n[0] + x; };
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x) {
+        if (!visible[index(x, y, z)]) continue;
+        for (int k = std::max(0, z - 1); k <= std::min(n[2] - 1, z + 1); ++k)
+          for (int j = std::max(0, y - 1); j <= std::min(n[1] - 1, y + 1); ++j)
+            for (int i = std::max(0, x - 1); i <= std::min(n[0] - 1, x + 1); ++i) out[index(i, j, k)] = 1;
+      }
+  return out;
+}
+
+} // namespace
 
 void SoVolumeSlicer::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
@@ -51,6 +73,7 @@ SoVolumeSlicer::SoVolumeSlicer()
   SO_NODE_ADD_FIELD(skipEmptySpace, (TRUE));
   SO_NODE_ADD_FIELD(brickSize, (16));
   SO_NODE_ADD_FIELD(maxBrickMegabytes, (512.0f));
+  SO_NODE_ADD_FIELD(interpolation, (LINEAR));
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, ALPHA);
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, MIP);
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, AIP);
@@ -61,6 +84,9 @@ SoVolumeSlicer::SoVolumeSlicer()
   SO_NODE_DEFINE_ENUM_VALUE(Classification, POST);
   SO_NODE_DEFINE_ENUM_VALUE(Classification, PREINTEGRATED);
   SO_NODE_SET_SF_ENUM_TYPE(classification, Classification);
+  SO_NODE_DEFINE_ENUM_VALUE(Interpolation, LINEAR);
+  SO_NODE_DEFINE_ENUM_VALUE(Interpolation, CUBIC);
+  SO_NODE_SET_SF_ENUM_TYPE(interpolation, Interpolation);
 }
 
 SoVolumeSlicer::~SoVolumeSlicer() = default;
@@ -137,6 +163,16 @@ SoVolumeSlicer::preIntegratedTable(const std::shared_ptr<const shapetf::Volume>&
   return preTable_;
 }
 
+bool SoVolumeSlicer::cubicFrame(const shapetf::internal::SliceRequest& request) {
+  if (interpolation.getValue() != CUBIC || interacting.getValue()) return false;
+  if (request.path == shapetf::internal::TexturePath::Texture2D) {
+    // Bilinear 2D layers blended along the stack cannot give a cubic B-spline.
+    warn("interpolation CUBIC needs textureMode TEXTURE_3D; TEXTURE_2D samples linearly");
+    return false;
+  }
+  return true;
+}
+
 void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   if (!beginVolumeRender(action)) return; // draw style, transparency pass (SoTFVolumeShape)
   SoState* state = action->getState();
@@ -198,13 +234,18 @@ void SoVolumeSlicer::GLRender(SoGLRenderAction* action) {
   updateBricks(volume, request.volumeRevision, table, request.tableRevision);
   request.brickAlign = grid_.brickSize();
   request.bricksGeneration = gridGeneration_;
+  request.interpolation = cubicFrame(request) ? shapetf::Interpolation::Cubic : shapetf::Interpolation::Linear;
   if (skipEmptySpace.getValue()) {
+    // A cubic sample reads two voxels beyond its brick, the bricks' ranges hold one: a brick is
+    // drawn when it or a neighbour is visible.
+    const std::vector<char>& shownBricks =
+        request.interpolation == shapetf::Interpolation::Cubic ? dilatedVisibility(grid_, visible_, dilated_) : visible_;
     // Cutting slices into many brick pieces costs triangle set-up; when the LUT leaves over 90%
     // of the bricks visible, drawing the whole box is faster and gives the same image.
-    const auto shown = static_cast<std::size_t>(std::count(visible_.begin(), visible_.end(), 1));
-    if (shown * 10 < visible_.size() * 9) {
+    const auto shown = static_cast<std::size_t>(std::count(shownBricks.begin(), shownBricks.end(), 1));
+    if (shown * 10 < shownBricks.size() * 9) {
       request.bricks = &grid_;
-      request.visible = &visible_;
+      request.visible = &shownBricks;
     }
   }
   const bool twoD = gradient2D_->prepare(request, SoGradientVolumeElement::getGradientOf(state, volume, request.volumeRevision),

@@ -76,6 +76,22 @@
 ///   - maxBrickMegabytes (SoSFFloat): largest single 3D texture in MiB (1 MiB = 2^20 bytes); larger
 ///     volumes are uploaded as bricks. In [0.01, 1048576] (outside: clamped with a warning; NaN
 ///     gives 512). Default 512.
+///   - interpolation (SoSFEnum Interpolation): how samples are reconstructed between voxel centres,
+///     in every mode (ALPHA, MIP, AIP), both classifications and for the shading normal. LINEAR:
+///     GL's trilinear filter. CUBIC: the uniform cubic B-spline (core/CubicSampling.h; C2, no
+///     overshoot, 4^3 voxels a sample, read as 8 trilinear fetches, and its analytic gradient for
+///     shading, 24 more): it removes the concentric "wood-grain" rings that follow the voxel grid
+///     where a narrow TF band (e.g. cta_01's vessel trapezoid) meets a sharp edge (the inner skull),
+///     which more slices, POST or PREINTEGRATED cannot remove (docs/rendering.md, "Voxel-grid
+///     rings"). Cost on llvmpipe: see that section (several times the frame of LINEAR). While
+///     interacting is TRUE frames sample LINEAR. TEXTURE_3D only: TEXTURE_2D draws LINEAR with a
+///     one-time warning (bilinear layers blended along the stack cannot give the B-spline). Empty-
+///     space bricks are drawn for CUBIC when they or a neighbour are visible (a cubic sample reads
+///     two voxels beyond its brick). With several texture bricks, a cubic sample within two voxels
+///     of a brick seam reads the brick's edge voxels instead of its neighbour's (one voxel of
+///     overlap), a seam below the 8-bit output where the data is smooth there. The gradient
+///     magnitude of a 2D TF stays trilinear. Default LINEAR (the frame-time bound of issue 11;
+///     iv/networks/pca.iv and `shapetf render` ask CUBIC for their still frames).
 ///
 /// 2D transfer functions (value x gradient magnitude): when the SoLut above holds a 2D table
 /// (gradientEntries > 1), the TEXTURE_3D path classifies each sample post with it
@@ -119,6 +135,7 @@
 ///   skipEmptySpace TRUE
 ///   brickSize 16
 ///   maxBrickMegabytes 512
+///   interpolation LINEAR
 /// }
 /// \endcode
 
@@ -143,35 +160,74 @@
 namespace shapetf::internal {
 class SlicerContexts;
 class SlicerGradient;
+struct SliceRequest;
 }
 
+/// Texture-slicing volume renderer; see the file description for the fields.
 class SHAPETF_EXPORT SoVolumeSlicer : public SoTFVolumeShape {
   SO_NODE_HEADER(SoVolumeSlicer);
 
 public:
-  enum Compositing { ALPHA, MIP, AIP };
-  enum TextureMode { TEXTURE_3D, TEXTURE_2D };
-  enum Classification { POST, PREINTEGRATED };
+  /// Values of the compositing field.
+  enum Compositing {
+    ALPHA, ///< emission-absorption, back to front
+    MIP,   ///< maximum intensity projection
+    AIP    ///< average intensity projection
+  };
+  /// Values of the textureMode field.
+  enum TextureMode {
+    TEXTURE_3D, ///< view-aligned slices of a 3D texture
+    TEXTURE_2D  ///< object-aligned 2D texture stacks
+  };
+  /// Values of the classification field.
+  enum Classification {
+    POST,         ///< one LUT entry per slice sample
+    PREINTEGRATED ///< pre-integrated slabs (ALPHA)
+  };
+  /// Values of the interpolation field.
+  enum Interpolation {
+    LINEAR, ///< trilinear (GL's filter)
+    CUBIC   ///< cubic B-spline, core/CubicSampling.h (TEXTURE_3D)
+  };
 
+  /// Registers the class (and SoTFVolumeShape, SoGradientVolumeElement).
   static void initClass();
+  /// A node with the defaults of the file description.
   SoVolumeSlicer();
   SoVolumeSlicer(const SoVolumeSlicer&) = delete;
   SoVolumeSlicer& operator=(const SoVolumeSlicer&) = delete;
 
+  /// ALPHA, MIP or AIP. Default ALPHA.
   SoSFEnum compositing;
+  /// TEXTURE_3D or TEXTURE_2D. Default TEXTURE_3D.
   SoSFEnum textureMode;
+  /// Slices across the volume, 0 = automatic (SoComplexity), in [0, 8192]. Default 0.
   SoSFInt32 numSlices;
+  /// TRUE while the user drags: at most interactiveSlices slices, linear samples. Default FALSE.
   SoSFBool interacting;
+  /// Slices while interacting, at least 1. Default 64.
   SoSFInt32 interactiveSlices;
+  /// Blinn-Phong headlight shading (ALPHA, TEXTURE_3D). Default FALSE.
   SoSFBool shading;
+  /// PREINTEGRATED or POST (ALPHA only). Default PREINTEGRATED.
   SoSFEnum classification;
+  /// Pre-integrated table resolution in [0, 1]. Default 0.5.
   SoSFFloat preIntegrationQuality;
+  /// Samples per pre-integrated slab, 0 = automatic, in [0, 64]. Default 0.
   SoSFInt32 slabSamples;
+  /// Per-pixel shift of the pre-integrated slabs. Default FALSE.
   SoSFBool jitter;
+  /// Millimetres of material a LUT alpha stands for, 0 = one voxel. Default 0.
   SoSFFloat opacityUnitDistance;
+  /// Skip bricks the LUT makes transparent. Default TRUE.
   SoSFBool skipEmptySpace;
+  /// Empty-space brick edge in voxels, in [4, 256]. Default 16.
   SoSFInt32 brickSize;
+  /// Largest single 3D texture in MiB, in [0.01, 1048576]. Default 512.
   SoSFFloat maxBrickMegabytes;
+  /// LINEAR or CUBIC reconstruction of samples and shading gradients (TEXTURE_3D, still frames).
+  /// Default LINEAR.
+  SoSFEnum interpolation;
 
   /// Counters of the GPU work so far (summed over GL contexts) and of the last frame.
   const shapetf::RenderStatistics& getStatistics() const { return statistics_; }
@@ -183,6 +239,7 @@ public:
   /// the CPU reference (tests) and benchmarks read it so they compare the same definition.
   int getSlabSamples() const;
 
+  /// Draws the volume (see the file description).
   void GLRender(SoGLRenderAction* action) override;
 
 protected:
@@ -196,6 +253,8 @@ private:
                                                                        std::uint64_t tableRevision);
   void warn(const std::string& message);
   void postFrameWarnings();
+  // Whether this frame samples with the cubic B-spline (warns when TEXTURE_2D cannot).
+  bool cubicFrame(const shapetf::internal::SliceRequest& request);
 
   std::unique_ptr<shapetf::internal::SlicerContexts> contexts_;
   std::unique_ptr<shapetf::internal::SlicerGradient> gradient2D_; // 2D TFs, internal/SlicerGradient.h
@@ -208,6 +267,7 @@ private:
   std::uint64_t visibleTableRevision_ = 0;
   const shapetf::Classification* visibleTable_ = nullptr;
   std::vector<char> visible_;
+  std::vector<char> dilated_; // visible_ grown by one brick (cubic frames)
   // The pre-integrated table and what it was built from.
   std::shared_ptr<const shapetf::PreIntegratedTable> preTable_;
   const shapetf::Classification* preTableSource_ = nullptr;

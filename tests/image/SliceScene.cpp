@@ -113,6 +113,10 @@ std::vector<std::uint8_t> SliceScene::reference(ReferenceOptions options, const 
   options.referenceThickness = slicer->opacityUnitDistance.getValue();
   options.subSlabs = slicer->getSlabSamples();
   options.jitter = slicer->jitter.getValue() != FALSE;
+  options.interpolation = slicer->interpolation.getValue() == SoVolumeSlicer::CUBIC && !slicer->interacting.getValue() &&
+                                  slicer->textureMode.getValue() == SoVolumeSlicer::TEXTURE_3D
+                              ? Interpolation::Cubic
+                              : Interpolation::Linear;
   return compositeReference(*volume, table ? *table : Classification{}, planes, mode, shading,
                             view ? *view : ShapeTF::referenceView(*camera, width, height), {0, 0, 0}, options);
 }

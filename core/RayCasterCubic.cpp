@@ -1,0 +1,168 @@
+// RayCaster's cubic B-spline path (RayCastParameters::interpolation Cubic): the same rays,
+// lattice, leaping, classification and compositing as the linear loop of core/RayCaster.cpp, with
+// every value and shading gradient from core/CubicSampling.h on the padded copy. Kept apart so that
+// the linear inner loop can be tuned on its own; a cubic sample reads 64 voxels, so the few
+// float operations the linear loop saves by its SIMD table lookups do not matter here.
+#include <ShapeTF/core/RayCaster.h>
+
+#include <ShapeTF/core/CubicSampling.h>
+#include <ShapeTF/core/SliceGeometry.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shapetf {
+namespace {
+
+constexpr int kTile = 16;  // as core/RayCaster.cpp
+constexpr int kPad = 2;    // the padded copy's margin: exactly what a cubic sample reaches
+
+inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), 1.0f) * 255.0f + 0.5f); }
+
+} // namespace
+
+void RayCaster::renderCubicTiles(const RayCastView& view, const RayCastParameters& p, int tiles, std::uint8_t* rgba,
+                                 std::vector<std::uint64_t>& samples) {
+  if (!padded8_.empty()) {
+    pool_.run(tiles, [&](int t) { renderTileCubic(view, p, t, padded8_.data(), rgba, samples[static_cast<std::size_t>(t)]); });
+  } else {
+    pool_.run(tiles, [&](int t) { renderTileCubic(view, p, t, padded_.data(), rgba, samples[static_cast<std::size_t>(t)]); });
+  }
+}
+
+template <typename T>
+void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters& p, int tile, const T* vol,
+                                std::uint8_t* rgba, std::uint64_t& samples) const {
+  const Volume& v = *volume_;
+  const Box box = volumeBox(v);
+  const float voxel = std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]));
+  const float inv[3] = {1.0f / v.spacing[0], 1.0f / v.spacing[1], 1.0f / v.spacing[2]};
+  const std::ptrdiff_t sy = paddedDims_[0], sz = static_cast<std::ptrdiff_t>(paddedDims_[0]) * paddedDims_[1];
+  const float qmin = kPad - 0.5f;
+  const auto counts = cells_.counts();
+  const float invCell = 1.0f / static_cast<float>(kCellSize);
+  const bool skip = p.skipEmptySpace && !distance_.empty();
+  const float lutLast = static_cast<float>(table_->size() - 1);
+  const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
+  const bool alpha = p.mode == CompositingMode::Alpha, mip = p.mode == CompositingMode::Mip;
+  const bool shade = alpha && p.shading.enabled;
+  const ShadingParameters& sh = p.shading;
+  // Per voxel -> per mm, in normalized 16-bit units (as the linear path's central differences).
+  const float gradientScale[3] = {inv[0] / 65535.0f, inv[1] / 65535.0f, inv[2] / 65535.0f};
+  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) {
+    float g[3];
+    cubicGradientPadded(vol, sy, sz, qx, qy, qz, g);
+    for (int a = 0; a < 3; ++a) g[a] *= gradientScale[a];
+    const float gl = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (!(gl >= sh.gradientThreshold)) return false;
+    const float nl = std::fabs(g[0] * toEye[0] + g[1] * toEye[1] + g[2] * toEye[2]) / gl;
+    light = sh.ambient + sh.diffuse * nl;
+    spec = sh.specular * std::pow(nl, sh.shininess);
+    return true;
+  };
+  const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
+  const float* lut = lut_.data();
+
+  const int tilesX = (view.width + kTile - 1) / kTile;
+  const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+  const int x1 = std::min(view.width, x0 + kTile), y1 = std::min(view.height, y0 + kTile);
+  std::uint64_t taken = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const RaySegment s = raySegment(view, box, voxel, p, x, y);
+      if (s.count == 0) continue;
+      float q0[3], dq[3];
+      for (int a = 0; a < 3; ++a) {
+        q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
+        dq[a] = s.direction[a] * s.step * inv[a];
+      }
+      auto valueAt = [&](int k) {
+        const float kf = static_cast<float>(k);
+        return cubicPadded(vol, sy, sz, q0[0] + kf * dq[0], q0[1] + kf * dq[1], q0[2] + kf * dq[2]);
+      };
+      const float ratio = s.opacityRatio;
+      const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
+      float C[4] = {0, 0, 0, 0};
+      int nextCheck = 0, previousK = -2;
+      double previous = 0.0;
+      for (int k = 0; k < s.count; ++k) {
+        const float kf = static_cast<float>(k);
+        const float qx = q0[0] + kf * dq[0], qy = q0[1] + kf * dq[1], qz = q0[2] + kf * dq[2];
+        if (skip && k >= nextCheck) {
+          const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
+          int c[3];
+          for (int a = 0; a < 3; ++a)
+            c[a] = std::clamp(static_cast<int>(b[a] * invCell), 0, counts[static_cast<std::size_t>(a)] - 1);
+          // A cubic sample reads one voxel further than the cells' ranges hold (two instead of
+          // one), so a cell is empty for it only when its neighbours are too: distance d - 1.
+          const int d = distance_[static_cast<std::size_t>((static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0])];
+          const int empty = d > 1 ? d - 1 : 0;
+          const int below = empty ? empty - 1 : 0, above = empty ? empty : 1;
+          float steps = 1e30f;
+          for (int a = 0; a < 3; ++a) {
+            if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + above) * kCellSize) - b[a]) / dq[a]);
+            else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - below) * kCellSize) - b[a]) / dq[a]);
+          }
+          const int jump = static_cast<int>(std::min(std::ceil(steps), 1e9f));
+          if (empty) {
+            if (jump > 1) k += jump - 1;
+            continue;
+          }
+          nextCheck = k + std::max(jump, 1);
+        }
+        ++taken;
+        const float value = cubicPadded(vol, sy, sz, qx, qy, qz);
+        if (pre) {
+          const double back = mapScale * value + mapOffset;
+          double front = back;
+          if (k > 0) front = previousK == k - 1 ? previous : mapScale * valueAt(k - 1) + mapOffset;
+          previousK = k;
+          previous = back;
+          const Rgba q = pre_.lookup(front, back, ratio);
+          if (!(q.a > 0.0f)) continue;
+          float slab[4] = {q.r, q.g, q.b, q.a};
+          float light = 1.0f, spec = 0.0f;
+          if (shade && lighting(qx, qy, qz, toEye, light, spec))
+            for (int c = 0; c < 3; ++c) slab[c] = std::min(q.a, slab[c] * light + spec * q.a);
+          const float t = 1.0f - C[3];
+          for (int c = 0; c < 4; ++c) C[c] += t * slab[c];
+          if (C[3] >= p.terminationThreshold) break;
+          continue;
+        }
+        const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
+        const int i = static_cast<int>(xl);
+        const float f = xl - static_cast<float>(i);
+        const float* e = lut + 4 * i;
+        const float a = e[3] + (e[7] - e[3]) * f;
+        if (alpha && a <= 0.0f) continue;
+        float rgb[3] = {e[0] + (e[4] - e[0]) * f, e[1] + (e[5] - e[1]) * f, e[2] + (e[6] - e[2]) * f};
+        if (alpha) {
+          float light = 1.0f, spec = 0.0f;
+          if (shade && lighting(qx, qy, qz, toEye, light, spec))
+            for (float& c : rgb) c = std::min(1.0f, c * light + spec);
+          const float ac = a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, ratio);
+          const float t = (1.0f - C[3]) * ac;
+          for (int c = 0; c < 3; ++c) C[c] += t * rgb[c];
+          C[3] += t;
+          if (C[3] >= p.terminationThreshold) break;
+        } else if (mip) {
+          for (int c = 0; c < 3; ++c) C[c] = std::max(C[c], rgb[c] * a);
+          C[3] = std::max(C[3], a);
+        } else {
+          for (int c = 0; c < 3; ++c) C[c] += rgb[c] * a * s.aipWeight;
+          C[3] += a * s.aipWeight;
+        }
+      }
+      std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+      for (int c = 0; c < 4; ++c) o[c] = toByte(C[c]);
+    }
+  }
+  samples = taken;
+}
+
+template void RayCaster::renderTileCubic<std::uint8_t>(const RayCastView&, const RayCastParameters&, int, const std::uint8_t*,
+                                                       std::uint8_t*, std::uint64_t&) const;
+template void RayCaster::renderTileCubic<std::uint16_t>(const RayCastView&, const RayCastParameters&, int, const std::uint16_t*,
+                                                        std::uint8_t*, std::uint64_t&) const;
+
+} // namespace shapetf
