@@ -91,7 +91,7 @@
 ///     of a brick seam reads the brick's edge voxels instead of its neighbour's (one voxel of
 ///     overlap), a seam below the 8-bit output where the data is smooth there. The gradient
 ///     magnitude of a 2D TF stays trilinear. Default LINEAR (the frame-time bound of issue 11;
-///     iv/networks/pca.iv and `shapetf render` ask CUBIC for their still frames).
+///     iv/networks/pca.iv, with jitter, and `shapetf render` ask CUBIC for their still frames).
 ///
 /// 2D transfer functions (value x gradient magnitude): when the SoLut above holds a 2D table
 /// (gradientEntries > 1), the TEXTURE_3D path classifies each sample post with it

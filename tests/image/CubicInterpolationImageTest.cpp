@@ -188,6 +188,10 @@ TEST_CASE("ray casting with CUBIC matches the cubic reference on both backends",
     const auto gpu = renderer.render(scene.slices.root);
     CHECK(scene.raycaster->getLastBackend() == SoVolumeRaycaster::GPU);
     CHECK(againstReference(gpu, ref, std::string("raycast-gpu-") + c.name) >= 35.0);
+    // The GPU's LINEAR frame is not the cubic image (the program did change).
+    scene.raycaster->interpolation = SoVolumeRaycaster::LINEAR;
+    CHECK(shapetf::psnr(renderer.render(scene.slices.root), gpu) < 45.0);
+    scene.raycaster->interpolation = SoVolumeRaycaster::CUBIC;
   }
   // Interacting frames sample LINEAR (and with interactiveSampleDistance, here the same step).
   scene.raycaster->backend = SoVolumeRaycaster::CPU;
