@@ -192,7 +192,7 @@ RayCastView orthoView(const Box& box, Vec3 dir, int size) {
 
 } // namespace
 
-TEST_CASE("the fast caster's cubic path matches the cubic reference; leaping changes nothing", "[core][cubic]") {
+TEST_CASE("the fast caster's cubic path matches the cubic reference, and leaping changes nothing", "[core][cubic]") {
   const auto volume = std::make_shared<const Volume>(makeHeadPhantom(40));
   const auto table = std::make_shared<const Classification>(vesselTable());
   const RayCastView view = orthoView(volumeBox(*volume), {0.4f, -0.8f, -0.45f}, 72);
