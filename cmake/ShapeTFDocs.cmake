@@ -4,20 +4,17 @@
 # SHAPETF_PUBLIC_DIRS), so a new header is checked from the start, except those of
 # SHAPETF_DOCS_PENDING, whose members are not yet all documented (docs/getting-started.md).
 find_program(SHAPETF_DOXYGEN doxygen)
-set(SHAPETF_DOCS_PENDING
-    core/Classification.h
-    core/Compositing.h
-    core/PreIntegratedTable.h
-    core/ReferenceCompositor.h
-    nodes/SoVolumeRaycaster.h
-    nodes/SoVolumeSlicer.h
-)
+# Every public header is documented member by member; a header added while its docs are being
+# written may be listed here for a while.
+set(SHAPETF_DOCS_PENDING)
 set(SHAPETF_DOCUMENTED_HEADERS ShapeTF.h)
 foreach(dir IN LISTS SHAPETF_PUBLIC_DIRS)
   file(GLOB dir_headers RELATIVE "${CMAKE_SOURCE_DIR}" CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.h")
   list(APPEND SHAPETF_DOCUMENTED_HEADERS ${dir_headers})
 endforeach()
-list(REMOVE_ITEM SHAPETF_DOCUMENTED_HEADERS ${SHAPETF_DOCS_PENDING})
+if(SHAPETF_DOCS_PENDING)
+  list(REMOVE_ITEM SHAPETF_DOCUMENTED_HEADERS ${SHAPETF_DOCS_PENDING})
+endif()
 list(SORT SHAPETF_DOCUMENTED_HEADERS)
 set(shapetf_doxygen_args
     -DDOXYGEN=${SHAPETF_DOXYGEN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

@@ -1,243 +1,16 @@
 #include <ShapeTF/internal/RaycastShaders.h>
 
+#include <ShapeTF/internal/RaycastShaderSources.h>
+
+#include <vector>
+
 namespace shapetf::internal {
 namespace {
+using namespace raycastglsl;
 
-const char* kQuadVertex = R"(#version 130
-out vec2 uv;
-void main() {
-  uv = gl_Vertex.xy * 0.5 + 0.5;
-  gl_Position = vec4(gl_Vertex.xy, 0.0, 1.0);
-}
-)";
-
-const char* kImageFragment = R"(#version 130
-uniform sampler2D image;
-in vec2 uv;
-void main() { gl_FragColor = texture(image, uv); }
-)";
-
-// Mirrors core/RayCastView.cpp (segment, lattice, jitter hash) and core/RayCaster.cpp (leaping,
-// classification, shading, compositing); see those for the reasons.
-const char* kRaycastFragment = R"(#version 130
-uniform mat4 ndcToObject;
-uniform vec4 viewport;
-uniform vec3 boxMin;
-uniform vec3 boxMax;
-uniform vec3 spacing;
-uniform vec3 dims;
-uniform float planeStep;
-uniform float voxel;
-uniform vec3 axis;
-uniform bool jitter;
-uniform int mode;
-uniform float threshold;
-uniform sampler3D volume;
-uniform float texelRange;
-uniform sampler2D lut;
-uniform int lutSize;
-uniform int lutWidth;
-uniform float valueScale;
-uniform float valueOffset;
-uniform bool skip;
-uniform sampler3D occupancy;
-uniform ivec3 cellCounts;
-uniform float cellSize;
-uniform int clipCount;
-uniform vec4 clip[6];
-uniform bool useDepth;
-uniform sampler2D sceneDepth;
-uniform bool shading;
-uniform vec4 lighting;
-uniform float gradientThreshold;
-uniform vec3 gradientScale;
-uniform bool preIntegrated;
-uniform sampler2D preTable;
-uniform int preSize;
-uniform float preMin;
-uniform float preScale;
-
-// The pre-integrated mean (E, S) of a slab: bilinear between the grid points, as
-// PreIntegratedTable::lookup (texelFetch: no filtering precision loss).
-vec4 preMeans(float front, float back) {
-  vec2 g = clamp((vec2(front, back) - preMin) * preScale, 0.0, float(preSize - 1));
-  ivec2 i = min(ivec2(g), ivec2(preSize - 2));
-  vec2 f = g - vec2(i);
-  vec4 lo = mix(texelFetch(preTable, i, 0), texelFetch(preTable, i + ivec2(1, 0), 0), f.x);
-  vec4 hi = mix(texelFetch(preTable, i + ivec2(0, 1), 0), texelFetch(preTable, i + ivec2(1, 1), 0), f.x);
-  return mix(lo, hi, f.y);
-}
-
-vec3 unproject(vec3 ndc) {
-  vec4 p = ndcToObject * vec4(ndc, 1.0);
-  return p.xyz / p.w;
-}
-
-float jitterOffset(ivec2 p) {
-  uint h = uint(p.x) * 1973u + uint(p.y) * 9277u + 26699u;
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
-  return float(h >> 8) * (1.0 / 16777216.0);
-}
-
-vec4 lutEntry(int i) { return texelFetch(lut, ivec2(i % lutWidth, i / lutWidth), 0); }
-
-vec4 classify(float s) {
-  float x = clamp(valueScale * s + valueOffset, 0.0, float(lutSize - 1));
-  int i = int(x);
-  return mix(lutEntry(i), lutEntry(min(i + 1, lutSize - 1)), x - float(i));
-}
-
-float value(vec3 tc) { return texture(volume, tc).r * texelRange; }
-
-void main() {
-  vec2 pix = gl_FragCoord.xy - viewport.xy;
-  ivec2 ipix = ivec2(pix);
-  vec2 ndc = 2.0 * pix / viewport.zw - 1.0;
-  vec3 nearP = unproject(vec3(ndc, -1.0));
-  vec3 farP = unproject(vec3(ndc, 1.0));
-  vec3 d = farP - nearP;
-  float len = length(d);
-  if (!(len > 0.0)) discard;
-  vec3 dir = d / len;
-  float t0 = 0.0, t1 = len;
-  for (int a = 0; a < 3; ++a) {
-    if (dir[a] == 0.0) {
-      if (nearP[a] < boxMin[a] || nearP[a] > boxMax[a]) discard;
-      continue;
-    }
-    float inv = 1.0 / dir[a];
-    float ta = (boxMin[a] - nearP[a]) * inv, tb = (boxMax[a] - nearP[a]) * inv;
-    t0 = max(t0, min(ta, tb));
-    t1 = min(t1, max(ta, tb));
-  }
-  for (int i = 0; i < clipCount; ++i) {
-    float s0 = dot(clip[i].xyz, nearP) + clip[i].w;
-    float s1 = dot(clip[i].xyz, dir);
-    if (s1 == 0.0) {
-      if (s0 < 0.0) discard;
-    } else if (s1 > 0.0) {
-      t0 = max(t0, -s0 / s1);
-    } else {
-      t1 = min(t1, -s0 / s1);
-    }
-  }
-  if (useDepth) {
-    float z = texelFetch(sceneDepth, ipix, 0).r;
-    if (z < 1.0) t1 = min(t1, dot(unproject(vec3(ndc, 2.0 * max(z, 0.0) - 1.0)) - nearP, dir));
-  }
-  if (!(t1 >= t0)) discard;
-  // Planes perpendicular to the view axis, as core/RayCastView.cpp.
-  float cosine = dot(dir, axis);
-  vec3 extent = boxMax - boxMin;
-  float axisExtent = dot(abs(axis), extent);
-  if (!(cosine > 1e-4)) discard;
-  float rayStep = planeStep / cosine;
-  float ratio = rayStep / voxel;
-  float aipWeight = planeStep / axisExtent;
-  float j = jitter ? jitterOffset(ipix) : 0.0;
-  float nearest = dot(0.5 * (boxMin + boxMax), axis) - 0.5 * axisExtent;
-  float entryPlane = dot(nearP, axis) + t0 * cosine;
-  float m = ceil((entryPlane - nearest) / planeStep - 0.5 - j);
-  float first = (nearest + (m + 0.5 + j) * planeStep - dot(nearP, axis)) / cosine;
-  if (first < t0) first += rayStep;
-  if (first > t1) discard;
-  int count = int(floor((t1 - first) / rayStep)) + 1;
-  vec3 q0 = (nearP + dir * first - boxMin) / spacing;
-  vec3 dq = dir * rayStep / spacing;
-  vec3 invDims = 1.0 / dims;
-  vec4 C = vec4(0.0);
-  int nextCheck = 0;
-  int previousK = -2;
-  float previous = 0.0;
-  for (int k = 0; k < count; ++k) {
-    vec3 b = clamp(q0 + float(k) * dq, vec3(0.0), dims);
-    if (skip && k >= nextCheck) {
-      ivec3 c = min(ivec3(b / cellSize), cellCounts - 1);
-      int empty = int(texelFetch(occupancy, c, 0).r * 255.0 + 0.5);
-      vec3 lo = vec3(c - (empty > 0 ? empty - 1 : 0)) * cellSize;
-      vec3 hi = vec3(c + (empty > 0 ? empty : 1)) * cellSize;
-      float steps = 1e30;
-      for (int a = 0; a < 3; ++a) {
-        if (dq[a] > 0.0) steps = min(steps, (hi[a] - b[a]) / dq[a]);
-        else if (dq[a] < 0.0) steps = min(steps, (lo[a] - b[a]) / dq[a]);
-      }
-      int jump = int(min(ceil(steps), 1e9));
-      if (empty > 0) {
-        if (jump > 1) k += jump - 1;
-        continue;
-      }
-      nextCheck = k + max(jump, 1);
-    }
-    vec3 tc = b * invDims;
-    if (mode == 0 && preIntegrated) {
-      float back = valueScale * value(tc) + valueOffset;
-      float front = back;
-      if (k > 0 && previousK == k - 1) {
-        front = previous;
-      } else if (k > 0) {
-        front = valueScale * value(clamp(q0 + float(k - 1) * dq, vec3(0.0), dims) * invDims) + valueOffset;
-      }
-      previousK = k;
-      previous = back;
-      vec4 m = preMeans(front, back);
-      if (!(m.a > 0.0)) continue;
-      float tau = m.a * ratio;
-      float a = 1.0 - exp(-tau);
-      float weight = tau > 1e-6 ? a / m.a : ratio;
-      vec3 rgb = min(m.rgb * weight, vec3(a));
-      if (shading) {
-        vec3 g = vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
-                      value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
-                      value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z))) * gradientScale;
-        float gl = length(g);
-        if (gl >= gradientThreshold) {
-          float nl = abs(dot(g, -dir)) / gl;
-          float light = lighting.x + lighting.y * nl;
-          float spec = lighting.z * pow(nl, lighting.w);
-          rgb = min(rgb * light + vec3(spec * a), vec3(a));
-        }
-      }
-      float t = 1.0 - C.a;
-      C += vec4(rgb * t, a * t);
-      if (C.a >= threshold) break;
-      continue;
-    }
-    vec4 c = classify(value(tc));
-    if (mode == 0) {
-      if (c.a <= 0.0) continue;
-      if (shading) {
-        vec3 g = vec3(value(tc + vec3(invDims.x, 0, 0)) - value(tc - vec3(invDims.x, 0, 0)),
-                      value(tc + vec3(0, invDims.y, 0)) - value(tc - vec3(0, invDims.y, 0)),
-                      value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z))) * gradientScale;
-        float gl = length(g);
-        if (gl >= gradientThreshold) {
-          float nl = abs(dot(g, -dir)) / gl;
-          float light = lighting.x + lighting.y * nl;
-          float spec = lighting.z * pow(nl, lighting.w);
-          c.rgb = min(c.rgb * light + vec3(spec), vec3(1.0));
-        }
-      }
-      float a = abs(ratio - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
-      float t = (1.0 - C.a) * a;
-      C += vec4(c.rgb * t, t);
-      if (C.a >= threshold) break;
-    } else if (mode == 1) {
-      C = max(C, vec4(c.rgb * c.a, c.a));
-    } else {
-      C += vec4(c.rgb * c.a, c.a) * aipWeight;
-    }
-  }
-  gl_FragColor = min(C, vec4(1.0));
-}
-)";
-
-GLuint compile(GLenum type, const char* source, std::string& error) {
+GLuint compile(GLenum type, const std::vector<const char*>& sources, std::string& error) {
   GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
+  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -251,7 +24,7 @@ GLuint compile(GLenum type, const char* source, std::string& error) {
   return shader;
 }
 
-GLuint link(const char* vertex, const char* fragment, std::string& error) {
+GLuint link(const std::vector<const char*>& vertex, const std::vector<const char*>& fragment, std::string& error) {
   const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
   if (!vs || !fs) {
@@ -277,17 +50,7 @@ GLuint link(const char* vertex, const char* fragment, std::string& error) {
   return program;
 }
 
-} // namespace
-
-bool RaycastShaders::build(std::string& error) {
-  if (built()) return true;
-  raycast.program = link(kQuadVertex, kRaycastFragment, error);
-  image = link(kQuadVertex, kImageFragment, error);
-  if (!raycast.program || !image) {
-    release();
-    return false;
-  }
-  RaycastProgram& p = raycast;
+void locate(RaycastProgram& p) {
   const GLuint g = p.program;
   auto at = [g](const char* name) { return glGetUniformLocation(g, name); };
   p.ndcToObject = at("ndcToObject");
@@ -326,14 +89,37 @@ bool RaycastShaders::build(std::string& error) {
   p.preSize = at("preSize");
   p.preMin = at("preMin");
   p.preScale = at("preScale");
+}
+
+} // namespace
+
+bool RaycastShaders::build(std::string& error) {
+  if (built()) return true;
+  raycast.program = link({kQuadVertex}, {kVersion, kRaycastFragment}, error);
+  image = link({kQuadVertex}, {kImageFragment}, error);
+  if (!raycast.program || !image) {
+    release();
+    return false;
+  }
+  locate(raycast);
   imageTexture = glGetUniformLocation(image, "image");
   return true;
 }
 
+const RaycastProgram* RaycastShaders::cubic(std::string& error) {
+  if (raycastCubic_.program) return &raycastCubic_;
+  raycastCubic_.program = link({kQuadVertex}, {kVersion, "#define CUBIC 1\n", kRaycastFragment}, error);
+  if (!raycastCubic_.program) return nullptr;
+  locate(raycastCubic_);
+  return &raycastCubic_;
+}
+
 void RaycastShaders::release() {
   if (raycast.program) glDeleteProgram(raycast.program);
+  if (raycastCubic_.program) glDeleteProgram(raycastCubic_.program);
   if (image) glDeleteProgram(image);
   raycast = RaycastProgram{};
+  raycastCubic_ = RaycastProgram{};
   image = 0;
 }
 
