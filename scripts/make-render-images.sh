@@ -35,6 +35,33 @@ if command -v montage > /dev/null; then
   montage "$out/phantom-slider-0.png" "$out/phantom-slider-0.5.png" "$out/phantom-slider-1.png" -tile 3x1 \
     -geometry +2+0 -background black "$out/phantom-sliders.png"
 fi
+# Voxel-grid rings (docs/rendering.md, "Voxel-grid rings"): the phantom with the thesis CTA_1 from
+# above, trilinear against cubic B-spline reconstruction, on both renderers (CPU ray caster here).
+for r in slices raycast; do
+  name="$([ "$r" = slices ] && echo slicer || echo raycast)"
+  for i in linear cubic; do
+    "$cli" render --phantom --size 384x384 --view 180,60 --renderer "$r" --interpolation "$i" \
+      -o "$out/rings-$name-$i.png"
+  done
+done
+"$cli" render --phantom --size 768x768 --view 180,60 --interpolation cubic -o "$out/rings-render-phantom-cubic.png"
+# The ray caster with jitter TRUE (a per-pixel offset of the first sample), which `shapetf render`
+# has no option for: a network around iv/tf/cta_01.iv's description.
+for i in LINEAR CUBIC; do
+  { echo '#Inventor V2.1 ascii'
+    echo 'Separator {'
+    echo '  SoLoadRaw { }'
+    echo '  DEF TF'
+    grep -v '^#' iv/tf/cta_01.iv
+    echo '  SoLut {'
+    echo '    arrayColor = DEF LUT1D SoLUT1D { params USE TF bitsUsed = USE TF.bitsUsed } . arrayColor'
+    echo '    arrayAlpha = USE LUT1D.arrayAlpha bitsUsed = USE TF.bitsUsed dataRange = USE TF.dataRange'
+    echo '  }'
+    echo "  SoVolumeRaycaster { jitter TRUE interpolation $i backend CPU }"
+    echo '}'; } > "$tmp/rings-jitter.iv"
+  lower="$(echo "$i" | tr 'A-Z' 'a-z')"
+  "$cli" render --network "$tmp/rings-jitter.iv" --size 768x768 --view 180,60 -o "$out/rings-raycast-$lower-jitter.png"
+done
 # The main job's window (shapetf-view on iv/networks/pca.iv) under a virtual X server.
 if command -v xvfb-run > /dev/null && [ -x "$build/viewers/shapetf-view" ]; then
   xvfb-run -a -s "-screen 0 1600x1000x24" "$build/viewers/shapetf-view" --screenshot "$out/main-job.png"
