@@ -68,9 +68,9 @@ add_test(NAME "python: ShapeTF classes, enum constants, read_iv messages, one re
          COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_pivy_classes.py")
 set_tests_properties("python: ShapeTF classes, enum constants, read_iv messages, one renderer" PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
-add_test(NAME "python: 2D-TF classes, tf2d.iv's SoLut holds N x M entries"
+add_test(NAME "python: 2D-TF classes, tf2d.iv's SoLut holds N x M entries, pca2d.iv's slider writes a 2D TF"
          COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_tf2d_network.py")
-set_tests_properties("python: 2D-TF classes, tf2d.iv's SoLut holds N x M entries" PROPERTIES
+set_tests_properties("python: 2D-TF classes, tf2d.iv's SoLut holds N x M entries, pca2d.iv's slider writes a 2D TF" PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 60 ENVIRONMENT "SHAPETF_LIBRARY=$<TARGET_FILE:ShapeTF>")
 add_test(NAME "python: read_iv refuses 3D Studio and other non-Inventor files"
          COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/tests/python/test_read_iv_formats.py")
@@ -85,6 +85,12 @@ if(TARGET shapetf-view)
              COMMAND "${SHAPETF_XVFB_RUN}" -a -s "-screen 0 1600x1000x24"
                      "$<TARGET_FILE:shapetf-view>" --self-test --out "${CMAKE_BINARY_DIR}/test-tmp/app-self-test")
     set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES TIMEOUT 300)
+    # The 2D PCA network in the app: the 2D editor, two sliders writing the SoTFParams2D, the view.
+    add_test(NAME "app: shapetf-view --self-test on iv/networks/pca2d.iv"
+             COMMAND "${SHAPETF_XVFB_RUN}" -a -s "-screen 0 1600x1000x24"
+                     "$<TARGET_FILE:shapetf-view>" "${CMAKE_SOURCE_DIR}/iv/networks/pca2d.iv" --self-test)
+    set_tests_properties("app: shapetf-view --self-test on iv/networks/pca2d.iv" PROPERTIES TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "slider move changes the TF \\(18 parameters\\).*PASSED")
     add_test(NAME "app: a crashed session's autosave is restored at the next start"
              COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/autosave-recovery.sh" "$<TARGET_FILE:shapetf-view>"
                      "${CMAKE_BINARY_DIR}/test-tmp/app-autosave")
@@ -96,6 +102,7 @@ if(TARGET shapetf-view)
       # modules unloaded before exit that LeakSanitizer cannot name. The app's classes are plain
       # Qt widgets over the nodes, whose leaks the other layers check.
       set_tests_properties("app: shapetf-view --self-test under xvfb-run"
+                           "app: shapetf-view --self-test on iv/networks/pca2d.iv"
                            "app: a crashed session's autosave is restored at the next start"
                            PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endif()

@@ -2,7 +2,8 @@
 """Issue 16 from Python: the 2D-TF classes (SoTrapezoid2D, SoTFParams2D, SoLUT2D, SoGradientVolume)
 are ``shapetf.<name>`` classes like every other ShapeTF class; iv/networks/tf2d.iv reads, and its
 SoLut holds N * M = 2^bitsUsed * gradientEntries entries; a network built in Python
-(SoTFParams2D -> SoLUT2D -> SoLut) follows a change of M.
+(SoTFParams2D -> SoLUT2D -> SoLut) follows a change of M; in iv/networks/pca2d.iv a PCA slider set
+from Python writes a 2D TF (the vessel primitive's gradient band moves, every position in [0, 1]).
 Exits 0 when every check passes, 1 when one fails, 77 (skipped) without Pivy."""
 
 import os
@@ -78,5 +79,24 @@ check(alpha.getNum() == 256 * 32 and shapetf.field(lut, "gradientEntries").getVa
 lut.unref()
 engine.unref()
 params.unref()
+
+# PCA over the twelve 2D expert TFs: the sliders write the SoTFParams2D (nine values a primitive).
+root = shapetf.read_iv(os.path.join(SOURCE, "iv", "networks", "pca2d.iv"))
+root.ref()
+pca = coin.SoNode.getByName(coin.SbName("PCA"))
+tf = coin.SoNode.getByName(coin.SbName("TF"))
+check(pca is not None and tf is not None, "pca2d.iv names its SoPCA PCA and its SoTFParams2D TF")
+vessels = shapetf.field(tf, "trapezoids")[1]
+bands = []
+for s in (0.0, 1.0):
+    shapetf.field(pca, "sliders").set1Value(0, s)
+    band = [shapetf.field(vessels, n).getValue() for n in
+            ("gradientLowerLeft", "gradientUpperLeft", "gradientUpperRight", "gradientLowerRight")]
+    bands.append(band)
+    check(all(0.0 <= v <= 1.0 for v in band) and band[0] <= band[1] <= band[2] <= band[3],
+          "slider 0 at %g: vessel gradient band %s ordered inside [0, 1]" % (s, ["%.3f" % v for v in band]))
+check(abs(bands[0][3] - bands[1][3]) > 0.01,
+      "the first slider moves the vessel band's upper gradient edge: %.3f -> %.3f" % (bands[0][3], bands[1][3]))
+root.unref()
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -22,6 +22,7 @@
 #include <ShapeTF/nodes/SoTFExaminer.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
@@ -83,6 +84,15 @@ bool dropFile(MainWindow& window, const QString& path) {
 
 // The Presets menu (issue 15): apply a shipped preset, import from a Slicer file, export as
 // Slicer/ParaView/VTK, and drops of preset files on the window.
+// The parameter vector of the description SoPCA writes: an SoTFParams1D (the app's TF files,
+// presets and commands are 1D) or an SoTFParams2D (iv/networks/pca2d.iv).
+std::vector<float> pcaDescriptionParameters(SoPCA* pca) {
+  SoNode* node = pca ? pca->params.getValue() : nullptr;
+  if (node && node->isOfType(SoTFParams1D::getClassTypeId())) return static_cast<SoTFParams1D*>(node)->getParameterVector();
+  if (node && node->isOfType(SoTFParams2D::getClassTypeId())) return static_cast<SoTFParams2D*>(node)->getParameterVector();
+  return {};
+}
+
 void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
   Network& net = window.network();
   SoTFParams1D* description = net.description();
@@ -268,11 +278,11 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
 
   slider->setValue(slider->minimum() + (slider->maximum() - slider->minimum()) / 10);
   settle();
-  const std::vector<float> tfA = net.description()->getParameterVector();
+  const std::vector<float> tfA = pcaDescriptionParameters(pca);
   const QImage a = window.grabView();
   slider->setValue(slider->minimum() + (slider->maximum() - slider->minimum()) * 9 / 10);
   settle();
-  const std::vector<float> tfB = net.description()->getParameterVector();
+  const std::vector<float> tfB = pcaDescriptionParameters(pca);
   const QImage b = window.grabView();
 
   check(pca->sliders.getNum() > 0 && std::fabs(pca->sliders[0] - 0.9f) < 1e-3f, "the slider widget sets SoPCA.sliders[0] = 0.9");
@@ -285,6 +295,12 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
 
   window.pcaPanel()->slider(0)->setValue(slider->maximum() / 2);
   settle();
+  if (!net.description()) {
+    // A 2D network (pca2d.iv): Open/Save TF, the presets and the commands handle 1D TFs only.
+    std::printf("note: the network's TF is not an SoTFParams1D; the 1D TF file, preset and command checks are skipped\n");
+    std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
+    return check.failed ? 1 : 0;
+  }
 
   // The File menu's actions: save and reopen the network, save and load a TF, export the view.
   const QString dir = outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-self-test" : outDir;
