@@ -1,9 +1,9 @@
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 
-#include <ShapeTF/core/TrapezoidValidity.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/errors/SoDebugError.h>
@@ -91,6 +91,7 @@ SoTFEditorGUI::~SoTFEditorGUI() {
   disconnectAll(descriptionPairs_);
   hold(connectedEditor_, nullptr);
   hold(connectedParams_, nullptr);
+  hold(connected2D_, nullptr);
   hold(connectedLut_, nullptr);
 }
 
@@ -224,6 +225,14 @@ void SoTFEditorGUI::notify(SoNotList* list) {
       // The description's contents changed; it may have a new colourbar node.
       if (p->globalLUT.getValue() != connectedLut_) connectDescription();
       setModified(true);
+    } else if (SoTFParams2D* p2 = description2D()) {
+      // A 2D description has no mirrored fields; only its edits count.
+      if (p2 != connected2D_) {
+        hold(connected2D_, p2);
+        setModified(false);
+      } else {
+        setModified(true);
+      }
     }
   } else if (f == &loadTF) {
     doLoadTF();
@@ -248,52 +257,6 @@ SbBool SoTFEditorGUI::readInstance(SoInput* in, unsigned short flags) {
   connectEditor();
   setModified(false);
   return ok;
-}
-
-void SoTFEditorGUI::doLoadTF() {
-  SoTFParams1D* p = description();
-  const std::string path = tfFile.getValue().getString();
-  if (!p) return report("loadTF: params holds no SoTFParams1D to load into", true);
-  if (path.empty()) return report("loadTF: tfFile is empty", true);
-  std::string error;
-  SoSeparator* root = ShapeTF::readIvFile(path, &error);
-  if (!root) return report("loadTF: " + error, true);
-  root->ref();
-  auto* loaded = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()));
-  std::vector<std::string> problems;
-  shapetf::TransferFunction model;
-  if (loaded) model = loaded->toModel(&problems);
-  const int loadedUnits = loaded ? loaded->units.getValue() : 0;
-  root->unref();
-  if (!loaded) return report("loadTF: " + path + " holds no SoTFParams1D", true);
-  if (!problems.empty()) return report("loadTF: " + path + " not loaded: " + joined(problems), true);
-  p->setFromModel(model);
-  if (p->units.getValue() != loadedUnits) p->units.setValue(loadedUnits);
-  int broken = 0;
-  for (const auto& t : model.trapezoids) broken += shapetf::isValid(t) ? 0 : 1;
-  setModified(false);
-  std::string message = "Loaded " + std::to_string(model.trapezoids.size()) + " trapezoid(s) from " + path;
-  if (broken > 0) message += " (" + std::to_string(broken) + " break the editing restrictions; `shapetf check` lists them)";
-  report(message, false);
-}
-
-void SoTFEditorGUI::doSaveTF() {
-  SoTFParams1D* p = description();
-  const std::string path = tfFile.getValue().getString();
-  if (!p) return report("saveTF: params holds no SoTFParams1D to save", true);
-  if (path.empty()) return report("saveTF: tfFile is empty", true);
-  // A fresh copy of the values: the description's own fields are connected to this node and the
-  // editor, and those connections do not belong in a TF file.
-  auto* copy = new SoTFParams1D;
-  copy->ref();
-  copy->setFromModel(p->toModel());
-  copy->units.setValue(p->units.getValue());
-  std::string error;
-  const bool ok = ShapeTF::writeIvFile(path, copy, &error);
-  copy->unref();
-  if (!ok) return report("saveTF: " + error, true);
-  setModified(false);
-  report("Saved the TF to " + path, false);
 }
 
 void SoTFEditorGUI::doLoadColorBar() {

@@ -33,10 +33,13 @@
 ///
 /// File commands (each reports in `status`; a failure changes nothing and also warns):
 ///   - tfFile (SoSFString): the .iv file for loadTF and saveTF. Default "".
-///   - loadTF (SoSFTrigger): reads the first SoTFParams1D of tfFile into `params` (trapezoids,
-///     colourbar, data range, bits, units). Refused when the file cannot be read, holds no
-///     SoTFParams1D, or has entries that cannot be used (SoTFParams1D::toModel's problems).
-///   - saveTF (SoSFTrigger): writes `params` to tfFile (atomically: a failed write keeps the file).
+///   - loadTF (SoSFTrigger): reads the first description of params' kind (SoTFParams1D or
+///     SoTFParams2D) in tfFile into `params` (primitives, colourbar, data range, bits, units; for
+///     2D also the gradient range and gradient units). Refused when the file cannot be read, holds
+///     no description of that kind (a 1D file does not load into a 2D description: convert it with
+///     `shapetf convert --to 2d`), or has entries that cannot be used (toModel's problems).
+///   - saveTF (SoSFTrigger): writes `params` (1D or 2D) to tfFile (atomically: a failed write keeps
+///     the file).
 ///   - colorBarFile (SoSFString): the .iv file for loadColorBar and saveColorBar. Default "".
 ///   - loadColorBar (SoSFTrigger): reads the first SoGlobalLUT of colorBarFile into the
 ///     description's colourbar. Refused when unreadable, without an SoGlobalLUT, or malformed.
@@ -101,6 +104,7 @@
 #include <vector>
 
 class SoTFParams1D;
+class SoTFParams2D;
 
 /// The user-interface node of the TF editor (thesis 4.1.2); see the file description.
 class SHAPETF_EXPORT SoTFEditorGUI : public SoNode {
@@ -131,7 +135,8 @@ public:
   // Files.
   /// The .iv file for loadTF and saveTF. Default "".
   SoSFString tfFile;
-  /// Reads the first SoTFParams1D of tfFile into `params` (refused, with the reason in `status`).
+  /// Reads the first description of params' kind (SoTFParams1D or SoTFParams2D) of tfFile into
+  /// `params` (refused, with the reason in `status`).
   SoSFTrigger loadTF;
   /// Writes `params` to tfFile atomically.
   SoSFTrigger saveTF;
@@ -167,6 +172,8 @@ private:
   void mirror(SoField* mine, SoField* theirs, std::vector<std::pair<SoField*, SoField*>>& pairs);
   bool forward(const SoField* changed, const std::vector<std::pair<SoField*, SoField*>>& pairs);
   SoTFParams1D* description() const;
+  SoTFParams2D* description2D() const;
+  template <class Params, class Model> void loadInto(Params* p, const std::string& path);
   void doLoadTF();
   void doSaveTF();
   void doLoadColorBar();
@@ -179,6 +186,7 @@ private:
   std::vector<std::pair<SoField*, SoField*>> descriptionPairs_;
   SoNode* connectedEditor_ = nullptr;
   SoNode* connectedParams_ = nullptr;
+  SoNode* connected2D_ = nullptr;
   SoNode* connectedLut_ = nullptr;
   int busy_ = 0;
 };

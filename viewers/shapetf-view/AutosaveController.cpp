@@ -64,9 +64,13 @@ void AutosaveController::restore() {
   }
   SoTFParams1D* description = network_.description();
   if (pca && network_.pca()) {
-    // The PCA's stored TFs and model; it keeps pointing at the network's own description.
+    // The PCA's stored TFs and model; it keeps pointing at the network's own description (1D or,
+    // in pca2d.iv, an SoTFParams2D the autosave does not hold).
+    SoNode* own = network_.pca()->params.getValue();
+    if (own) own->ref();
     network_.pca()->copyFieldValues(pca);
-    network_.pca()->params = description;
+    network_.pca()->params = own;
+    if (own) own->unrefNoDelete();
   }
   if (tf && description) description->setFromModel(tf->toModel());
   if (tf) tf->unref();

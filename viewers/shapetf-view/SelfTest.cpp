@@ -296,8 +296,19 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
   window.pcaPanel()->slider(0)->setValue(slider->maximum() / 2);
   settle();
   if (!net.description()) {
-    // A 2D network (pca2d.iv): Open/Save TF, the presets and the commands handle 1D TFs only.
-    std::printf("note: the network's TF is not an SoTFParams1D; the 1D TF file, preset and command checks are skipped\n");
+    // A 2D network (pca2d.iv): Save and Open TF work on the SoTFParams2D; the presets and the
+    // commands handle 1D TFs only.
+    const QString dir2D = outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-self-test-2d" : outDir;
+    QDir().mkpath(dir2D);
+    const std::vector<float> saved2D = pcaDescriptionParameters(pca);
+    check(window.saveTransferFunction(dir2D + "/tf2d.iv") && gui->modified.getValue() == FALSE,
+          "Save TF writes the 2D TF and clears the unsaved-changes flag");
+    check(window.openTransferFunction(QString(SHAPETF_VIEW_SOURCE_NETWORKS) + "/../tf/2d/cta_07_2d.iv") &&
+              pcaDescriptionParameters(pca) != saved2D,
+          "Open TF loads cta_07_2d.iv into the 2D description");
+    check(window.openTransferFunction(dir2D + "/tf2d.iv") && pcaDescriptionParameters(pca) == saved2D,
+          "Open TF of the saved 2D file gives the saved TF back");
+    std::printf("note: the network's TF is an SoTFParams2D; the 1D preset and command checks are skipped\n");
     std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
     return check.failed ? 1 : 0;
   }
