@@ -15,26 +15,21 @@
 // With an output folder the phantom images are written there (linear/cubic per renderer).
 // Usage: bench_interpolation [FRAMES] [--only phantom|cta] [--out DIR]
 
+#include "BenchScene.h"
+
 #include <ShapeTF/ShapeTF.h>
 #include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
-#include <ShapeTF/elements/SoLoadedVolumeElement.h>
-#include <ShapeTF/engines/SoLUT1D.h>
 #include <ShapeTF/io/VolumeLoader.h>
-#include <ShapeTF/nodes/IvFile.h>
-#include <ShapeTF/nodes/SoLut.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoVolumeRaycaster.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
 #include <Inventor/actions/SoGLRenderAction.h>
-#include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoCallback.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -52,21 +47,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr int kSize = 384;
-
-struct Source {
-  std::shared_ptr<const shapetf::Volume> volume;
-};
-
-void setVolume(void* data, SoAction* action) {
-  if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
-    return;
-  SoLoadedVolumeElement::set(action->getState(), action->getCurPathTail(), static_cast<Source*>(data)->volume, 1);
-}
-
-void quiet(const SoError* error, void*) {
-  const std::string text = error->getDebugString().getString();
-  if (text.find("glxglue_isdirect") == std::string::npos) std::fprintf(stderr, "%s\n", text.c_str());
-}
 
 using Image = std::vector<std::uint8_t>;
 
@@ -113,20 +93,14 @@ long countMask(const std::vector<char>& m) { return static_cast<long>(std::count
 
 void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, float azimuth, float elevation, int frames,
            const std::string& out) {
-  Source source{std::move(volume)};
-  std::string error;
+  shapetf::bench::VolumeSource source{std::move(volume)};
   const std::string tfPath = std::string(SHAPETF_SOURCE_DIR) + "/iv/tf/cta_01.iv";
-  SoSeparator* tfRoot = ShapeTF::readIvFile(tfPath, &error);
-  if (!tfRoot) {
-    std::printf("%s: skipped, %s\n", name, error.c_str());
-    return;
-  }
-  tfRoot->ref();
-  auto* params = static_cast<SoTFParams1D*>(ShapeTF::findFirstNode(tfRoot, SoTFParams1D::getClassTypeId()));
-  auto* engine = new SoLUT1D;
-  engine->ref();
-  engine->params.setValue(params);
-  engine->bitsUsed.connectFrom(&params->bitsUsed);
+  SoSeparator* tfRoot = nullptr;
+  SoTFParams1D* params = shapetf::bench::readTransferFunction(name, tfPath, tfRoot);
+  if (!params) return;
+  SoLUT1D* engine = nullptr;
+  SoLut* sharedLut = shapetf::bench::sampledLut(params, engine);
+  sharedLut->ref();
   const shapetf::Box box = shapetf::volumeBox(*source.volume);
   const auto& v = *source.volume;
   std::printf("%s: %dx%dx%d voxels, view %g,%g, %dx%d pixels\n", name, v.dims[0], v.dims[1], v.dims[2], azimuth, elevation, kSize, kSize);
@@ -134,15 +108,8 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, floa
     auto* root = new SoSeparator;
     root->ref();
     root->addChild(ShapeTF::makeOrbitCamera(box, azimuth, elevation, kSize, kSize));
-    auto* callback = new SoCallback;
-    callback->setCallback(setVolume, &source);
-    root->addChild(callback);
-    auto* lut = new SoLut;
-    lut->arrayColor.connectFrom(&engine->arrayColor);
-    lut->arrayAlpha.connectFrom(&engine->arrayAlpha);
-    lut->bitsUsed.connectFrom(&params->bitsUsed);
-    lut->dataRange.connectFrom(&params->dataRange);
-    root->addChild(lut);
+    root->addChild(source.makeNode());
+    root->addChild(sharedLut);
     auto* slicer = kind == 0 ? new SoVolumeSlicer : nullptr;
     auto* caster = kind == 1 ? new SoVolumeRaycaster : nullptr;
     if (caster) caster->backend = SoVolumeRaycaster::CPU;
@@ -208,6 +175,7 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, floa
                 cpu[1] / cpu[0]);
     root->unref();
   }
+  sharedLut->unref();
   engine->unref();
   tfRoot->unref();
 }
@@ -216,7 +184,7 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, floa
 
 int main(int argc, char** argv) {
   ShapeTF::init();
-  SoDebugError::setHandlerCallback(quiet, nullptr);
+  SoDebugError::setHandlerCallback(shapetf::bench::quietCoinMessages, nullptr);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   int frames = 6;
   std::string only, out;

@@ -4,6 +4,7 @@
 // trip; leave-one-out on the stored set improves on the mean with one and two components.
 #include <catch2/catch.hpp>
 
+#include "NetworkFixture.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/core/LeaveOneOut.h>
@@ -14,12 +15,9 @@
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid2D.h>
-#include <ShapeTF/render/OffscreenImageRenderer.h>
 
 #include <Inventor/SoDB.h>
 #include <Inventor/nodes/SoSeparator.h>
-
-#include <simage.h>
 
 #include <cmath>
 #include <cstdint>
@@ -29,28 +27,9 @@
 
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 150;
+using shapetf::test::NetworkFixture;
 
-template <class T>
-T* named(const char* name) {
-  SoNode* n = SoNode::getByName(name);
-  INFO(name);
-  REQUIRE(n);
-  REQUIRE(n->isOfType(T::getClassTypeId()));
-  return static_cast<T*>(n);
-}
-
-std::vector<std::uint8_t> readPng(const std::string& path, int& w, int& h) {
-  int components = 0;
-  unsigned char* data = simage_read_image(path.c_str(), &w, &h, &components);
-  if (!data) return {};
-  std::vector<std::uint8_t> rgb(std::size_t(w) * h * 3);
-  for (int i = 0; i < w * h; ++i)
-    for (int c = 0; c < 3; ++c) rgb[std::size_t(i) * 3 + c] = data[i * components + std::min(c, components - 1)];
-  simage_free_image(data);
-  return rgb;
-}
+template <class T> T* named(const char* name) { return NetworkFixture::get<T>(name); }
 
 std::vector<float> expertVector(int i) {
   char name[64];
@@ -68,16 +47,8 @@ std::vector<float> expertVector(int i) {
 
 TEST_CASE("networks: pca2d.iv stores the 2D expert set, renders like its reference, its slider moves the band",
           "[networks][pca][tf2d]") {
-  std::string error;
-  std::vector<std::string> warnings;
-  SoSeparator* root = ShapeTF::readIvFile(shapetf::test::sourcePath("iv/networks/pca2d.iv"), &error, &warnings);
-  INFO(error);
-  REQUIRE(root);
-  root->ref();
-  std::string all;
-  for (const auto& w : warnings) all += w + "\n";
-  INFO(all);
-  CHECK(warnings.empty());
+  NetworkFixture network("pca2d");
+  SoSeparator* root = network.root;
   auto* tf = named<SoTFParams2D>("TF");
   auto* pca = named<SoPCA>("PCA");
   auto* lut = named<SoLut>("Lut");
@@ -99,18 +70,8 @@ TEST_CASE("networks: pca2d.iv stores the 2D expert set, renders like its referen
   for (int i = 0; i < 18; ++i) CHECK(start[i] == Approx(pca->mean[i]).margin(1e-5));
   CHECK(lut->arrayAlpha.getNum() == 4096 * 256);
 
-  ShapeTF::OffscreenImageRenderer renderer(kWidth, kHeight);
-  const std::vector<std::uint8_t> image = renderer.render(root);
-  const std::string dir = shapetf::test::makeTempDir("network-pca2d");
-  shapetf::writePng(dir + "/network-pca2d.png", kWidth, kHeight, 3, image, true);
-  int w = 0, h = 0;
-  const std::string reference = shapetf::test::sourcePath("tests/reference/network-pca2d.png");
-  const std::vector<std::uint8_t> expected = readPng(reference, w, h);
-  INFO("reference " << reference << ", this run's image " << dir << "/network-pca2d.png");
-  REQUIRE(!expected.empty());
-  REQUIRE(w == kWidth);
-  REQUIRE(h == kHeight);
-  CHECK(shapetf::psnr(image, expected) > 30.0);
+  const std::vector<std::uint8_t> image = shapetf::test::renderNetwork(root);
+  const std::string dir = shapetf::test::checkAgainstReference(image, "pca2d");
 
   // The first slider moves the vessel band's gradient positions, the table and the image.
   const std::vector<float> alphaBefore(lut->arrayAlpha.getValues(0), lut->arrayAlpha.getValues(0) + lut->arrayAlpha.getNum());
@@ -125,8 +86,9 @@ TEST_CASE("networks: pca2d.iv stores the 2D expert set, renders like its referen
   const int row = int((start[15] + moved[15]) / 2.0f * 256.0f); // between the old and the new zero
   REQUIRE(lut->arrayAlpha.getNum() == int(alphaBefore.size()));
   CHECK((lut->arrayAlpha[row * 4096 + vessel] > 0.0f) != (alphaBefore[std::size_t(row) * 4096 + vessel] > 0.0f));
-  const std::vector<std::uint8_t> movedImage = renderer.render(root);
-  shapetf::writePng(dir + "/network-pca2d-slider.png", kWidth, kHeight, 3, movedImage, true);
+  const std::vector<std::uint8_t> movedImage = shapetf::test::renderNetwork(root);
+  shapetf::writePng(dir + "/network-pca2d-slider.png", shapetf::test::kNetworkWidth, shapetf::test::kNetworkHeight, 3,
+                    movedImage, true);
   CHECK(shapetf::psnr(image, movedImage) < 60.0);
 
   // applySaved writes a stored 2D TF; saving it again is a refused duplicate.
@@ -159,7 +121,6 @@ TEST_CASE("networks: pca2d.iv stores the 2D expert set, renders like its referen
   CHECK(r.summary[2].meanEdgeError < r.summary[0].meanEdgeError);
   CHECK(r.summary[2].meanHeightError < r.summary[0].meanHeightError);
   CHECK(r.summary[0].maxGradientError > 50.0); // the bands differ by up to 130 HU/mm
-  root->unref();
 }
 
 TEST_CASE("networks: written pca2d.iv keeps the moved sliders and the 2D TF, without the table's values",
