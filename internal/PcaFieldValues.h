@@ -2,6 +2,7 @@
 // Conversions between SoPCA's multi-value fields and std::vector, shared by nodes/SoPCA.cpp and
 // nodes/SoPCACommands.cpp. Internal.
 
+#include <ShapeTF/internal/JoinSentences.h>
 #include <Inventor/fields/SoMFFloat.h>
 
 #include <string>
@@ -21,13 +22,6 @@ inline void setFloats(SoMFFloat& field, const std::vector<double>& values) {
 inline std::vector<float> getFloats(const SoMFFloat& field) {
   const float* v = field.getValues(0);
   return std::vector<float>(v, v + field.getNum());
-}
-
-/// "a; b; c".
-inline std::string joinSentences(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
-  return out;
 }
 
 } // namespace ShapeTF::internal

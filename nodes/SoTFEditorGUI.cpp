@@ -1,5 +1,6 @@
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 
+#include <ShapeTF/internal/JoinSentences.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoGlobalLUT.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
@@ -11,13 +12,9 @@
 #include <Inventor/misc/SoNotification.h>
 #include <Inventor/nodes/SoSeparator.h>
 
-namespace {
+using ShapeTF::internal::joinSentences;
 
-std::string joined(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
-  return out;
-}
+namespace {
 
 bool isConnectedFrom(SoField* slave, SoField* master) {
   SoFieldList masters;
@@ -178,7 +175,7 @@ void SoTFEditorGUI::connectEditor() {
       }
       mirror(mine, theirs, editorPairs_);
     }
-    if (!missing.empty()) report("SoTFEditorGUI: the editor has no field (of the same type) for: " + joined(missing), true);
+    if (!missing.empty()) report("SoTFEditorGUI: the editor has no field (of the same type) for: " + joinSentences(missing), true);
   }
   connectDescription();
 }
@@ -274,7 +271,7 @@ void SoTFEditorGUI::doLoadColorBar() {
   root->unref();
   if (!found) return report("loadColorBar: " + path + " holds no SoGlobalLUT", true);
   const std::vector<std::string> problems = shapetf::checkColorBar(bar);
-  if (!problems.empty()) return report("loadColorBar: " + path + " not loaded: " + joined(problems), true);
+  if (!problems.empty()) return report("loadColorBar: " + path + " not loaded: " + joinSentences(problems), true);
   SoNode* g = p->globalLUT.getValue();
   if (g && g->isOfType(SoGlobalLUT::getClassTypeId())) {
     static_cast<SoGlobalLUT*>(g)->setFromModel(bar);
@@ -318,7 +315,7 @@ void SoTFEditorGUI::colorBarEdited() {
   shapetf::ColorBar bar = static_cast<SoGlobalLUT*>(connectedLut_)->toModel();
   const std::vector<std::string> problems = shapetf::checkColorBar(bar);
   report(problems.empty() ? "Colourbar: " + std::to_string(bar.positions.size()) + " colours"
-                          : "Colourbar kept as written, repaired for the LUT: " + joined(problems),
+                          : "Colourbar kept as written, repaired for the LUT: " + joinSentences(problems),
          false);
   if (!problems.empty()) {
     // Shown to the user as a problem, but not posted as a warning: the bar may be mid-edit.

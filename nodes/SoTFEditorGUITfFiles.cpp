@@ -2,22 +2,17 @@
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 
 #include <ShapeTF/core/TrapezoidValidity.h>
+#include <ShapeTF/internal/JoinSentences.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 
 #include <Inventor/nodes/SoSeparator.h>
 
+using ShapeTF::internal::joinSentences;
+
 namespace {
 
-std::string joinedProblems(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
-  return out;
-}
-
-// The first node of `Params` in `path`'s scene, converted by toModel() (its problems in
-// `problems`); false with `error` set when the file cannot be read or holds none.
 // The gradient display units of a 2D description travel with it (1D has none).
 void copyGradientUnits(int, SoTFParams1D*) {}
 void copyGradientUnits(int units, SoTFParams2D* p) {
@@ -26,6 +21,8 @@ void copyGradientUnits(int units, SoTFParams2D* p) {
 int gradientUnitsOf(const SoTFParams1D*) { return -1; }
 int gradientUnitsOf(const SoTFParams2D* p) { return p->gradientUnits.getValue(); }
 
+// The first node of `Params` in `path`'s scene, converted by toModel() (its problems in
+// `problems`); false with `error` set when the file cannot be read or holds none.
 template <class Params, class Model>
 bool readFirstDescription(const std::string& path, Model& model, int& units, int& gradientUnits,
                           std::vector<std::string>& problems, std::string& error) {
@@ -72,7 +69,7 @@ void SoTFEditorGUI::loadInto(Params* p, const std::string& path) {
   std::vector<std::string> problems;
   std::string error;
   if (!readFirstDescription<Params>(path, model, units, gradientUnits, problems, error)) return report("loadTF: " + error, true);
-  if (!problems.empty()) return report("loadTF: " + path + " not loaded: " + joinedProblems(problems), true);
+  if (!problems.empty()) return report("loadTF: " + path + " not loaded: " + joinSentences(problems), true);
   p->setFromModel(model);
   if (p->units.getValue() != units) p->units.setValue(units);
   copyGradientUnits(gradientUnits, p);
