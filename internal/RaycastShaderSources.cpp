@@ -18,8 +18,9 @@ in vec2 uv;
 void main() { gl_FragColor = texture(image, uv); }
 )";
 
-// Mirrors core/RayCastView.cpp (segment, lattice, jitter hash) and core/RayCaster.cpp (leaping,
-// classification, shading, compositing); see those for the reasons.
+// Mirrors core/RayCastView.cpp (segment, lattice) and core/RayCaster.cpp (leaping, classification,
+// compositing); see those for the reasons. Follows commonglsl::kCommonFragment (jitter hash, LUT
+// entries, shading, cubic spline, and the uniforms lut, lutWidth, lighting and volume).
 const char* const kRaycastFragment = R"(
 uniform mat4 ndcToObject;
 uniform vec4 viewport;
@@ -33,11 +34,8 @@ uniform vec3 axis;
 uniform bool jitter;
 uniform int mode;
 uniform float threshold;
-uniform sampler3D volume;
 uniform float texelRange;
-uniform sampler2D lut;
 uniform int lutSize;
-uniform int lutWidth;
 uniform float valueScale;
 uniform float valueOffset;
 uniform bool skip;
@@ -49,7 +47,6 @@ uniform vec4 clip[6];
 uniform bool useDepth;
 uniform sampler2D sceneDepth;
 uniform bool shading;
-uniform vec4 lighting;
 uniform float gradientThreshold;
 uniform vec3 gradientScale;
 uniform bool preIntegrated;
@@ -74,18 +71,6 @@ vec3 unproject(vec3 ndc) {
   return p.xyz / p.w;
 }
 
-float jitterOffset(ivec2 p) {
-  uint h = uint(p.x) * 1973u + uint(p.y) * 9277u + 26699u;
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
-  return float(h >> 8) * (1.0 / 16777216.0);
-}
-
-vec4 lutEntry(int i) { return texelFetch(lut, ivec2(i % lutWidth, i / lutWidth), 0); }
-
 vec4 classify(float s) {
   float x = clamp(valueScale * s + valueOffset, 0.0, float(lutSize - 1));
   int i = int(x);
@@ -93,56 +78,12 @@ vec4 classify(float s) {
 }
 
 #ifdef CUBIC
-// The cubic B-spline of core/CubicSampling.h from 8 trilinear fetches (the two-fetch form per
-// axis: a pair of same-signed weights w_k, w_k+1 is one linear fetch between voxels k and k + 1 at
-// fraction w_k+1 / (w_k + w_k+1), weighted by their sum); clamp-to-edge gives its border.
-vec3 cubicSize() { return vec3(textureSize(volume, 0)); }
-float fetch8(vec3 g0, vec3 g1, vec3 h0, vec3 h1) {
-  return g0.z * (g0.y * (g0.x * texture(volume, h0).r + g1.x * texture(volume, vec3(h1.x, h0.y, h0.z)).r) +
-                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h0.z)).r + g1.x * texture(volume, vec3(h1.x, h1.y, h0.z)).r)) +
-         g1.z * (g0.y * (g0.x * texture(volume, vec3(h0.x, h0.y, h1.z)).r + g1.x * texture(volume, vec3(h1.x, h0.y, h1.z)).r) +
-                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h1.z)).r + g1.x * texture(volume, h1).r));
-}
-void cubicTaps(vec3 tc, out vec3 i, out vec3 a) {
-  vec3 u = tc * cubicSize() - 0.5;
-  i = floor(u);
-  a = u - i;
-}
-void valueTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
-  vec3 b = 1.0 - a, a2 = a * a, a3 = a2 * a;
-  vec3 w0 = b * b * b / 6.0, w1 = (3.0 * a3 - 6.0 * a2 + 4.0) / 6.0, w3 = a3 / 6.0;
-  vec3 w2 = 1.0 - w0 - w1 - w3;
-  g0 = w0 + w1;
-  g1 = w2 + w3;
-  vec3 size = cubicSize();
-  h0 = (i - 0.5 + w1 / g0) / size;
-  h1 = (i + 1.5 + w3 / g1) / size;
-}
-void derivativeTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
-  vec3 b = 1.0 - a, a2 = a * a;
-  vec3 d1 = 0.5 * (3.0 * a2 - 4.0 * a), d3 = 0.5 * a2;
-  g0 = -0.5 * b * b + d1; // d0 + d1 <= -1/2
-  g1 = -g0;
-  vec3 size = cubicSize();
-  h0 = (i - 0.5 + d1 / g0) / size;
-  h1 = (i + 1.5 + d3 / g1) / size;
-}
-float value(vec3 tc) {
-  vec3 i, a, g0, g1, h0, h1;
-  cubicTaps(tc, i, a);
-  valueTaps(i, a, g0, g1, h0, h1);
-  return fetch8(g0, g1, h0, h1) * texelRange;
-}
+// The shared spline (internal/ShaderCommonSources.cpp) in texture coordinates of `volume`.
+vec3 cubicToVoxels(vec3 t) { return t * vec3(textureSize(volume, 0)); }
+vec3 cubicToTexture(vec3 v) { return v / vec3(textureSize(volume, 0)); }
+float value(vec3 tc) { return cubicValue(tc) * texelRange; }
 // Twice the analytic gradient per voxel: the scale of the linear path's central differences.
-vec3 gradientAt(vec3 tc) {
-  vec3 i, a, g0, g1, h0, h1, e0, e1, k0, k1;
-  cubicTaps(tc, i, a);
-  valueTaps(i, a, g0, g1, h0, h1);
-  derivativeTaps(i, a, e0, e1, k0, k1);
-  return 2.0 * texelRange * vec3(fetch8(vec3(e0.x, g0.yz), vec3(e1.x, g1.yz), vec3(k0.x, h0.yz), vec3(k1.x, h1.yz)),
-                                 fetch8(vec3(g0.x, e0.y, g0.z), vec3(g1.x, e1.y, g1.z), vec3(h0.x, k0.y, h0.z), vec3(h1.x, k1.y, h1.z)),
-                                 fetch8(vec3(g0.xy, e0.z), vec3(g1.xy, e1.z), vec3(h0.xy, k0.z), vec3(h1.xy, k1.z)));
-}
+vec3 gradientAt(vec3 tc) { return 2.0 * texelRange * cubicDerivative(tc); }
 #else
 float value(vec3 tc) { return texture(volume, tc).r * texelRange; }
 vec3 gradientAt(vec3 tc) {
@@ -152,6 +93,14 @@ vec3 gradientAt(vec3 tc) {
               value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z)));
 }
 #endif
+
+// Shading needs a reliable normal: below gradientThreshold (homogeneous tissue, noise) the colour
+// stays unshaded, as core/Compositing.h.
+vec3 shadeAt(vec3 rgb, float a, vec3 tc, vec3 dir) {
+  vec3 g = gradientAt(tc) * gradientScale;
+  float gl = length(g);
+  return gl >= gradientThreshold ? shade(rgb, a, abs(dot(g, -dir)) / gl) : rgb;
+}
 
 void main() {
   vec2 pix = gl_FragCoord.xy - viewport.xy;
@@ -253,16 +202,7 @@ void main() {
       float a = 1.0 - exp(-tau);
       float weight = tau > 1e-6 ? a / m.a : ratio;
       vec3 rgb = min(m.rgb * weight, vec3(a));
-      if (shading) {
-        vec3 g = gradientAt(tc) * gradientScale;
-        float gl = length(g);
-        if (gl >= gradientThreshold) {
-          float nl = abs(dot(g, -dir)) / gl;
-          float light = lighting.x + lighting.y * nl;
-          float spec = lighting.z * pow(nl, lighting.w);
-          rgb = min(rgb * light + vec3(spec * a), vec3(a));
-        }
-      }
+      if (shading) rgb = shadeAt(rgb, a, tc, dir);
       float t = 1.0 - C.a;
       C += vec4(rgb * t, a * t);
       if (C.a >= threshold) break;
@@ -271,16 +211,7 @@ void main() {
     vec4 c = classify(value(tc));
     if (mode == 0) {
       if (c.a <= 0.0) continue;
-      if (shading) {
-        vec3 g = gradientAt(tc) * gradientScale;
-        float gl = length(g);
-        if (gl >= gradientThreshold) {
-          float nl = abs(dot(g, -dir)) / gl;
-          float light = lighting.x + lighting.y * nl;
-          float spec = lighting.z * pow(nl, lighting.w);
-          c.rgb = min(c.rgb * light + vec3(spec), vec3(1.0));
-        }
-      }
+      if (shading) c.rgb = shadeAt(c.rgb, 1.0, tc, dir);
       float a = abs(ratio - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
       float t = (1.0 - C.a) * a;
       C += vec4(c.rgb * t, t);

@@ -1,54 +1,13 @@
 #include <ShapeTF/internal/RaycastShaders.h>
 
+#include <ShapeTF/internal/GlslProgram.h>
 #include <ShapeTF/internal/RaycastShaderSources.h>
-
-#include <vector>
+#include <ShapeTF/internal/ShaderCommonSources.h>
 
 namespace shapetf::internal {
 namespace {
 using namespace raycastglsl;
-
-GLuint compile(GLenum type, const std::vector<const char*>& sources, std::string& error) {
-  GLuint shader = glCreateShader(type);
-  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error += std::string("GLSL compile error (ray caster): ") + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
-GLuint link(const std::vector<const char*>& vertex, const std::vector<const char*>& fragment, std::string& error) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
-  if (!vs || !fs) {
-    if (vs) glDeleteShader(vs);
-    if (fs) glDeleteShader(fs);
-    return 0;
-  }
-  GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    error += std::string("GLSL link error (ray caster): ") + log;
-    glDeleteProgram(program);
-    return 0;
-  }
-  return program;
-}
+using commonglsl::kCommonFragment;
 
 void locate(RaycastProgram& p) {
   const GLuint g = p.program;
@@ -95,8 +54,8 @@ void locate(RaycastProgram& p) {
 
 bool RaycastShaders::build(std::string& error) {
   if (built()) return true;
-  raycast.program = link({kQuadVertex}, {kVersion, kRaycastFragment}, error);
-  image = link({kQuadVertex}, {kImageFragment}, error);
+  raycast.program = linkGlslProgram("ray caster", {kQuadVertex}, {kVersion, kCommonFragment, kRaycastFragment}, error);
+  image = linkGlslProgram("ray caster image", {kQuadVertex}, {kImageFragment}, error);
   if (!raycast.program || !image) {
     release();
     return false;
@@ -108,7 +67,8 @@ bool RaycastShaders::build(std::string& error) {
 
 const RaycastProgram* RaycastShaders::cubic(std::string& error) {
   if (raycastCubic_.program) return &raycastCubic_;
-  raycastCubic_.program = link({kQuadVertex}, {kVersion, "#define CUBIC 1\n", kRaycastFragment}, error);
+  raycastCubic_.program =
+      linkGlslProgram("cubic ray caster", {kQuadVertex}, {kVersion, "#define CUBIC 1\n", kCommonFragment, kRaycastFragment}, error);
   if (!raycastCubic_.program) return nullptr;
   locate(raycastCubic_);
   return &raycastCubic_;

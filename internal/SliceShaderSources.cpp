@@ -23,13 +23,12 @@ void main() {
 // Classification (post, in 1D or 2D, or pre-integrated), opacity correction with this fragment's own sample
 // distance, shading and compositing output; the sampling differs per path and is prepended
 // (sampleValue() on the slice, sampleAt() anywhere in the slab, gradient()). Mirrors core/Classification.h,
-// core/PreIntegratedTable.h and core/Compositing.h.
+// core/PreIntegratedTable.h and core/Compositing.h. Follows commonglsl::kCommonFragment (jitter
+// hash, LUT entries, shading, cubic spline, and the uniforms lut, lutWidth, lighting and volume).
 const char* const kSliceFragmentCommon = R"(
 uniform vec3 tcScale;
 uniform vec3 tcOffset;
-uniform sampler2D lut;
 uniform int lutSize;
-uniform int lutWidth;
 uniform float valueScale;
 uniform float valueOffset;
 uniform int mode;
@@ -49,26 +48,12 @@ uniform float planeSpacing;
 uniform float referenceThickness;
 uniform bool shading;
 uniform vec3 gradientScale;
-uniform vec4 lighting;
 uniform float gradientThreshold;
 uniform bool jitter;
 in vec3 objectPosition;
 
-// core/RayCastView.cpp's per-pixel hash, as the ray caster uses it.
-float jitterOffset(ivec2 p) {
-  uint h = uint(p.x) * 1973u + uint(p.y) * 9277u + 26699u;
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
-  return float(h >> 8) * (1.0 / 16777216.0);
-}
-
 vec3 toTexture(vec3 p) { return p * tcScale + tcOffset; }
 float lutPosition(float s) { return valueScale * s + valueOffset; }
-
-vec4 lutEntry(int i) { return texelFetch(lut, ivec2(i % lutWidth, i / lutWidth), 0); }
 
 vec4 classify(float x) {
   x = max(x, 0.0);
@@ -167,10 +152,7 @@ void main() {
     if (shading && result.a > 0.0) {
       vec3 g = gradient(tc) * gradientScale;
       if (length(g) >= gradientThreshold) {
-        float nl = abs(dot(normalize(g), -dir));
-        float light = lighting.x + lighting.y * nl;
-        float spec = lighting.z * pow(nl, lighting.w);
-        result.rgb = min(result.rgb * light + vec3(spec * result.a), vec3(result.a));
+        result.rgb = shade(result.rgb, result.a, abs(dot(normalize(g), -dir)));
       }
     }
   } else {
@@ -183,7 +165,6 @@ void main() {
 )";
 
 const char* const kSample3D = R"(
-uniform sampler3D volume;
 uniform vec3 voxelStep;
 float sampleValue(vec3 t) { return texture(volume, t).r; }
 float sampleAt(vec3 t) { return texture(volume, t).r; }
@@ -196,59 +177,18 @@ vec3 gradient(vec3 t) {
 }
 )";
 
-// The cubic B-spline of core/CubicSampling.h from 8 trilinear fetches (two per axis: a pair of
-// same-signed weights w_k, w_k+1 is one linear fetch at fraction w_k+1 / (w_k + w_k+1) past voxel
-// k, times their sum); clamp-to-edge gives the border. The gradient is the spline's analytic
-// derivative (the derivative weights pair up alike), twice per voxel as the linear differences.
+// The shared cubic B-spline (internal/ShaderCommonSources.cpp, compiled with CUBIC defined) in
+// texture coordinates of `volume`, whose voxels are voxelStep apart.
 const char* const kSample3DCubic = R"(
-uniform sampler3D volume;
 uniform vec3 voxelStep;
-float fetch8(vec3 g0, vec3 g1, vec3 h0, vec3 h1) {
-  return g0.z * (g0.y * (g0.x * texture(volume, h0).r + g1.x * texture(volume, vec3(h1.x, h0.y, h0.z)).r) +
-                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h0.z)).r + g1.x * texture(volume, vec3(h1.x, h1.y, h0.z)).r)) +
-         g1.z * (g0.y * (g0.x * texture(volume, vec3(h0.x, h0.y, h1.z)).r + g1.x * texture(volume, vec3(h1.x, h0.y, h1.z)).r) +
-                 g1.y * (g0.x * texture(volume, vec3(h0.x, h1.y, h1.z)).r + g1.x * texture(volume, h1).r));
-}
-void cubicTaps(vec3 t, out vec3 i, out vec3 a) {
-  vec3 u = t / voxelStep - 0.5;
-  i = floor(u);
-  a = u - i;
-}
-void valueTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
-  vec3 b = 1.0 - a, a2 = a * a, a3 = a2 * a;
-  vec3 w0 = b * b * b / 6.0, w1 = (3.0 * a3 - 6.0 * a2 + 4.0) / 6.0, w3 = a3 / 6.0;
-  vec3 w2 = 1.0 - w0 - w1 - w3;
-  g0 = w0 + w1;
-  g1 = w2 + w3;
-  h0 = (i - 0.5 + w1 / g0) * voxelStep;
-  h1 = (i + 1.5 + w3 / g1) * voxelStep;
-}
-void derivativeTaps(vec3 i, vec3 a, out vec3 g0, out vec3 g1, out vec3 h0, out vec3 h1) {
-  vec3 b = 1.0 - a, a2 = a * a;
-  vec3 d1 = 0.5 * (3.0 * a2 - 4.0 * a), d3 = 0.5 * a2;
-  g0 = -0.5 * b * b + d1; // d0 + d1 <= -1/2
-  g1 = -g0;
-  h0 = (i - 0.5 + d1 / g0) * voxelStep;
-  h1 = (i + 1.5 + d3 / g1) * voxelStep;
-}
-float sampleAt(vec3 t) {
-  vec3 i, a, g0, g1, h0, h1;
-  cubicTaps(t, i, a);
-  valueTaps(i, a, g0, g1, h0, h1);
-  return fetch8(g0, g1, h0, h1);
-}
+vec3 cubicToVoxels(vec3 t) { return t / voxelStep; }
+vec3 cubicToTexture(vec3 v) { return v * voxelStep; }
+float sampleAt(vec3 t) { return cubicValue(t); }
 float sampleValue(vec3 t) { return sampleAt(t); }
 uniform sampler3D gradientVolume;
 float sampleGradient(vec3 t) { return texture(gradientVolume, t).r; }
-vec3 gradient(vec3 t) {
-  vec3 i, a, g0, g1, h0, h1, e0, e1, k0, k1;
-  cubicTaps(t, i, a);
-  valueTaps(i, a, g0, g1, h0, h1);
-  derivativeTaps(i, a, e0, e1, k0, k1);
-  return 2.0 * vec3(fetch8(vec3(e0.x, g0.yz), vec3(e1.x, g1.yz), vec3(k0.x, h0.yz), vec3(k1.x, h1.yz)),
-                    fetch8(vec3(g0.x, e0.y, g0.z), vec3(g1.x, e1.y, g1.z), vec3(h0.x, k0.y, h0.z), vec3(h1.x, k1.y, h1.z)),
-                    fetch8(vec3(g0.xy, e0.z), vec3(g1.xy, e1.z), vec3(h0.xy, k0.z), vec3(h1.xy, k1.z)));
-}
+// Twice per voxel, as the linear path's central differences.
+vec3 gradient(vec3 t) { return 2.0 * cubicDerivative(t); }
 )";
 
 // Rezk-Salama's intermediate slices: bilinear in two neighbouring voxel layers, blended between

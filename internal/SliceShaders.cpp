@@ -1,55 +1,15 @@
 #include <ShapeTF/internal/SliceShaders.h>
 
+#include <ShapeTF/internal/GlslProgram.h>
+#include <ShapeTF/internal/ShaderCommonSources.h>
 #include <ShapeTF/internal/SliceShaderSources.h>
 
 #include <string>
-#include <vector>
 
 namespace shapetf::internal {
 namespace {
 using namespace sliceglsl;
-
-GLuint compile(GLenum type, const std::vector<const char*>& sources, std::string& error) {
-  GLuint shader = glCreateShader(type);
-  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error += std::string("GLSL compile error: ") + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
-GLuint link(const std::vector<const char*>& vertex, const std::vector<const char*>& fragment, std::string& error) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
-  if (!vs || !fs) {
-    if (vs) glDeleteShader(vs);
-    if (fs) glDeleteShader(fs);
-    return 0;
-  }
-  GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    error += std::string("GLSL link error: ") + log;
-    glDeleteProgram(program);
-    return 0;
-  }
-  return program;
-}
+using commonglsl::kCommonFragment;
 
 void locate(SliceProgram& p) {
   const GLuint g = p.program;
@@ -107,9 +67,9 @@ void locate(SliceProgram& p) {
 
 bool SliceShaders::build(std::string& error) {
   if (built()) return true;
-  slices3D.program = link({kSliceVertex}, {kVersion, kSample3D, kSliceFragmentCommon}, error);
-  slices2D.program = link({kSliceVertex}, {kVersion, kSample2D, kSliceFragmentCommon}, error);
-  composite = link({kCompositeVertex}, {kCompositeFragment}, error);
+  slices3D.program = linkGlslProgram("3D slices", {kSliceVertex}, {kVersion, kCommonFragment, kSample3D, kSliceFragmentCommon}, error);
+  slices2D.program = linkGlslProgram("2D slices", {kSliceVertex}, {kVersion, kCommonFragment, kSample2D, kSliceFragmentCommon}, error);
+  composite = linkGlslProgram("slice compositing", {kCompositeVertex}, {kCompositeFragment}, error);
   if (!slices3D.program || !slices2D.program || !composite) {
     release();
     return false;
@@ -122,7 +82,8 @@ bool SliceShaders::build(std::string& error) {
 
 const SliceProgram* SliceShaders::cubic3D(std::string& error) {
   if (slices3DCubic_.program) return &slices3DCubic_;
-  slices3DCubic_.program = link({kSliceVertex}, {kVersion, kSample3DCubic, kSliceFragmentCommon}, error);
+  slices3DCubic_.program = linkGlslProgram("cubic 3D slices", {kSliceVertex},
+                                           {kVersion, "#define CUBIC 1\n", kCommonFragment, kSample3DCubic, kSliceFragmentCommon}, error);
   if (!slices3DCubic_.program) return nullptr;
   locate(slices3DCubic_);
   return &slices3DCubic_;
@@ -133,7 +94,8 @@ const SliceProgram* SliceShaders::fast2D(int samples, std::string& error) {
   SliceProgram& p = fast2D_[static_cast<std::size_t>(samples - 2)];
   if (p.program) return &p;
   const std::string define = "#define FAST_SAMPLES " + std::to_string(samples) + "\n";
-  p.program = link({kSliceVertex}, {kVersion, define.c_str(), kSample2D, kFastSlab2D, kSliceFragmentCommon}, error);
+  p.program = linkGlslProgram("fast 2D slabs", {kSliceVertex},
+                              {kVersion, define.c_str(), kCommonFragment, kSample2D, kFastSlab2D, kSliceFragmentCommon}, error);
   if (!p.program) return nullptr;
   locate(p);
   const char* names[] = {"front0", "back0", "front1", "back1", "front2", "back2", "front3", "back3"};

@@ -127,3 +127,6 @@ foreach(t IN LISTS shapetf_plain_tests)
   endif()
 endforeach()
 add_subdirectory(bench)
+# internal/GlslProgram is hidden inside the library, so its test builds its own copy of it.
+target_sources(shapetf_image_tests PRIVATE "${CMAKE_SOURCE_DIR}/internal/GlslProgram.cpp")
+target_link_libraries(shapetf_image_tests PRIVATE OpenGL::GL)
