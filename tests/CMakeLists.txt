@@ -127,3 +127,5 @@ foreach(t IN LISTS shapetf_plain_tests)
   endif()
 endforeach()
 add_subdirectory(bench)
+# The shared `shapetf` runner of the tests that compare what several runs wrote.
+target_sources(shapetf_test_main PRIVATE support/ShapetfRunner.cpp)

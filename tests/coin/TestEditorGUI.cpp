@@ -2,6 +2,7 @@
 // and colourbar, load and save TFs and colourbars, and refuse bad input keeping the state.
 #include <catch2/catch.hpp>
 
+#include "EditorGuiRig.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/nodes/IvFile.h>
@@ -18,28 +19,7 @@
 
 namespace {
 
-struct Rig {
-  Rig() {
-    root = new SoSeparator;
-    root->ref();
-    params = new SoTFParams1D;
-    auto* t = new SoTrapezoid;
-    params->trapezoids.set1Value(0, t);
-    editor = new SoTransferEditor;
-    editor->params = params;
-    gui = new SoTFEditorGUI;
-    root->addChild(editor);
-    root->addChild(gui);
-    gui->editor = editor;
-  }
-  ~Rig() { root->unref(); }
-  Rig(const Rig&) = delete;
-  Rig& operator=(const Rig&) = delete;
-  SoSeparator* root;
-  SoTFParams1D* params;
-  SoTransferEditor* editor;
-  SoTFEditorGUI* gui;
-};
+using Rig = shapetf::test::EditorGuiRig<SoTFParams1D, SoTrapezoid>;
 
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

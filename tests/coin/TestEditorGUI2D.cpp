@@ -2,6 +2,7 @@
 // band and units, a 1D file refused naming the missing type, the modified flag following edits.
 #include <catch2/catch.hpp>
 
+#include "EditorGuiRig.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
@@ -13,27 +14,7 @@
 
 namespace {
 
-struct Rig2D {
-  Rig2D() {
-    root = new SoSeparator;
-    root->ref();
-    params = new SoTFParams2D;
-    params->trapezoids.set1Value(0, new SoTrapezoid2D);
-    editor = new SoTransferEditor;
-    editor->params = params;
-    gui = new SoTFEditorGUI;
-    root->addChild(editor);
-    root->addChild(gui);
-    gui->editor = editor;
-  }
-  ~Rig2D() { root->unref(); }
-  Rig2D(const Rig2D&) = delete;
-  Rig2D& operator=(const Rig2D&) = delete;
-  SoSeparator* root;
-  SoTFParams2D* params;
-  SoTransferEditor* editor;
-  SoTFEditorGUI* gui;
-};
+using Rig2D = shapetf::test::EditorGuiRig<SoTFParams2D, SoTrapezoid2D>;
 
 std::string statusOf(const SoTFEditorGUI* gui) { return gui->status.getValue().getString(); }
 

@@ -6,6 +6,8 @@
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <array>
+
 namespace shapetf::test {
 
 EditorRig2D::EditorRig2D(const TransferFunction2D& tf) {
@@ -56,30 +58,32 @@ void EditorRig2D::hover(const SbVec3f& p) {
 
 TransferFunction2D EditorRig2D::model() const { return params->toModel(); }
 
+namespace {
+
+// A primitive of one colour: its value trapezoid (corners left to right, peak height) over its
+// gradient trapezoid (corners left to right).
+Trapezoid2D primitive(const std::array<float, 4>& value, float height, const Rgb& colour,
+                      const std::array<float, 4>& gradient) {
+  Trapezoid2D t;
+  t.value.lowerLeft = value[0];
+  t.value.upperLeft = value[1];
+  t.value.upperRight = value[2];
+  t.value.lowerRight = value[3];
+  t.value.height = height;
+  t.value.colors.fill(colour);
+  t.gradientLowerLeft = gradient[0];
+  t.gradientUpperLeft = gradient[1];
+  t.gradientUpperRight = gradient[2];
+  t.gradientLowerRight = gradient[3];
+  return t;
+}
+
+} // namespace
+
 TransferFunction2D sampleTransferFunction2D() {
   TransferFunction2D tf;
-  Trapezoid2D a;
-  a.value.lowerLeft = 0.1f;
-  a.value.upperLeft = 0.2f;
-  a.value.upperRight = 0.3f;
-  a.value.lowerRight = 0.4f;
-  a.value.height = 0.6f;
-  a.value.colors = {{{1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}}};
-  a.gradientLowerLeft = 0.1f;
-  a.gradientUpperLeft = 0.2f;
-  a.gradientUpperRight = 0.5f;
-  a.gradientLowerRight = 0.7f;
-  Trapezoid2D b;
-  b.value.lowerLeft = 0.55f;
-  b.value.upperLeft = 0.65f;
-  b.value.upperRight = 0.75f;
-  b.value.lowerRight = 0.85f;
-  b.value.height = 0.8f;
-  b.value.colors = {{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}}};
-  b.gradientLowerLeft = 0.0f;
-  b.gradientUpperLeft = 0.0f;
-  b.gradientUpperRight = 0.3f;
-  b.gradientLowerRight = 0.45f;
+  const Trapezoid2D a = primitive({0.1f, 0.2f, 0.3f, 0.4f}, 0.6f, {1, 0, 0}, {0.1f, 0.2f, 0.5f, 0.7f});
+  const Trapezoid2D b = primitive({0.55f, 0.65f, 0.75f, 0.85f}, 0.8f, {0, 0, 1}, {0.0f, 0.0f, 0.3f, 0.45f});
   tf.primitives = {a, b};
   tf.globalColors.positions = {0.0f, 0.5f, 1.0f};
   tf.globalColors.colors = {{0, 0, 0}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}};

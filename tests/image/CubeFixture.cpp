@@ -33,45 +33,51 @@ SoSeparator* CubeFixture::makeNode() const {
 
 std::vector<std::uint8_t> CubeFixture::renderAlone(ShapeTF::OffscreenImageRenderer& renderer, SoNode* camera,
                                                    SoNode* cube) {
+  return renderAlone([&renderer](SoNode* root) { return renderer.render(root); }, camera, cube);
+}
+
+std::vector<std::uint8_t> CubeFixture::renderAlone(const std::function<std::vector<std::uint8_t>(SoNode*)>& render,
+                                                   SoNode* camera, SoNode* cube) {
   auto* alone = new SoSeparator;
   alone->ref();
   alone->addChild(camera);
   alone->addChild(cube);
-  auto image = renderer.render(alone);
+  auto image = render(alone);
   alone->unref();
   return image;
 }
 
-std::function<float(int, int)> CubeFixture::entryDistance(const ReferenceView& view) const {
-  return [view, c = centre, h = half](int x, int y) {
-    constexpr float kMiss = std::numeric_limits<float>::infinity();
-    const shapetf::Ray r = view.rayThroughPixel(x, y);
-    float t0 = -kMiss, t1 = kMiss;
-    for (int a = 0; a < 3; ++a) {
-      const float lo = c[a] - h, hi = c[a] + h;
-      if (r.direction[a] == 0.0f) {
-        if (r.origin[a] < lo || r.origin[a] > hi) return kMiss;
-        continue;
-      }
-      float u = (lo - r.origin[a]) / r.direction[a], v = (hi - r.origin[a]) / r.direction[a];
-      if (u > v) std::swap(u, v);
-      t0 = std::max(t0, u);
-      t1 = std::min(t1, v);
+float CubeFixture::entry(const Ray& r) const {
+  constexpr float kMiss = std::numeric_limits<float>::infinity();
+  float t0 = -kMiss, t1 = kMiss;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = centre[a] - half, hi = centre[a] + half;
+    if (r.direction[a] == 0.0f) {
+      if (r.origin[a] < lo || r.origin[a] > hi) return kMiss;
+      continue;
     }
-    return t0 <= t1 ? t0 : kMiss;
-  };
+    float u = (lo - r.origin[a]) / r.direction[a], v = (hi - r.origin[a]) / r.direction[a];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+  }
+  return t0 <= t1 ? t0 : kMiss;
+}
+
+std::function<float(int, int)> CubeFixture::entryDistance(const ReferenceView& view) const {
+  return [view, box = *this](int x, int y) { return box.entry(view.rayThroughPixel(x, y)); };
 }
 
 int CubeFixture::cubePixels(const std::vector<std::uint8_t>& background) {
   int n = 0;
-  for (std::size_t i = 0; i + 2 < background.size(); i += 3) n += background[i + 1] > 100 ? 1 : 0;
+  for (std::size_t i = 0; i + 2 < background.size(); i += 3) n += showsCube(&background[i]) ? 1 : 0;
   return n;
 }
 
 int CubeFixture::coveredPixels(const std::vector<std::uint8_t>& image, const std::vector<std::uint8_t>& background) {
   int n = 0;
   for (std::size_t i = 0; i + 2 < image.size() && i + 2 < background.size(); i += 3)
-    n += background[i + 1] > 100 && image[i] > background[i] + 20 ? 1 : 0;
+    n += showsCube(&background[i]) && image[i] > background[i] + 20 ? 1 : 0;
   return n;
 }
 

@@ -3,10 +3,10 @@
 // references with the same reconstruction.
 #include <catch2/catch.hpp>
 
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/ReferenceRayCaster.h>
 #include <ShapeTF/core/SliceGeometry.h>
@@ -16,40 +16,26 @@
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 
-#include <Inventor/SbViewVolume.h>
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <string>
 
+using shapetf::test::litPixels;
 using shapetf::test::SliceScene;
 
 namespace {
 
 constexpr int kSize = 96;
 
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(40);
-  return volume;
-}
-
-void keep(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  const std::string dir = shapetf::test::makeTempDir("cubic-" + name);
-  shapetf::writePng(dir + "/rendered.png", kSize, kSize, 3, a, true);
-  shapetf::writePng(dir + "/reference.png", kSize, kSize, 3, b, true);
-}
-
-int lit(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(40); }
+const shapetf::test::PngPairKeeper keep{"cubic-", kSize, kSize, "rendered.png", "reference.png"};
 
 double againstReference(const std::vector<std::uint8_t>& image, const std::vector<std::uint8_t>& ref, const std::string& name) {
   const double p = shapetf::psnr(image, ref);
-  INFO(name << ": " << p << " dB, " << lit(ref) << " reference pixels lit");
-  CHECK(lit(ref) > kSize * kSize / 20);
+  INFO(name << ": " << p << " dB, " << litPixels(ref) << " reference pixels lit");
+  CHECK(litPixels(ref) > kSize * kSize / 20);
   if (p < 40.0) keep(name, image, ref);
   return p;
 }
@@ -68,20 +54,11 @@ struct RaycastScene {
     slices.root->replaceChild(slices.slicer, raycaster);
   }
   ~RaycastScene() { slices.slicer->unref(); }
-  shapetf::RayCastView view() const {
-    SbMatrix affine, projection;
-    slices.camera->getViewVolume(1.0f).getMatrices(affine, projection);
-    const SbMatrix inverse = (affine * projection).inverse();
-    shapetf::RayCastView v;
-    v.width = v.height = kSize;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) v.ndcToObject[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = inverse[i][j];
-    return v;
-  }
   std::vector<std::uint8_t> reference(shapetf::RayCastParameters p) const {
     p.interpolation = shapetf::Interpolation::Cubic;
     p.shading.enabled = raycaster->shading.getValue();
-    return shapetf::rayCastReference(*slices.volume, *slices.lut->getTable(), p, view(), {0, 0, 0});
+    return shapetf::rayCastReference(*slices.volume, *slices.lut->getTable(), p,
+                                     shapetf::test::cameraRayCastView(*slices.camera, kSize, kSize), {0, 0, 0});
   }
   SliceScene slices;
   SoVolumeRaycaster* raycaster = nullptr;

@@ -2,6 +2,7 @@
 // must go up as several bricks, and dimensions whose byte count overflows 32 bits.
 #include <catch2/catch.hpp>
 
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 
 #include <ShapeTF/core/Error.h>
@@ -13,6 +14,8 @@
 
 #include <algorithm>
 #include <memory>
+
+using shapetf::test::litPixels;
 
 namespace {
 
@@ -27,12 +30,6 @@ std::shared_ptr<const shapetf::Volume> block(int nx, int ny, int nz, float huIns
   v->voxels.assign(v->voxelCount(), static_cast<std::uint16_t>(huInside + 1024.0f));
   v->minValue = v->maxValue = huInside;
   return v;
-}
-
-int litPixels(const std::vector<std::uint8_t>& rgb) {
-  int lit = 0;
-  for (size_t i = 0; i + 2 < rgb.size(); i += 3) lit += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return lit;
 }
 
 } // namespace

@@ -2,10 +2,10 @@
 // paths, POST kept, fewer rings than post-classification at the same slice count, table uploads.
 #include <catch2/catch.hpp>
 
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
 #include <ShapeTF/core/SliceGeometry.h>
@@ -23,10 +23,7 @@ namespace {
 
 constexpr int kSize = 128;
 
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(48);
-  return volume;
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(48); }
 
 // A ball of radius 0.4 of the box in a 40^3 volume, 12-bit values rising smoothly outwards:
 // a steep TF on it gives the classic slice rings with post-classification.
@@ -67,11 +64,7 @@ shapetf::Classification shellTable() {
   return shapetf::makeClassification(colors, alpha, -1024.0f, 3072.0f);
 }
 
-void save(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  const std::string dir = shapetf::test::makeTempDir("preint-" + name);
-  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, a, true);
-  shapetf::writePng(dir + "/reference.png", kSize, kSize, 3, b, true);
-}
+const shapetf::test::PngPairKeeper save{"preint-", kSize, kSize, "gl.png", "reference.png"};
 
 double glAgainstReference(SliceScene& scene, const std::string& name) {
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
@@ -79,9 +72,7 @@ double glAgainstReference(SliceScene& scene, const std::string& name) {
   const auto ref = scene.reference();
   const double p = shapetf::psnr(gl, ref);
   if (p < 40.0) save(name, gl, ref);
-  int lit = 0;
-  for (std::size_t i = 0; i < ref.size(); i += 3) lit += (ref[i] | ref[i + 1] | ref[i + 2]) ? 1 : 0;
-  CHECK(lit > kSize * kSize / 20);
+  CHECK(shapetf::test::litPixels(ref) > kSize * kSize / 20);
   return p;
 }
 

@@ -3,6 +3,7 @@
 // value is refused by name.
 #include <catch2/catch.hpp>
 
+#include "support/ShapetfRunner.h"
 #include "support/TestSupport.h"
 
 #include <filesystem>
@@ -11,17 +12,8 @@ using shapetf::test::runShapetf;
 
 TEST_CASE("shapetf render --interpolation: cubic by default, linear differs, bad values refused", "[image][cli][cubic]") {
   const std::string dir = shapetf::test::makeTempDir("render-interpolation");
-  const std::vector<std::string> common = {"render", "--phantom", "--phantom-size", "32", "--size", "48x48", "--view", "30,20"};
-  auto run = [&](std::vector<std::string> extra, const std::string& out) {
-    auto args = common;
-    args.insert(args.end(), extra.begin(), extra.end());
-    args.insert(args.end(), {"-o", out});
-    const auto r = runShapetf(args);
-    INFO(r.err);
-    REQUIRE(r.exitCode == 0);
-    return shapetf::test::readTextFile(out);
-  };
-  for (const std::vector<std::string> renderer : {std::vector<std::string>{"--renderer", "slices"},
+  const shapetf::test::ShapetfRunner run({"render", "--phantom", "--phantom-size", "32", "--size", "48x48", "--view", "30,20"});
+  for (const std::vector<std::string>& renderer : {std::vector<std::string>{"--renderer", "slices"},
                                                   std::vector<std::string>{"--renderer", "raycast", "--backend", "cpu"}}) {
     auto with = [&](const char* value) {
       auto extra = renderer;

@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include "CubeFixture.h"
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
@@ -26,28 +26,16 @@
 #include <algorithm>
 #include <cmath>
 
+using shapetf::test::litPixels;
 using shapetf::test::SliceScene;
 
 namespace {
 
 constexpr int kSize = 128;
 
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(48);
-  return volume;
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(48); }
 
-int litPixels(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
-}
-
-void save(const std::string& name, const std::vector<std::uint8_t>& gl, const std::vector<std::uint8_t>& ref) {
-  const std::string dir = shapetf::test::makeTempDir("citizen-" + name);
-  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, gl, true);
-  shapetf::writePng(dir + "/reference.png", kSize, kSize, 3, ref, true);
-}
+const shapetf::test::PngPairKeeper save{"citizen-", kSize, kSize, "gl.png", "reference.png"};
 
 // Rays through the pixel centres of any camera's view volume, taken into object space by `toObject`.
 shapetf::ReferenceView raysOf(const SbViewVolume& vv, const SbMatrix& toObject, int w, int h) {

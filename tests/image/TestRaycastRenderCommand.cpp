@@ -2,6 +2,7 @@
 // replaced on request, and bad ray-caster options refused.
 #include <catch2/catch.hpp>
 
+#include "support/ShapetfRunner.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/core/ReferenceCompositor.h>
@@ -12,16 +13,7 @@ using shapetf::test::runShapetf;
 
 TEST_CASE("shapetf render --renderer raycast renders, repeatably, and replaces a network's slicer", "[image][raycaster][cli]") {
   const std::string dir = shapetf::test::makeTempDir("render-raycast");
-  const std::vector<std::string> common = {"render", "--phantom", "--phantom-size", "32", "--size", "64x48", "--view", "30,20"};
-  auto run = [&](std::vector<std::string> extra, const std::string& out) {
-    auto args = common;
-    args.insert(args.end(), extra.begin(), extra.end());
-    args.insert(args.end(), {"-o", out});
-    const auto r = runShapetf(args);
-    INFO(r.err);
-    REQUIRE(r.exitCode == 0);
-    return shapetf::test::readTextFile(out);
-  };
+  const shapetf::test::ShapetfRunner run({"render", "--phantom", "--phantom-size", "32", "--size", "64x48", "--view", "30,20"});
   const std::string a = run({"--renderer", "raycast", "--backend", "cpu"}, dir + "/a.png");
   CHECK(a.substr(1, 3) == "PNG");
   CHECK(a == run({"--renderer", "raycast", "--backend", "cpu"}, dir + "/b.png"));

@@ -2,10 +2,10 @@
 // and against each other, on every mode, with clip planes and opaque geometry.
 #include <catch2/catch.hpp>
 
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/ReferenceRayCaster.h>
 #include <ShapeTF/core/SliceGeometry.h>
@@ -17,7 +17,6 @@
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 #include <ShapeTF/render/OrbitCamera.h>
 
-#include <Inventor/SbViewVolume.h>
 #include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/actions/SoGetBoundingBoxAction.h>
 #include <Inventor/actions/SoWriteAction.h>
@@ -32,14 +31,13 @@
 #include <algorithm>
 #include <cmath>
 
+using shapetf::test::litPixels;
+
 namespace {
 
 constexpr int kSize = 128;
 
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(48);
-  return volume;
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(48); }
 
 void setVolume(void* data, SoAction* action) {
   if (!action->isOfType(SoGLRenderAction::getClassTypeId()) && !action->isOfType(SoGetBoundingBoxAction::getClassTypeId()))
@@ -70,17 +68,7 @@ struct RaycastScene {
   }
   ~RaycastScene() { root->unref(); }
 
-  shapetf::RayCastView view() const {
-    const SbViewVolume vv = camera->getViewVolume(1.0f);
-    SbMatrix affine, projection;
-    vv.getMatrices(affine, projection);
-    const SbMatrix inverse = (affine * projection).inverse();
-    shapetf::RayCastView v;
-    v.width = v.height = kSize;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) v.ndcToObject[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = inverse[i][j];
-    return v;
-  }
+  shapetf::RayCastView view() const { return shapetf::test::cameraRayCastView(*camera, kSize, kSize); }
   shapetf::RayCastParameters parameters() const {
     shapetf::RayCastParameters p;
     const int m = raycaster->compositing.getValue();
@@ -105,17 +93,7 @@ struct RaycastScene {
   SoVolumeRaycaster* raycaster = nullptr;
 };
 
-int lit(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
-}
-
-void keep(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  const std::string dir = shapetf::test::makeTempDir("raycaster-" + name);
-  shapetf::writePng(dir + "/rendered.png", kSize, kSize, 3, a, true);
-  shapetf::writePng(dir + "/expected.png", kSize, kSize, 3, b, true);
-}
+const shapetf::test::PngPairKeeper keep{"raycaster-", kSize, kSize, "rendered.png", "expected.png"};
 
 // Renders with both backends; checks each against the reference and the two against each other.
 void checkBackends(RaycastScene& scene, const std::vector<std::uint8_t>& ref, const std::string& name) {
@@ -128,12 +106,12 @@ void checkBackends(RaycastScene& scene, const std::vector<std::uint8_t>& ref, co
   CHECK(scene.raycaster->getLastBackend() == SoVolumeRaycaster::GPU);
   const double cpuRef = shapetf::psnr(cpu, ref), gpuRef = shapetf::psnr(gpu, ref), both = shapetf::psnr(cpu, gpu);
   INFO(name << ": CPU/reference " << cpuRef << " dB, GPU/reference " << gpuRef << " dB, CPU/GPU " << both << " dB, "
-            << lit(ref) << " pixels lit");
+            << litPixels(ref) << " pixels lit");
   if (cpuRef < 40.0 || gpuRef < 35.0 || both < 40.0) {
     keep(name + "-cpu", cpu, ref);
     keep(name + "-gpu", gpu, ref);
   }
-  CHECK(lit(ref) > kSize * kSize / 20);
+  CHECK(litPixels(ref) > kSize * kSize / 20);
   CHECK(cpuRef >= 40.0);
   CHECK(gpuRef >= 35.0);
   CHECK(both >= 40.0);
@@ -271,7 +249,7 @@ TEST_CASE("the raycaster without volume or LUT draws nothing, out-of-range field
   root->addChild(new SoLut);
   auto* node = new SoVolumeRaycaster;
   root->addChild(node);
-  CHECK(lit(renderer.render(root)) == 0);
+  CHECK(litPixels(renderer.render(root)) == 0);
   CHECK(node->getLastBackend() == SoVolumeRaycaster::AUTO); // never drew
   root->unref();
   RaycastScene scene(30.0f, 20.0f);
@@ -293,7 +271,7 @@ TEST_CASE("PREINTEGRATED: the CPU backend matches the reference, a TF change reb
   const auto pre = renderer.render(scene.root);
   const auto ref = scene.reference(scene.view());
   INFO("CPU/reference " << shapetf::psnr(pre, ref) << " dB");
-  CHECK(lit(ref) > kSize * kSize / 20);
+  CHECK(litPixels(ref) > kSize * kSize / 20);
   CHECK(shapetf::psnr(pre, ref) >= 40.0);
   const auto stats = scene.raycaster->getCasterStatistics();
   CHECK(stats.preIntegrations == 1);
@@ -364,8 +342,8 @@ TEST_CASE("quality: pre-integrated at one voxel is closer to 8x the samples than
   const double preDbPost = shapetf::psnr(pre, finePost), postDbPost = shapetf::psnr(post, finePost);
   INFO("against 8x pre-integrated: pre " << preDb << " dB, post " << postDb << " dB; against 8x post: pre " << preDbPost
                                          << " dB, post " << postDbPost << " dB; fine pre/post " << shapetf::psnr(fine, finePost)
-                                         << " dB; " << lit(fine) << " pixels lit");
-  CHECK(lit(fine) > kSize * kSize / 20);
+                                         << " dB; " << litPixels(fine) << " pixels lit");
+  CHECK(litPixels(fine) > kSize * kSize / 20);
   // Measured 32.0 against 28.8 dB. The rest of the error is first order in the step for both (the
   // same at half the step: 37.8 against 35.1 dB): the data is not linear between samples one voxel
   // apart across the phantom's sharp edges, and the slab colour neglects the attenuation inside.

@@ -1,10 +1,10 @@
 // SoVolumeSlicer rendered offscreen (EGL) against the CPU reference compositor.
 #include <catch2/catch.hpp>
 
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoLut.h>
@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 
+using shapetf::test::litPixels;
 using shapetf::test::SliceScene;
 
 namespace {
@@ -25,23 +26,10 @@ namespace {
 constexpr int kSize = 128;
 
 // Small phantom so that the whole layer stays fast on two llvmpipe threads.
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(48);
-  return volume;
-}
-
-int nonBlackPixels(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(48); }
 
 // Keeps the pair for a look when a comparison fails (build/test-tmp/...).
-void saveForInspection(const std::string& name, const std::vector<std::uint8_t>& gl, const std::vector<std::uint8_t>& ref) {
-  const std::string dir = shapetf::test::makeTempDir("slicer-" + name);
-  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, gl, true);
-  shapetf::writePng(dir + "/reference.png", kSize, kSize, 3, ref, true);
-}
+const shapetf::test::PngPairKeeper saveForInspection{"slicer-", kSize, kSize, "gl.png", "reference.png"};
 
 double compareWithReference(SliceScene& scene, const std::string& name) {
   ShapeTF::OffscreenImageRenderer renderer(kSize, kSize);
@@ -49,8 +37,8 @@ double compareWithReference(SliceScene& scene, const std::string& name) {
   const auto ref = scene.reference();
   const double p = shapetf::psnr(gl, ref);
   if (p < 35.0) saveForInspection(name, gl, ref);
-  INFO(name << ": PSNR " << p << " dB, " << nonBlackPixels(ref) << " reference pixels lit");
-  CHECK(nonBlackPixels(ref) > kSize * kSize / 20);
+  INFO(name << ": PSNR " << p << " dB, " << litPixels(ref) << " reference pixels lit");
+  CHECK(litPixels(ref) > kSize * kSize / 20);
   return p;
 }
 
@@ -169,13 +157,13 @@ TEST_CASE("no volume, no LUT or empty LUT arrays draw nothing and do not fail", 
     root->ref();
     root->addChild(new SoLut);
     root->addChild(new SoVolumeSlicer);
-    CHECK(nonBlackPixels(renderer.render(root)) == 0);
+    CHECK(litPixels(renderer.render(root)) == 0);
     root->unref();
   }
   SliceScene scene(smallPhantom(), 0.0f, 0.0f, 64, 64);
-  CHECK(nonBlackPixels(renderer.render(scene.root)) == 0); // empty arrays
+  CHECK(litPixels(renderer.render(scene.root)) == 0); // empty arrays
   scene.root->removeChild(scene.lut);
-  CHECK(nonBlackPixels(renderer.render(scene.root)) == 0); // no SoLut at all
+  CHECK(litPixels(renderer.render(scene.root)) == 0); // no SoLut at all
   CHECK(scene.slicer->getStatistics().volumeUploads == 0);
 }
 

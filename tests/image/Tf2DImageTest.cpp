@@ -2,12 +2,12 @@
 // and against the same renderer with 1D tables.
 #include <catch2/catch.hpp>
 
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/core/Classification2D.h>
 #include <ShapeTF/core/GradientVolume.h>
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/nodes/SoLut.h>
 #include <ShapeTF/nodes/SoVolumeSlicer.h>
@@ -17,6 +17,7 @@
 
 #include <algorithm>
 
+using shapetf::test::litPixels;
 using shapetf::test::SliceScene;
 
 namespace {
@@ -72,17 +73,7 @@ shapetf::Classification lowGradientRow(int g, float vesselAlpha = 0.4f) {
   return t;
 }
 
-int lit(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
-}
-
-void keep(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  const std::string dir = shapetf::test::makeTempDir("tf2d-" + name);
-  shapetf::writePng(dir + "/a.png", kSize, kSize, 3, a, true);
-  shapetf::writePng(dir + "/b.png", kSize, kSize, 3, b, true);
-}
+const shapetf::test::PngPairKeeper keep{"tf2d-", kSize, kSize, "a.png", "b.png"};
 
 } // namespace
 
@@ -101,8 +92,8 @@ TEST_CASE("a 2D LUT on the 3D path matches the CPU reference with 2D classificat
     const auto ref = scene.reference(options, nullptr, nullptr);
     const double p = shapetf::psnr(gl, ref);
     if (p < 35.0) keep(mode == SoVolumeSlicer::ALPHA ? "alpha" : "mip", gl, ref);
-    INFO("PSNR " << p << " dB, " << lit(ref) << " pixels lit");
-    CHECK(lit(ref) > kSize * kSize / 20);
+    INFO("PSNR " << p << " dB, " << litPixels(ref) << " pixels lit");
+    CHECK(litPixels(ref) > kSize * kSize / 20);
     CHECK(p >= 35.0);
     CHECK_FALSE(messages.contains("SoVolumeSlicer"));
     CHECK_FALSE(messages.contains("SoLut"));
@@ -127,7 +118,7 @@ TEST_CASE("a 2D LUT whose rows all equal a 1D LUT renders that 1D LUT's image", 
   const double p = shapetf::psnr(oneD, twoD);
   INFO("PSNR " << p << " dB");
   if (p < 45.0) keep("rows", oneD, twoD);
-  CHECK(lit(oneD) > kSize * kSize / 20);
+  CHECK(litPixels(oneD) > kSize * kSize / 20);
   CHECK(p >= 45.0);
 }
 

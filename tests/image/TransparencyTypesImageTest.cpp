@@ -5,10 +5,11 @@
 // VolumeShapeImageTest's cube test (38 dB).
 #include <catch2/catch.hpp>
 
+#include "CubeFixture.h"
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/RayCastView.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/ReferenceRayCaster.h>
@@ -23,28 +24,24 @@
 #include <Inventor/SoOffscreenRenderer.h>
 #include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/errors/SoDebugError.h>
-#include <Inventor/nodes/SoBaseColor.h>
-#include <Inventor/nodes/SoCube.h>
-#include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
-#include <Inventor/nodes/SoTranslation.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <utility>
 
+using shapetf::test::CubeFixture;
 using shapetf::test::SliceScene;
 
 namespace {
 
 constexpr int kSize = 96;
 constexpr double kThreshold = 38.0; // VolumeShapeImageTest's cube test
-const shapetf::Vec3 kCentre{10.0f, -5.0f, 15.0f};
-constexpr float kHalf = 60.0f;
+// A flat green, unlit cube that hides part of the volume and lies in front of or behind the rest.
+const CubeFixture kCube{{10.0f, -5.0f, 15.0f}, 60.0f};
 
 const std::vector<std::pair<SoGLRenderAction::TransparencyType, const char*>>& allTypes() {
   static const std::vector<std::pair<SoGLRenderAction::TransparencyType, const char*>> types = {
@@ -63,51 +60,8 @@ const std::vector<std::pair<SoGLRenderAction::TransparencyType, const char*>>& a
   return types;
 }
 
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(40);
-  return volume;
-}
-
-void save(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  const std::string dir = shapetf::test::makeTempDir("transparency-" + name);
-  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, a, true);
-  shapetf::writePng(dir + "/expected.png", kSize, kSize, 3, b, true);
-}
-
-// A flat green, unlit cube that hides part of the volume and lies in front of or behind the rest.
-SoSeparator* greenCube() {
-  auto* group = new SoSeparator;
-  auto* model = new SoLightModel;
-  model->model = SoLightModel::BASE_COLOR;
-  group->addChild(model);
-  auto* color = new SoBaseColor;
-  color->rgb.setValue(0.1f, 0.8f, 0.2f);
-  group->addChild(color);
-  auto* move = new SoTranslation;
-  move->translation.setValue(kCentre.x, kCentre.y, kCentre.z);
-  group->addChild(move);
-  auto* cube = new SoCube;
-  cube->width = cube->height = cube->depth = 2 * kHalf;
-  group->addChild(cube);
-  return group;
-}
-
-// The ray parameter where r enters the cube; infinity where it misses.
-float cubeEntry(const shapetf::Ray& r) {
-  float t0 = -std::numeric_limits<float>::infinity(), t1 = std::numeric_limits<float>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    const float lo = kCentre[a] - kHalf, hi = kCentre[a] + kHalf;
-    if (r.direction[a] == 0.0f) {
-      if (r.origin[a] < lo || r.origin[a] > hi) return std::numeric_limits<float>::infinity();
-      continue;
-    }
-    float u = (lo - r.origin[a]) / r.direction[a], v = (hi - r.origin[a]) / r.direction[a];
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-  }
-  return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(40); }
+const shapetf::test::PngPairKeeper save{"transparency-", kSize, kSize, "gl.png", "expected.png"};
 
 // One offscreen renderer whose action's transparency type is set per frame (black background).
 struct TypedRenderer {
@@ -143,20 +97,16 @@ struct WarningCounter {
   void* previousData = SoDebugError::getHandlerData();
 };
 
-int countGreen(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) n += rgb[i + 1] > 100 ? 1 : 0;
-  return n;
+// `scene`'s graph with the cube after the volume node; returns the frame of the cube alone (the
+// background the volume is composited over).
+std::vector<std::uint8_t> addCubeAfter(SliceScene& scene, TypedRenderer& renderer) {
+  SoSeparator* cube = kCube.makeNode();
+  scene.root->addChild(cube);
+  const auto background = CubeFixture::renderAlone(
+      [&renderer](SoNode* root) { return renderer.render(root, SoGLRenderAction::BLEND); }, scene.camera, cube);
+  REQUIRE(CubeFixture::cubePixels(background) > kSize * kSize / 10);
+  return background;
 }
-
-// Pixels where the cube alone is green and the frame is redder than the cube: the volume drawn
-// over the cube (where it lies in front of it).
-int volumeOverCube(const std::vector<std::uint8_t>& frame, const std::vector<std::uint8_t>& cubeOnly) {
-  int n = 0;
-  for (std::size_t i = 0; i + 2 < frame.size(); i += 3) n += cubeOnly[i + 1] > 100 && frame[i] > cubeOnly[i] + 20 ? 1 : 0;
-  return n;
-}
-
 
 // SORTED_LAYERS_BLEND where the GL peels depth layers (llvmpipe does): exact is impossible (see
 // SoTFVolumeShape.h); the volume is drawn in place into every layer. So the frame is the
@@ -168,7 +118,7 @@ void checkSortedLayers(SoNode* root, const std::vector<std::uint8_t>& image, con
                        const std::vector<std::uint8_t>& cubeOnly) {
   std::vector<std::uint8_t> inPlace(reference.size());
   for (std::size_t i = 0; i + 2 < inPlace.size(); i += 3)
-    for (std::size_t c = 0; c < 3; ++c) inPlace[i + c] = cubeOnly[i + 1] > 100 ? cubeOnly[i + c] : reference[i + c];
+    for (std::size_t c = 0; c < 3; ++c) inPlace[i + c] = CubeFixture::showsCube(&cubeOnly[i]) ? cubeOnly[i + c] : reference[i + c];
   const double p = shapetf::psnr(image, inPlace);
   // Coin reads the layer count when an action first peels: a new renderer for one layer.
   setenv("COIN_NUM_SORTED_LAYERS_PASSES", "1", 1);
@@ -193,24 +143,15 @@ TEST_CASE("every transparency type: a cube after the slicer in the graph is draw
   SliceScene scene(smallPhantom(), 30.0f, 20.0f, kSize, kSize);
   scene.setTable(shapetf::test::phantomTable(0.6f));
   scene.slicer->numSlices = 50;
-  SoSeparator* cube = greenCube();
-  scene.root->addChild(cube); // after the slicer
-
-  auto* cubeOnly = new SoSeparator;
-  cubeOnly->ref();
-  cubeOnly->addChild(scene.camera);
-  cubeOnly->addChild(cube);
   TypedRenderer renderer;
-  const auto background = renderer.render(cubeOnly, SoGLRenderAction::BLEND);
-  cubeOnly->unref();
-  REQUIRE(countGreen(background) > kSize * kSize / 10);
+  const auto background = addCubeAfter(scene, renderer);
 
   const auto view = ShapeTF::referenceView(*scene.camera, kSize, kSize);
   shapetf::ReferenceOptions options;
   options.backgroundImage = &background;
-  options.depthLimit = [&view](int x, int y) { return cubeEntry(view.rayThroughPixel(x, y)); };
+  options.depthLimit = kCube.entryDistance(view);
   const auto reference = scene.reference(options, nullptr, nullptr);
-  REQUIRE(volumeOverCube(reference, background) > 30); // the volume lies partly in front of the cube
+  REQUIRE(CubeFixture::coveredPixels(reference, background) > 30); // the volume lies partly in front of the cube
 
   WarningCounter warnings;
   for (const auto& [type, name] : allTypes()) {
@@ -226,7 +167,7 @@ TEST_CASE("every transparency type: a cube after the slicer in the graph is draw
                  << (renderer.typeNow() == type ? "asked" : "SORTED_OBJECT_BLEND (Coin's fallback)"));
     if (p < kThreshold) save(std::string("slicer-") + name, image, reference);
     CHECK(p >= kThreshold);
-    CHECK(volumeOverCube(image, background) > 30);
+    CHECK(CubeFixture::coveredPixels(image, background) > 30);
     if (renderer.typeNow() != type) {
       // Only Coin's own fallback for depth peeling changes the type, and it says so.
       CHECK(type == SoGLRenderAction::SORTED_LAYERS_BLEND);
@@ -250,34 +191,21 @@ TEST_CASE("every transparency type: a cube after the ray caster in the graph is 
   caster->classification = SoVolumeRaycaster::POST;
   scene.root->replaceChild(scene.slicer, caster);
   scene.slicer = nullptr;
-  SoSeparator* cube = greenCube();
-  scene.root->addChild(cube);
-
-  auto* cubeOnly = new SoSeparator;
-  cubeOnly->ref();
-  cubeOnly->addChild(scene.camera);
-  cubeOnly->addChild(cube);
   TypedRenderer renderer;
-  const auto background = renderer.render(cubeOnly, SoGLRenderAction::BLEND);
-  cubeOnly->unref();
-  REQUIRE(countGreen(background) > kSize * kSize / 10);
+  const auto background = addCubeAfter(scene, renderer);
 
   // The reference caster's rays (core/RayCastView.h), ended at the cube's window depth.
   const SbViewVolume vv = scene.camera->getViewVolume(1.0f);
   SbMatrix affine, projection;
   vv.getMatrices(affine, projection);
   const SbMatrix mvp = affine * projection;
-  const SbMatrix inverse = mvp.inverse();
-  shapetf::RayCastView v;
-  v.width = v.height = kSize;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) v.ndcToObject[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = inverse[i][j];
+  shapetf::RayCastView v = shapetf::test::cameraRayCastView(*scene.camera, kSize, kSize);
   const auto referenceView = ShapeTF::referenceView(*scene.camera, kSize, kSize);
   v.depth.assign(static_cast<std::size_t>(kSize) * kSize, 1.0f);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
       const shapetf::Ray r = referenceView.rayThroughPixel(x, y);
-      const float t = cubeEntry(r);
+      const float t = kCube.entry(r);
       if (!std::isfinite(t)) continue;
       SbVec3f ndc;
       mvp.multVecMatrix(SbVec3f(r.origin.x + t * r.direction.x, r.origin.y + t * r.direction.y, r.origin.z + t * r.direction.z), ndc);
@@ -295,7 +223,7 @@ TEST_CASE("every transparency type: a cube after the ray caster in the graph is 
     const double transmit = (overWhite[i] - overBlack[i]) / 255.0;
     reference[i] = static_cast<std::uint8_t>(std::clamp(std::lround(overBlack[i] + transmit * background[i]), 0L, 255L));
   }
-  REQUIRE(volumeOverCube(reference, background) > 30);
+  REQUIRE(CubeFixture::coveredPixels(reference, background) > 30);
 
   WarningCounter warnings;
   for (const auto& [type, name] : allTypes()) {
@@ -309,6 +237,6 @@ TEST_CASE("every transparency type: a cube after the ray caster in the graph is 
     INFO("PSNR " << p << " dB against the reference caster with the cube");
     if (p < kThreshold) save(std::string("caster-") + name, image, reference);
     CHECK(p >= kThreshold);
-    CHECK(volumeOverCube(image, background) > 30);
+    CHECK(CubeFixture::coveredPixels(image, background) > 30);
   }
 }

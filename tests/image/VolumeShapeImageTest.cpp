@@ -5,10 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include "CubeFixture.h"
+#include "PhantomFixture.h"
 #include "SliceScene.h"
 #include "support/TestSupport.h"
 
-#include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/nodes/SoLut.h>
@@ -37,16 +37,8 @@ namespace {
 
 constexpr int kSize = 96;
 
-const std::shared_ptr<const shapetf::Volume>& smallPhantom() {
-  static const auto volume = shapetf::test::phantom(40);
-  return volume;
-}
-
-void save(const std::string& name, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  const std::string dir = shapetf::test::makeTempDir("volume-shape-" + name);
-  shapetf::writePng(dir + "/gl.png", kSize, kSize, 3, a, true);
-  shapetf::writePng(dir + "/expected.png", kSize, kSize, 3, b, true);
-}
+const std::shared_ptr<const shapetf::Volume>& smallPhantom() { return shapetf::test::smallPhantom(40); }
+const shapetf::test::PngPairKeeper save{"volume-shape-", kSize, kSize, "gl.png", "expected.png"};
 
 int countPixels(const std::vector<std::uint8_t>& rgb, bool (*test)(const std::uint8_t*)) {
   int n = 0;
