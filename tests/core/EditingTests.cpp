@@ -8,24 +8,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/TrapezoidShapes.h"
+
 #include <cmath>
 
 using namespace shapetf;
-
-namespace {
-Trapezoid shape(float ll, float ul, float ur, float lr, float h) {
-  Trapezoid t;
-  t.lowerLeft = ll;
-  t.upperLeft = ul;
-  t.upperRight = ur;
-  t.lowerRight = lr;
-  t.height = h;
-  return t;
-}
-} // namespace
+using shapetf::test::makeTrapezoid;
 
 TEST_CASE("each part moves the way thesis Figure 4.7 shows", "[editing]") {
-  const Trapezoid s = shape(0.2f, 0.3f, 0.5f, 0.6f, 0.5f);
+  const Trapezoid s = makeTrapezoid(0.2f, 0.3f, 0.5f, 0.6f, 0.5f);
   Trapezoid t = movePart(s, TrapezoidPart::LowerLeft, 0.05f, 0.2f);
   CHECK(t.lowerLeft == Approx(0.25f));
   CHECK(t.height == 0.5f); // lower points ignore vertical motion
@@ -44,7 +35,7 @@ TEST_CASE("each part moves the way thesis Figure 4.7 shows", "[editing]") {
 }
 
 TEST_CASE("a ramp's right points never move horizontally", "[editing]") {
-  const Trapezoid r = toRamp(shape(0.2f, 0.3f, 0.5f, 0.6f, 0.5f));
+  const Trapezoid r = toRamp(makeTrapezoid(0.2f, 0.3f, 0.5f, 0.6f, 0.5f));
   CHECK(r.upperRight == 1.0f);
   CHECK(r.lowerRight == 1.0f);
   CHECK(r.lowerLeft == 0.2f);
@@ -64,7 +55,7 @@ TEST_CASE("a ramp's right points never move horizontally", "[editing]") {
 }
 
 TEST_CASE("dragPart keeps the last valid state when a restriction would break", "[editing]") {
-  const Trapezoid s = shape(0.2f, 0.3f, 0.5f, 0.6f, 0.5f);
+  const Trapezoid s = makeTrapezoid(0.2f, 0.3f, 0.5f, 0.6f, 0.5f);
   Trapezoid current = s;
   REQUIRE(dragPart(current, s, TrapezoidPart::LowerLeft, 0.05f, 0));
   CHECK(current.lowerLeft == Approx(0.25f));
@@ -147,7 +138,7 @@ TEST_CASE("axis ticks are round values in the description's units", "[editing][v
 
 TEST_CASE("undo and redo hand back exact states", "[editing][history]") {
   TransferFunction a, b, c;
-  b.trapezoids.push_back(shape(0.1f, 0.2f, 0.3f, 0.4f, 0.5f));
+  b.trapezoids.push_back(makeTrapezoid(0.1f, 0.2f, 0.3f, 0.4f, 0.5f));
   c = b;
   c.trapezoids[0].height = 0.9f;
   EditHistory h(2);

@@ -3,6 +3,8 @@
 // entry i stands for p = i / 16.
 #include <catch2/catch.hpp>
 
+#include "support/TrapezoidShapes.h"
+
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/TrapezoidValidity.h>
@@ -14,18 +16,9 @@ using shapetf::Lut;
 using shapetf::Rgb;
 using shapetf::TransferFunction;
 using shapetf::Trapezoid;
+using shapetf::test::makeTrapezoid;
 
 namespace {
-Trapezoid make(float ll, float ul, float ur, float lr, float h, Rgb color = {1, 1, 1}) {
-  Trapezoid t;
-  t.lowerLeft = ll;
-  t.upperLeft = ul;
-  t.upperRight = ur;
-  t.lowerRight = lr;
-  t.height = h;
-  t.colors.fill(color);
-  return t;
-}
 Lut sample(const TransferFunction& tf, int n = 16) {
   Lut lut;
   shapetf::sampleLut(tf, n, lut);
@@ -44,7 +37,7 @@ TEST_CASE("no trapezoids: black and transparent everywhere", "[core][lut]") {
 
 TEST_CASE("one trapezoid: entry i stands for p = i / N", "[core][lut]") {
   TransferFunction tf;
-  tf.trapezoids.push_back(make(0.25f, 0.5f, 0.5f, 0.75f, 1.0f, {1, 0, 0}));
+  tf.trapezoids.push_back(makeTrapezoid(0.25f, 0.5f, 0.5f, 0.75f, 1.0f, {1, 0, 0}));
   const Lut lut = sample(tf);
   const float expected[16] = {0, 0, 0, 0, 0, 0.25f, 0.5f, 0.75f, 1, 0.75f, 0.5f, 0.25f, 0, 0, 0, 0};
   for (int i = 0; i < 16; ++i) {
@@ -57,7 +50,7 @@ TEST_CASE("one trapezoid: entry i stands for p = i / N", "[core][lut]") {
 TEST_CASE("the 12-bit CT defaults: entry i is -1024 + i HU", "[core][lut]") {
   TransferFunction tf;
   // A step at 0 HU (p = 0.25) to the end: entries 1024.. are opaque.
-  tf.trapezoids.push_back(make(0.25f, 0.25f, 1.0f, 1.0f, 1.0f));
+  tf.trapezoids.push_back(makeTrapezoid(0.25f, 0.25f, 1.0f, 1.0f, 1.0f));
   const Lut lut = shapetf::sampleLut(tf);
   REQUIRE(lut.size() == 4096);
   CHECK(lut.alpha[1023] == 0.0f);
@@ -68,8 +61,8 @@ TEST_CASE("the 12-bit CT defaults: entry i is -1024 + i HU", "[core][lut]") {
 
 TEST_CASE("overlap: alpha is the maximum, colour the alpha-weighted mean", "[core][lut]") {
   TransferFunction tf;
-  tf.trapezoids.push_back(make(0.0f, 0.5f, 0.5f, 1.0f, 1.0f, {1, 0, 0}));   // tent, red
-  tf.trapezoids.push_back(make(0.25f, 0.25f, 0.75f, 0.75f, 0.5f, {0, 0, 1})); // box, blue, 0.5
+  tf.trapezoids.push_back(makeTrapezoid(0.0f, 0.5f, 0.5f, 1.0f, 1.0f, {1, 0, 0}));   // tent, red
+  tf.trapezoids.push_back(makeTrapezoid(0.25f, 0.25f, 0.75f, 0.75f, 0.5f, {0, 0, 1})); // box, blue, 0.5
   const Lut lut = sample(tf);
   // p = 0.25 (i = 4): tent 0.5, box 0.5 -> alpha 0.5, colour (0.5, 0, 0.5).
   CHECK(lut.alpha[4] == Approx(0.5f));
@@ -86,7 +79,7 @@ TEST_CASE("overlap: alpha is the maximum, colour the alpha-weighted mean", "[cor
 
 TEST_CASE("inactive trapezoids do not enter the LUT", "[core][lut]") {
   TransferFunction tf;
-  tf.trapezoids.push_back(make(0.0f, 0.0f, 1.0f, 1.0f, 1.0f, {0, 1, 0}));
+  tf.trapezoids.push_back(makeTrapezoid(0.0f, 0.0f, 1.0f, 1.0f, 1.0f, {0, 1, 0}));
   tf.trapezoids[0].active = false;
   const Lut lut = sample(tf);
   for (int i = 0; i < 16; ++i) CHECK(lut.alpha[i] == 0.0f);
@@ -94,7 +87,7 @@ TEST_CASE("inactive trapezoids do not enter the LUT", "[core][lut]") {
 
 TEST_CASE("a ramp covers up to the last entry", "[core][lut]") {
   TransferFunction tf;
-  Trapezoid ramp = make(0.5f, 0.75f, 1.0f, 1.0f, 0.8f);
+  Trapezoid ramp = makeTrapezoid(0.5f, 0.75f, 1.0f, 1.0f, 0.8f);
   ramp.isSimple = true;
   tf.trapezoids.push_back(ramp);
   const Lut lut = sample(tf);
@@ -108,7 +101,7 @@ TEST_CASE("global colours: trapezoids that use them and uncovered entries read t
   TransferFunction tf;
   tf.globalColors.positions = {0.0f, 1.0f};
   tf.globalColors.colors = {{0, 0, 0}, {1, 1, 1}};
-  Trapezoid t = make(0.5f, 0.5f, 0.75f, 0.75f, 1.0f, {1, 0, 0});
+  Trapezoid t = makeTrapezoid(0.5f, 0.5f, 0.75f, 0.75f, 1.0f, {1, 0, 0});
   t.useGlobalColors = true;
   tf.trapezoids.push_back(t);
   const Lut lut = sample(tf);
@@ -127,7 +120,7 @@ TEST_CASE("global colours: trapezoids that use them and uncovered entries read t
 
 TEST_CASE("an invalid trapezoid is sampled as its repaired form", "[core][lut]") {
   TransferFunction broken;
-  broken.trapezoids.push_back(make(0.25f, 0.6f, 0.4f, 0.75f, 1.5f));
+  broken.trapezoids.push_back(makeTrapezoid(0.25f, 0.6f, 0.4f, 0.75f, 1.5f));
   TransferFunction repaired;
   repaired.trapezoids.push_back(shapetf::repairTrapezoid(broken.trapezoids[0]));
   const Lut a = sample(broken, 256);
@@ -149,7 +142,7 @@ TEST_CASE("sizes outside [1, 65536] and bad bitsUsed are refused", "[core][lut]"
 
 TEST_CASE("the sampler agrees with trapezoidAlpha/trapezoidColor for one trapezoid", "[core][lut]") {
   TransferFunction tf;
-  Trapezoid t = make(0.2801f, 0.2894f, 0.3005f, 0.3051f, 0.2274f);
+  Trapezoid t = makeTrapezoid(0.2801f, 0.2894f, 0.3005f, 0.3051f, 0.2274f);
   t.colors = {{{0, 0, 0}, {0.5f, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0.5f, 0, 0}, {0, 0, 0}}};
   tf.trapezoids.push_back(t);
   const Lut lut = sample(tf, 4096);
@@ -171,7 +164,7 @@ TEST_CASE("the fast sampler equals a naive per-entry evaluation on random TFs", 
       float e[4] = {unit(rng), unit(rng), unit(rng), unit(rng)};
       if (round % 4 == 0) e[1] = e[0]; // steps
       std::sort(e, e + 4);
-      Trapezoid t = make(e[0], e[1], e[2], e[3], unit(rng));
+      Trapezoid t = makeTrapezoid(e[0], e[1], e[2], e[3], unit(rng));
       if (k % 3 == 1) {
         t.isSimple = true;
         t.upperRight = t.lowerRight = 1.0f;

@@ -3,6 +3,8 @@
 // per-entry evaluation, restrictions hold on each axis, parameter vectors round-trip.
 #include <catch2/catch.hpp>
 
+#include "support/TrapezoidShapes.h"
+
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/LutSampler.h>
 #include <ShapeTF/core/LutSampler2D.h>
@@ -20,19 +22,9 @@ using shapetf::TransferFunction;
 using shapetf::TransferFunction2D;
 using shapetf::Trapezoid;
 using shapetf::Trapezoid2D;
+using shapetf::test::makeTrapezoid;
 
 namespace {
-
-Trapezoid make(float ll, float ul, float ur, float lr, float h, Rgb color = {1, 1, 1}) {
-  Trapezoid t;
-  t.lowerLeft = ll;
-  t.upperLeft = ul;
-  t.upperRight = ur;
-  t.lowerRight = lr;
-  t.height = h;
-  t.colors.fill(color);
-  return t;
-}
 
 void setBand(Trapezoid2D& t, float ll, float ul, float ur, float lr) {
   t.gradientLowerLeft = ll;
@@ -51,7 +43,7 @@ TransferFunction random1D(std::mt19937& rng, int round) {
     float e[4] = {unit(rng), unit(rng), unit(rng), unit(rng)};
     if (round % 4 == 0) e[1] = e[0];
     std::sort(e, e + 4);
-    Trapezoid t = make(e[0], e[1], e[2], e[3], unit(rng));
+    Trapezoid t = makeTrapezoid(e[0], e[1], e[2], e[3], unit(rng));
     if (k % 3 == 1) {
       t.isSimple = true;
       t.upperRight = t.lowerRight = 1.0f;
@@ -98,7 +90,7 @@ TEST_CASE("2D: a full-range primitive is its 1D trapezoid, every gradient row bi
 
 TEST_CASE("2D: layout g * N + v, gradient entry g stands for q = (g + 0.5) / M", "[core][lut2d]") {
   TransferFunction2D tf;
-  Trapezoid2D t = shapetf::fullGradientRange(make(0.0f, 0.0f, 1.0f, 1.0f, 1.0f, {1, 0, 0}));
+  Trapezoid2D t = shapetf::fullGradientRange(makeTrapezoid(0.0f, 0.0f, 1.0f, 1.0f, 1.0f, {1, 0, 0}));
   setBand(t, 0.25f, 0.5f, 0.5f, 0.75f); // tent on the gradient axis
   tf.primitives.push_back(t);
   Lut2D lut;
@@ -120,7 +112,7 @@ TEST_CASE("2D: layout g * N + v, gradient entry g stands for q = (g + 0.5) / M",
 
 TEST_CASE("2D: opacity is height x value shape x gradient shape, a low-gradient band", "[core][lut2d]") {
   TransferFunction2D tf;
-  Trapezoid2D vessel = shapetf::fullGradientRange(make(0.25f, 0.5f, 0.5f, 0.75f, 0.8f, {1, 0, 0}));
+  Trapezoid2D vessel = shapetf::fullGradientRange(makeTrapezoid(0.25f, 0.5f, 0.5f, 0.75f, 0.8f, {1, 0, 0}));
   setBand(vessel, 0.0f, 0.0f, 0.25f, 0.5f); // plateau at low gradients, falling to 0 at q = 0.5
   tf.primitives.push_back(vessel);
   Lut2D lut;
@@ -214,7 +206,7 @@ TEST_CASE("2D: sizes and bits outside their ranges are refused by value", "[core
 }
 
 TEST_CASE("2D: restrictions on each axis name the gradient fields", "[core][tf2d]") {
-  Trapezoid2D t = shapetf::fullGradientRange(make(0.2f, 0.3f, 0.4f, 0.5f, 1.0f));
+  Trapezoid2D t = shapetf::fullGradientRange(makeTrapezoid(0.2f, 0.3f, 0.4f, 0.5f, 1.0f));
   REQUIRE(shapetf::isValid(t));
   setBand(t, 0.1f, 0.6f, 0.4f, 0.9f);
   auto v = shapetf::checkTrapezoid2D(t);
@@ -258,9 +250,9 @@ TEST_CASE("2D: gradient ranges must be finite, non-empty, ordered, not negative"
 
 TEST_CASE("2D: the parameter vector is the 1D five then the four gradient positions", "[core][tf2d]") {
   TransferFunction2D tf;
-  Trapezoid2D a = shapetf::fullGradientRange(make(0.1f, 0.2f, 0.3f, 0.4f, 0.5f));
+  Trapezoid2D a = shapetf::fullGradientRange(makeTrapezoid(0.1f, 0.2f, 0.3f, 0.4f, 0.5f));
   setBand(a, 0.05f, 0.15f, 0.25f, 0.35f);
-  tf.primitives = {a, shapetf::fullGradientRange(make(0.6f, 0.7f, 0.8f, 0.9f, 1.0f))};
+  tf.primitives = {a, shapetf::fullGradientRange(makeTrapezoid(0.6f, 0.7f, 0.8f, 0.9f, 1.0f))};
   const std::vector<float> params = shapetf::parameterVector(tf);
   const std::vector<float> expected = {0.1f, 0.4f, 0.2f, 0.3f, 0.5f, 0.05f, 0.35f, 0.15f, 0.25f,
                                        0.6f, 0.9f, 0.7f, 0.8f, 1.0f, 0.0f,  1.0f,  0.0f,  1.0f};
@@ -286,10 +278,10 @@ TEST_CASE("2D: the parameter vector is the 1D five then the four gradient positi
 
 TEST_CASE("2D: conversion from 1D keeps everything and the value axis gives it back", "[core][tf2d]") {
   TransferFunction tf1;
-  Trapezoid t = make(0.4662f, 0.5451f, 1.0f, 1.0f, 1.0f);
+  Trapezoid t = makeTrapezoid(0.4662f, 0.5451f, 1.0f, 1.0f, 1.0f);
   t.isSimple = true;
   t.tissue = "bone";
-  tf1.trapezoids = {t, make(0.28f, 0.29f, 0.30f, 0.305f, 0.23f, {1, 0, 0})};
+  tf1.trapezoids = {t, makeTrapezoid(0.28f, 0.29f, 0.30f, 0.305f, 0.23f, {1, 0, 0})};
   tf1.globalColors.positions = {0.0f, 1.0f};
   tf1.globalColors.colors = {{0, 0, 0}, {1, 1, 1}};
   tf1.dataMin = -1000;
@@ -307,7 +299,7 @@ TEST_CASE("2D: conversion from 1D keeps everything and the value axis gives it b
 }
 
 TEST_CASE("2D: the 1D drag rules work on the gradient axis through gradientTrapezoid()", "[core][tf2d][editing]") {
-  Trapezoid2D t = shapetf::fullGradientRange(make(0.2f, 0.3f, 0.4f, 0.5f, 0.8f));
+  Trapezoid2D t = shapetf::fullGradientRange(makeTrapezoid(0.2f, 0.3f, 0.4f, 0.5f, 0.8f));
   setBand(t, 0.0f, 0.0f, 0.25f, 0.4f);
   // Drag the band's upper right point far right: it stops at gradientLowerRight (the limit of
   // thesis 4.2.1), the value axis is untouched and the gradient height stays 1.

@@ -1,25 +1,16 @@
 // Opacity and colour of a single trapezoid, against values computed by hand.
 #include <catch2/catch.hpp>
 
+#include "support/TrapezoidShapes.h"
+
 #include <ShapeTF/core/Trapezoid.h>
 
 using shapetf::Rgb;
 using shapetf::Trapezoid;
-
-namespace {
-Trapezoid make(float ll, float ul, float ur, float lr, float h) {
-  Trapezoid t;
-  t.lowerLeft = ll;
-  t.upperLeft = ul;
-  t.upperRight = ur;
-  t.lowerRight = lr;
-  t.height = h;
-  return t;
-}
-} // namespace
+using shapetf::test::makeTrapezoid;
 
 TEST_CASE("trapezoid alpha is zero outside, linear on the slopes, height on the plateau", "[core][trapezoid]") {
-  const Trapezoid t = make(0.2f, 0.4f, 0.6f, 1.0f, 0.8f);
+  const Trapezoid t = makeTrapezoid(0.2f, 0.4f, 0.6f, 1.0f, 0.8f);
   CHECK(shapetf::trapezoidAlpha(t, 0.0f) == 0.0f);
   CHECK(shapetf::trapezoidAlpha(t, 0.19f) == 0.0f);
   CHECK(shapetf::trapezoidAlpha(t, 0.2f) == 0.0f);
@@ -33,7 +24,7 @@ TEST_CASE("trapezoid alpha is zero outside, linear on the slopes, height on the 
 }
 
 TEST_CASE("a zero-width slope is a step", "[core][trapezoid]") {
-  const Trapezoid box = make(0.3f, 0.3f, 0.5f, 0.5f, 1.0f);
+  const Trapezoid box = makeTrapezoid(0.3f, 0.3f, 0.5f, 0.5f, 1.0f);
   CHECK(shapetf::trapezoidAlpha(box, 0.2999f) == 0.0f);
   CHECK(shapetf::trapezoidAlpha(box, 0.3f) == 1.0f);
   CHECK(shapetf::trapezoidAlpha(box, 0.5f) == 1.0f);
@@ -41,7 +32,7 @@ TEST_CASE("a zero-width slope is a step", "[core][trapezoid]") {
 }
 
 TEST_CASE("a ramp keeps its plateau to the right end", "[core][trapezoid]") {
-  Trapezoid ramp = make(0.4662f, 0.5451f, 1.0f, 1.0f, 1.0f);
+  Trapezoid ramp = makeTrapezoid(0.4662f, 0.5451f, 1.0f, 1.0f, 1.0f);
   ramp.isSimple = true;
   CHECK(shapetf::trapezoidAlpha(ramp, 1.0f) == 1.0f);
   CHECK(shapetf::trapezoidAlpha(ramp, 0.75f) == 1.0f);
@@ -49,14 +40,14 @@ TEST_CASE("a ramp keeps its plateau to the right end", "[core][trapezoid]") {
 }
 
 TEST_CASE("a tent (single-point plateau) peaks at its tip", "[core][trapezoid]") {
-  const Trapezoid tent = make(0.2f, 0.5f, 0.5f, 0.8f, 0.6f);
+  const Trapezoid tent = makeTrapezoid(0.2f, 0.5f, 0.5f, 0.8f, 0.6f);
   CHECK(shapetf::trapezoidAlpha(tent, 0.5f) == Approx(0.6f));
   CHECK(shapetf::trapezoidAlpha(tent, 0.35f) == Approx(0.3f));
   CHECK(shapetf::trapezoidAlpha(tent, 0.65f) == Approx(0.3f));
 }
 
 TEST_CASE("trapezoid colours interpolate between the six anchors", "[core][trapezoid][color]") {
-  Trapezoid t = make(0.2f, 0.4f, 0.6f, 1.0f, 1.0f);
+  Trapezoid t = makeTrapezoid(0.2f, 0.4f, 0.6f, 1.0f, 1.0f);
   t.colors = {{{0, 0, 0}, {0.5f, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 0.5f, 0}, {0, 0, 0}}};
   const auto anchors = t.colorAnchors();
   CHECK(anchors[1] == Approx(0.3f));
@@ -73,7 +64,7 @@ TEST_CASE("trapezoid colours interpolate between the six anchors", "[core][trape
 }
 
 TEST_CASE("at a step the point takes the plateau's colour as it takes its opacity", "[core][trapezoid][color]") {
-  Trapezoid box = make(0.3f, 0.3f, 0.5f, 0.5f, 1.0f);
+  Trapezoid box = makeTrapezoid(0.3f, 0.3f, 0.5f, 0.5f, 1.0f);
   box.colors = {{{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 0, 0}, {0, 0, 0}}};
   CHECK(shapetf::trapezoidColor(box, 0.3f) == Rgb{1, 0, 0});
   CHECK(shapetf::trapezoidColor(box, 0.5f) == Rgb{0, 0, 1});

@@ -2,6 +2,8 @@
 // valid trapezoid.
 #include <catch2/catch.hpp>
 
+#include "support/TrapezoidShapes.h"
+
 #include <ShapeTF/core/TrapezoidValidity.h>
 
 #include <cmath>
@@ -12,12 +14,7 @@ using shapetf::Trapezoid;
 
 namespace {
 Trapezoid make(float ll, float ul, float ur, float lr, float h, bool simple = false) {
-  Trapezoid t;
-  t.lowerLeft = ll;
-  t.upperLeft = ul;
-  t.upperRight = ur;
-  t.lowerRight = lr;
-  t.height = h;
+  Trapezoid t = shapetf::test::makeTrapezoid(ll, ul, ur, lr, h);
   t.isSimple = simple;
   return t;
 }

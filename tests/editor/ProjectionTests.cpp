@@ -2,6 +2,7 @@
 // the editor's drags against projectPart for random jittered drags, and the share of small
 // jittered drags that move the TF (the issue's "a hand never moves exactly horizontally").
 #include "EditorRig.h"
+#include "support/TrapezoidShapes.h"
 
 #include <ShapeTF/core/TrapezoidEditing.h>
 #include <ShapeTF/core/TrapezoidValidity.h>
@@ -15,6 +16,7 @@
 #include <random>
 
 using namespace shapetf;
+using shapetf::test::makeTrapezoid;
 
 namespace {
 
@@ -164,17 +166,8 @@ TEST_CASE("small jittered drags that start on a TF handle move the TF in most ca
   tf.bitsUsed = 12;
   tf.dataMin = -1024;
   tf.dataMax = 3071;
-  auto shape = [](float ll, float ul, float ur, float lr, float h) {
-    Trapezoid t;
-    t.lowerLeft = ll;
-    t.upperLeft = ul;
-    t.upperRight = ur;
-    t.lowerRight = lr;
-    t.height = h;
-    return t;
-  };
-  tf.trapezoids = {shape(0.2f, 0.23f, 0.27f, 0.3f, 0.35f), toRamp(shape(0.45f, 0.55f, 0.9f, 0.95f, 1.0f)),
-                   shape(0.37f, 0.3715f, 0.3735f, 0.375f, 0.6f)};
+  tf.trapezoids = {makeTrapezoid(0.2f, 0.23f, 0.27f, 0.3f, 0.35f), toRamp(makeTrapezoid(0.45f, 0.55f, 0.9f, 0.95f, 1.0f)),
+                   makeTrapezoid(0.37f, 0.3715f, 0.3735f, 0.375f, 0.6f)};
   tf.globalColors.positions = {0.0f, 1.0f};
   tf.globalColors.colors = {{0, 0, 0}, {1, 1, 1}};
   test::EditorRig rig(tf);
