@@ -1,6 +1,7 @@
 // SoPCA in files: round trips, sign stability, unusable stored sets read from a file, copies.
 #include <catch2/catch.hpp>
 
+#include "CtaTraining.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/nodes/IvFile.h>
@@ -16,28 +17,17 @@
 #include <string>
 #include <vector>
 
+using shapetf::test::loadCta;
+using shapetf::test::saveCtas;
 using shapetf::test::sourcePath;
 
 namespace {
-
-SoTFParams1D* loadCta(int i) {
-  std::string error;
-  SoTFParams1D* tf = shapetf::test::loadTransferFunction(shapetf::test::ctaPath(i), &error);
-  INFO(error);
-  REQUIRE(tf);
-  return tf;
-}
 
 SoPCA* trained(float keep) {
   SoPCA* pca = new SoPCA;
   pca->ref();
   pca->informationPercentage.setValue(keep);
-  for (int i = 1; i <= 12; ++i) {
-    SoTFParams1D* tf = loadCta(i);
-    pca->params.setValue(tf);
-    pca->save.touch();
-    tf->unref();
-  }
+  saveCtas(*pca, 1, 12);
   return pca;
 }
 

@@ -2,6 +2,7 @@
 // when the change comes from inside another sensor's callback, where Coin defers them.
 #include <catch2/catch.hpp>
 
+#include "CtaTraining.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/nodes/SoPCA.h>
@@ -17,15 +18,10 @@
 #include <string>
 #include <vector>
 
-namespace {
+using shapetf::test::loadCta;
+using shapetf::test::saveCtas;
 
-SoTFParams1D* loadCta(int i) {
-  std::string error;
-  SoTFParams1D* tf = shapetf::test::loadTransferFunction(shapetf::test::ctaPath(i), &error);
-  INFO(error);
-  REQUIRE(tf);
-  return tf;
-}
+namespace {
 
 // Runs `body` inside the callback of an immediate sensor, as another node's sensor would.
 void insideImmediateSensor(const std::function<void()>& body) {
@@ -45,13 +41,7 @@ void insideImmediateSensor(const std::function<void()>& body) {
 TEST_CASE("SoPCA sensors: save and sliders act before the change returns, with an empty delay queue", "[pca][sensor]") {
   SoPCA* pca = new SoPCA;
   pca->ref();
-  for (int i = 1; i <= 12; ++i) {
-    SoTFParams1D* tf = loadCta(i);
-    pca->params.setValue(tf);
-    pca->save.touch();
-    CHECK(pca->numTFs.getValue() == i);
-    tf->unref();
-  }
+  saveCtas(*pca, 1, 12, [pca](int i) { CHECK(pca->numTFs.getValue() == i); });
   // Nothing was left for a main loop to do.
   CHECK_FALSE(SoDB::getSensorManager()->isDelaySensorPending());
   REQUIRE(pca->numEigenvectors.getValue() >= 1);
@@ -67,12 +57,7 @@ TEST_CASE("SoPCA sensors: an action run inside another sensor's callback is not 
           "[pca][sensor]") {
   SoPCA* pca = new SoPCA;
   pca->ref();
-  for (int i = 1; i <= 11; ++i) {
-    SoTFParams1D* tf = loadCta(i);
-    pca->params.setValue(tf);
-    pca->save.touch();
-    tf->unref();
-  }
+  saveCtas(*pca, 1, 11);
   SoTFParams1D* last = loadCta(12);
   pca->params.setValue(last);
   const std::vector<float> description = last->getParameterVector();

@@ -1,6 +1,7 @@
 // SoPCA's per-tissue models: fields, sliders that move one tissue, refusals, persistence.
 #include <catch2/catch.hpp>
 
+#include "CtaTraining.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/nodes/IvFile.h>
@@ -13,27 +14,17 @@
 #include <string>
 #include <vector>
 
-namespace {
+using shapetf::test::loadCta;
+using shapetf::test::saveCtas;
 
-SoTFParams1D* loadCta(int i) {
-  std::string error;
-  SoTFParams1D* tf = shapetf::test::loadTransferFunction(shapetf::test::ctaPath(i), &error);
-  INFO(error);
-  REQUIRE(tf);
-  return tf;
-}
+namespace {
 
 // The twelve CTA TFs saved into a fresh SoPCA (referenced), params left at CTA_1.
 SoPCA* trained(bool perTissue) {
   auto* pca = new SoPCA;
   pca->ref();
   pca->perTissue.setValue(perTissue ? TRUE : FALSE);
-  for (int i = 12; i >= 1; --i) {
-    SoTFParams1D* tf = loadCta(i);
-    pca->params.setValue(tf);
-    pca->save.touch();
-    tf->unref();
-  }
+  saveCtas(*pca, 12, 1);
   return pca;
 }
 

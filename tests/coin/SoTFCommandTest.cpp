@@ -1,6 +1,7 @@
 // Named tissues in files (SoTrapezoid.tissue) and the command node SoTFCommand.
 #include <catch2/catch.hpp>
 
+#include "CtaTraining.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/core/ModelConstraint.h>
@@ -21,15 +22,10 @@
 #include <string>
 #include <vector>
 
-namespace {
+using shapetf::test::loadCta;
+using shapetf::test::saveCtas;
 
-SoTFParams1D* loadCta(int i) {
-  std::string error;
-  SoTFParams1D* tf = shapetf::test::loadTransferFunction(shapetf::test::ctaPath(i), &error);
-  INFO(error);
-  REQUIRE(tf);
-  return tf;
-}
+namespace {
 
 void processSensors() { SoDB::getSensorManager()->processDelayQueue(FALSE); }
 
@@ -57,12 +53,7 @@ struct Rig {
 SoPCA* trainedOnCta() {
   auto* pca = new SoPCA;
   pca->ref();
-  for (int i = 1; i <= 12; ++i) {
-    SoTFParams1D* tf = loadCta(i);
-    pca->params.setValue(tf);
-    pca->save.touch();
-    tf->unref();
-  }
+  saveCtas(*pca, 1, 12);
   return pca;
 }
 
