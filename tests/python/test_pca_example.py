@@ -15,26 +15,10 @@ import sys
 import tempfile
 import zlib
 
-SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-sys.path.insert(0, os.path.join(SOURCE, "python"))
+from pivy_checks import SOURCE, check, failures  # first: sys.path and the skip without Pivy
 sys.path.insert(0, os.path.join(SOURCE, "docs", "examples"))
-
-try:
-    from pivy import coin
-except ImportError as e:
-    print("skipped: Pivy is not importable (%s); install python3-pivy" % e)
-    sys.exit(77)
-
 import shapetf  # noqa: E402
 import pca_slider  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def read_rgb(path):

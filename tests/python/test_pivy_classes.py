@@ -9,24 +9,9 @@ import re
 import sys
 import tempfile
 
-SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-sys.path.insert(0, os.path.join(SOURCE, "python"))
-
-try:
-    from pivy import coin
-except ImportError as e:
-    print("skipped: Pivy is not importable (%s); install python3-pivy" % e)
-    sys.exit(77)
-
+from pivy_checks import SOURCE, check, failures  # first: sys.path and the skip without Pivy
+from pivy import coin  # noqa: E402
 import shapetf  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 # Classes: instances of the right Coin type, wrapped as the nearest Pivy class.

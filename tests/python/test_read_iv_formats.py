@@ -7,24 +7,8 @@ importer (tests/fuzz/regressions/iv/). Reads a real TF as before. Exits 0 when e
 import os
 import sys
 
-SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-sys.path.insert(0, os.path.join(SOURCE, "python"))
-
-try:
-    from pivy import coin  # noqa: F401
-except ImportError as e:
-    print("skipped: Pivy is not importable (%s); install python3-pivy" % e)
-    sys.exit(77)
-
+from pivy_checks import SOURCE, check, failures  # first: sys.path and the skip without Pivy
 import shapetf  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def refused(path):

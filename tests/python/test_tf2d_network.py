@@ -9,24 +9,9 @@ Exits 0 when every check passes, 1 when one fails, 77 (skipped) without Pivy."""
 import os
 import sys
 
-SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-sys.path.insert(0, os.path.join(SOURCE, "python"))
-
-try:
-    from pivy import coin
-except ImportError as e:
-    print("skipped: Pivy is not importable (%s); install python3-pivy" % e)
-    sys.exit(77)
-
+from pivy_checks import SOURCE, check, failures  # first: sys.path and the skip without Pivy
+from pivy import coin  # noqa: E402
 import shapetf  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 names = set(shapetf.classes())
