@@ -130,3 +130,5 @@ add_subdirectory(bench)
 # internal/GlslProgram is hidden inside the library, so its test builds its own copy of it.
 target_sources(shapetf_image_tests PRIVATE "${CMAKE_SOURCE_DIR}/internal/GlslProgram.cpp")
 target_link_libraries(shapetf_image_tests PRIVATE OpenGL::GL)
+# The shared `shapetf` runner of the tests that compare what several runs wrote.
+target_sources(shapetf_test_main PRIVATE support/ShapetfRunner.cpp)
