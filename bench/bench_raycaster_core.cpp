@@ -1,17 +1,25 @@
 // bench_raycaster_core: the CPU ray caster (core/RayCaster.h) alone, without Coin or GL, for
 // profiling (perf record) and for A/B timing of its inner loop (see docs/raycasting.md).
 //
-// Usage: bench_raycaster_core --volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
-//          [--value-offset V] --lut LUT.csv [--size N] [--frames N] [--threads N] [--shading]
-//          [--post] [--quality Q] [--sample-distance D] [--png FILE]
+// Usage: bench_raycaster_core (--volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
+//          [--value-offset V] | --phantom N) --lut LUT.csv [--size N] [--frames N] [--threads N]
+//          [--shading] [--post] [--cubic] [--jitter] [--quality Q] [--sample-distance D]
+//          [--view AZ,EL] [--refine K:T[,K:T...]] [--psnr] [--png FILE]
 // LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
-// diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up). Prints per frame
-// the wall and the process CPU milliseconds (CPU time is what another process's load disturbs
-// least) and the samples taken, then the medians and an FNV-1a hash of frame 0's bytes (equal
-// hashes: the same image).
+// diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up; --view sets the
+// first frame's azimuth and the elevation). Prints per frame the wall and the process CPU
+// milliseconds (CPU time is what another process's load disturbs least) and the samples taken,
+// then the medians and an FNV-1a hash of frame 0's bytes (equal hashes: the same image).
+// --phantom N renders core/HeadPhantom.h's default phantom of N^3 voxels instead of a file.
+// --refine lists edge-refinement settings (sub-steps K, threshold T; core/RayCastView.h; 1:0 is
+// off): each frame renders every setting in turn at the same camera (alternating, so load
+// drifts hit all alike) and the medians are per setting; --psnr adds each setting's PSNR (frame
+// 0's view, over black) against the same caster at 1/8 the sample distance without refinement.
 
 #include <ShapeTF/core/Error.h>
+#include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/PngWriter.h>
+#include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/RayCaster.h>
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/io/VolumeLoader.h>
@@ -95,9 +103,14 @@ int main(int argc, char** argv) {
   try {
     shapetf::VolumeLoadOptions load;
     std::string lutPath, png;
-    int size = 512, frames = 5, threads = 0;
-    bool shading = false, post = false, offsetGiven = false;
-    float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f;
+    int size = 512, frames = 5, threads = 0, phantom = 0;
+    bool shading = false, post = false, offsetGiven = false, cubic = false, jitter = false, withPsnr = false;
+    float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f, azimuth = 20.0f, elevation = 15.0f;
+    struct Setting {
+      int steps = 1;
+      float threshold = 0.0f;
+    };
+    std::vector<Setting> settings;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto value = [&]() -> std::string {
@@ -105,6 +118,7 @@ int main(int argc, char** argv) {
         return argv[++i];
       };
       if (a == "--volume") load.fileName = value();
+      else if (a == "--phantom") phantom = std::atoi(value().c_str());
       else if (a == "--lut") lutPath = value();
       else if (a == "--size") size = std::atoi(value().c_str());
       else if (a == "--frames") frames = std::atoi(value().c_str());
@@ -113,9 +127,23 @@ int main(int argc, char** argv) {
       else if (a == "--value-offset") offset = std::strtof(value().c_str(), nullptr), offsetGiven = true;
       else if (a == "--shading") shading = true;
       else if (a == "--post") post = true;
+      else if (a == "--cubic") cubic = true;
+      else if (a == "--jitter") jitter = true;
+      else if (a == "--psnr") withPsnr = true;
       else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
       else if (a == "--png") png = value();
-      else if (a == "--raw-dims") {
+      else if (a == "--view") {
+        if (std::sscanf(value().c_str(), "%f,%f", &azimuth, &elevation) != 2) throw shapetf::Error("--view: not AZ,EL");
+      } else if (a == "--refine") {
+        std::stringstream list(value());
+        std::string item;
+        while (std::getline(list, item, ',')) {
+          Setting st;
+          if (std::sscanf(item.c_str(), "%d:%f", &st.steps, &st.threshold) != 2 || st.steps < 1)
+            throw shapetf::Error("--refine: '" + item + "' is not K:T with K >= 1");
+          settings.push_back(st);
+        }
+      } else if (a == "--raw-dims") {
         int x = 0, y = 0, z = 0;
         if (std::sscanf(value().c_str(), "%dx%dx%d", &x, &y, &z) != 3) throw shapetf::Error("--raw-dims: not XxYxZ");
         load.dimensions = {{x, y, z}};
@@ -127,9 +155,10 @@ int main(int argc, char** argv) {
         else throw shapetf::Error("--raw-type: " + t + " is not uint8 or uint16");
       } else throw shapetf::Error("unknown option " + a);
     }
-    if (load.fileName.empty() || lutPath.empty()) throw shapetf::Error("--volume and --lut are required");
+    if ((load.fileName.empty() && phantom <= 0) || lutPath.empty()) throw shapetf::Error("--volume (or --phantom) and --lut are required");
     if (size < 1 || frames < 1) throw shapetf::Error("--size and --frames must be positive");
-    auto volume = std::make_shared<shapetf::Volume>(shapetf::loadVolume(load));
+    if (settings.empty()) settings.push_back(Setting{});
+    auto volume = std::make_shared<shapetf::Volume>(phantom > 0 ? shapetf::makeHeadPhantom(phantom) : shapetf::loadVolume(load));
     if (offsetGiven) volume->valueOffset = offset;
     shapetf::RayCaster caster(threads);
     caster.setVolume(volume, 1);
@@ -139,35 +168,67 @@ int main(int argc, char** argv) {
     p.shading.enabled = shading;
     p.sampleDistance = sampleDistance;
     p.preIntegrationQuality = quality;
+    p.jitter = jitter;
+    p.interpolation = cubic ? shapetf::Interpolation::Cubic : shapetf::Interpolation::Linear;
+    auto use = [&](const Setting& st) {
+      p.edgeRefinement = st.steps;
+      p.edgeThreshold = st.threshold;
+    };
     shapetf::RayCastView view;
     view.width = view.height = size;
     const shapetf::Box box = shapetf::volumeBox(*volume);
     std::vector<std::uint8_t> rgba;
-    view.ndcToObject = orbit(box, 20.0f, 15.0f);
+    view.ndcToObject = orbit(box, azimuth, elevation);
     caster.render(view, p, rgba); // warm-up: the pre-integrated table
     std::printf("preparation: volume %.1f ms, table (occupancy of %d cells) %.1f ms, pre-integrated table %.1f ms\n",
                 1e3 * caster.statistics().volumeSeconds, caster.statistics().cells, 1e3 * caster.statistics().tableSeconds,
                 1e3 * caster.statistics().preIntegrationSeconds);
-    std::vector<double> wall, cpu;
-    std::uint64_t hash = 1469598103934665603ull;
+    std::vector<std::uint8_t> referenceImage;
+    if (withPsnr) {
+      shapetf::RayCastParameters r = p;
+      r.sampleDistance = sampleDistance / 8.0f;
+      r.edgeRefinement = 1;
+      caster.render(view, r, rgba);
+      referenceImage = shapetf::overBackground(rgba, shapetf::Rgb{0, 0, 0});
+    }
+    const std::size_t n = settings.size();
+    std::vector<std::vector<double>> wall(n), cpu(n);
+    std::vector<std::uint64_t> hash(n, 1469598103934665603ull), samples(n, 0);
+    std::vector<double> quality8(n, 0.0);
     for (int f = 0; f < frames; ++f) {
-      view.ndcToObject = orbit(box, 20.0f + 2.0f * static_cast<float>(f), 15.0f);
-      const double c0 = cpuSeconds();
-      const auto t0 = std::chrono::steady_clock::now();
-      caster.render(view, p, rgba);
-      const double w = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      const double c = 1e3 * (cpuSeconds() - c0);
-      wall.push_back(w);
-      cpu.push_back(c);
-      std::printf("frame %d: %.1f ms wall, %.1f ms CPU, %llu samples\n", f, w, c,
-                  static_cast<unsigned long long>(caster.statistics().samples));
-      if (f == 0) {
-        for (std::uint8_t b : rgba) hash = (hash ^ b) * 1099511628211ull;
-        if (!png.empty()) shapetf::writePng(png, size, size, 3, shapetf::overBackground(rgba, shapetf::Rgb{0, 0, 0}), true);
+      view.ndcToObject = orbit(box, azimuth + 2.0f * static_cast<float>(f), elevation);
+      for (std::size_t si = 0; si < n; ++si) {
+        use(settings[si]);
+        const double c0 = cpuSeconds();
+        const auto t0 = std::chrono::steady_clock::now();
+        caster.render(view, p, rgba);
+        const double w = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const double c = 1e3 * (cpuSeconds() - c0);
+        wall[si].push_back(w);
+        cpu[si].push_back(c);
+        std::printf("frame %d, refine %d:%g: %.1f ms wall, %.1f ms CPU, %llu samples\n", f, settings[si].steps,
+                    static_cast<double>(settings[si].threshold), w, c,
+                    static_cast<unsigned long long>(caster.statistics().samples));
+        if (f == 0) {
+          for (std::uint8_t b : rgba) hash[si] = (hash[si] ^ b) * 1099511628211ull;
+          samples[si] = caster.statistics().samples;
+          const auto rgb = shapetf::overBackground(rgba, shapetf::Rgb{0, 0, 0});
+          if (withPsnr) quality8[si] = shapetf::psnr(rgb, referenceImage);
+          if (!png.empty()) {
+            std::string name = png;
+            if (n > 1) name.insert(name.size() > 4 ? name.size() - 4 : name.size(), "-k" + std::to_string(settings[si].steps));
+            shapetf::writePng(name, size, size, 3, rgb, true);
+          }
+        }
       }
     }
-    std::printf("median: %.1f ms wall, %.1f ms CPU (%d threads, pre-integrated table %d); frame 0 hash %016llx\n", median(wall),
-                median(cpu), caster.threadCount(), caster.statistics().preIntegratedSize, static_cast<unsigned long long>(hash));
+    for (std::size_t si = 0; si < n; ++si) {
+      std::printf("median, refine %d:%g: %.1f ms wall, %.1f ms CPU (%d threads, pre-integrated table %d), frame 0 %llu samples",
+                  settings[si].steps, static_cast<double>(settings[si].threshold), median(wall[si]), median(cpu[si]),
+                  caster.threadCount(), caster.statistics().preIntegratedSize, static_cast<unsigned long long>(samples[si]));
+      if (withPsnr) std::printf(", PSNR %.1f dB against 8x", quality8[si]);
+      std::printf("; frame 0 hash %016llx\n", static_cast<unsigned long long>(hash[si]));
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_raycaster_core: %s\n", e.what());

@@ -31,6 +31,14 @@ Vec3 viewAxis(const RayCastView& view) {
   return normalize(unprojectNdc(view.ndcToObject, 0.0f, 0.0f, 1.0f) - unprojectNdc(view.ndcToObject, 0.0f, 0.0f, -1.0f));
 }
 
+EdgeRefinement edgeRefinementSteps(const RayCastParameters& p, int entries) {
+  EdgeRefinement r;
+  if (p.mode != CompositingMode::Alpha || std::isnan(p.edgeThreshold) || p.edgeRefinement < 2) return r;
+  r.steps = std::min(p.edgeRefinement, kMaxEdgeRefinement);
+  r.span = std::max(p.edgeThreshold, 0.0f) * static_cast<float>(std::max(entries, 0));
+  return r;
+}
+
 RaySegment raySegment(const RayCastView& view, const Box& box, float voxel, const RayCastParameters& p, int x, int y) {
   RaySegment s;
   const float u = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(view.width) - 1.0f;

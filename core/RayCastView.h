@@ -35,6 +35,24 @@
 ///   - MIP: per-channel maximum of (c a, a) (table alpha, as the slicer);
 ///   - AIP: sum of (c a, a) h / D, D the extent of the box along n (so, as for the slicer's
 ///     planes, the mean over all planes across the box; planes a ray misses count as zero).
+///
+/// Edge refinement (ALPHA only; RayCastParameters::edgeRefinement K >= 2, edgeThreshold T). The
+/// data is not linear between samples one step apart where a ray crosses a steep edge (bone next
+/// to soft tissue: 1000+ HU within about a voxel), so which part of a narrow TF band (the vessel
+/// trapezoid) such a step passes through depends on where the samples fall: rings. Every step from
+/// sample k - 1 (table position x_f) to sample k (x_b), k >= 1, with |x_b - x_f| > T N (N the
+/// table's entries, so T is a fraction of the LUT's data range [dataMin, dataMax]) is therefore
+/// split into K equal sub-steps, with PreIntegrated only where the step's own slab (the lookup
+/// below) is not transparent (its values span no visible TF entry; this spares the refinement of
+/// the many steps across air, fat and soft tissue that the TF hides): the data is sampled (same interpolation) at the K - 1 inner points
+/// t_(k-1) + i step / K, i = 1 .. K - 1, and each sub-step is classified as a whole step is, with
+/// the sub-step's length step / K: PreIntegrated, the slab from sub-sample i - 1 to i at the ratio
+/// (step / K) / smallest spacing; Post, sub-sample i (i = 1 .. K, sub-sample K being sample k)
+/// with its opacity corrected to step / K. Shading is evaluated at each sub-sample as at a
+/// sample. Sub-steps are composited front to back in order; a step not refined is exactly as
+/// above, so K = 1 gives the unrefined image. A leap (the fast caster's) never refines
+/// across the samples it skips; the first sample after a leap refines against the sample before it
+/// like any other. MIP and AIP ignore the refinement.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Compositing.h>
@@ -89,7 +107,27 @@ struct RayCastParameters {
   float preIntegrationQuality = 0.5f;
   /// Reconstruction of every sample and of the shading gradient (core/CubicSampling.h for Cubic).
   Interpolation interpolation = Interpolation::Linear;
+  /// Edge refinement's sub-steps K per refined step (the definition above); 1 (or less): off;
+  /// more than kMaxEdgeRefinement counts as kMaxEdgeRefinement (edgeRefinementSteps()).
+  int edgeRefinement = 1;
+  /// Edge refinement's threshold T: a step is refined where its two table positions differ by more
+  /// than T times the table's entries (a fraction of the LUT's data range); NaN: never.
+  float edgeThreshold = 0.05f;
 };
+
+/// The most sub-steps edge refinement splits a step into.
+constexpr int kMaxEdgeRefinement = 16;
+
+/// The edge refinement a renderer applies for `p` and a table of `entries` entries: sub-steps K
+/// (1: off; edgeRefinement clamped to [1, kMaxEdgeRefinement]; 1 for MIP and AIP and for a NaN
+/// threshold) and the table-position difference T N above which a step is refined (T < 0 counts
+/// as 0).
+struct EdgeRefinement {
+  int steps = 1;       ///< K
+  float span = 0.0f;   ///< T N, table positions
+};
+/// See EdgeRefinement.
+SHAPETF_EXPORT EdgeRefinement edgeRefinementSteps(const RayCastParameters& p, int entries);
 
 /// One pixel's ray and the samples it takes.
 struct RaySegment {

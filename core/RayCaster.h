@@ -22,6 +22,11 @@
 /// gradients, core/RayCasterCubic.cpp): same lattice, termination and leaping, with a cell empty
 /// for it only at chessboard distance >= 2 (its samples read two voxels beyond a cell, the cells'
 /// ranges hold one).
+/// Edge refinement (RayCastParameters::edgeRefinement, core/RayCastView.h) is one block in each
+/// sample loop: a step whose two table positions differ by more than the threshold is split into
+/// sub-steps there, with the same fetch, classification and shading as a whole step; leaping and
+/// termination are unchanged (a refined step is a taken sample; its sub-samples count in
+/// RayCasterStatistics::samples).
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/BrickGrid.h>

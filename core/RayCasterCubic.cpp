@@ -6,6 +6,7 @@
 #include <ShapeTF/core/RayCaster.h>
 
 #include <ShapeTF/core/CubicSampling.h>
+#include <ShapeTF/core/RayCasterTileRays.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
 #include <algorithm>
@@ -63,28 +64,58 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
   const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
   const float* lut = lut_.data();
 
-  const int tilesX = (view.width + kTile - 1) / kTile;
-  const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-  const int x1 = std::min(view.width, x0 + kTile), y1 = std::min(view.height, y0 + kTile);
+  // Edge refinement (core/RayCastView.h), as the linear loop.
+  const EdgeRefinement edges = edgeRefinementSteps(p, table_->size());
+  const bool refine = edges.steps > 1;
+  const float subStep = 1.0f / static_cast<float>(edges.steps);
+
   std::uint64_t taken = 0;
-  for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const RaySegment s = raySegment(view, box, voxel, p, x, y);
-      if (s.count == 0) continue;
-      float q0[3], dq[3];
-      for (int a = 0; a < 3; ++a) {
-        q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
-        dq[a] = s.direction[a] * s.step * inv[a];
-      }
-      auto valueAt = [&](int k) {
-        const float kf = static_cast<float>(k);
-        return cubicPadded(vol, sy, sz, q0[0] + kf * dq[0], q0[1] + kf * dq[1], q0[2] + kf * dq[2]);
+  raycast::forEachTileRay(view, p, box, voxel, inv, kPad, kTile, tile, rgba, [&](const raycast::TileRay& ray) {
+      const RaySegment& s = ray.segment;
+      const float* q0 = ray.q0;
+      const float* dq = ray.dq;
+      auto valueAt = [&](float k) {
+        return cubicPadded(vol, sy, sz, q0[0] + k * dq[0], q0[1] + k * dq[1], q0[2] + k * dq[2]);
       };
       const float ratio = s.opacityRatio;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C[4] = {0, 0, 0, 0};
       int nextCheck = 0, previousK = -2;
       double previous = 0.0;
+      // The looked-up slab q (premultiplied), shaded at (qx, qy, qz), composited; true once the
+      // ray is opaque. compositeSlab: the slab between two table positions, `r` reference
+      // thicknesses long.
+      auto compositeLookup = [&](const Rgba& q, float qx, float qy, float qz) {
+        if (!(q.a > 0.0f)) return false;
+        float slab[4] = {q.r, q.g, q.b, q.a};
+        float light = 1.0f, spec = 0.0f;
+        if (shade && lighting(qx, qy, qz, toEye, light, spec))
+          for (int c = 0; c < 3; ++c) slab[c] = std::min(q.a, slab[c] * light + spec * q.a);
+        const float t = 1.0f - C[3];
+        for (int c = 0; c < 4; ++c) C[c] += t * slab[c];
+        return C[3] >= p.terminationThreshold;
+      };
+      auto compositeSlab = [&](double front, double back, float r, float qx, float qy, float qz) {
+        return compositeLookup(pre_.lookup(front, back, r), qx, qy, qz);
+      };
+      // ALPHA post-classification at a table position for `r` reference thicknesses; true once opaque.
+      auto compositeSample = [&](float position, float r, float qx, float qy, float qz) {
+        const float xl = std::clamp(position, 0.0f, lutLast);
+        const int i = static_cast<int>(xl);
+        const float f = xl - static_cast<float>(i);
+        const float* e = lut + 4 * i;
+        const float a = e[3] + (e[7] - e[3]) * f;
+        if (a <= 0.0f) return false;
+        float rgb[3] = {e[0] + (e[4] - e[0]) * f, e[1] + (e[5] - e[1]) * f, e[2] + (e[6] - e[2]) * f};
+        float light = 1.0f, spec = 0.0f;
+        if (shade && lighting(qx, qy, qz, toEye, light, spec))
+          for (float& c : rgb) c = std::min(1.0f, c * light + spec);
+        const float ac = a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, r);
+        const float t = (1.0f - C[3]) * ac;
+        for (int c = 0; c < 3; ++c) C[c] += t * rgb[c];
+        C[3] += t;
+        return C[3] >= p.terminationThreshold;
+      };
       for (int k = 0; k < s.count; ++k) {
         const float kf = static_cast<float>(k);
         const float qx = q0[0] + kf * dq[0], qy = q0[1] + kf * dq[1], qz = q0[2] + kf * dq[2];
@@ -112,21 +143,46 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
         }
         ++taken;
         const float value = cubicPadded(vol, sy, sz, qx, qy, qz);
+        if (refine && k > 0) {
+          // Edge refinement (core/RayCastView.h): a step across a steep edge in edges.steps
+          // sub-steps, each sampled and classified on its own.
+          const double back = mapScale * value + mapOffset;
+          const float kb = static_cast<float>(k - 1);
+          const double front = previousK == k - 1 ? previous : mapScale * valueAt(kb) + mapOffset;
+          previousK = k;
+          previous = back;
+          // Pre-integrated, a step whose slab is transparent is not refined (as the linear loop).
+          const Rgba whole = pre ? pre_.lookup(front, back, ratio) : Rgba{0.0f, 0.0f, 0.0f, 1.0f};
+          if (std::fabs(back - front) > static_cast<double>(edges.span) && whole.a > 0.0f) {
+            const float r = ratio * subStep;
+            bool opaque = false;
+            double f = front;
+            for (int i = 1; i <= edges.steps && !opaque; ++i) {
+              const float u = kb + static_cast<float>(i) * subStep;
+              const bool last = i == edges.steps;
+              const float px = last ? qx : q0[0] + u * dq[0], py = last ? qy : q0[1] + u * dq[1], pz = last ? qz : q0[2] + u * dq[2];
+              const double b = last ? back : mapScale * cubicPadded(vol, sy, sz, px, py, pz) + mapOffset;
+              opaque = pre ? compositeSlab(f, b, r, px, py, pz) : compositeSample(static_cast<float>(b), r, px, py, pz);
+              f = b;
+            }
+            taken += static_cast<std::uint64_t>(edges.steps - 1);
+            if (opaque) break;
+            continue;
+          }
+          if (pre ? compositeLookup(whole, qx, qy, qz) : compositeSample(static_cast<float>(back), ratio, qx, qy, qz)) break;
+          continue;
+        }
         if (pre) {
           const double back = mapScale * value + mapOffset;
           double front = back;
-          if (k > 0) front = previousK == k - 1 ? previous : mapScale * valueAt(k - 1) + mapOffset;
+          if (k > 0) front = previousK == k - 1 ? previous : mapScale * valueAt(static_cast<float>(k - 1)) + mapOffset;
           previousK = k;
           previous = back;
-          const Rgba q = pre_.lookup(front, back, ratio);
-          if (!(q.a > 0.0f)) continue;
-          float slab[4] = {q.r, q.g, q.b, q.a};
-          float light = 1.0f, spec = 0.0f;
-          if (shade && lighting(qx, qy, qz, toEye, light, spec))
-            for (int c = 0; c < 3; ++c) slab[c] = std::min(q.a, slab[c] * light + spec * q.a);
-          const float t = 1.0f - C[3];
-          for (int c = 0; c < 4; ++c) C[c] += t * slab[c];
-          if (C[3] >= p.terminationThreshold) break;
+          if (compositeSlab(front, back, ratio, qx, qy, qz)) break;
+          continue;
+        }
+        if (alpha) {
+          if (compositeSample(mapScale * value + mapOffset, ratio, qx, qy, qz)) break;
           continue;
         }
         const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
@@ -134,18 +190,8 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
         const float f = xl - static_cast<float>(i);
         const float* e = lut + 4 * i;
         const float a = e[3] + (e[7] - e[3]) * f;
-        if (alpha && a <= 0.0f) continue;
-        float rgb[3] = {e[0] + (e[4] - e[0]) * f, e[1] + (e[5] - e[1]) * f, e[2] + (e[6] - e[2]) * f};
-        if (alpha) {
-          float light = 1.0f, spec = 0.0f;
-          if (shade && lighting(qx, qy, qz, toEye, light, spec))
-            for (float& c : rgb) c = std::min(1.0f, c * light + spec);
-          const float ac = a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, ratio);
-          const float t = (1.0f - C[3]) * ac;
-          for (int c = 0; c < 3; ++c) C[c] += t * rgb[c];
-          C[3] += t;
-          if (C[3] >= p.terminationThreshold) break;
-        } else if (mip) {
+        const float rgb[3] = {e[0] + (e[4] - e[0]) * f, e[1] + (e[5] - e[1]) * f, e[2] + (e[6] - e[2]) * f};
+        if (mip) {
           for (int c = 0; c < 3; ++c) C[c] = std::max(C[c], rgb[c] * a);
           C[3] = std::max(C[3], a);
         } else {
@@ -153,10 +199,8 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
           C[3] += a * s.aipWeight;
         }
       }
-      std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
-      for (int c = 0; c < 4; ++c) o[c] = toByte(C[c]);
-    }
-  }
+      for (int c = 0; c < 4; ++c) ray.pixel[c] = toByte(C[c]);
+  });
   samples = taken;
 }
 

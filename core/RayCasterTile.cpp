@@ -7,6 +7,7 @@
 #include <ShapeTF/core/RayCaster.h>
 
 #include <ShapeTF/core/RayCasterSimd.h>
+#include <ShapeTF/core/RayCasterTileRays.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
 #include <algorithm>
@@ -80,19 +81,16 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float gridMin = static_cast<float>(pre_.positionMin());
   const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
 
-  const int tilesX = (view.width + kTile - 1) / kTile;
-  const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-  const int x1 = std::min(view.width, x0 + kTile), y1 = std::min(view.height, y0 + kTile);
+  // Edge refinement (core/RayCastView.h): sub-steps and the position difference that triggers them.
+  const EdgeRefinement edges = edgeRefinementSteps(p, table_->size());
+  const bool refine = edges.steps > 1;
+  const float subStep = 1.0f / static_cast<float>(edges.steps);
+
   std::uint64_t taken = 0;
-  for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const RaySegment s = raySegment(view, box, voxel, p, x, y);
-      if (s.count == 0) continue;
-      float q0[3], dq[3];
-      for (int a = 0; a < 3; ++a) {
-        q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (kPad - 0.5f);
-        dq[a] = s.direction[a] * s.step * inv[a];
-      }
+  raycast::forEachTileRay(view, p, box, voxel, inv, kPad, kTile, tile, rgba, [&](const raycast::TileRay& ray) {
+      const RaySegment& s = ray.segment;
+      const float* q0 = ray.q0;
+      const float* dq = ray.dq;
       const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
                             dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
       int nextCheck = 0;
@@ -103,6 +101,69 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
       int previousK = -2;
       float previous = 0.0f; // table position of sample previousK
+      // The pre-integrated means (E, S) of the slab from table position front to back.
+      auto slabMeans = [&](float front, float back) {
+        const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
+        const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
+        const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
+        const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
+        const std::uint16_t* cell = quads + quadRow * iy + 4 * ix;
+        F4 a0, a1, b0, b1;
+        raycast::loadHalves(cell, a0, a1);
+        raycast::loadHalves(cell + quadRow, b0, b1);
+        const F4 vfx = raycast::splat(fx);
+        const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
+        return lo + (hi - lo) * raycast::splat(fy);
+      };
+      // The slab of means m (slabMeans()), `r` reference thicknesses long, shaded at (qx, qy, qz),
+      // composited; true once the ray is opaque.
+      auto compositeMeans = [&](F4 m, float r, float qx, float qy, float qz) {
+        const float extinction = raycast::lane3(m);
+        if (!(extinction > 0.0f)) return false;
+        const float tau = extinction * r;
+        const float ac = raycast::opacityFromDepth(tau);
+        const float weight = tau > 1e-12f ? ac / extinction : r;
+        float slab[4];
+        raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
+        slab[3] = ac;
+        if (shade) {
+          float light = 1.0f, spec = 0.0f;
+          if (lighting(qx, qy, qz, toEye, light, spec)) {
+            for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
+          }
+        }
+        acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
+        A = raycast::lane3(acc);
+        return A >= threshold;
+      };
+      auto compositeSlab = [&](float front, float back, float r, float qx, float qy, float qz) {
+        return compositeMeans(slabMeans(front, back), r, qx, qy, qz);
+      };
+      // ALPHA post-classification of the sample at table position `position` standing for `r`
+      // reference thicknesses (opacity corrected unless `corrected` is false), shaded at (qx, qy,
+      // qz); true once the ray is opaque.
+      auto compositeSample = [&](float position, float r, bool corrected, float qx, float qy, float qz) {
+        const float xl = std::clamp(position, 0.0f, lutLast);
+        const int i = static_cast<int>(xl);
+        const float f = xl - static_cast<float>(i);
+        const float* e = lut + 4 * i;
+        const float a = e[3] + (e[7] - e[3]) * f;
+        if (a <= 0.0f) return false; // most samples: no colour needed
+        float cr = e[0] + (e[4] - e[0]) * f, cg = e[1] + (e[5] - e[1]) * f, cb = e[2] + (e[6] - e[2]) * f;
+        float light = 1.0f, spec = 0.0f;
+        if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
+          cr = std::min(1.0f, cr * light + spec);
+          cg = std::min(1.0f, cg * light + spec);
+          cb = std::min(1.0f, cb * light + spec);
+        }
+        const float ac = !corrected ? a : (a >= 1.0f ? 1.0f : 1.0f - std::exp2(r * std::log2(1.0f - a)));
+        const float t = (1.0f - A) * ac;
+        C0 += t * cr;
+        C1 += t * cg;
+        C2 += t * cb;
+        A += t;
+        return A >= threshold;
+      };
       for (int k = 0; k < s.count; ++k) {
         // Inside the box by construction (the segment is); rounding stays well within the two
         // padding voxels, so no clamping.
@@ -135,6 +196,38 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         }
         ++taken;
         const float value = fetch(qx, qy, qz);
+        if (refine && k > 0) {
+          // Edge refinement (core/RayCastView.h): a step across a steep edge is split into
+          // edges.steps sub-steps, each sampled and classified on its own.
+          const float back = mapScale * value + mapOffset;
+          const float kb = static_cast<float>(k - 1);
+          const float front = previousK == k - 1 ? previous
+                                                 : mapScale * fetch(q0[0] + kb * dq[0], q0[1] + kb * dq[1], q0[2] + kb * dq[2]) + mapOffset;
+          previousK = k;
+          previous = back;
+          // Pre-integrated, a step whose slab is transparent is not refined (its values span no
+          // visible TF entry).
+          const F4 whole = pre ? slabMeans(front, back) : raycast::splat(1.0f);
+          if (std::fabs(back - front) > edges.span && raycast::lane3(whole) > 0.0f) {
+            const float r = ratio * subStep;
+            bool opaque = false;
+            float f = front;
+            for (int i = 1; i <= edges.steps && !opaque; ++i) {
+              const float u = kb + static_cast<float>(i) * subStep;
+              const float px = i == edges.steps ? qx : q0[0] + u * dq[0];
+              const float py = i == edges.steps ? qy : q0[1] + u * dq[1];
+              const float pz = i == edges.steps ? qz : q0[2] + u * dq[2];
+              const float b = i == edges.steps ? back : mapScale * fetch(px, py, pz) + mapOffset;
+              opaque = pre ? compositeSlab(f, b, r, px, py, pz) : compositeSample(b, r, true, px, py, pz);
+              f = b;
+            }
+            taken += static_cast<std::uint64_t>(edges.steps - 1);
+            if (opaque) break;
+            continue;
+          }
+          if (pre ? compositeMeans(whole, ratio, qx, qy, qz) : compositeSample(back, ratio, correct, qx, qy, qz)) break;
+          continue;
+        }
         if (pre) {
           const float back = mapScale * value + mapOffset;
           float front = back;
@@ -146,34 +239,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           }
           previousK = k;
           previous = back;
-          const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
-          const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
-          const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
-          const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-          const std::uint16_t* cell = quads + quadRow * iy + 4 * ix;
-          F4 a0, a1, b0, b1;
-          raycast::loadHalves(cell, a0, a1);
-          raycast::loadHalves(cell + quadRow, b0, b1);
-          const F4 vfx = raycast::splat(fx);
-          const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
-          const F4 m = lo + (hi - lo) * raycast::splat(fy);
-          const float extinction = raycast::lane3(m);
-          if (!(extinction > 0.0f)) continue;
-          const float tau = extinction * ratio;
-          const float ac = raycast::opacityFromDepth(tau);
-          const float weight = tau > 1e-12f ? ac / extinction : ratio;
-          float slab[4];
-          raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
-          slab[3] = ac;
-          if (shade) {
-            float light = 1.0f, spec = 0.0f;
-            if (lighting(qx, qy, qz, toEye, light, spec)) {
-              for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
-            }
-          }
-          acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
-          A = raycast::lane3(acc);
-          if (A >= threshold) break;
+          if (compositeSlab(front, back, ratio, qx, qy, qz)) break;
+          continue;
+        }
+        if (alpha) {
+          if (compositeSample(mapScale * value + mapOffset, ratio, correct, qx, qy, qz)) break;
           continue;
         }
         const float xl = std::clamp(mapScale * value + mapOffset, 0.0f, lutLast);
@@ -181,23 +251,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         const float f = xl - static_cast<float>(i);
         const float* e = lut + 4 * i;
         const float a = e[3] + (e[7] - e[3]) * f;
-        if (alpha && a <= 0.0f) continue; // most samples: no colour needed
-        float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
-        if (alpha) {
-          float light = 1.0f, spec = 0.0f;
-          if (shade && lighting(qx, qy, qz, toEye, light, spec)) {
-            r = std::min(1.0f, r * light + spec);
-            g = std::min(1.0f, g * light + spec);
-            bl = std::min(1.0f, bl * light + spec);
-          }
-          const float ac = !correct ? a : (a >= 1.0f ? 1.0f : 1.0f - std::exp2(ratio * std::log2(1.0f - a)));
-          const float t = (1.0f - A) * ac;
-          C0 += t * r;
-          C1 += t * g;
-          C2 += t * bl;
-          A += t;
-          if (A >= threshold) break;
-        } else if (mip) {
+        const float r = e[0] + (e[4] - e[0]) * f, g = e[1] + (e[5] - e[1]) * f, bl = e[2] + (e[6] - e[2]) * f;
+        if (mip) {
           C0 = std::max(C0, r * a);
           C1 = std::max(C1, g * a);
           C2 = std::max(C2, bl * a);
@@ -214,13 +269,12 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         raycast::store4(c, acc);
         C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
       }
-      std::uint8_t* o = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+      std::uint8_t* o = ray.pixel;
       o[0] = toByte(C0);
       o[1] = toByte(C1);
       o[2] = toByte(C2);
       o[3] = toByte(A);
-    }
-  }
+  });
   samples = taken;
 }
 

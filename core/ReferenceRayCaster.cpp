@@ -48,40 +48,73 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
     integrals = PreIntegratedTable(table, range.min, range.max,
                                    PreIntegratedTable::chooseSize(range.max - range.min, p.preIntegrationQuality));
   }
+  const EdgeRefinement edges = edgeRefinementSteps(p, table.size());
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       double C[4] = {0, 0, 0, 0};
       const RaySegment s = drawable ? raySegment(view, box, voxel, p, x, y) : RaySegment{};
+      const Vec3 toEye = s.direction * -1.0f;
+      // The table position at sample parameter u (sample k at u = k), and its texture coordinate.
+      auto sampleAt = [&](float u, Vec3& tc) {
+        tc = textureCoordinate(box, s.origin + s.direction * (s.first + u * s.step));
+        return map(p.interpolation == Interpolation::Cubic ? sampleCubic(volume, tc) : sampleTrilinear(volume, tc));
+      };
+      // ALPHA: the slab from `front` to `back` (pre-integrated) or the sample at `back` (post),
+      // `ratio` reference thicknesses long, shaded at tc.
+      auto composite = [&](double front, double back, float ratio, Vec3 tc) {
+        Rgba c;
+        double a = 0.0; // pre-integrated: the slab's opacity
+        if (pre) {
+          const Rgba q = integrals.lookup(front, back, ratio);
+          if (!(q.a > 0.0f)) return;
+          c = {q.r / q.a, q.g / q.a, q.b / q.a, q.a};
+          a = q.a;
+        } else {
+          c = classify(table, back);
+          if (c.a <= 0.0f) return;
+        }
+        if (p.shading.enabled) c = shadeReference(volume, tc, c, toEye, p.shading, p.interpolation);
+        if (pre) {
+          const double t = 1.0 - C[3];
+          C[0] += t * c.r * a;
+          C[1] += t * c.g * a;
+          C[2] += t * c.b * a;
+          C[3] += t * a;
+          return;
+        }
+        const double t = (1.0 - C[3]) * correctOpacity(c.a, ratio);
+        C[0] += t * c.r;
+        C[1] += t * c.g;
+        C[2] += t * c.b;
+        C[3] += t;
+      };
       double previous = 0.0;
       for (int k = 0; k < s.count; ++k) {
-        const Vec3 pos = s.origin + s.direction * (s.first + static_cast<float>(k) * s.step);
-        const Vec3 tc = textureCoordinate(box, pos);
-        const double position = map(p.interpolation == Interpolation::Cubic ? sampleCubic(volume, tc) : sampleTrilinear(volume, tc));
-        if (pre) {
-          // The slab from the previous sample (none before sample 0: front = back).
-          const Rgba q = integrals.lookup(k > 0 ? previous : position, position, s.opacityRatio);
+        Vec3 tc;
+        const double position = sampleAt(static_cast<float>(k), tc);
+        if (p.mode == CompositingMode::Alpha) {
+          // The step from the previous sample (none before sample 0: front = back), split into
+          // sub-steps where it crosses a steep edge (core/RayCastView.h).
+          const double front = k > 0 ? previous : position;
           previous = position;
-          if (!(q.a > 0.0f)) continue;
-          Rgba c{q.r / q.a, q.g / q.a, q.b / q.a, q.a};
-          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading, p.interpolation);
-          const double t = 1.0 - C[3];
-          C[0] += t * c.r * q.a;
-          C[1] += t * c.g * q.a;
-          C[2] += t * c.b * q.a;
-          C[3] += t * q.a;
+          // Pre-integrated, only a step whose slab is not transparent (core/RayCastView.h).
+          const bool visible = !pre || integrals.lookup(front, position, s.opacityRatio).a > 0.0f;
+          if (k > 0 && edges.steps > 1 && std::fabs(position - front) > edges.span && visible) {
+            const float subStep = 1.0f / static_cast<float>(edges.steps);
+            double f = front;
+            for (int i = 1; i <= edges.steps; ++i) {
+              Vec3 sub = tc;
+              const double b = i == edges.steps ? position : sampleAt(static_cast<float>(k - 1) + static_cast<float>(i) * subStep, sub);
+              composite(f, b, s.opacityRatio * subStep, sub);
+              f = b;
+            }
+          } else {
+            composite(front, position, s.opacityRatio, tc);
+          }
           continue;
         }
-        Rgba c = classify(table, position);
-        if (p.mode == CompositingMode::Alpha) {
-          if (c.a <= 0.0f) continue;
-          if (p.shading.enabled) c = shadeReference(volume, tc, c, s.direction * -1.0f, p.shading, p.interpolation);
-          const double a = correctOpacity(c.a, s.opacityRatio);
-          const double t = (1.0 - C[3]) * a;
-          C[0] += t * c.r;
-          C[1] += t * c.g;
-          C[2] += t * c.b;
-          C[3] += t;
-        } else if (p.mode == CompositingMode::Mip) {
+        const Rgba c = classify(table, position);
+        if (p.mode == CompositingMode::Mip) {
           C[0] = std::max<double>(C[0], c.r * c.a);
           C[1] = std::max<double>(C[1], c.g * c.a);
           C[2] = std::max<double>(C[2], c.b * c.a);

@@ -6,7 +6,8 @@
 /// core/Compositing.h, composited front to back over all samples: no early termination and no
 /// empty-space leaping (the fast caster's shortcuts), so tests can measure what those cost.
 /// PreIntegrated classification looks each slab up (PreIntegratedTable::lookup, in double) in a
-/// table over the range of all voxels, of the size the definition gives.
+/// table over the range of all voxels, of the size the definition gives. Edge refinement
+/// (RayCastParameters::edgeRefinement) splits steps as the definition says, with the same samplers.
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Classification.h>

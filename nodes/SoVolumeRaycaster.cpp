@@ -61,6 +61,8 @@ SoVolumeRaycaster::SoVolumeRaycaster() : contexts_(std::make_unique<shapetf::int
   SO_NODE_ADD_FIELD(interactiveHalfResolution, (TRUE));
   SO_NODE_ADD_FIELD(backend, (AUTO));
   SO_NODE_ADD_FIELD(interpolation, (LINEAR));
+  SO_NODE_ADD_FIELD(edgeRefinement, (kDefaultEdgeRefinement));
+  SO_NODE_ADD_FIELD(edgeThreshold, (kDefaultEdgeThreshold));
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, ALPHA);
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, MIP);
   SO_NODE_DEFINE_ENUM_VALUE(Compositing, AIP);
@@ -155,6 +157,14 @@ void SoVolumeRaycaster::GLRender(SoGLRenderAction* action) {
   const bool moving = interacting.getValue() != FALSE;
   // Dragging draws linear samples: the coarse frames stay as cheap as before (see the header).
   p.interpolation = interpolation.getValue() == CUBIC && !moving ? shapetf::Interpolation::Cubic : shapetf::Interpolation::Linear;
+  // Edge refinement (core/RayCastView.h) on still ALPHA frames; dragging stays as cheap as before.
+  const int steps = edgeRefinement.getValue();
+  const int usedSteps = std::clamp(steps, 1, shapetf::kMaxEdgeRefinement);
+  if (usedSteps != steps)
+    warn("edgeRefinement " + std::to_string(steps) + " is outside [1, " + std::to_string(shapetf::kMaxEdgeRefinement) +
+         "]; using " + std::to_string(usedSteps));
+  p.edgeThreshold = checkedField(edgeThreshold, "edgeThreshold", 0.0f, 1.0f, kDefaultEdgeThreshold);
+  p.edgeRefinement = moving ? 1 : usedSteps;
   p.sampleDistance = moving ? checkedField(interactiveSampleDistance, "interactiveSampleDistance", 0.05f, 16.0f, 2.0f)
                             : checkedField(sampleDistance, "sampleDistance", 0.05f, 16.0f, 1.0f);
 

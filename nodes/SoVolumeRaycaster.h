@@ -64,6 +64,18 @@
 ///     the LINEAR frame (that section). Frames while interacting sample LINEAR, so dragging stays
 ///     as fast as before. Default LINEAR (the frame-time bound of issue 11; iv/networks/pca.iv
 ///     and `shapetf render` ask CUBIC for their still frames).
+///   - edgeRefinement (SoSFInt32): edge refinement's sub-steps K (core/RayCastView.h, "Edge
+///     refinement"): an ALPHA step whose two samples' LUT positions differ by more than
+///     edgeThreshold (a steep edge, e.g. bone next to soft tissue) is split into K equal sub-steps,
+///     the data sampled at the K - 1 inner points (same interpolation) and each sub-step classified
+///     (pre-integrated or post, the opacity for its length) and shaded on its own: the narrow TF
+///     bands that such a step crosses no longer depend on where the samples fall (no rings), at the
+///     cost of K - 1 samples per refined step only. 1: off. In [1, 16]; outside: clamped with a
+///     warning. Frames while interacting do not refine. MIP and AIP ignore it. Default 3.
+///   - edgeThreshold (SoSFFloat): the difference of the two samples' values, as a fraction of the
+///     LUT's data range (SoLut's dataRange; for a 4096 HU range 0.02 is 82 HU), above which a step
+///     is refined; in [0, 1] (0: every step whose values differ); outside: clamped with a warning,
+///     NaN: the default with a warning. Default 0.02.
 ///
 /// The node is a shape (SoTFVolumeShape, nodes/SoTFVolumeShape.h): its bounding box is the
 /// (oriented) volume box, SoCallbackAction sees the box's 12 triangles, SoRayPickAction picks the
@@ -97,6 +109,8 @@
 ///   interactiveHalfResolution TRUE
 ///   backend AUTO
 ///   interpolation LINEAR
+///   edgeRefinement 3
+///   edgeThreshold 0.02
 /// }
 /// \endcode
 
@@ -108,6 +122,7 @@
 #include <Inventor/fields/SoSFBool.h>
 #include <Inventor/fields/SoSFEnum.h>
 #include <Inventor/fields/SoSFFloat.h>
+#include <Inventor/fields/SoSFInt32.h>
 #include <Inventor/nodes/SoSubNode.h>
 
 #include <memory>
@@ -179,6 +194,15 @@ public:
   SoSFEnum backend;
   /// LINEAR or CUBIC reconstruction of samples and shading gradients (still frames). Default LINEAR.
   SoSFEnum interpolation;
+  /// Sub-steps of a step across a steep edge, in [1, 16] (1: off). Default 3.
+  SoSFInt32 edgeRefinement;
+  /// Value difference (fraction of the LUT's data range) above which a step is refined, in [0, 1]. Default 0.02.
+  SoSFFloat edgeThreshold;
+
+  /// The default of edgeRefinement.
+  static constexpr int kDefaultEdgeRefinement = 3;
+  /// The default of edgeThreshold.
+  static constexpr float kDefaultEdgeThreshold = 0.02f;
 
   /// GPU uploads and frames (summed over contexts).
   const shapetf::RenderStatistics& getStatistics() const { return statistics_; }

@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// The per-tile ray set-up that the CPU ray caster's sample loops share (core/RayCasterTile.cpp,
+/// core/RayCasterCubic.cpp): a tile's pixel bounds, each pixel's segment (core/RayCastView.h) and
+/// its first sample and step in padded voxel coordinates. Internal to core/RayCaster.
+
+#include <ShapeTF/core/RayCastView.h>
+#include <ShapeTF/core/VolumeGeometry.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+namespace shapetf::raycast {
+
+/// One pixel's ray: its segment, sample 0 at padded voxel coordinate q0, dq between samples, and
+/// where its four RGBA bytes go.
+struct TileRay {
+  RaySegment segment; ///< core/RayCastView.h
+  float q0[3];        ///< sample 0, padded voxel coordinates
+  float dq[3];        ///< one step, padded voxel coordinates
+  std::uint8_t* pixel; ///< its premultiplied RGBA bytes
+};
+
+/// Calls f(ray) for every pixel of tile `tile` (tiles of tileSize^2 pixels, row-major over the
+/// image) whose ray meets the box; `pad` is the padded copy's margin in voxels (a voxel centre i
+/// of the volume is at padded coordinate i + pad).
+template <typename F>
+void forEachTileRay(const RayCastView& view, const RayCastParameters& p, const Box& box, float voxel, const float inv[3],
+                    int pad, int tileSize, int tile, std::uint8_t* rgba, F&& f) {
+  const int tilesX = (view.width + tileSize - 1) / tileSize;
+  const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
+  const int x1 = std::min(view.width, x0 + tileSize), y1 = std::min(view.height, y0 + tileSize);
+  TileRay r{};
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      r.segment = raySegment(view, box, voxel, p, x, y);
+      if (r.segment.count == 0) continue;
+      const RaySegment& s = r.segment;
+      for (int a = 0; a < 3; ++a) {
+        r.q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (static_cast<float>(pad) - 0.5f);
+        r.dq[a] = s.direction[a] * s.step * inv[a];
+      }
+      r.pixel = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+      f(r);
+    }
+  }
+}
+
+} // namespace shapetf::raycast
