@@ -247,6 +247,9 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     glUniform1i(p.preIntegrated, table ? 1 : 0);
     glUniform1i(p.preTable, 4);
     glUniform1i(p.preSize, table ? table->size() : 2);
+    const EdgeRefinement edges = edgeRefinementSteps(q, lut_.size());
+    glUniform1i(p.edgeSteps, edges.steps);
+    glUniform1f(p.edgeSpan, edges.span);
     glUniform1f(p.preMin, table ? static_cast<float>(table->positionMin()) : 0.0f);
     glUniform1f(p.preScale, table ? static_cast<float>((table->size() - 1) / (table->positionMax() - table->positionMin())) : 0.0f);
     drawQuad();

@@ -57,6 +57,8 @@ uniform sampler2D preTable;
 uniform int preSize;
 uniform float preMin;
 uniform float preScale;
+uniform int edgeSteps;
+uniform float edgeSpan;
 
 // The pre-integrated mean (E, S) of a slab: bilinear between the grid points, as
 // PreIntegratedTable::lookup (texelFetch: no filtering precision loss).
@@ -86,11 +88,13 @@ float jitterOffset(ivec2 p) {
 
 vec4 lutEntry(int i) { return texelFetch(lut, ivec2(i % lutWidth, i / lutWidth), 0); }
 
-vec4 classify(float s) {
-  float x = clamp(valueScale * s + valueOffset, 0.0, float(lutSize - 1));
+vec4 classifyPosition(float position) {
+  float x = clamp(position, 0.0, float(lutSize - 1));
   int i = int(x);
   return mix(lutEntry(i), lutEntry(min(i + 1, lutSize - 1)), x - float(i));
 }
+
+vec4 classify(float s) { return classifyPosition(valueScale * s + valueOffset); }
 
 #ifdef CUBIC
 // The cubic B-spline of core/CubicSampling.h from 8 trilinear fetches (the two-fetch form per
@@ -152,6 +156,50 @@ vec3 gradientAt(vec3 tc) {
               value(tc + vec3(0, 0, invDims.z)) - value(tc - vec3(0, 0, invDims.z)));
 }
 #endif
+
+// Edge refinement (core/RayCastView.h): a step split into edgeSteps sub-steps where its two
+// table positions differ by more than edgeSpan.
+bool refined(int k, float front, float back) { return edgeSteps > 1 && k > 0 && abs(back - front) > edgeSpan; }
+
+// Headlight factors (light, specular, 1) at tc; (1, 0, 0) where the gradient defines no normal.
+vec3 shadingFactors(vec3 tc, vec3 dir) {
+  vec3 g = gradientAt(tc) * gradientScale;
+  float gl = length(g);
+  if (!(gl >= gradientThreshold)) return vec3(1.0, 0.0, 0.0);
+  float nl = abs(dot(g, -dir)) / gl;
+  return vec3(lighting.x + lighting.y * nl, lighting.z * pow(nl, lighting.w), 1.0);
+}
+
+// ALPHA: the pre-integrated slab of means m, r reference thicknesses long, shaded at tc, over C;
+// true once opaque.
+bool compositeSlab(vec4 m, float r, vec3 tc, vec3 dir, inout vec4 C) {
+  if (!(m.a > 0.0)) return false;
+  float tau = m.a * r;
+  float a = 1.0 - exp(-tau);
+  float weight = tau > 1e-6 ? a / m.a : r;
+  vec3 rgb = min(m.rgb * weight, vec3(a));
+  if (shading) {
+    vec3 l = shadingFactors(tc, dir);
+    if (l.z > 0.0) rgb = min(rgb * l.x + vec3(l.y * a), vec3(a));
+  }
+  float t = 1.0 - C.a;
+  C += vec4(rgb * t, a * t);
+  return C.a >= threshold;
+}
+
+// ALPHA: the post-classified sample c for r reference thicknesses, shaded at tc, over C; true
+// once opaque.
+bool compositeSample(vec4 c, float r, vec3 tc, vec3 dir, inout vec4 C) {
+  if (c.a <= 0.0) return false;
+  if (shading) {
+    vec3 l = shadingFactors(tc, dir);
+    if (l.z > 0.0) c.rgb = min(c.rgb * l.x + vec3(l.y), vec3(1.0));
+  }
+  float a = abs(r - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, r));
+  float t = (1.0 - C.a) * a;
+  C += vec4(c.rgb * t, t);
+  return C.a >= threshold;
+}
 
 void main() {
   vec2 pix = gl_FragCoord.xy - viewport.xy;
@@ -237,55 +285,37 @@ void main() {
       nextCheck = k + max(jump, 1);
     }
     vec3 tc = b * invDims;
-    if (mode == 0 && preIntegrated) {
+    if (mode == 0) {
       float back = valueScale * value(tc) + valueOffset;
       float front = back;
       if (k > 0 && previousK == k - 1) {
         front = previous;
-      } else if (k > 0) {
+      } else if (k > 0 && (preIntegrated || edgeSteps > 1)) {
         front = valueScale * value(clamp(q0 + float(k - 1) * dq, vec3(0.0), dims) * invDims) + valueOffset;
       }
       previousK = k;
       previous = back;
-      vec4 m = preMeans(front, back);
-      if (!(m.a > 0.0)) continue;
-      float tau = m.a * ratio;
-      float a = 1.0 - exp(-tau);
-      float weight = tau > 1e-6 ? a / m.a : ratio;
-      vec3 rgb = min(m.rgb * weight, vec3(a));
-      if (shading) {
-        vec3 g = gradientAt(tc) * gradientScale;
-        float gl = length(g);
-        if (gl >= gradientThreshold) {
-          float nl = abs(dot(g, -dir)) / gl;
-          float light = lighting.x + lighting.y * nl;
-          float spec = lighting.z * pow(nl, lighting.w);
-          rgb = min(rgb * light + vec3(spec * a), vec3(a));
+      vec4 m = preIntegrated ? preMeans(front, back) : vec4(1.0);
+      if (refined(k, front, back) && m.a > 0.0) {
+        // Edge refinement: edgeSteps sub-steps, each sampled and classified on its own.
+        float sub = 1.0 / float(edgeSteps);
+        bool opaque = false;
+        float f = front;
+        for (int i = 1; i <= edgeSteps && !opaque; ++i) {
+          vec3 stc = i == edgeSteps ? tc : clamp(q0 + (float(k - 1) + float(i) * sub) * dq, vec3(0.0), dims) * invDims;
+          float s = i == edgeSteps ? back : valueScale * value(stc) + valueOffset;
+          opaque = preIntegrated ? compositeSlab(preMeans(f, s), ratio * sub, stc, dir, C)
+                                 : compositeSample(classifyPosition(s), ratio * sub, stc, dir, C);
+          f = s;
         }
+        if (opaque) break;
+        continue;
       }
-      float t = 1.0 - C.a;
-      C += vec4(rgb * t, a * t);
-      if (C.a >= threshold) break;
+      if (preIntegrated ? compositeSlab(m, ratio, tc, dir, C) : compositeSample(classifyPosition(back), ratio, tc, dir, C)) break;
       continue;
     }
     vec4 c = classify(value(tc));
-    if (mode == 0) {
-      if (c.a <= 0.0) continue;
-      if (shading) {
-        vec3 g = gradientAt(tc) * gradientScale;
-        float gl = length(g);
-        if (gl >= gradientThreshold) {
-          float nl = abs(dot(g, -dir)) / gl;
-          float light = lighting.x + lighting.y * nl;
-          float spec = lighting.z * pow(nl, lighting.w);
-          c.rgb = min(c.rgb * light + vec3(spec), vec3(1.0));
-        }
-      }
-      float a = abs(ratio - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
-      float t = (1.0 - C.a) * a;
-      C += vec4(c.rgb * t, t);
-      if (C.a >= threshold) break;
-    } else if (mode == 1) {
+    if (mode == 1) {
       C = max(C, vec4(c.rgb * c.a, c.a));
     } else {
       C += vec4(c.rgb * c.a, c.a) * aipWeight;

@@ -87,6 +87,8 @@ void locate(RaycastProgram& p) {
   p.preIntegrated = at("preIntegrated");
   p.preTable = at("preTable");
   p.preSize = at("preSize");
+  p.edgeSteps = at("edgeSteps");
+  p.edgeSpan = at("edgeSpan");
   p.preMin = at("preMin");
   p.preScale = at("preScale");
 }

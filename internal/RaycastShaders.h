@@ -18,6 +18,7 @@ struct RaycastProgram {
   GLint clipCount = -1, clip = -1, useDepth = -1, sceneDepth = -1;
   GLint shading = -1, lighting = -1, gradientThreshold = -1, gradientScale = -1;
   GLint preIntegrated = -1, preTable = -1, preSize = -1, preMin = -1, preScale = -1;
+  GLint edgeSteps = -1, edgeSpan = -1;
 };
 
 class RaycastShaders {

@@ -81,6 +81,8 @@ struct RaycastScene {
   std::vector<std::uint8_t> reference(shapetf::RayCastParameters p) const {
     p.interpolation = shapetf::Interpolation::Cubic;
     p.shading.enabled = raycaster->shading.getValue();
+    p.edgeRefinement = raycaster->edgeRefinement.getValue();
+    p.edgeThreshold = raycaster->edgeThreshold.getValue();
     return shapetf::rayCastReference(*slices.volume, *slices.lut->getTable(), p, view(), {0, 0, 0});
   }
   SliceScene slices;
@@ -201,7 +203,10 @@ TEST_CASE("ray casting with CUBIC matches the cubic reference on both backends",
   scene.raycaster->interactiveSampleDistance = 1.0f;
   scene.raycaster->interactiveHalfResolution = FALSE;
   scene.raycaster->interpolation = SoVolumeRaycaster::LINEAR;
+  // ... and without edge refinement (the frame below has the default, 3, which dragging drops).
+  scene.raycaster->edgeRefinement = 1;
   const auto linear = renderer.render(scene.slices.root);
+  scene.raycaster->edgeRefinement = 3;
   scene.raycaster->interpolation = SoVolumeRaycaster::CUBIC;
   const auto cubic = renderer.render(scene.slices.root);
   scene.raycaster->interacting = TRUE;

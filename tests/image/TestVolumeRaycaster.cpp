@@ -92,6 +92,8 @@ struct RaycastScene {
     if (raycaster->classification.getValue() == SoVolumeRaycaster::PREINTEGRATED)
       p.classification = shapetf::ClassificationMode::PreIntegrated;
     p.preIntegrationQuality = raycaster->preIntegrationQuality.getValue();
+    p.edgeRefinement = raycaster->edgeRefinement.getValue();
+    p.edgeThreshold = raycaster->edgeThreshold.getValue();
     return p;
   }
   std::vector<std::uint8_t> reference(const shapetf::RayCastView& v) const {

@@ -285,6 +285,8 @@ TEST_CASE("every transparency type: a cube after the ray caster in the graph is 
     }
   shapetf::RayCastParameters parameters;
   parameters.sampleDistance = caster->sampleDistance.getValue();
+  parameters.edgeRefinement = caster->edgeRefinement.getValue();
+  parameters.edgeThreshold = caster->edgeThreshold.getValue();
   const auto table = scene.lut->getTable();
   REQUIRE(table);
   // C + (1 - A) background, from the reference over black (C) and over white ((1 - A) 255 + C).
