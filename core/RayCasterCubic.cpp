@@ -15,9 +15,6 @@
 namespace shapetf {
 namespace {
 
-constexpr int kTile = 16;  // as core/RayCaster.cpp
-constexpr int kPad = 2;    // the padded copy's margin: exactly what a cubic sample reaches
-
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), 1.0f) * 255.0f + 0.5f); }
 
 } // namespace

@@ -358,6 +358,8 @@ TEST_CASE("quality: pre-integrated at one voxel is closer to 8x the samples than
     scene.raycaster->sampleDistance = distance;
     return renderer.render(scene.root);
   };
+  // The classifications compared as before edge refinement (its gain is checked at the end).
+  scene.raycaster->edgeRefinement = 1;
   const auto fine = render(SoVolumeRaycaster::PREINTEGRATED, 0.125f);
   const auto finePost = render(SoVolumeRaycaster::POST, 0.125f);
   const auto pre = render(SoVolumeRaycaster::PREINTEGRATED, 1.0f);
@@ -374,6 +376,13 @@ TEST_CASE("quality: pre-integrated at one voxel is closer to 8x the samples than
   CHECK(preDb >= postDb + 2.0);
   CHECK(preDbPost >= postDbPost + 2.0);
   keep("quality-cta01", pre, post);
+  // Edge refinement at its defaults (docs/raycasting.md, "Edge refinement"): measured 40.0 dB
+  // against 32.0 dB without, against the same 8x image.
+  scene.raycaster->edgeRefinement = 3;
+  const double refinedDb = shapetf::psnr(render(SoVolumeRaycaster::PREINTEGRATED, 1.0f), fine);
+  INFO("pre-integrated with edge refinement " << refinedDb << " dB");
+  CHECK(refinedDb >= 38.0);
+  CHECK(refinedDb >= preDb + 5.0);
   engine->unref();
   params->unref();
 }
