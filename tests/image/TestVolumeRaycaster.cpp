@@ -376,7 +376,7 @@ TEST_CASE("quality: pre-integrated at one voxel is closer to 8x the samples than
   CHECK(preDb >= postDb + 2.0);
   CHECK(preDbPost >= postDbPost + 2.0);
   keep("quality-cta01", pre, post);
-  // Edge refinement at its defaults (docs/raycasting.md, "Edge refinement"): measured 40.0 dB
+  // Edge refinement at its defaults (docs/raycasting.md, "Edge refinement"): measured 40.4 dB
   // against 32.0 dB without, against the same 8x image.
   scene.raycaster->edgeRefinement = 3;
   const double refinedDb = shapetf::psnr(render(SoVolumeRaycaster::PREINTEGRATED, 1.0f), fine);
