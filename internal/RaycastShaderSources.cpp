@@ -54,6 +54,8 @@ uniform sampler2D preTable;
 uniform int preSize;
 uniform float preMin;
 uniform float preScale;
+uniform int edgeSteps;
+uniform float edgeSpan;
 
 // The pre-integrated mean (E, S) of a slab: bilinear between the grid points, as
 // PreIntegratedTable::lookup (texelFetch: no filtering precision loss).
@@ -71,11 +73,13 @@ vec3 unproject(vec3 ndc) {
   return p.xyz / p.w;
 }
 
-vec4 classify(float s) {
-  float x = clamp(valueScale * s + valueOffset, 0.0, float(lutSize - 1));
+vec4 classifyPosition(float position) {
+  float x = clamp(position, 0.0, float(lutSize - 1));
   int i = int(x);
   return mix(lutEntry(i), lutEntry(min(i + 1, lutSize - 1)), x - float(i));
 }
+
+vec4 classify(float s) { return classifyPosition(valueScale * s + valueOffset); }
 
 #ifdef CUBIC
 // The shared spline (internal/ShaderCommonSources.cpp) in texture coordinates of `volume`.
@@ -100,6 +104,35 @@ vec3 shadeAt(vec3 rgb, float a, vec3 tc, vec3 dir) {
   vec3 g = gradientAt(tc) * gradientScale;
   float gl = length(g);
   return gl >= gradientThreshold ? shade(rgb, a, abs(dot(g, -dir)) / gl) : rgb;
+}
+
+// Edge refinement (core/RayCastView.h): a step split into edgeSteps sub-steps where its two
+// table positions differ by more than edgeSpan.
+bool refined(int k, float front, float back) { return edgeSteps > 1 && k > 0 && abs(back - front) > edgeSpan; }
+
+// ALPHA: the pre-integrated slab of means m, r reference thicknesses long, shaded at tc, over C;
+// true once opaque.
+bool compositeSlab(vec4 m, float r, vec3 tc, vec3 dir, inout vec4 C) {
+  if (!(m.a > 0.0)) return false;
+  float tau = m.a * r;
+  float a = 1.0 - exp(-tau);
+  float weight = tau > 1e-6 ? a / m.a : r;
+  vec3 rgb = min(m.rgb * weight, vec3(a));
+  if (shading) rgb = shadeAt(rgb, a, tc, dir);
+  float t = 1.0 - C.a;
+  C += vec4(rgb * t, a * t);
+  return C.a >= threshold;
+}
+
+// ALPHA: the post-classified sample c for r reference thicknesses, shaded at tc, over C; true
+// once opaque.
+bool compositeSample(vec4 c, float r, vec3 tc, vec3 dir, inout vec4 C) {
+  if (c.a <= 0.0) return false;
+  if (shading) c.rgb = shadeAt(c.rgb, 1.0, tc, dir);
+  float a = abs(r - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, r));
+  float t = (1.0 - C.a) * a;
+  C += vec4(c.rgb * t, t);
+  return C.a >= threshold;
 }
 
 void main() {
@@ -186,37 +219,37 @@ void main() {
       nextCheck = k + max(jump, 1);
     }
     vec3 tc = b * invDims;
-    if (mode == 0 && preIntegrated) {
+    if (mode == 0) {
       float back = valueScale * value(tc) + valueOffset;
       float front = back;
       if (k > 0 && previousK == k - 1) {
         front = previous;
-      } else if (k > 0) {
+      } else if (k > 0 && (preIntegrated || edgeSteps > 1)) {
         front = valueScale * value(clamp(q0 + float(k - 1) * dq, vec3(0.0), dims) * invDims) + valueOffset;
       }
       previousK = k;
       previous = back;
-      vec4 m = preMeans(front, back);
-      if (!(m.a > 0.0)) continue;
-      float tau = m.a * ratio;
-      float a = 1.0 - exp(-tau);
-      float weight = tau > 1e-6 ? a / m.a : ratio;
-      vec3 rgb = min(m.rgb * weight, vec3(a));
-      if (shading) rgb = shadeAt(rgb, a, tc, dir);
-      float t = 1.0 - C.a;
-      C += vec4(rgb * t, a * t);
-      if (C.a >= threshold) break;
+      vec4 m = preIntegrated ? preMeans(front, back) : vec4(1.0);
+      if (refined(k, front, back) && m.a > 0.0) {
+        // Edge refinement: edgeSteps sub-steps, each sampled and classified on its own.
+        float sub = 1.0 / float(edgeSteps);
+        bool opaque = false;
+        float f = front;
+        for (int i = 1; i <= edgeSteps && !opaque; ++i) {
+          vec3 stc = i == edgeSteps ? tc : clamp(q0 + (float(k - 1) + float(i) * sub) * dq, vec3(0.0), dims) * invDims;
+          float s = i == edgeSteps ? back : valueScale * value(stc) + valueOffset;
+          opaque = preIntegrated ? compositeSlab(preMeans(f, s), ratio * sub, stc, dir, C)
+                                 : compositeSample(classifyPosition(s), ratio * sub, stc, dir, C);
+          f = s;
+        }
+        if (opaque) break;
+        continue;
+      }
+      if (preIntegrated ? compositeSlab(m, ratio, tc, dir, C) : compositeSample(classifyPosition(back), ratio, tc, dir, C)) break;
       continue;
     }
     vec4 c = classify(value(tc));
-    if (mode == 0) {
-      if (c.a <= 0.0) continue;
-      if (shading) c.rgb = shadeAt(c.rgb, 1.0, tc, dir);
-      float a = abs(ratio - 1.0) <= 1e-6 ? c.a : (c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, ratio));
-      float t = (1.0 - C.a) * a;
-      C += vec4(c.rgb * t, t);
-      if (C.a >= threshold) break;
-    } else if (mode == 1) {
+    if (mode == 1) {
       C = max(C, vec4(c.rgb * c.a, c.a));
     } else {
       C += vec4(c.rgb * c.a, c.a) * aipWeight;
