@@ -18,6 +18,7 @@
 #include <ShapeTF/nodes/SoTFCommand.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
 #include <ShapeTF/nodes/SoTFExaminer.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
@@ -49,6 +50,7 @@ void init() {
   SoLutElement::initClass();
   SoTrapezoid::initClass();
   SoGlobalLUT::initClass();
+  SoTFParams::initClass();
   SoTFParams1D::initClass();
   SoLUT1D::initClass();
   SoTFViewportGroup::initClass();

@@ -4,7 +4,7 @@
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoPCA.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 
 #include <Inventor/nodes/SoSeparator.h>
 
@@ -20,14 +20,14 @@ SessionAutosave::SessionAutosave(std::string directory) : directory_(std::move(d
   recovery_ = std::filesystem::exists(directory_ + "/running.lock", ec) && std::filesystem::exists(autosavePath(), ec);
 }
 
-bool SessionAutosave::readRecovery(SoTFParams1D** tf, SoPCA** pca, std::string* error) const {
+bool SessionAutosave::readRecovery(SoTFParams** tf, SoPCA** pca, std::string* error) const {
   if (tf) *tf = nullptr;
   if (pca) *pca = nullptr;
   SoSeparator* root = readIvFile(autosavePath(), error);
   if (!root) return false;
   root->ref();
   if (tf) {
-    *tf = static_cast<SoTFParams1D*>(findFirstNode(root, SoTFParams1D::getClassTypeId()));
+    *tf = static_cast<SoTFParams*>(findFirstNode(root, SoTFParams::getClassTypeId()));
     if (*tf) (*tf)->ref();
   }
   if (pca) {
@@ -49,7 +49,7 @@ bool SessionAutosave::begin(std::string* error) {
   return true;
 }
 
-bool SessionAutosave::save(SoTFParams1D* tf, SoPCA* pca, std::string* error) {
+bool SessionAutosave::save(SoTFParams* tf, SoPCA* pca, std::string* error) {
   SoSeparator* root = new SoSeparator;
   root->ref();
   if (tf) root->addChild(tf);

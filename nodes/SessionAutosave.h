@@ -3,7 +3,8 @@
 /// SessionAutosave: keeps a copy of the current transfer function and PCA set in a folder while
 /// an application runs, so that after a crash the next start can offer them back.
 ///
-/// The folder holds `autosave.iv` (an SoSeparator with the SoTFParams1D and the SoPCA, written
+/// The folder holds `autosave.iv` (an SoSeparator with the description, an SoTFParams1D or
+/// SoTFParams2D, and the SoPCA, written
 /// through writeIvFile(), so always whole) and `running.lock` while a session is open. A session
 /// that ends with finish() removes both; one that crashes leaves them, and the next
 /// SessionAutosave on the folder reports hasRecovery(). Nothing here changes the nodes it saves.
@@ -13,7 +14,7 @@
 #include <string>
 
 class SoPCA;
-class SoTFParams1D;
+class SoTFParams;
 
 namespace ShapeTF {
 
@@ -33,13 +34,14 @@ public:
 
   /// Reads the earlier session's autosave; the nodes come back referenced (unref them), either
   /// may be NULL when it was not saved. False with `error` when the file cannot be read.
-  bool readRecovery(SoTFParams1D** tf, SoPCA** pca, std::string* error) const;
+  /// The description is the first SoTFParams (of either kind) of the file.
+  bool readRecovery(SoTFParams** tf, SoPCA** pca, std::string* error) const;
 
   /// Marks this session as running. False with `error` when the folder cannot be written.
   bool begin(std::string* error);
   /// Writes `tf` and `pca` (either may be NULL) when they differ from the last save. Returns
   /// false with `error` on a failed write (the previous autosave stays).
-  bool save(SoTFParams1D* tf, SoPCA* pca, std::string* error);
+  bool save(SoTFParams* tf, SoPCA* pca, std::string* error);
   /// A clean end: removes the autosave and the lock.
   void finish();
 

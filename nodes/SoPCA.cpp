@@ -111,7 +111,7 @@ std::string SoPCA::storedSetProblem() const {
     if (stride == 5)
       return "numParamsPerTF " + std::to_string(p) + " is not a positive multiple of 5 (five per trapezoid)";
     return "numParamsPerTF " + std::to_string(p) + " is not a positive multiple of 9 (nine per primitive" +
-           (connectedParams2D() ? " of the connected SoTFParams2D)" : ")");
+           (connectedDescription() ? " of the connected " + descriptionKind() + ")" : std::string(")"));
   }
   if (static_cast<long>(data.getNum()) != static_cast<long>(n) * p)
     return "data has " + std::to_string(data.getNum()) + " values, numTFs " + std::to_string(n) +

@@ -157,8 +157,7 @@
 
 class SoFieldSensor;
 class SoSensor;
-class SoTFParams1D;
-class SoTFParams2D;
+class SoTFParams;
 
 /// The statistical TF model learned from expert TFs (thesis 5.3, 6.2-6.4); see the file description.
 class SHAPETF_EXPORT SoPCA : public SoNode {
@@ -289,8 +288,8 @@ private:
   void watchFields();
   static void fieldChanged(void* data, SoSensor* sensor);
   void react(const SoField* field);
-  SoTFParams1D* connectedParams() const;
-  SoTFParams2D* connectedParams2D() const;
+  // The description in params, either kind; NULL for none or another node type.
+  SoTFParams* connectedDescription() const;
   // The connected description (SoPCADescription.cpp): its parameter vector, ramp flags (one per
   // trapezoid for 1D, isSimple and gradientIsSimple per primitive for 2D), primitive tissue
   // names and every problem that keeps it from being saved. False, with `problems` saying why,

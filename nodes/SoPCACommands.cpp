@@ -149,7 +149,7 @@ void SoPCA::doApplySaved() {
 }
 
 void SoPCA::writeOutput() {
-  if (!connectedParams() && !connectedParams2D())
+  if (!connectedDescription())
     return refuse("output not written: no SoTFParams1D is connected to params (nor an SoTFParams2D)");
   const std::vector<bool> ramps = descriptionRamps();
   shapetf::PcaOutput out;

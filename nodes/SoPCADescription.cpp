@@ -6,24 +6,16 @@
 #include <ShapeTF/core/TransferFunction.h>
 #include <ShapeTF/core/TransferFunction2D.h>
 #include <ShapeTF/core/TrapezoidValidity.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
-#include <ShapeTF/nodes/SoTrapezoid.h>
-#include <ShapeTF/nodes/SoTrapezoid2D.h>
 
-SoTFParams1D* SoPCA::connectedParams() const {
+SoTFParams* SoPCA::connectedDescription() const {
   SoNode* n = params.getValue();
-  return n && n->isOfType(SoTFParams1D::getClassTypeId()) ? static_cast<SoTFParams1D*>(n) : nullptr;
-}
-
-SoTFParams2D* SoPCA::connectedParams2D() const {
-  SoNode* n = params.getValue();
-  return n && n->isOfType(SoTFParams2D::getClassTypeId()) ? static_cast<SoTFParams2D*>(n) : nullptr;
+  return n && n->isOfType(SoTFParams::getClassTypeId()) ? static_cast<SoTFParams*>(n) : nullptr;
 }
 
 int SoPCA::getParametersPerPrimitive() const {
-  if (connectedParams2D()) return shapetf::Trapezoid2D::kParameterCount;
-  if (connectedParams()) return shapetf::Trapezoid::kParameterCount;
+  if (const SoTFParams* p = connectedDescription()) return p->getParametersPerPrimitive();
   // No description to ask: a stored set that only nine-per-primitive vectors explain is 2D.
   const int p = numParamsPerTF.getValue();
   if (p > 0 && p % shapetf::Trapezoid2D::kParameterCount == 0 && p % shapetf::Trapezoid::kParameterCount != 0)
@@ -31,26 +23,23 @@ int SoPCA::getParametersPerPrimitive() const {
   return shapetf::Trapezoid::kParameterCount;
 }
 
-std::string SoPCA::descriptionKind() const { return connectedParams2D() ? "SoTFParams2D" : "SoTFParams1D"; }
+std::string SoPCA::descriptionKind() const {
+  const SoTFParams* p = connectedDescription();
+  return p ? p->getTypeId().getName().getString() : "SoTFParams1D";
+}
 
 std::vector<bool> SoPCA::descriptionRamps() const {
-  std::vector<bool> ramps;
-  if (SoTFParams2D* p = connectedParams2D()) {
-    for (int i = 0; i < p->getNumTrapezoids(); ++i) {
-      ramps.push_back(p->getTrapezoid(i)->isSimple.getValue() != FALSE);
-      ramps.push_back(p->getTrapezoid(i)->gradientIsSimple.getValue() != FALSE);
-    }
-  } else if (SoTFParams1D* p = connectedParams()) {
-    for (int i = 0; i < p->getNumTrapezoids(); ++i) ramps.push_back(p->getTrapezoid(i)->isSimple.getValue() != FALSE);
-  }
-  return ramps;
+  const SoTFParams* p = connectedDescription();
+  return p ? p->getRampFlags() : std::vector<bool>{};
 }
 
 bool SoPCA::readDescription(std::vector<float>& vec, std::vector<bool>& ramps, std::vector<std::string>& tissueNames,
                             std::vector<std::string>& problems) const {
   ramps = descriptionRamps();
-  if (SoTFParams2D* p = connectedParams2D()) {
-    const shapetf::TransferFunction2D tf = p->toModel(&problems);
+  const SoTFParams* description = connectedDescription();
+  // The messages and tissue lists keep each kind's words (trapezoids in 1D, primitives in 2D).
+  if (description && description->isOfType(SoTFParams2D::getClassTypeId())) {
+    const shapetf::TransferFunction2D tf = static_cast<const SoTFParams2D*>(description)->toModel(&problems);
     if (tf.primitives.empty()) problems.push_back("the description has no primitives");
     for (size_t i = 0; i < tf.primitives.size(); ++i) {
       const auto v = shapetf::checkTrapezoid2D(tf.primitives[i]);
@@ -60,8 +49,8 @@ bool SoPCA::readDescription(std::vector<float>& vec, std::vector<bool>& ramps, s
     tissueNames = shapetf::primitiveTissues(tf);
     return true;
   }
-  if (SoTFParams1D* p = connectedParams()) {
-    const shapetf::TransferFunction tf = p->toModel(&problems);
+  if (description) {
+    const shapetf::TransferFunction tf = description->toModel1D(&problems);
     if (tf.trapezoids.empty()) problems.push_back("the description has no trapezoids");
     for (size_t i = 0; i < tf.trapezoids.size(); ++i) {
       const auto v = shapetf::checkTrapezoid(tf.trapezoids[i]);
@@ -78,8 +67,7 @@ bool SoPCA::readDescription(std::vector<float>& vec, std::vector<bool>& ramps, s
 }
 
 bool SoPCA::writeDescription(const std::vector<float>& vec, std::string& error) {
-  if (SoTFParams2D* p = connectedParams2D()) return p->setParameterVector(vec, &error);
-  if (SoTFParams1D* p = connectedParams()) return p->setParameterVector(vec, &error);
+  if (SoTFParams* p = connectedDescription()) return p->setParameterVector(vec, &error);
   error = "no SoTFParams1D is connected to params (nor an SoTFParams2D)";
   return false;
 }

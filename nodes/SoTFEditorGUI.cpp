@@ -44,6 +44,7 @@ void copyEnumNames(SoField*, const char*) {}
 void SoTFEditorGUI::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
   SoTFParams1D::initClass();
+  SoTFParams2D::initClass();
   SoTransferEditor::initClass();
   SO_NODE_INIT_CLASS(SoTFEditorGUI, SoNode, "Node");
 }
@@ -88,7 +89,6 @@ SoTFEditorGUI::~SoTFEditorGUI() {
   disconnectAll(descriptionPairs_);
   hold(connectedEditor_, nullptr);
   hold(connectedParams_, nullptr);
-  hold(connected2D_, nullptr);
   hold(connectedLut_, nullptr);
 }
 
@@ -98,9 +98,9 @@ std::vector<std::string> SoTFEditorGUI::mirroredFieldNames() {
 #undef SHAPETF_FIELD_NAME
 }
 
-SoTFParams1D* SoTFEditorGUI::description() const {
+SoTFParams* SoTFEditorGUI::description() const {
   SoNode* n = params.getValue();
-  return n && n->isOfType(SoTFParams1D::getClassTypeId()) ? static_cast<SoTFParams1D*>(n) : nullptr;
+  return n && n->isOfType(SoTFParams::getClassTypeId()) ? static_cast<SoTFParams*>(n) : nullptr;
 }
 
 void SoTFEditorGUI::report(const std::string& message, bool problem) {
@@ -182,7 +182,7 @@ void SoTFEditorGUI::connectEditor() {
 
 void SoTFEditorGUI::connectDescription() {
   disconnectAll(descriptionPairs_);
-  SoTFParams1D* p = description();
+  SoTFParams* p = description();
   hold(connectedParams_, p);
   hold(connectedLut_, nullptr);
   if (!p) return;
@@ -214,7 +214,7 @@ void SoTFEditorGUI::notify(SoNotList* list) {
       setModified(false);
     }
   } else if (f == &params) {
-    SoTFParams1D* p = description();
+    SoTFParams* p = description();
     if (p != connectedParams_) {
       connectDescription();
       setModified(false);
@@ -222,14 +222,6 @@ void SoTFEditorGUI::notify(SoNotList* list) {
       // The description's contents changed; it may have a new colourbar node.
       if (p->globalLUT.getValue() != connectedLut_) connectDescription();
       setModified(true);
-    } else if (SoTFParams2D* p2 = description2D()) {
-      // A 2D description has no mirrored fields; only its edits count.
-      if (p2 != connected2D_) {
-        hold(connected2D_, p2);
-        setModified(false);
-      } else {
-        setModified(true);
-      }
     }
   } else if (f == &loadTF) {
     doLoadTF();
@@ -257,9 +249,9 @@ SbBool SoTFEditorGUI::readInstance(SoInput* in, unsigned short flags) {
 }
 
 void SoTFEditorGUI::doLoadColorBar() {
-  SoTFParams1D* p = description();
+  SoTFParams* p = description();
   const std::string path = colorBarFile.getValue().getString();
-  if (!p) return report("loadColorBar: params holds no SoTFParams1D", true);
+  if (!p) return report("loadColorBar: params holds no SoTFParams1D or SoTFParams2D", true);
   if (path.empty()) return report("loadColorBar: colorBarFile is empty", true);
   std::string error;
   SoSeparator* root = ShapeTF::readIvFile(path, &error);
@@ -284,9 +276,9 @@ void SoTFEditorGUI::doLoadColorBar() {
 }
 
 void SoTFEditorGUI::doSaveColorBar() {
-  SoTFParams1D* p = description();
+  SoTFParams* p = description();
   const std::string path = colorBarFile.getValue().getString();
-  if (!p) return report("saveColorBar: params holds no SoTFParams1D", true);
+  if (!p) return report("saveColorBar: params holds no SoTFParams1D or SoTFParams2D", true);
   if (path.empty()) return report("saveColorBar: colorBarFile is empty", true);
   SoNode* g = p->globalLUT.getValue();
   if (!g || !g->isOfType(SoGlobalLUT::getClassTypeId())) {
@@ -303,8 +295,8 @@ void SoTFEditorGUI::doSaveColorBar() {
 }
 
 void SoTFEditorGUI::colorBarEdited() {
-  SoTFParams1D* p = description();
-  if (!p) return report("globalLUTColors/globalLUTPositions: params holds no SoTFParams1D; not applied", true);
+  SoTFParams* p = description();
+  if (!p) return report("globalLUTColors/globalLUTPositions: params holds no SoTFParams1D or SoTFParams2D; not applied", true);
   if (!connectedLut_) {
     auto* lut = new SoGlobalLUT;
     lut->colors = globalLUTColors;

@@ -22,9 +22,10 @@
 ///   pointerOpacity (SoSFFloat) and readout (SoSFString), which an application shows in its
 ///   status bar. Their meaning, ranges and defaults are SoTransferEditor's.
 ///
-/// Fields of the description `params` (mirrored the same way from the SoTFParams1D in `params`
-/// and its SoGlobalLUT, whenever those change; with no SoTFParams1D they are not connected):
-///   - units (SoSFEnum Units): HOUNSFIELD, NORMALIZED or SCALAR, as SoTFParams1D::units.
+/// Fields of the description `params` (mirrored the same way from the description in `params`,
+/// an SoTFParams1D or SoTFParams2D, and its SoGlobalLUT, whenever those change; with no
+/// description they are not connected):
+///   - units (SoSFEnum Units): HOUNSFIELD, NORMALIZED or SCALAR, as SoTFParams::units.
 ///     Default HOUNSFIELD.
 ///   - globalLUTColors (SoMFColor), globalLUTPositions (SoMFFloat): the global colourbar (thesis
 ///     4.2.2), as SoGlobalLUT's colors and positions. Writing them when the description has no
@@ -103,15 +104,14 @@
 #include <utility>
 #include <vector>
 
-class SoTFParams1D;
-class SoTFParams2D;
+class SoTFParams;
 
 /// The user-interface node of the TF editor (thesis 4.1.2); see the file description.
 class SHAPETF_EXPORT SoTFEditorGUI : public SoNode {
   SO_NODE_HEADER(SoTFEditorGUI);
 
 public:
-  /// Units of the description's data values, as SoTFParams1D::Units.
+  /// Units of the description's data values, as SoTFParams::Units.
   enum Units { HOUNSFIELD, NORMALIZED, SCALAR };
 
   /// Registers the class with Coin (ShapeTF::init() calls it).
@@ -126,7 +126,7 @@ public:
   // Mirrored from the editor (one list, declared in nodes/SoTransferEditor.h).
   SHAPETF_TRANSFER_EDITOR_GUI_FIELDS(SHAPETF_DECLARE_FIELD)
   // Of the description.
-  /// Units of the description (Units), mirrored from SoTFParams1D::units. Default HOUNSFIELD.
+  /// Units of the description (Units), mirrored from SoTFParams::units. Default HOUNSFIELD.
   SoSFEnum units;
   /// Colours of the description's global colourbar (SoGlobalLUT::colors). Default empty.
   SoMFColor globalLUTColors;
@@ -171,9 +171,7 @@ private:
   void disconnectAll(std::vector<std::pair<SoField*, SoField*>>& pairs);
   void mirror(SoField* mine, SoField* theirs, std::vector<std::pair<SoField*, SoField*>>& pairs);
   bool forward(const SoField* changed, const std::vector<std::pair<SoField*, SoField*>>& pairs);
-  SoTFParams1D* description() const;
-  SoTFParams2D* description2D() const;
-  template <class Params, class Model> void loadInto(Params* p, const std::string& path);
+  SoTFParams* description() const;
   void doLoadTF();
   void doSaveTF();
   void doLoadColorBar();
@@ -186,7 +184,6 @@ private:
   std::vector<std::pair<SoField*, SoField*>> descriptionPairs_;
   SoNode* connectedEditor_ = nullptr;
   SoNode* connectedParams_ = nullptr;
-  SoNode* connected2D_ = nullptr;
   SoNode* connectedLut_ = nullptr;
   int busy_ = 0;
 };

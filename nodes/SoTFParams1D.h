@@ -33,14 +33,7 @@
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/TransferFunction.h>
-
-#include <Inventor/fields/SoMFNode.h>
-#include <Inventor/fields/SoSFEnum.h>
-#include <Inventor/fields/SoSFInt32.h>
-#include <Inventor/fields/SoSFNode.h>
-#include <Inventor/fields/SoSFVec2f.h>
-#include <Inventor/nodes/SoNode.h>
-#include <Inventor/nodes/SoSubNode.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 
 #include <string>
 #include <vector>
@@ -48,32 +41,20 @@
 class SoTrapezoid;
 
 /// A 1D transfer-function description: trapezoids and a global colourbar; see the file description.
-class SHAPETF_EXPORT SoTFParams1D : public SoNode {
+class SHAPETF_EXPORT SoTFParams1D : public SoTFParams {
   SO_NODE_HEADER(SoTFParams1D);
 
 public:
-  /// How editors show values: data units (HU), normalized 0..1, or scalars 0 .. 2^bitsUsed - 1.
-  enum Units { HOUNSFIELD, NORMALIZED, SCALAR };
-
-  /// Registers the class with Coin (ShapeTF::init() calls it).
+  /// Registers the class with Coin, and SoTFParams first (ShapeTF::init() calls it).
   static void initClass();
   SoTFParams1D();
 
-  /// The SoTrapezoid nodes, in order; entries of another type are skipped with a warning. Default empty.
-  SoMFNode trapezoids;
-  /// An SoGlobalLUT, the global colourbar; NULL means none (black). Default NULL.
-  SoSFNode globalLUT;
-  /// Data values (HU for CT) at normalized positions 0 and 1; finite, min < max. Default -1024 3072.
-  SoSFVec2f dataRange;
-  /// Bits of the data, in [1, 16]; LUTs from this description have 2^bitsUsed entries. Default 12.
-  SoSFInt32 bitsUsed;
-  /// How editors show values (Units). Default HOUNSFIELD.
-  SoSFEnum units;
+  // The fields trapezoids, globalLUT, dataRange, bitsUsed and units are SoTFParams's.
 
   /// Number of entries in `trapezoids` that are SoTrapezoid nodes.
-  int getNumTrapezoids() const;
+  int getNumTrapezoids() const override;
   /// The i-th SoTrapezoid (entries of other types are not counted), NULL when out of range.
-  SoTrapezoid* getTrapezoid(int index) const;
+  SoTrapezoid* getTrapezoid(int index) const override;
 
   /// The description as a plain value, exactly as stored (invalid trapezoids are not repaired).
   /// Each entry that cannot be used (a non-SoTrapezoid in the list, a globalLUT of another type,
@@ -85,13 +66,31 @@ public:
   /// when the count matches (so that sensors on them stay attached), otherwise the list is rebuilt.
   void setFromModel(const shapetf::TransferFunction& tf);
 
+  /// 5, the entries per trapezoid of the parameter vector.
+  int getParametersPerPrimitive() const override;
   /// The parameter vector (see above).
-  std::vector<float> getParameterVector() const;
+  std::vector<float> getParameterVector() const override;
   /// Writes a parameter vector into the trapezoids in place. Refuses, changing nothing and
   /// returning false with a message in `error`, when the length is not 5 * getNumTrapezoids()
   /// or an entry is not finite.
-  bool setParameterVector(const std::vector<float>& params, std::string* error = nullptr);
+  bool setParameterVector(const std::vector<float>& params, std::string* error = nullptr) override;
+  /// SoTrapezoid::isSimple of each trapezoid.
+  std::vector<bool> getRampFlags() const override;
+
+  /// toModel() in its lossless 2D form (shapetf::toTransferFunction2D(), default gradient range).
+  shapetf::TransferFunction2D toModel2D(std::vector<std::string>* problems = nullptr) const override;
+  /// setFromModel() of the value axis of `tf`.
+  void setFromModel2D(const shapetf::TransferFunction2D& tf) override;
+  /// setFromModel().
+  void setFromModel1D(const shapetf::TransferFunction& tf) override;
+  /// Every problem of toModel(), of the colourbar and every broken restriction of each trapezoid
+  /// ("SoTFParams1D.trapezoids[1] upperRight: upperLeft 0.6 > upperRight 0.4"); empty when usable.
+  std::vector<std::string> check() const override;
+  /// The value axis of `source`, its colourbar, ranges and units.
+  void copyValuesFrom(const SoTFParams& source) override;
 
 protected:
   ~SoTFParams1D() override;
+  /// "a 1D TF: `shapetf convert --to 2d` makes a 2D one".
+  std::string describeKind() const override;
 };

@@ -1,38 +1,25 @@
 #include <ShapeTF/nodes/SoTFParams2D.h>
 
 #include <ShapeTF/internal/TFParamsFields.h>
-#include <ShapeTF/nodes/IvFile.h>
-#include <ShapeTF/nodes/SoGlobalLUT.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid2D.h>
-
-#include <Inventor/nodes/SoSeparator.h>
 
 SO_NODE_SOURCE(SoTFParams2D);
 
 void SoTFParams2D::initClass() {
   if (getClassTypeId() != SoType::badType()) return;
+  SoTFParams::initClass();
   SoTrapezoid2D::initClass();
-  SoGlobalLUT::initClass();
-  SO_NODE_INIT_CLASS(SoTFParams2D, SoNode, "Node");
+  SO_NODE_INIT_CLASS(SoTFParams2D, SoTFParams, "SoTFParams");
 }
 
 SoTFParams2D::SoTFParams2D() {
   SO_NODE_CONSTRUCTOR(SoTFParams2D);
   const shapetf::TransferFunction2D d;
-  SO_NODE_ADD_FIELD(trapezoids, (nullptr));
-  SO_NODE_ADD_FIELD(globalLUT, (nullptr));
-  SO_NODE_ADD_FIELD(dataRange, (SbVec2f(d.dataMin, d.dataMax)));
-  SO_NODE_ADD_FIELD(bitsUsed, (d.bitsUsed));
-  SO_NODE_ADD_FIELD(units, (HOUNSFIELD));
   SO_NODE_ADD_FIELD(gradientRange, (SbVec2f(d.gradientMin, d.gradientMax)));
   SO_NODE_ADD_FIELD(gradientUnits, (HOUNSFIELD_PER_MM));
-  ShapeTF::internal::defineUnitsEnum(*this);
   SO_NODE_DEFINE_ENUM_VALUE(GradientUnits, HOUNSFIELD_PER_MM);
   SO_NODE_DEFINE_ENUM_VALUE(GradientUnits, NORMALIZED_GRADIENT);
   SO_NODE_SET_SF_ENUM_TYPE(gradientUnits, GradientUnits);
-  trapezoids.setNum(0);
-  trapezoids.setDefault(TRUE);
 }
 
 SoTFParams2D::~SoTFParams2D() = default;
@@ -50,7 +37,7 @@ shapetf::TransferFunction2D SoTFParams2D::toModel(std::vector<std::string>* prob
   shapetf::TransferFunction2D tf;
   ShapeTF::internal::readChildren<SoTrapezoid2D>(
       *this, "SoTFParams2D", tf.primitives, [](const SoTrapezoid2D& t) { return t.toModel2D(); }, report);
-  ShapeTF::internal::readSharedFields(*this, "SoTFParams2D", tf, report);
+  readSharedFields(tf.globalColors, tf.dataMin, tf.dataMax, tf.bitsUsed, problems);
   const SbVec2f gradient = gradientRange.getValue();
   const std::string problem = shapetf::checkGradientRange(gradient[0], gradient[1]);
   if (problem.empty()) {
@@ -67,7 +54,7 @@ shapetf::TransferFunction2D SoTFParams2D::toModel(std::vector<std::string>* prob
 void SoTFParams2D::setFromModel(const shapetf::TransferFunction2D& tf) {
   ShapeTF::internal::writeChildren<SoTrapezoid2D>(
       *this, tf.primitives, [](SoTrapezoid2D& node, const shapetf::Trapezoid2D& t) { node.setFromModel2D(t); });
-  ShapeTF::internal::writeSharedFields(*this, tf);
+  writeSharedFields(tf.globalColors, tf.dataMin, tf.dataMax, tf.bitsUsed);
   if (gradientRange.getValue() != SbVec2f(tf.gradientMin, tf.gradientMax)) {
     gradientRange.setValue(tf.gradientMin, tf.gradientMax);
   }
@@ -98,42 +85,41 @@ bool SoTFParams2D::setParameterVector(const std::vector<float>& params, std::str
   return true;
 }
 
-SoTFParams2D* SoTFParams2D::readFile(const std::string& path, std::string* error) {
-  auto fail = [error](const std::string& message) -> SoTFParams2D* {
-    if (error) *error = message;
-    return nullptr;
-  };
-  std::string readError;
-  SoSeparator* root = ShapeTF::readIvFile(path, &readError);
-  if (!root) return fail(readError);
-  root->ref();
-  SoNode* found = ShapeTF::findFirstNode(root, SoTFParams2D::getClassTypeId());
-  if (!found) {
-    const bool oneD = ShapeTF::findFirstNode(root, SoTFParams1D::getClassTypeId()) != nullptr;
-    root->unref();
-    return fail(path + ": holds no SoTFParams2D node" +
-                (oneD ? std::string(" (it holds an SoTFParams1D, a 1D TF: `shapetf convert --to 2d` makes a 2D one)")
-                      : std::string()));
+std::vector<bool> SoTFParams2D::getRampFlags() const {
+  std::vector<bool> ramps;
+  for (int i = 0; i < getNumTrapezoids(); ++i) {
+    ramps.push_back(getTrapezoid(i)->isSimple.getValue() != FALSE);
+    ramps.push_back(getTrapezoid(i)->gradientIsSimple.getValue() != FALSE);
   }
-  auto* params = static_cast<SoTFParams2D*>(found);
-  const std::vector<std::string> problems = params->check();
-  if (!problems.empty()) {
-    root->unref();
-    std::string message = path + ": ";
-    for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
-    return fail(message);
-  }
-  params->ref();
-  root->unref();
-  return params;
+  return ramps;
 }
 
-bool SoTFParams2D::loadFile(const std::string& path, std::string* error) {
-  SoTFParams2D* read = readFile(path, error);
-  if (!read) return false;
-  setFromModel(read->toModel());
-  units.setValue(read->units.getValue());
-  gradientUnits.setValue(read->gradientUnits.getValue());
-  read->unref();
-  return true;
+int SoTFParams2D::getParametersPerPrimitive() const { return shapetf::Trapezoid2D::kParameterCount; }
+
+shapetf::TransferFunction2D SoTFParams2D::toModel2D(std::vector<std::string>* problems) const {
+  return toModel(problems);
 }
+
+void SoTFParams2D::setFromModel2D(const shapetf::TransferFunction2D& tf) { setFromModel(tf); }
+
+void SoTFParams2D::setFromModel1D(const shapetf::TransferFunction& tf) {
+  const shapetf::TransferFunction2D own = toModel(); // its gradient range, checked
+  setFromModel(shapetf::toTransferFunction2D(tf, own.gradientMin, own.gradientMax));
+}
+
+void SoTFParams2D::copyValuesFrom(const SoTFParams& source) {
+  if (source.isOfType(getClassTypeId())) {
+    const auto& other = static_cast<const SoTFParams2D&>(source);
+    setFromModel(other.toModel());
+    if (gradientUnits.getValue() != other.gradientUnits.getValue()) gradientUnits.setValue(other.gradientUnits.getValue());
+  } else {
+    setFromModel1D(source.toModel1D());
+  }
+  if (units.getValue() != source.units.getValue()) units.setValue(source.units.getValue());
+}
+
+SoTFParams2D* SoTFParams2D::readFile(const std::string& path, std::string* error) {
+  return static_cast<SoTFParams2D*>(SoTFParams::readFile(path, getClassTypeId(), error));
+}
+
+std::string SoTFParams2D::describeKind() const { return "a 2D TF"; }

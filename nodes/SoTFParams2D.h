@@ -48,53 +48,38 @@
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/TransferFunction2D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
+#include <ShapeTF/nodes/SoTrapezoid2D.h>
 
-#include <Inventor/fields/SoMFNode.h>
 #include <Inventor/fields/SoSFEnum.h>
-#include <Inventor/fields/SoSFInt32.h>
-#include <Inventor/fields/SoSFNode.h>
 #include <Inventor/fields/SoSFVec2f.h>
-#include <Inventor/nodes/SoNode.h>
-#include <Inventor/nodes/SoSubNode.h>
 
 #include <string>
 #include <vector>
 
-class SoTrapezoid2D;
-
 /// A 2D transfer-function description: 2D primitives, a colourbar, value and gradient ranges.
-class SHAPETF_EXPORT SoTFParams2D : public SoNode {
+class SHAPETF_EXPORT SoTFParams2D : public SoTFParams {
   SO_NODE_HEADER(SoTFParams2D);
 
 public:
-  /// How editors show values: data units (HU), normalized 0..1, or scalars 0 .. 2^bitsUsed - 1.
-  enum Units { HOUNSFIELD, NORMALIZED, SCALAR };
   /// How editors show gradient magnitudes: data units per mm (HU/mm), or normalized 0..1.
   enum GradientUnits { HOUNSFIELD_PER_MM, NORMALIZED_GRADIENT };
 
-  /// Registers the class with Coin (ShapeTF::init() calls it).
+  /// Registers the class with Coin, and SoTFParams first (ShapeTF::init() calls it).
   static void initClass();
   SoTFParams2D();
 
-  /// The SoTrapezoid2D nodes, in order; entries of another type are skipped with a warning. Default empty.
-  SoMFNode trapezoids;
-  /// An SoGlobalLUT, the colourbar along the value axis; NULL means none (black). Default NULL.
-  SoSFNode globalLUT;
-  /// Data values (HU for CT) at normalized value positions 0 and 1; finite, min < max. Default -1024 3072.
-  SoSFVec2f dataRange;
-  /// Bits of the data, in [1, 16]; the 2D LUT has 2^bitsUsed value entries. Default 12.
-  SoSFInt32 bitsUsed;
-  /// How editors show values (Units). Default HOUNSFIELD.
-  SoSFEnum units;
+  // The fields trapezoids, globalLUT, dataRange, bitsUsed and units are SoTFParams's.
+
   /// Gradient magnitudes (HU/mm) at normalized gradient positions 0 and 1; finite, 0 <= min < max. Default 0 1000.
   SoSFVec2f gradientRange;
   /// How editors show gradient magnitudes (GradientUnits). Default HOUNSFIELD_PER_MM.
   SoSFEnum gradientUnits;
 
   /// Number of entries in `trapezoids` that are SoTrapezoid2D nodes.
-  int getNumTrapezoids() const;
+  int getNumTrapezoids() const override;
   /// The i-th SoTrapezoid2D (entries of other types are not counted), NULL when out of range.
-  SoTrapezoid2D* getTrapezoid(int index) const;
+  SoTrapezoid2D* getTrapezoid(int index) const override;
 
   /// The description as a plain value, exactly as stored (invalid primitives are not repaired).
   /// Each unusable entry adds a sentence naming the field and value to `problems`; such entries
@@ -105,29 +90,40 @@ public:
   /// when the count matches (sensors on them stay attached), otherwise the list is rebuilt.
   void setFromModel(const shapetf::TransferFunction2D& tf);
 
-  /// Every problem of toModel(), of the colourbar (checkColorBar()) and every broken restriction
-  /// of each primitive on each axis, one
-  /// sentence each ("trapezoids[1] gradientUpperRight: gradientUpperLeft 0.6 > gradientUpperRight
-  /// 0.4"); empty when the description is usable as it is.
-  std::vector<std::string> check() const;
+  /// Every problem of toModel(), of the colourbar (shapetf::checkColorBar()) and every broken
+  /// restriction of each primitive on each axis, one sentence each ("trapezoids[1]
+  /// gradientUpperRight: gradientUpperLeft 0.6 > gradientUpperRight 0.4"); empty when the
+  /// description is usable as it is.
+  std::vector<std::string> check() const override;
 
+  /// 9, the entries per primitive of the parameter vector.
+  int getParametersPerPrimitive() const override;
   /// The parameter vector (see above).
-  std::vector<float> getParameterVector() const;
+  std::vector<float> getParameterVector() const override;
   /// Writes a parameter vector into the primitives in place. Refuses, changing nothing and
   /// returning false with a message in `error`, when the length is not 9 * getNumTrapezoids()
   /// or an entry is not finite.
-  bool setParameterVector(const std::vector<float>& params, std::string* error = nullptr);
+  bool setParameterVector(const std::vector<float>& params, std::string* error = nullptr) override;
+  /// isSimple, then gradientIsSimple of each primitive.
+  std::vector<bool> getRampFlags() const override;
 
-  /// Reads the first SoTFParams2D of an .iv file and returns it referenced (unref it when done).
-  /// Returns NULL with `error` set ("FILE: ...", naming the field and value) when the file does not
-  /// read (Coin's message with the line), holds no SoTFParams2D (a 1D file is named as such), or
-  /// check() finds a problem (all of them are listed).
+  /// toModel().
+  shapetf::TransferFunction2D toModel2D(std::vector<std::string>* problems = nullptr) const override;
+  /// setFromModel().
+  void setFromModel2D(const shapetf::TransferFunction2D& tf) override;
+  /// setFromModel() of shapetf::toTransferFunction2D(tf) over this node's gradientRange (the
+  /// default range when gradientRange is unusable); gradientRange itself is not changed.
+  void setFromModel1D(const shapetf::TransferFunction& tf) override;
+  /// A 2D source as it is (with gradientRange and gradientUnits), a 1D one as setFromModel1D()
+  /// of it; the colourbar, ranges and units in both cases.
+  void copyValuesFrom(const SoTFParams& source) override;
+
+  /// SoTFParams::readFile() for SoTFParams2D: the first SoTFParams2D of `path`, referenced,
+  /// or NULL with `error` set (a 1D file is named as such, with the command that converts it).
   static SoTFParams2D* readFile(const std::string& path, std::string* error);
-
-  /// readFile(), then setFromModel() with what it read; on any error returns false and this
-  /// description is left exactly as it was.
-  bool loadFile(const std::string& path, std::string* error);
 
 protected:
   ~SoTFParams2D() override;
+  /// "a 2D TF".
+  std::string describeKind() const override;
 };

@@ -44,7 +44,7 @@ TEST_CASE("autosave: a session that did not finish is offered back with its TF a
   }
   ShapeTF::SessionAutosave second(dir);
   REQUIRE(second.hasRecovery());
-  SoTFParams1D* backTf = nullptr;
+  SoTFParams* backTf = nullptr;
   SoPCA* backPca = nullptr;
   std::string error;
   REQUIRE(second.readRecovery(&backTf, &backPca, &error));

@@ -4,7 +4,7 @@
 
 #include <ShapeTF/nodes/SessionAutosave.h>
 #include <ShapeTF/nodes/SoPCA.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 
 #include <QMessageBox>
 #include <QTimer>
@@ -55,24 +55,26 @@ void AutosaveController::saveNow() {
 }
 
 void AutosaveController::restore() {
-  SoTFParams1D* tf = nullptr;
+  SoTFParams* tf = nullptr;
   SoPCA* pca = nullptr;
   std::string error;
   if (!autosave_->readRecovery(&tf, &pca, &error)) {
     window_.showError(MainWindow::tr("The autosave could not be read: %1").arg(QString::fromStdString(error)));
     return;
   }
-  SoTFParams1D* description = network_.description();
+  SoTFParams* description = network_.description();
   if (pca && network_.pca()) {
-    // The PCA's stored TFs and model; it keeps pointing at the network's own description (1D or,
-    // in pca2d.iv, an SoTFParams2D the autosave does not hold).
+    // The PCA's stored TFs and model; it keeps pointing at the network's own description, into
+    // which the saved one is copied below.
     SoNode* own = network_.pca()->params.getValue();
     if (own) own->ref();
     network_.pca()->copyFieldValues(pca);
     network_.pca()->params = own;
     if (own) own->unrefNoDelete();
   }
-  if (tf && description) description->setFromModel(tf->toModel());
+  // A saved description of the other kind (another network) is converted: a 2D one gives its value
+  // axis, a 1D one its 2D form over the network's gradient range.
+  if (tf && description) description->copyValuesFrom(*tf);
   if (tf) tf->unref();
   if (pca) pca->unref();
   window_.showMessage(MainWindow::tr("Restored the autosave of the last session"));

@@ -84,12 +84,21 @@ CommandPanel::~CommandPanel() {
   command_->unref();
 }
 
-void CommandPanel::bind(SoTFParams1D* description, SoPCA* pca) {
+void CommandPanel::bind(SoTFParams* description, SoPCA* pca) {
   sensor_->detach();
   pcaSensor_->detach();
-  description_ = description;
+  // SoTFCommand's grammar and effects work on the trapezoids of an SoTFParams1D (core/TfCommand*.h);
+  // it refuses any other description, so the panel says so instead of offering dead controls.
+  const bool oneD = description && description->isOfType(SoTFParams1D::getClassTypeId());
+  unavailable_ = description && !oneD
+                     ? tr("Commands edit 1D transfer functions only (SoTFCommand takes an SoTFParams1D); this "
+                          "network's TF is an %1, so the Commands tab is off.")
+                           .arg(description->getTypeId().getName().getString())
+                     : QString();
+  description_ = oneD ? static_cast<SoTFParams1D*>(description) : nullptr;
+  pca = unavailable_.isEmpty() ? pca : nullptr;
   pca_ = pca;
-  command_->params = description;
+  command_->params = description_;
   command_->pca = pca;
   if (description_) sensor_->attach(description_);
   if (pca_) pcaSensor_->attach(pca_);
@@ -97,6 +106,9 @@ void CommandPanel::bind(SoTFParams1D* description, SoPCA* pca) {
   perTissue_->setEnabled(pca_ != nullptr);
   if (!pca_) constrain_->setChecked(false);
   perTissue_->setChecked(pca_ && pca_->perTissue.getValue());
+  line_->setEnabled(unavailable_.isEmpty());
+  status_->setText(unavailable_);
+  status_->setStyleSheet(unavailable_.isEmpty() ? "color: #555;" : "color: #a00;");
   rebuildRows();
 }
 
@@ -113,6 +125,10 @@ void CommandPanel::changed(void* data, SoSensor*) {
 bool CommandPanel::run(const QString& text) {
   const QString trimmed = text.trimmed();
   if (trimmed.isEmpty()) return false;
+  if (!unavailable_.isEmpty()) {
+    emit message(tr("Command not applied: %1").arg(unavailable_));
+    return false;
+  }
   if (history_.isEmpty() || history_.back() != trimmed) history_.push_back(trimmed);
   historyIndex_ = history_.size();
   const bool ok = command_->apply(trimmed.toStdString());
@@ -159,8 +175,9 @@ void CommandPanel::rebuildRows() {
   if (pca_)
     for (int i = 0; i < pca_->tissues.getNum(); ++i) sliderTissues_.push_back(pca_->tissues[i].getString());
   if (tissues_.empty()) {
-    auto* none = new QLabel(description_ ? tr("The TF names no tissues (SoTrapezoid.tissue): type commands with \"all\".")
-                                         : tr("No transfer function"));
+    auto* none = new QLabel(description_         ? tr("The TF names no tissues (SoTrapezoid.tissue): type commands with \"all\".")
+                            : !unavailable_.isEmpty() ? tr("No commands for this TF")
+                                                      : tr("No transfer function"));
     rows_->addWidget(none);
     return;
   }

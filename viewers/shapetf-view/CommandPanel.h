@@ -5,7 +5,8 @@
 // where the PCA node has a per-tissue model, that tissue's own slider. A "keep inside the model"
 // box sets SoTFCommand.constrain. Every command goes through an SoTFCommand node bound to the
 // network's description and PCA node; a sensor on the description rebuilds the rows when the
-// tissues change.
+// tissues change. SoTFCommand edits 1D descriptions only: bound to a 2D one (an SoTFParams2D) the
+// panel is disabled, and its status line and available() say why.
 
 #include <QStringList>
 #include <QWidget>
@@ -23,6 +24,7 @@ class SoNodeSensor;
 class SoPCA;
 class SoSensor;
 class SoTFCommand;
+class SoTFParams;
 class SoTFParams1D;
 
 namespace shapetf::view {
@@ -36,8 +38,11 @@ public:
   CommandPanel(const CommandPanel&) = delete;
   CommandPanel& operator=(const CommandPanel&) = delete;
 
-  /// Binds the panel to a description and an optional PCA node (both may be NULL).
-  void bind(SoTFParams1D* description, SoPCA* pca);
+  /// Binds the panel to a description and an optional PCA node (both may be NULL). A description
+  /// SoTFCommand cannot edit (2D) disables the panel (see unavailableReason()).
+  void bind(SoTFParams* description, SoPCA* pca);
+  /// Empty when commands can run on the bound description; else why not (shown in the panel).
+  const QString& unavailableReason() const { return unavailable_; }
 
   /// Runs `text` as if typed and entered; returns whether the node applied it.
   bool run(const QString& text);
@@ -79,6 +84,7 @@ private:
   std::vector<std::string> tissues_;
   std::vector<std::string> sliderTissues_;
   QStringList history_;
+  QString unavailable_;
   int historyIndex_ = 0;
 };
 

@@ -1,7 +1,7 @@
 #include "EditorPanel.h"
 
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 
 #include <Inventor/sensors/SoFieldSensor.h>
 #include <Inventor/sensors/SoNodeSensor.h>
@@ -222,7 +222,7 @@ void EditorPanel::runCommand(const std::function<void()>& command) {
 void EditorPanel::refresh() {
   if (!gui_) return;
   refreshing_ = true;
-  auto* params = dynamic_cast<SoTFParams1D*>(gui_->params.getValue());
+  auto* params = dynamic_cast<SoTFParams*>(gui_->params.getValue());
   const int count = params ? params->getNumTrapezoids() : 0;
   const int selected = gui_->selected.getValue();
   const bool hasSelection = selected >= 0 && selected < count;

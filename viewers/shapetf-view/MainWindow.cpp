@@ -9,7 +9,7 @@
 
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 
 #include <Inventor/Qt/SoQtRenderArea.h>
 #include <Inventor/errors/SoDebugError.h>
@@ -167,12 +167,18 @@ bool MainWindow::openNetwork(const QString& path) {
 void MainWindow::bindNetwork() {
   // Start with the last primitive selected, so that the panel shows its properties at once.
   SoTFEditorGUI* gui = network_.gui();
-  SoTFParams1D* tf = network_.description();
+  SoTFParams* tf = network_.description();
   if (gui && tf && gui->selected.getValue() < 0 && tf->getNumTrapezoids() > 0) gui->selected = tf->getNumTrapezoids() - 1;
   area_->setSceneGraph(network_.root());
   editorPanel_->bind(network_.gui());
   pcaPanel_->bind(network_.pca());
   commandPanel_->bind(network_.description(), network_.pca());
+  // A 2D TF takes no commands: the tab is disabled, and its label and tooltip say why.
+  const int commandsTab = tabs_->indexOf(commandPanel_);
+  const QString reason = commandPanel_->unavailableReason();
+  tabs_->setTabEnabled(commandsTab, reason.isEmpty());
+  tabs_->setTabText(commandsTab, reason.isEmpty() ? tr("Commands") : tr("Commands (1D TFs only)"));
+  tabs_->setTabToolTip(commandsTab, reason);
   if (SoLoadRaw* loader = network_.loader()) {
     const std::string file = loader->fileName.getValue().getString();
     volumeLabel_->setText(file.empty() ? tr("Volume: built-in phantom") : tr("Volume: %1").arg(QFileInfo(QString::fromStdString(file)).fileName()));

@@ -4,7 +4,7 @@
 #include <ShapeTF/nodes/SoLoadRaw.h>
 #include <ShapeTF/nodes/SoPCA.h>
 #include <ShapeTF/nodes/SoTFEditorGUI.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
 #include <Inventor/nodes/SoSeparator.h>
@@ -86,10 +86,10 @@ bool Network::save(const std::string& path, std::string* error) const {
   return ShapeTF::writeIvFile(path, root_, error);
 }
 
-SoTFParams1D* Network::description() const {
+SoTFParams* Network::description() const {
   if (!gui_) return nullptr;
   SoNode* n = gui_->params.getValue();
-  return n && n->isOfType(SoTFParams1D::getClassTypeId()) ? static_cast<SoTFParams1D*>(n) : nullptr;
+  return n && n->isOfType(SoTFParams::getClassTypeId()) ? static_cast<SoTFParams*>(n) : nullptr;
 }
 
 bool Network::setVolume(const std::string& file, std::string* error) {

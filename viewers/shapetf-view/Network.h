@@ -12,7 +12,7 @@ class SoSensor;
 class SoPCA;
 class SoSeparator;
 class SoTFEditorGUI;
-class SoTFParams1D;
+class SoTFParams;
 class SoTransferEditor;
 
 namespace shapetf::view {
@@ -46,7 +46,8 @@ public:
   SoSeparator* root() const { return root_; }
   SoTFEditorGUI* gui() const { return gui_; }
   SoTransferEditor* editor() const { return editor_; }
-  SoTFParams1D* description() const;
+  /// The description the GUI node edits (SoTFParams1D or SoTFParams2D), NULL when none.
+  SoTFParams* description() const;
   SoPCA* pca() const { return pca_; }            // NULL in networks without one
   SoLoadRaw* loader() const { return loader_; }  // NULL in networks without one
 

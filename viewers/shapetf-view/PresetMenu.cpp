@@ -92,7 +92,9 @@ bool PresetMenu::networkShading() const {
 }
 
 void PresetMenu::apply(const shapetf::TransferFunction& tf, bool shade, const QString& what) {
-  window_.network().description()->setFromModel(tf);
+  // A 2D description takes the preset's lossless 2D form over its own gradient range, as
+  // `shapetf convert --to 2d` makes it: every primitive over the whole gradient axis.
+  window_.network().description()->setFromModel1D(tf);
   if (SoSFBool* shading = volumeShading(window_.network().root())) shading->setValue(shade);
   window_.showMessage(what);
 }
@@ -158,9 +160,18 @@ bool PresetMenu::applyPresetFile(const QString& path) {
 }
 
 bool PresetMenu::exportCurrent(const QString& format, const QString& path) {
-  SoTFParams1D* description = window_.network().description();
+  SoTFParams* description = window_.network().description();
   if (!description) {
     window_.showError(tr("The network has no transfer function to export"));
+    return false;
+  }
+  // Presets are 1D: a 2D TF exports as its value axis only where no primitive is limited on the
+  // gradient axis (the export is then exact); otherwise the export would change what it shows.
+  if (const int restricted = description->getNumGradientRestricted(); restricted > 0) {
+    window_.showError(tr("Could not export: %1 of the %2 primitives of the 2D TF are limited on the gradient axis, "
+                         "which a 1D preset cannot hold")
+                          .arg(restricted)
+                          .arg(description->getNumTrapezoids()));
     return false;
   }
   shapetf::PresetShading shading;
@@ -172,7 +183,7 @@ bool PresetMenu::exportCurrent(const QString& format, const QString& path) {
   shading.specular = decimal(renderer.specular);
   shading.specularPower = decimal(renderer.shininess);
   try {
-    const auto preset = shapetf::exportPreset(description->toModel(), QFileInfo(path).completeBaseName().toStdString(), shading);
+    const auto preset = shapetf::exportPreset(description->toModel1D(), QFileInfo(path).completeBaseName().toStdString(), shading);
     std::string text;
     if (format == "slicer") {
       text = path.endsWith(".vp", Qt::CaseInsensitive) ? shapetf::writeSlicerVp(preset) : shapetf::writeSlicerPresetXml({preset});

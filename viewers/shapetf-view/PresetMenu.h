@@ -2,7 +2,10 @@
 // shapetf-view's Presets menu: import a preset from a 3D Slicer (.xml, .vp) or ParaView (.json)
 // file into the editor, apply one of the shipped presets (iv/presets), export the current TF as a
 // Slicer, ParaView or VTK preset (docs/interop.md). Files dropped on the window come here too.
-// Every failure goes to the window's error report and leaves the TF as it was.
+// Every failure goes to the window's error report and leaves the TF as it was. Presets are 1D:
+// on a 2D network (an SoTFParams2D) an applied or imported preset becomes its lossless 2D form
+// over the description's gradient range (as `shapetf convert --to 2d`), and the current TF is
+// exported as its value axis, refused where a primitive is limited on the gradient axis.
 
 #include <QObject>
 #include <QString>

@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 #include "PcaPanel.h"
 #include "PresetMenu.h"
+#include "SelfTest2D.h"
 #include "SelfTestCommands.h"
 #include "SelfTestLoading.h"
 #include "SelfTestSupport.h"
@@ -22,7 +23,6 @@
 #include <ShapeTF/nodes/SoTFExaminer.h>
 #include <ShapeTF/nodes/SoTFViewportGroup.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
-#include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
 
@@ -59,16 +59,6 @@ namespace shapetf::view {
 namespace {
 
 // Largest |LUT alpha - the preset's opacity| over the LUT of `tf`.
-double presetDistance(const shapetf::TransferFunction& tf, const shapetf::VolumePropertyPreset& preset) {
-  const shapetf::Lut lut = shapetf::sampleLut(tf);
-  double worst = 0.0;
-  for (int i = 0; i < lut.size(); ++i) {
-    const double x = tf.dataMin + (double(i) / lut.size()) * (double(tf.dataMax) - tf.dataMin);
-    worst = std::max(worst, std::fabs(lut.alpha[i] - shapetf::presetOpacityAt(preset, x)));
-  }
-  return worst;
-}
-
 bool dropFile(MainWindow& window, const QString& path) {
   QMimeData data;
   data.setUrls({QUrl::fromLocalFile(path)});
@@ -84,18 +74,16 @@ bool dropFile(MainWindow& window, const QString& path) {
 
 // The Presets menu (issue 15): apply a shipped preset, import from a Slicer file, export as
 // Slicer/ParaView/VTK, and drops of preset files on the window.
-// The parameter vector of the description SoPCA writes: an SoTFParams1D (the app's TF files,
-// presets and commands are 1D) or an SoTFParams2D (iv/networks/pca2d.iv).
+// The parameter vector of the description SoPCA writes (either kind: iv/networks/pca2d.iv's is 2D).
 std::vector<float> pcaDescriptionParameters(SoPCA* pca) {
   SoNode* node = pca ? pca->params.getValue() : nullptr;
-  if (node && node->isOfType(SoTFParams1D::getClassTypeId())) return static_cast<SoTFParams1D*>(node)->getParameterVector();
-  if (node && node->isOfType(SoTFParams2D::getClassTypeId())) return static_cast<SoTFParams2D*>(node)->getParameterVector();
+  if (node && node->isOfType(SoTFParams::getClassTypeId())) return static_cast<SoTFParams*>(node)->getParameterVector();
   return {};
 }
 
 void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
   Network& net = window.network();
-  SoTFParams1D* description = net.description();
+  SoTFParams* description = net.description();
   SoSFBool* shading = PresetMenu::volumeShading(net.root());
   QMenu* presets = nullptr;
   for (QAction* a : window.menuBar()->actions())
@@ -130,7 +118,7 @@ void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
         "importing a file of two presets without a name is refused and changes nothing");
 
   window.presets()->applyPresetFile(window.presets()->presetsDir() + "/CT-Cardiac3.iv");
-  const shapetf::TransferFunction current = description->toModel();
+  const shapetf::TransferFunction current = description->toModel1D();
   const bool exported = window.presets()->exportCurrent("slicer", dir + "/current.vp") &&
                         window.presets()->exportCurrent("paraview", dir + "/current.json") &&
                         window.presets()->exportCurrent("vtk", dir + "/current.py");
@@ -147,9 +135,9 @@ void checkPresets(MainWindow& window, const QString& dir, Checks& check) {
   } catch (const std::exception& e) {
     check(false, std::string("the exports read back: ") + e.what());
   }
-  description->setFromModel(shapetf::TransferFunction{});
+  description->setFromModel1D(shapetf::TransferFunction{});
   const bool dropped = dropFile(window, dir + "/current.json");
-  const shapetf::TransferFunction back = description->toModel();
+  const shapetf::TransferFunction back = description->toModel1D();
   shapetf::VolumePropertyPreset original;
   for (const auto& b : shapetf::exportPreset(current, "current", {}).opacity) original.opacity.push_back(b);
   const double roundTrip = back.trapezoids.empty() ? 1.0 : presetDistance(back, original);
@@ -237,7 +225,8 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
   // get the events through the viewport group), and the GUI node's undo takes it back.
   auto* layout = dynamic_cast<SoTFViewportGroup*>(SoNode::getByName("Layout"));
   SoTransferEditor* editor = net.editor();
-  if (layout && view && net.description()) {
+  // The 1D editor's layout: a 2D description is edited on a value x gradient plane.
+  if (layout && view && net.description() && net.description()->isOfType(SoTFParams1D::getClassTypeId())) {
     const SbViewportRegion full(short(view->width()), short(view->height()));
     SbViewportRegion region;
     if (layout->getChildViewport(0, full, region)) {
@@ -295,9 +284,11 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
 
   window.pcaPanel()->slider(0)->setValue(slider->maximum() / 2);
   settle();
-  if (!net.description()) {
-    // A 2D network (pca2d.iv): Save and Open TF work on the SoTFParams2D; the presets and the
-    // commands handle 1D TFs only.
+  check(net.description() != nullptr, "the network has a TF description");
+  if (!net.description()) return 1;
+  if (!net.description()->isOfType(SoTFParams1D::getClassTypeId())) {
+    // A 2D network (pca2d.iv): Save and Open TF, the presets (as 2D forms), the Commands tab (off)
+    // and the autosave on the SoTFParams2D.
     const QString dir2D = outDir.isEmpty() ? QDir::tempPath() + "/shapetf-view-self-test-2d" : outDir;
     QDir().mkpath(dir2D);
     const std::vector<float> saved2D = pcaDescriptionParameters(pca);
@@ -308,7 +299,7 @@ int runSelfTest(MainWindow& window, const QString& outDir) {
           "Open TF loads cta_07_2d.iv into the 2D description");
     check(window.openTransferFunction(dir2D + "/tf2d.iv") && pcaDescriptionParameters(pca) == saved2D,
           "Open TF of the saved 2D file gives the saved TF back");
-    std::printf("note: the network's TF is an SoTFParams2D; the 1D preset and command checks are skipped\n");
+    checkNetwork2D(window, dir2D, check);
     std::printf("%s: %d check(s) failed\n", check.failed ? "FAILED" : "PASSED", check.failed);
     return check.failed ? 1 : 0;
   }

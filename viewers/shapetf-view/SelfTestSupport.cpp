@@ -1,7 +1,12 @@
 #include "SelfTestSupport.h"
 
+#include <ShapeTF/core/LutSampler.h>
+#include <ShapeTF/io/PresetConversion.h>
+
 #include <QApplication>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -40,6 +45,16 @@ double litShare(const QImage& a) {
 
 void settle() {
   for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+double presetDistance(const shapetf::TransferFunction& tf, const shapetf::VolumePropertyPreset& preset) {
+  const shapetf::Lut lut = shapetf::sampleLut(tf);
+  double worst = 0.0;
+  for (int i = 0; i < lut.size(); ++i) {
+    const double x = tf.dataMin + (double(i) / lut.size()) * (double(tf.dataMax) - tf.dataMin);
+    worst = std::max(worst, std::fabs(lut.alpha[i] - shapetf::presetOpacityAt(preset, x)));
+  }
+  return worst;
 }
 
 } // namespace shapetf::view

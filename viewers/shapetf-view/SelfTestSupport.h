@@ -6,6 +6,11 @@
 
 #include <string>
 
+namespace shapetf {
+struct TransferFunction;
+struct VolumePropertyPreset;
+} // namespace shapetf
+
 namespace shapetf::view {
 
 /// Prints each check ("ok" / "FAIL" and what was checked) and counts the failures.
@@ -19,6 +24,8 @@ struct Checks {
 double meanDifference(const QImage& a, const QImage& b);
 /// The share of the left half's pixels brighter than the background.
 double litShare(const QImage& a);
+/// The largest difference between the opacity of tf's LUT and of `preset` at the LUT's entries.
+double presetDistance(const shapetf::TransferFunction& tf, const shapetf::VolumePropertyPreset& preset);
 /// Runs pending events a few times (Coin's delay queue runs from Qt's event loop).
 void settle();
 
