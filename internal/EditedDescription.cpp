@@ -1,7 +1,7 @@
 #include "EditedDescription.h"
 
 #include <ShapeTF/core/TrapezoidValidity.h>
-#include <ShapeTF/nodes/SoTFParams1D.h>
+#include <ShapeTF/nodes/SoTFParams.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTrapezoid2D.h>
@@ -19,10 +19,12 @@ EditedDescription::EditedDescription(SoTransferEditor* editor)
 
 EditedDescription::~EditedDescription() { sensor_->unschedule(); }
 
-SoNode* EditedDescription::node() {
+SoNode* EditedDescription::node() { return description(); }
+
+SoTFParams* EditedDescription::description() {
   SoNode* node = editor_->params.getValue();
   if (!node) return nullptr;
-  if (node->isOfType(SoTFParams1D::getClassTypeId()) || node->isOfType(SoTFParams2D::getClassTypeId())) return node;
+  if (node->isOfType(SoTFParams::getClassTypeId())) return static_cast<SoTFParams*>(node);
   if (reportedBadParams_ != node) {
     reportedBadParams_ = node;
     SoDebugError::post("SoTransferEditor",
@@ -38,10 +40,8 @@ SoTFParams2D* EditedDescription::node2D() {
 }
 
 int EditedDescription::units() {
-  SoNode* n = node();
-  if (!n) return SoTFParams1D::HOUNSFIELD;
-  if (SoTFParams2D* d = node2D()) return d->units.getValue();
-  return static_cast<SoTFParams1D*>(n)->units.getValue();
+  SoTFParams* d = description();
+  return d ? d->units.getValue() : SoTFParams::HOUNSFIELD;
 }
 
 int EditedDescription::gradientUnits() {
@@ -50,38 +50,28 @@ int EditedDescription::gradientUnits() {
 }
 
 SoMFNode* EditedDescription::trapezoidList() {
-  SoNode* n = node();
-  if (!n) return nullptr;
-  if (SoTFParams2D* d = node2D()) return &d->trapezoids;
-  return &static_cast<SoTFParams1D*>(n)->trapezoids;
+  SoTFParams* d = description();
+  return d ? &d->trapezoids : nullptr;
 }
 
 SoSFNode* EditedDescription::globalLUTField() {
-  SoNode* n = node();
-  if (!n) return nullptr;
-  if (SoTFParams2D* d = node2D()) return &d->globalLUT;
-  return &static_cast<SoTFParams1D*>(n)->globalLUT;
+  SoTFParams* d = description();
+  return d ? &d->globalLUT : nullptr;
 }
 
 SoTrapezoid* EditedDescription::trapezoidNode(int index) {
-  SoNode* n = node();
-  if (!n) return nullptr;
-  if (SoTFParams2D* d = node2D()) return d->getTrapezoid(index);
-  return static_cast<SoTFParams1D*>(n)->getTrapezoid(index);
+  SoTFParams* d = description();
+  return d ? d->getTrapezoid(index) : nullptr;
 }
 
 bool EditedDescription::load(TransferFunction2D& raw, std::vector<std::string>& problems) {
-  SoNode* n = node();
-  if (!n) {
+  SoTFParams* d = description();
+  if (!d) {
     raw = TransferFunction2D{};
     raw.primitives.clear();
     return false;
   }
-  if (SoTFParams2D* d = node2D()) {
-    raw = d->toModel(&problems);
-  } else {
-    raw = toTransferFunction2D(static_cast<SoTFParams1D*>(n)->toModel(&problems));
-  }
+  raw = d->toModel2D(&problems);
   return true;
 }
 
@@ -131,12 +121,7 @@ void EditedDescription::ownEdit(const std::function<void()>& change) {
 }
 
 void EditedDescription::write(const TransferFunction2D& tf) {
-  ownEdit([&] {
-    if (SoTFParams2D* d = node2D())
-      d->setFromModel(tf);
-    else
-      static_cast<SoTFParams1D*>(node())->setFromModel(valueAxis(tf));
-  });
+  ownEdit([&] { description()->setFromModel2D(tf); });
 }
 
 void EditedDescription::writeTrapezoid(int index, const Trapezoid& t) {

@@ -20,7 +20,7 @@ class SoNode;
 class SoOneShotSensor;
 class SoSensor;
 class SoSFNode;
-class SoTFParams1D;
+class SoTFParams;
 class SoTFParams2D;
 class SoTransferEditor;
 class SoTrapezoid;
@@ -36,6 +36,8 @@ public:
 
   /// params as an SoTFParams1D or SoTFParams2D, or NULL (another node type is reported once per node).
   SoNode* node();
+  /// node() as the description's base, which answers for either kind.
+  SoTFParams* description();
   /// node() when it is a 2D description, else NULL.
   SoTFParams2D* node2D();
   bool is2D() { return node2D() != nullptr; }
