@@ -81,9 +81,24 @@ set_tests_properties("python: read_iv refuses 3D Studio and other non-Inventor f
 if(TARGET shapetf-view)
   find_program(SHAPETF_XVFB_RUN xvfb-run)
   if(SHAPETF_XVFB_RUN)
+    # Under the sanitizers the self-test runs on pca.iv with trilinear instead of cubic samples:
+    # the view is drawn by the CPU ray caster, whose cubic path (about five times the cost per
+    # pixel under ASan) took most of this test's time there, and which the image and CLI tests
+    # check under the sanitizers; the app's own code and the checks are the same.
+    set(shapetf_app_network "")
+    if(SHAPETF_SANITIZE)
+      file(READ "${CMAKE_SOURCE_DIR}/iv/networks/pca.iv" shapetf_pca_network)
+      string(FIND "${shapetf_pca_network}" "interpolation CUBIC" shapetf_cubic_at)
+      if(shapetf_cubic_at GREATER -1)
+        string(REPLACE "interpolation CUBIC" "interpolation LINEAR" shapetf_pca_network "${shapetf_pca_network}")
+        set(shapetf_app_network "${CMAKE_CURRENT_BINARY_DIR}/pca-linear.iv")
+        file(WRITE "${shapetf_app_network}" "${shapetf_pca_network}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/iv/networks/pca.iv")
+      endif()
+    endif()
     add_test(NAME "app: shapetf-view --self-test under xvfb-run"
              COMMAND "${SHAPETF_XVFB_RUN}" -a -s "-screen 0 1600x1000x24"
-                     "$<TARGET_FILE:shapetf-view>" --self-test --out "${CMAKE_BINARY_DIR}/test-tmp/app-self-test")
+                     "$<TARGET_FILE:shapetf-view>" ${shapetf_app_network} --self-test --out "${CMAKE_BINARY_DIR}/test-tmp/app-self-test")
     set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES TIMEOUT 300)
     # The 2D PCA network in the app: the 2D editor, two sliders writing the SoTFParams2D, the view.
     add_test(NAME "app: shapetf-view --self-test on iv/networks/pca2d.iv"
@@ -127,3 +142,12 @@ foreach(t IN LISTS shapetf_plain_tests)
   endif()
 endforeach()
 add_subdirectory(bench)
+# Long tests first under ctest -j (see TestCosts.cmake for the Catch2 tests; the COST values are
+# seconds under ASan on the 2-core CI machine).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/TestCosts.cmake")
+set_tests_properties("interop: VTK builds the exported TF equal to the LUT" PROPERTIES COST 8)
+if(TEST "app: shapetf-view --self-test under xvfb-run")
+  set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES COST 90)
+  set_tests_properties("app: shapetf-view --self-test on iv/networks/pca2d.iv" PROPERTIES COST 46)
+  set_tests_properties("app: a crashed session's autosave is restored at the next start" PROPERTIES COST 17)
+endif()

@@ -26,3 +26,6 @@ add_test(NAME "install: tools and Python module run from a temporary prefix and 
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunInstalledTools.cmake)
 set_tests_properties("install: tools and Python module run from a temporary prefix and the extracted DEB"
   PROPERTIES TIMEOUT 600)
+# Stage 1 only and one of its longest: started first under ctest -j (tests/TestCosts.cmake).
+set_tests_properties("install: tools and Python module run from a temporary prefix and the extracted DEB"
+  PROPERTIES COST 60)
