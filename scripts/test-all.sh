@@ -13,11 +13,13 @@ bash scripts/install-deps.sh
 jobs=$(nproc)
 
 # Both builds keep line tables only (-g1: function, file and line in backtraces and sanitizer
-# reports, no local variables): gcc compiles about a fifth faster than with -g, clang ~10%.
-debug_flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG")
+# reports, no local variables): sources compile about 30% faster than with -g (gcc), 10% (clang).
+# Catch2's header is precompiled once per test layer (tests/CMakeLists.txt).
+build_flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+             -DSHAPETF_PRECOMPILE_TEST_HEADERS=ON)
 
 echo "== stage 1: build and test"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo "${debug_flags[@]}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo "${build_flags[@]}"
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 [ "${1:-}" = "--quick" ] && exit 0
@@ -28,7 +30,7 @@ export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer || echo /usr/lib/llvm-
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "${debug_flags[@]}" \
+CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "${build_flags[@]}" \
   -DSHAPETF_SANITIZE=address,undefined -DSHAPETF_BUILD_FUZZERS=ON -DSHAPETF_BUILD_BENCH=OFF
 cmake --build build-sanitize -j"$jobs"
 # The soaks and the 512 x 512 x 1000 volume run in stage 1; under the sanitizers they would take

@@ -15,6 +15,12 @@ target_compile_definitions(shapetf_test_main PUBLIC
   SHAPETF_CLI="$<TARGET_FILE:shapetf>"
   SHAPETF_LIBRARY="$<TARGET_FILE:ShapeTF>")
 
+# Every test source includes Catch2's single header (17,000 lines); precompiled once per layer it
+# takes about a quarter off each test file's compile time (gcc and clang, -O2 -g1). Off by
+# default: ccache (the everyday build) does not cache sources built with a precompiled header
+# unless its sloppiness allows it; CI (scripts/test-all.sh) builds from scratch and turns it on.
+option(SHAPETF_PRECOMPILE_TEST_HEADERS "Precompile Catch2's header for each test layer" OFF)
+
 # A test layer is a folder of tests/ built into one executable, each test case its own ctest test.
 # Tests that need ../shared/data exit with 77 when it is missing, which ctest reports as skipped.
 function(shapetf_test_layer layer)
@@ -26,6 +32,9 @@ function(shapetf_test_layer layer)
   add_executable(${target} ${sources} $<TARGET_OBJECTS:shapetf_test_main>)
   target_link_libraries(${target} PRIVATE shapetf_test_main ${CMAKE_DL_LIBS} ${ARGN})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(SHAPETF_PRECOMPILE_TEST_HEADERS)
+    target_precompile_headers(${target} PRIVATE <catch2/catch.hpp>)
+  endif()
   if(TARGET shapetf)
     add_dependencies(${target} shapetf)
   endif()
