@@ -159,4 +159,10 @@ if(TEST "app: shapetf-view --self-test under xvfb-run")
   set_tests_properties("app: shapetf-view --self-test under xvfb-run" PROPERTIES COST 90)
   set_tests_properties("app: shapetf-view --self-test on iv/networks/pca2d.iv" PROPERTIES COST 46)
   set_tests_properties("app: a crashed session's autosave is restored at the next start" PROPERTIES COST 17)
+  # The costs start the app tests together; two `xvfb-run -a` started at once can pick the same
+  # display number, so they take turns.
+  set_tests_properties("app: shapetf-view --self-test under xvfb-run"
+                       "app: shapetf-view --self-test on iv/networks/pca2d.iv"
+                       "app: a crashed session's autosave is restored at the next start"
+                       PROPERTIES RESOURCE_LOCK xvfb-run)
 endif()
