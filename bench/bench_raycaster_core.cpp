@@ -3,7 +3,7 @@
 //
 // Usage: bench_raycaster_core --volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
 //          [--value-offset V] --lut LUT.csv [--size N] [--frames N] [--threads N] [--shading]
-//          [--post] [--quality Q] [--sample-distance D] [--png FILE]
+//          [--post] [--no-fold] [--quality Q] [--sample-distance D] [--png FILE]
 // LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
 // diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up). Prints per frame
 // the wall and the process CPU milliseconds (CPU time is what another process's load disturbs
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     shapetf::VolumeLoadOptions load;
     std::string lutPath, png;
     int size = 512, frames = 5, threads = 0;
-    bool shading = false, post = false, offsetGiven = false;
+    bool shading = false, post = false, offsetGiven = false, fold = true;
     float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
       else if (a == "--value-offset") offset = std::strtof(value().c_str(), nullptr), offsetGiven = true;
       else if (a == "--shading") shading = true;
       else if (a == "--post") post = true;
+      else if (a == "--no-fold") fold = false;
       else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
       else if (a == "--png") png = value();
       else if (a == "--raw-dims") {
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
     auto volume = std::make_shared<shapetf::Volume>(shapetf::loadVolume(load));
     if (offsetGiven) volume->valueOffset = offset;
     shapetf::RayCaster caster(threads);
+    caster.setFoldSlabLength(fold);
     caster.setVolume(volume, 1);
     caster.setTable(std::make_shared<const shapetf::Classification>(readLut(lutPath)), 1);
     shapetf::RayCastParameters p;

@@ -117,6 +117,7 @@ void RayCaster::prepareTable() {
   preReady_ = false;
   pre_ = PreIntegratedTable();
   quads_.clear();
+  folded_.clear();
   lut_.clear();
   occupied_.clear();
   distance_.clear();
@@ -153,6 +154,7 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
   const auto start = Clock::now();
   pre_ = PreIntegratedTable(*table_, range.min, range.max, size, &pool_);
   buildQuads();
+  folded_.clear();
   preReady_ = true;
   preSize_ = size;
   statistics_.preIntegrationSeconds = since(start);
@@ -181,6 +183,40 @@ void RayCaster::buildQuads() {
     const std::size_t from = static_cast<std::size_t>(j) * rowLength;
     for (std::size_t i = from; i < from + rowLength; ++i) q[i] = raycast::toHalf(grid[i]);
   });
+}
+
+const RayCaster::FoldedSlabs* RayCaster::foldedSlabs(float ratio) {
+  if (!preReady_ || pre_.size() < 2 || !(ratio > 0.0f)) return nullptr;
+  for (const FoldedSlabs& f : folded_)
+    if (f.ratio == ratio) return &f;
+  const auto start = Clock::now();
+  if (folded_.size() >= kFoldedKept) folded_.erase(folded_.begin());
+  folded_.emplace_back();
+  FoldedSlabs& f = folded_.back();
+  f.ratio = ratio;
+  const std::vector<float>& grid = pre_.grid();
+  f.halves.assign(grid.size() + 16, 0);
+  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(f.halves.data()) / sizeof(std::uint16_t)) % 16;
+  f.start = misalign ? 16 - misalign : 0;
+  std::uint16_t* q = f.halves.data() + f.start;
+  const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size());
+  // The unfolded loop's float formula at the grid points (so a sample on a grid point gets the
+  // same slab either way, up to the halves), a row per job.
+  pool_.run(pre_.size(), [&](int j) {
+    const std::size_t from = static_cast<std::size_t>(j) * rowLength;
+    for (std::size_t i = from; i < from + rowLength; i += 4) {
+      const float extinction = grid[i + 3];
+      if (!(extinction > 0.0f)) continue; // transparent: zeros
+      const float tau = extinction * ratio;
+      const float ac = raycast::opacityFromDepth(tau);
+      const float weight = tau > 1e-12f ? ac / extinction : ratio;
+      for (std::size_t c = 0; c < 3; ++c) q[i + c] = raycast::toHalf(std::min(grid[i + c] * weight, ac));
+      q[i + 3] = raycast::toHalf(ac);
+    }
+  });
+  statistics_.foldSeconds = since(start);
+  ++statistics_.foldBuilds;
+  return &f;
 }
 
 void RayCaster::buildGradients() {
@@ -217,8 +253,13 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
   const int w = std::max(0, view.width), h = std::max(0, view.height);
   rgba.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
   if (!tableReady_ || w == 0 || h == 0 || !(p.sampleDistance > 0.0f)) return;
-  if (p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated)
+  frameFolded_ = nullptr;
+  if (p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated) {
     preIntegratedTable(p.preIntegrationQuality);
+    // Rays along the view axis step sampleDistance voxels: every ray of an orthographic view
+    // (core/RayCastView.cpp), the central ones of a perspective view.
+    if (fold_) frameFolded_ = foldedSlabs(p.sampleDistance);
+  }
   if (p.mode == CompositingMode::Alpha && p.shading.enabled && !gradientsTried_) buildGradients();
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
   std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);

@@ -49,6 +49,10 @@ struct RayCasterStatistics {
   double frameSeconds = 0.0;
   /// Wall time of the last pre-integrated table build (the grid and its quad copy), seconds.
   double preIntegrationSeconds = 0.0;
+  /// Wall time of the last folded-length table build (RayCaster::setFoldSlabLength), seconds.
+  double foldSeconds = 0.0;
+  /// Folded-length tables built (once per pre-integrated table and slab length in use).
+  std::uint64_t foldBuilds = 0;
   /// Volume preparations so far (one per new volume or revision).
   std::uint64_t volumePreparations = 0;
   /// Table preparations so far (one per new table or revision, and per volume preparation).
@@ -114,6 +118,18 @@ public:
   const PreIntegratedTable& preIntegratedTable(float quality);
   /// Threads a render() uses, the caller's included.
   int threadCount() const { return pool_.threadCount(); }
+  /// Pre-integrated ALPHA looks up rays whose slab length is the frame's sampleDistance (within
+  /// kFoldTolerance, relative) in a table with that length folded in: opacity-corrected (c a, a)
+  /// per grid point, interpolated bilinearly, instead of interpolating the mean extinction and
+  /// emission and applying the length per sample (an exponential and a division). Other rays
+  /// (perspective ones off the axis) take the unfolded path. On by default; off for A/B
+  /// comparisons and tests (the images differ by the interpolation, at most kFoldError per slab).
+  void setFoldSlabLength(bool fold) { fold_ = fold; }
+  /// Whether setFoldSlabLength is on.
+  bool foldSlabLength() const { return fold_; }
+  /// Relative difference of a ray's slab length from the folded one that still uses the folded
+  /// table: its opacity then differs by at most kFoldTolerance / e (about 4e-5) per slab.
+  static constexpr float kFoldTolerance = 1e-4f;
 
 private:
   // Tiles of kTile^2 pixels are the thread pool's work items; kPad replicated voxels around the
@@ -159,6 +175,20 @@ private:
   // docs/raycasting.md); 8 MiB for the default quality's largest grid (512).
   std::vector<std::uint16_t> quads_;
   std::size_t quadStart_ = 0;
+  // The grid with a slab length folded in (setFoldSlabLength): per grid point the premultiplied
+  // (c a, a) of slabFromMeans for `ratio`, as halves in the layout of quads_. A few lengths are
+  // kept (the still and the interacting sample distance); all dropped with the grid.
+  struct FoldedSlabs {
+    float ratio = 0.0f;
+    std::vector<std::uint16_t> halves;
+    std::size_t start = 0;
+  };
+  static constexpr std::size_t kFoldedKept = 3;
+  std::vector<FoldedSlabs> folded_;
+  bool fold_ = true;
+  // The folded table of this frame's sampleDistance (render() sets it; null when not folding).
+  const FoldedSlabs* frameFolded_ = nullptr;
+  const FoldedSlabs* foldedSlabs(float ratio);
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
   // Shading's central differences per padded voxel, (x, y, z, 0) as 16-bit integers, built on the

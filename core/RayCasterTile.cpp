@@ -79,6 +79,10 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float gridLast = static_cast<float>(gridSize - 1);
   const float gridMin = static_cast<float>(pre_.positionMin());
   const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
+  // The same grid with the frame's slab length folded in (RayCaster::setFoldSlabLength), for the
+  // rays of that length.
+  const std::uint16_t* foldedQuads = pre && frameFolded_ ? frameFolded_->halves.data() + frameFolded_->start : nullptr;
+  const float foldedRatio = foldedQuads ? frameFolded_->ratio : 0.0f;
 
   const int tilesX = (view.width + kTile - 1) / kTile;
   const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
@@ -98,6 +102,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       int nextCheck = 0;
       const float ratio = s.opacityRatio;
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
+      const bool folded = foldedQuads && std::fabs(ratio - foldedRatio) <= kFoldTolerance * foldedRatio;
+      const std::uint16_t* slabTable = folded ? foldedQuads : quads;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
       F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
@@ -150,21 +156,28 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
           const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
           const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-          const std::uint16_t* cell = quads + quadRow * iy + 4 * ix;
+          const std::uint16_t* cell = slabTable + quadRow * iy + 4 * ix;
           F4 a0, a1, b0, b1;
           raycast::loadHalves(cell, a0, a1);
           raycast::loadHalves(cell + quadRow, b0, b1);
           const F4 vfx = raycast::splat(fx);
           const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
           const F4 m = lo + (hi - lo) * raycast::splat(fy);
-          const float extinction = raycast::lane3(m);
-          if (!(extinction > 0.0f)) continue;
-          const float tau = extinction * ratio;
-          const float ac = raycast::opacityFromDepth(tau);
-          const float weight = tau > 1e-12f ? ac / extinction : ratio;
           float slab[4];
-          raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
-          slab[3] = ac;
+          float ac;
+          if (folded) { // m is the slab's (c a, a)
+            ac = raycast::lane3(m);
+            if (!(ac > 0.0f)) continue;
+            raycast::store4(slab, m);
+          } else { // m is (E, S): apply the length
+            const float extinction = raycast::lane3(m);
+            if (!(extinction > 0.0f)) continue;
+            const float tau = extinction * ratio;
+            ac = raycast::opacityFromDepth(tau);
+            const float weight = tau > 1e-12f ? ac / extinction : ratio;
+            raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
+            slab[3] = ac;
+          }
           if (shade) {
             float light = 1.0f, spec = 0.0f;
             if (lighting(qx, qy, qz, toEye, light, spec)) {
