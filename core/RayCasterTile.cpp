@@ -167,7 +167,9 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           float ac;
           if (folded) { // m is the slab's (c a, a)
             ac = raycast::lane3(m);
-            if (!(ac > 0.0f)) continue;
+            // Unshaded, a transparent slab adds (1 - A) 0 = 0 (the same bytes): no branch, which
+            // mispredicts where transparent and visible samples alternate.
+            if (shade && !(ac > 0.0f)) continue;
             raycast::store4(slab, m);
           } else { // m is (E, S): apply the length
             const float extinction = raycast::lane3(m);
