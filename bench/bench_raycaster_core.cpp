@@ -147,9 +147,10 @@ int main(int argc, char** argv) {
     std::vector<std::uint8_t> rgba;
     view.ndcToObject = orbit(box, 20.0f, 15.0f);
     caster.render(view, p, rgba); // warm-up: the pre-integrated table
-    std::printf("preparation: volume %.1f ms, table (occupancy of %d cells) %.1f ms, pre-integrated table %.1f ms\n",
+    std::printf("preparation: volume %.1f ms, table (occupancy of %d cells) %.1f ms, pre-integrated table %.1f ms, "
+                "folded slab length %.1f ms\n",
                 1e3 * caster.statistics().volumeSeconds, caster.statistics().cells, 1e3 * caster.statistics().tableSeconds,
-                1e3 * caster.statistics().preIntegrationSeconds);
+                1e3 * caster.statistics().preIntegrationSeconds, 1e3 * caster.statistics().foldSeconds);
     std::vector<double> wall, cpu;
     std::uint64_t hash = 1469598103934665603ull;
     for (int f = 0; f < frames; ++f) {

@@ -153,7 +153,7 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
   if (preReady_ && size == preSize_) return pre_;
   const auto start = Clock::now();
   pre_ = PreIntegratedTable(*table_, range.min, range.max, size, &pool_);
-  buildQuads();
+  quads_.clear(); // built by render() where a ray needs the unfolded grid
   folded_.clear();
   preReady_ = true;
   preSize_ = size;
@@ -259,6 +259,16 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
     // Rays along the view axis step sampleDistance voxels: every ray of an orthographic view
     // (core/RayCastView.cpp), the central ones of a perspective view.
     if (fold_) frameFolded_ = foldedSlabs(p.sampleDistance);
+    // The unfolded grid only for rays of other lengths: not folding, or a perspective view (an
+    // orthographic one is affine: all rays parallel, all of one length). So an orthographic TF
+    // change builds one half-float grid, as before the folding.
+    const auto& m = view.ndcToObject;
+    const bool affine = m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f;
+    if (preReady_ && quads_.empty() && (!frameFolded_ || !affine)) {
+      const auto quadStart = Clock::now();
+      buildQuads();
+      statistics_.preIntegrationSeconds += since(quadStart);
+    }
   }
   if (p.mode == CompositingMode::Alpha && p.shading.enabled && !gradientsTried_) buildGradients();
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);

@@ -47,7 +47,8 @@ struct RayCasterStatistics {
   double tableSeconds = 0.0;
   /// Wall time of the last render(), seconds.
   double frameSeconds = 0.0;
-  /// Wall time of the last pre-integrated table build (the grid and its quad copy), seconds.
+  /// Wall time of the last pre-integrated table build (the grid, and its copy as halves where a
+  /// frame needs the unfolded grid), seconds.
   double preIntegrationSeconds = 0.0;
   /// Wall time of the last folded-length table build (RayCaster::setFoldSlabLength), seconds.
   double foldSeconds = 0.0;
@@ -123,7 +124,10 @@ public:
   /// per grid point, interpolated bilinearly, instead of interpolating the mean extinction and
   /// emission and applying the length per sample (an exponential and a division). Other rays
   /// (perspective ones off the axis) take the unfolded path. On by default; off for A/B
-  /// comparisons and tests (the images differ by the interpolation, at most kFoldError per slab).
+  /// comparisons and tests. The images differ only by what is interpolated between grid points
+  /// (opacity instead of extinction): per slab no farther from the exact slab than before
+  /// (tests/core/TestRayCasterFold.cpp), 68-77 dB and at most 4 grey levels from the unfolded
+  /// image on the peer benchmark's volumes.
   void setFoldSlabLength(bool fold) { fold_ = fold; }
   /// Whether setFoldSlabLength is on.
   bool foldSlabLength() const { return fold_; }

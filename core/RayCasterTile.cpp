@@ -74,7 +74,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
   const int gridSize = pre ? pre_.size() : 0;
   // Grid cell (ix, iy) with its four corners, in halves (buildQuads).
-  const std::uint16_t* quads = pre ? quads_.data() + quadStart_ : nullptr;
+  const std::uint16_t* quads = pre && !quads_.empty() ? quads_.data() + quadStart_ : nullptr;
   const std::ptrdiff_t quadRow = 4 * static_cast<std::ptrdiff_t>(gridSize);
   const float gridLast = static_cast<float>(gridSize - 1);
   const float gridMin = static_cast<float>(pre_.positionMin());
@@ -102,7 +102,9 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       int nextCheck = 0;
       const float ratio = s.opacityRatio;
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
-      const bool folded = foldedQuads && std::fabs(ratio - foldedRatio) <= kFoldTolerance * foldedRatio;
+      // Without the unfolded grid (render() builds it for perspective views only) every ray is
+      // of the folded length.
+      const bool folded = foldedQuads && (!quads || std::fabs(ratio - foldedRatio) <= kFoldTolerance * foldedRatio);
       const std::uint16_t* slabTable = folded ? foldedQuads : quads;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;

@@ -62,10 +62,39 @@ RayCastView orthoView(const Box& box, Vec3 dir, int w, int h) {
   return v;
 }
 
+// A perspective view of `box` along `dir` from twice its diagonal, the box filling the image.
+RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
+  dir = normalize(dir);
+  const Vec3 right = normalize(cross(dir, Vec3{0, 0, 1}));
+  const Vec3 up = cross(right, dir);
+  const float diagonal = length(box.size()), distance = 2.0f * diagonal;
+  const Vec3 eye = box.center() - dir * distance;
+  const float f = distance / (0.55f * diagonal), n = distance - diagonal, far = distance + diagonal;
+  const float a = (far + n) / (far - n), b = -2.0f * far * n / (far - n);
+  // Row vectors: ndc (x, y, z, w) = (f x_c, f y_c, a z_c + b, z_c), camera coordinates from the eye.
+  Matrix4 m{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int k = static_cast<int>(i);
+    m[i] = {{right[k] * f, up[k] * f, dir[k] * a, dir[k]}};
+  }
+  m[3] = {{-dot(eye, right) * f, -dot(eye, up) * f, -dot(eye, dir) * a + b, -dot(eye, dir)}};
+  RayCastView v;
+  v.width = w;
+  v.height = h;
+  REQUIRE(invertMatrix(m, v.ndcToObject));
+  return v;
+}
+
 std::vector<std::uint8_t> frame(RayCaster& caster, const RayCastView& view, const RayCastParameters& p) {
   std::vector<std::uint8_t> rgba;
   caster.render(view, p, rgba);
   return overBackground(rgba, {0, 0, 0});
+}
+
+int lit(const std::vector<std::uint8_t>& rgb) {
+  int n = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
+  return n;
 }
 
 int maxDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
@@ -191,4 +220,28 @@ TEST_CASE("folded slab length: a table per length in use, kept across frames, dr
   p.sampleDistance = 1.5f;
   caster.render(view, p, rgba);
   CHECK(caster.statistics().foldBuilds == 3);
+}
+
+TEST_CASE("folded slab length: perspective rays off the axis take the unfolded grid, built for them", "[raycast]") {
+  const Classification t = table(0.9f, 0.6f);
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(t), 1);
+  RayCastParameters p;
+  p.classification = ClassificationMode::PreIntegrated;
+  const Box box = volumeBox(*phantom());
+  frame(caster, orthoView(box, {0.5f, 0.8f, -0.3f}, 16, 16), p); // orthographic first: folded only
+  const RayCastView view = perspectiveView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
+  const auto folded = frame(caster, view, p);
+  caster.setFoldSlabLength(false);
+  const auto unfolded = frame(caster, view, p);
+  const auto ref = rayCastReference(*phantom(), t, p, view, {0, 0, 0});
+  INFO("folded/unfolded " << psnr(folded, unfolded) << " dB; folded/reference " << psnr(folded, ref) << " dB");
+  CHECK(lit(ref) > kSize * kSize / 20);
+  CHECK(psnr(folded, ref) >= 40.0);
+  // Only the rays within kFoldTolerance of the axis (here none but the centre's few) differ.
+  int differing = 0;
+  for (std::size_t i = 0; i < folded.size(); i += 3)
+    differing += (folded[i] != unfolded[i] || folded[i + 1] != unfolded[i + 1] || folded[i + 2] != unfolded[i + 2]) ? 1 : 0;
+  CHECK(differing <= 4);
 }
