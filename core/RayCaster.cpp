@@ -261,7 +261,9 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
     if (fold_) frameFolded_ = foldedSlabs(p.sampleDistance);
     // The unfolded grid only for rays of other lengths: not folding, or a perspective view (an
     // orthographic one is affine: all rays parallel, all of one length). So an orthographic TF
-    // change builds one half-float grid, as before the folding.
+    // change builds one half-float grid, as before the folding. (A sample loop that takes steps
+    // of another length, e.g. sub-steps, needs their folded table, foldedSlabs(length), or this
+    // grid: add its condition here.)
     const auto& m = view.ndcToObject;
     const bool affine = m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f;
     if (preReady_ && quads_.empty() && (!frameFolded_ || !affine)) {
