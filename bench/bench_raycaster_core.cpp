@@ -3,7 +3,7 @@
 //
 // Usage: bench_raycaster_core (--volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
 //          [--value-offset V] | --phantom N) --lut LUT.csv [--size N] [--frames N] [--threads N]
-//          [--shading] [--post] [--cubic] [--jitter] [--quality Q] [--sample-distance D]
+//          [--shading] [--post] [--no-fold] [--cubic] [--jitter] [--quality Q] [--sample-distance D]
 //          [--view AZ,EL] [--refine K:T[,K:T...]] [--psnr] [--png FILE]
 // LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
 // diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up; --view sets the
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
     shapetf::VolumeLoadOptions load;
     std::string lutPath, png;
     int size = 512, frames = 5, threads = 0, phantom = 0;
-    bool shading = false, post = false, offsetGiven = false, cubic = false, jitter = false, withPsnr = false;
+    bool shading = false, post = false, offsetGiven = false, fold = true, cubic = false, jitter = false, withPsnr = false;
     float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f, azimuth = 20.0f, elevation = 15.0f;
     struct Setting {
       int steps = 1;
@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
       else if (a == "--cubic") cubic = true;
       else if (a == "--jitter") jitter = true;
       else if (a == "--psnr") withPsnr = true;
+      else if (a == "--no-fold") fold = false;
       else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
       else if (a == "--png") png = value();
       else if (a == "--view") {
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
     auto volume = std::make_shared<shapetf::Volume>(phantom > 0 ? shapetf::makeHeadPhantom(phantom) : shapetf::loadVolume(load));
     if (offsetGiven) volume->valueOffset = offset;
     shapetf::RayCaster caster(threads);
+    caster.setFoldSlabLength(fold);
     caster.setVolume(volume, 1);
     caster.setTable(std::make_shared<const shapetf::Classification>(readLut(lutPath)), 1);
     shapetf::RayCastParameters p;
@@ -180,9 +182,10 @@ int main(int argc, char** argv) {
     std::vector<std::uint8_t> rgba;
     view.ndcToObject = orbit(box, azimuth, elevation);
     caster.render(view, p, rgba); // warm-up: the pre-integrated table
-    std::printf("preparation: volume %.1f ms, table (occupancy of %d cells) %.1f ms, pre-integrated table %.1f ms\n",
+    std::printf("preparation: volume %.1f ms, table (occupancy of %d cells) %.1f ms, pre-integrated table %.1f ms, "
+                "folded slab length %.1f ms\n",
                 1e3 * caster.statistics().volumeSeconds, caster.statistics().cells, 1e3 * caster.statistics().tableSeconds,
-                1e3 * caster.statistics().preIntegrationSeconds);
+                1e3 * caster.statistics().preIntegrationSeconds, 1e3 * caster.statistics().foldSeconds);
     std::vector<std::uint8_t> referenceImage;
     if (withPsnr) {
       shapetf::RayCastParameters r = p;

@@ -75,11 +75,15 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const bool pre = alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ && !pre_.empty();
   const int gridSize = pre ? pre_.size() : 0;
   // Grid cell (ix, iy) with its four corners, in halves (buildQuads).
-  const std::uint16_t* quads = pre ? quads_.data() + quadStart_ : nullptr;
+  const std::uint16_t* quads = pre && !quads_.empty() ? quads_.data() + quadStart_ : nullptr;
   const std::ptrdiff_t quadRow = 4 * static_cast<std::ptrdiff_t>(gridSize);
   const float gridLast = static_cast<float>(gridSize - 1);
   const float gridMin = static_cast<float>(pre_.positionMin());
   const float gridScale = pre ? static_cast<float>((gridSize - 1) / (pre_.positionMax() - pre_.positionMin())) : 0.0f;
+  // The same grid with the frame's slab length folded in (RayCaster::setFoldSlabLength), for the
+  // rays of that length.
+  const std::uint16_t* foldedQuads = pre && frameFolded_ ? frameFolded_->halves.data() + frameFolded_->start : nullptr;
+  const float foldedRatio = foldedQuads ? frameFolded_->ratio : 0.0f;
 
   // Edge refinement (core/RayCastView.h): sub-steps and the position difference that triggers them.
   const EdgeRefinement edges = edgeRefinementSteps(p, table_->size());
@@ -96,18 +100,23 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       int nextCheck = 0;
       const float ratio = s.opacityRatio;
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
+      // Without the unfolded grid (render() builds it for perspective views and edge refinement
+      // only) every ray is of the folded length.
+      const bool folded = foldedQuads && (!quads || std::fabs(ratio - foldedRatio) <= kFoldTolerance * foldedRatio);
+      const std::uint16_t* slabTable = folded ? foldedQuads : quads;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
       F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
       int previousK = -2;
       float previous = 0.0f; // table position of sample previousK
-      // The pre-integrated means (E, S) of the slab from table position front to back.
-      auto slabMeans = [&](float front, float back) {
+      // The grid entry of `table` (quads: the means (E, S); foldedQuads: the slab's (c a, a)) for
+      // the slab from table position front to back.
+      auto slabMeans = [&](const std::uint16_t* table, float front, float back) {
         const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
         const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
         const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
         const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
-        const std::uint16_t* cell = quads + quadRow * iy + 4 * ix;
+        const std::uint16_t* cell = table + quadRow * iy + 4 * ix;
         F4 a0, a1, b0, b1;
         raycast::loadHalves(cell, a0, a1);
         raycast::loadHalves(cell + quadRow, b0, b1);
@@ -136,8 +145,27 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         A = raycast::lane3(acc);
         return A >= threshold;
       };
-      auto compositeSlab = [&](float front, float back, float r, float qx, float qy, float qz) {
-        return compositeMeans(slabMeans(front, back), r, qx, qy, qz);
+      // The folded slab m = (c a, a) of this ray's length, shaded and composited likewise.
+      auto compositeFolded = [&](F4 m, float qx, float qy, float qz) {
+        const float ac = raycast::lane3(m);
+        // Unshaded, a transparent slab adds (1 - A) 0 = 0 (the same bytes): no branch, which
+        // mispredicts where transparent and visible samples alternate.
+        if (shade && !(ac > 0.0f)) return false;
+        float slab[4];
+        raycast::store4(slab, m);
+        if (shade) {
+          float light = 1.0f, spec = 0.0f;
+          if (lighting(qx, qy, qz, toEye, light, spec)) {
+            for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
+          }
+        }
+        acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
+        A = raycast::lane3(acc);
+        return A >= threshold;
+      };
+      // The whole step's entry `m` of slabTable, composited.
+      auto compositeStep = [&](F4 m, float qx, float qy, float qz) {
+        return folded ? compositeFolded(m, qx, qy, qz) : compositeMeans(m, ratio, qx, qy, qz);
       };
       // ALPHA post-classification of the sample at table position `position` standing for `r`
       // reference thicknesses (opacity corrected unless `corrected` is false), shaded at (qx, qy,
@@ -207,7 +235,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           previous = back;
           // Pre-integrated, a step whose slab is transparent is not refined (its values span no
           // visible TF entry).
-          const F4 whole = pre ? slabMeans(front, back) : raycast::splat(1.0f);
+          const F4 whole = pre ? slabMeans(slabTable, front, back) : raycast::splat(1.0f);
           if (std::fabs(back - front) > edges.span && raycast::lane3(whole) > 0.0f) {
             const float r = ratio * subStep;
             bool opaque = false;
@@ -218,14 +246,15 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
               const float py = i == edges.steps ? qy : q0[1] + u * dq[1];
               const float pz = i == edges.steps ? qz : q0[2] + u * dq[2];
               const float b = i == edges.steps ? back : mapScale * fetch(px, py, pz) + mapOffset;
-              opaque = pre ? compositeSlab(f, b, r, px, py, pz) : compositeSample(b, r, true, px, py, pz);
+              // Sub-steps are shorter than the folded length: the unfolded grid (render() builds it).
+              opaque = pre ? compositeMeans(slabMeans(quads, f, b), r, px, py, pz) : compositeSample(b, r, true, px, py, pz);
               f = b;
             }
             taken += static_cast<std::uint64_t>(edges.steps - 1);
             if (opaque) break;
             continue;
           }
-          if (pre ? compositeMeans(whole, ratio, qx, qy, qz) : compositeSample(back, ratio, correct, qx, qy, qz)) break;
+          if (pre ? compositeStep(whole, qx, qy, qz) : compositeSample(back, ratio, correct, qx, qy, qz)) break;
           continue;
         }
         if (pre) {
@@ -239,7 +268,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           }
           previousK = k;
           previous = back;
-          if (compositeSlab(front, back, ratio, qx, qy, qz)) break;
+          if (compositeStep(slabMeans(slabTable, front, back), qx, qy, qz)) break;
           continue;
         }
         if (alpha) {
