@@ -101,8 +101,11 @@ RayCaster& casterFor(const std::shared_ptr<const Volume>& volume) {
 
 TEST_CASE("edge refinement off gives the image of the caster before it existed, byte for byte", "[raycast][edges]") {
   // The 40^3 phantom, 64 x 64, along (0.5, 0.8, -0.3); the hashes are those of the caster of
-  // commit cebc455 (before edge refinement) for the same scenes.
+  // commit cebc455 (before edge refinement) for the same scenes. That caster had no folded slab
+  // length; its unfolded slabs are what setFoldSlabLength(false) gives (the folded ones are
+  // bounded against them in TestRayCasterFold.cpp).
   RayCaster& caster = casterFor(phantom());
+  caster.setFoldSlabLength(false);
   const RayCastView view = orthoView(volumeBox(*phantom()), {0.5f, 0.8f, -0.3f}, 64);
   struct Scene {
     const char* name;
@@ -133,6 +136,7 @@ TEST_CASE("edge refinement off gives the image of the caster before it existed, 
     p.edgeThreshold = 2.0f;
     CHECK(fnv(render(caster, view, p)) == h);
   }
+  caster.setFoldSlabLength(true);
 }
 
 TEST_CASE("edge refinement brings a voxel-sharp edge closer to the 8x-sampled image", "[raycast][edges]") {
