@@ -87,6 +87,8 @@ SoNode* makeRenderer(const SceneOptions& o) {
     caster->sampleDistance = o.sampleDistance;
     if (o.renderer == "raycast-cpu") caster->backend = SoVolumeRaycaster::CPU;
     if (o.renderer == "raycast-gpu") caster->backend = SoVolumeRaycaster::GPU;
+    // One sample per step everywhere, as VTK's mappers: the node without its edge refinement.
+    if (o.renderer == "raycast-unrefined") caster->edgeRefinement = 1;
     return caster;
   }
 #endif
@@ -96,7 +98,8 @@ SoNode* makeRenderer(const SceneOptions& o) {
 } // namespace
 
 bool knownRenderer(const std::string& name) {
-  return name == "slicer" || name == "slicer-post" || (PEER_HAVE_RAYCASTER && (name == "raycast" || name == "raycast-cpu" || name == "raycast-gpu"));
+  return name == "slicer" || name == "slicer-post" || (PEER_HAVE_RAYCASTER && (name == "raycast" || name == "raycast-cpu" || name == "raycast-gpu" ||
+                                                                         name == "raycast-unrefined"));
 }
 
 PeerScene::PeerScene(const SceneOptions& options) : options_(options) {

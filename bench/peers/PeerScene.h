@@ -3,7 +3,8 @@
 // 4.4, as `shapetf render` builds it), an orbit camera, and one ShapeTF volume renderer chosen by
 // name. The renderer table is the only place that knows the nodes: "slicer" is SoVolumeSlicer with
 // one view-aligned slice per sample distance; "raycast" is SoVolumeRaycaster (backend AUTO) where this
-// build has it, "raycast-cpu" and "raycast-gpu" the same node with its backend forced;
+// build has it, "raycast-cpu" and "raycast-gpu" the same node with its backend forced,
+// "raycast-unrefined" the same with edgeRefinement 1 (one sample per step, as VTK's mappers);
 // "slicer-post" is the slicer with classification POST where the node has that field.
 
 #include <ShapeTF/core/Volume.h>
@@ -26,7 +27,7 @@ class SoTFParams1D;
 #define PEER_HAVE_RAYCASTER 0
 #endif
 #if PEER_HAVE_RAYCASTER
-#define PEER_RENDERER_NAMES "slicer, slicer-post, raycast, raycast-cpu, raycast-gpu"
+#define PEER_RENDERER_NAMES "slicer, slicer-post, raycast, raycast-cpu, raycast-gpu, raycast-unrefined"
 #else
 #define PEER_RENDERER_NAMES "slicer, slicer-post (SoVolumeRaycaster is not in this build)"
 #endif

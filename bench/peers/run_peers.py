@@ -30,7 +30,7 @@ SOURCE = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import peers_common  # noqa: E402
 
-SHAPETF_RENDERERS = ("slicer", "slicer-post", "raycast", "raycast-cpu", "raycast-gpu", "raycast-baseline")
+SHAPETF_RENDERERS = ("slicer", "slicer-post", "raycast", "raycast-cpu", "raycast-gpu", "raycast-unrefined", "raycast-baseline")
 # "raycast-baseline" is "raycast" with libShapeTF taken from --baseline-lib (e.g. a copy of main's):
 # the same peer_shapetf against an older library, alternating with the rest, for before/after.
 # "auto" measures these of them (raycast is the node's AUTO backend: the CPU one on llvmpipe).
