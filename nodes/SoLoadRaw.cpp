@@ -48,6 +48,7 @@ SoLoadRaw::SoLoadRaw() {
   SO_NODE_ADD_FIELD(rescaleIntercept, (0.0f));
   SO_NODE_ADD_FIELD(phantomSize, (128));
   SO_NODE_ADD_FIELD(phantomCoverage, (CTA));
+  SO_NODE_ADD_FIELD(phantomPointSpread, (1.0f));
   SO_NODE_ADD_FIELD(histogramBins, (256));
   SO_NODE_ADD_FIELD(asynchronous, (FALSE));
   SO_NODE_ADD_FIELD(cancel, ());
@@ -144,7 +145,7 @@ std::string SoLoadRaw::inputKey() const {
   k.precision(9);
   const std::string name = fileName.getValue().getString();
   if (name.empty()) {
-    k << "phantom " << phantomSize.getValue() << ' ' << phantomCoverage.getValue();
+    k << "phantom " << phantomSize.getValue() << ' ' << phantomCoverage.getValue() << ' ' << phantomPointSpread.getValue();
     return k.str();
   }
   const SbVec3i32& d = dimensions.getValue();
@@ -196,6 +197,7 @@ void SoLoadRaw::begin(bool inBackground) {
   phantom.size = phantomSize.getValue();
   phantom.coverage = phantomCoverage.getValue() == FULL_HEAD ? shapetf::HeadPhantomCoverage::FULL_HEAD
                                                              : shapetf::HeadPhantomCoverage::CTA;
+  phantom.psfFwhmVoxels = phantomPointSpread.getValue();
   shapetf::VolumeLoadOptions o;
   o.fileName = name;
   o.format = static_cast<shapetf::VolumeFormat>(format.getValue());
@@ -214,6 +216,8 @@ void SoLoadRaw::begin(bool inBackground) {
   auto histogramOut = std::make_shared<shapetf::Histogram>();
   pendingHistogram_ = histogramOut;
   auto task = [name, phantom, o, reader, bins, histogramOut](const shapetf::ProgressCallback& report) {
+    if (name.empty() && !(phantom.psfFwhmVoxels >= 0.0f && phantom.psfFwhmVoxels <= 4.0f))
+      throw shapetf::Error("phantomPointSpread " + std::to_string(phantom.psfFwhmVoxels) + " is outside [0, 4] (FWHM in voxels)");
     shapetf::Volume v = name.empty() ? shapetf::makeHeadPhantom(phantom) : reader(o, report);
     // The histogram is made before anything changes, so a bad bin count keeps the old state too.
     *histogramOut = shapetf::computeHistogram(v, bins);

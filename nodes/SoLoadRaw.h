@@ -51,6 +51,11 @@
 ///   - phantomSize (SoSFInt32): phantom voxels per axis, 8..512 (spacing 250 mm / size). Default 128.
 ///   - phantomCoverage (SoSFEnum PhantomCoverage): CTA (a clinical aneurysm CTA's scan range, skull
 ///     base to just above the circle of Willis, the skull cap outside it) or FULL_HEAD. Default CTA.
+///   - phantomPointSpread (SoSFFloat): the phantom's Gaussian point spread, FWHM in voxels, in
+///     [0, 4] (outside, or NaN: the load fails naming the field); 0 = none. Default 1 (about a
+///     scanner's). At 128^3 (1.95 mm voxels) one voxel leaves the skull's bone edge under-sampled,
+///     which draws fine voxel-grid rings where a narrow TF band meets it; 256^3 with 2 voxels has
+///     the same spread in mm and no rings (iv/networks/pca.iv uses that).
 ///   - histogramBins (SoSFInt32): bins of the histogram output, 1..65536. Default 256.
 ///   - asynchronous (SoSFBool): TRUE loads on a worker thread (see above); FALSE loads in the
 ///     traversal that finds the node stale, as programs without a main loop (the `shapetf` command,
@@ -95,6 +100,7 @@
 ///   rescaleIntercept 0
 ///   phantomSize 128
 ///   phantomCoverage CTA
+///   phantomPointSpread 1
 ///   histogramBins 256
 ///   asynchronous FALSE
 ///   status "NONE"
@@ -220,6 +226,8 @@ public:
   SoSFInt32 phantomSize;
   /// PhantomCoverage enum: what the phantom's scan covers. Default CTA.
   SoSFEnum phantomCoverage;
+  /// The phantom's point spread, FWHM in voxels, [0, 4] (outside or NaN: the load fails). Default 1.
+  SoSFFloat phantomPointSpread;
   /// Bins of `histogram`, 1..65536. Outside: in a new load the load fails (the previous volume
   /// stays); when only the bins changed, errorMessage names the problem, a warning is posted and
   /// the previous histogram stays (status unchanged). Default 256.

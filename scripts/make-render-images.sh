@@ -29,7 +29,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$cli" pca train iv/tf/cta_*.iv -o "$tmp/model.iv" > /dev/null
 for s in 0 0.5 1; do
   "$cli" pca apply "$tmp/model.iv" --slider "$s" -o "$tmp/slider-$s.iv" > /dev/null
-  "$cli" render --phantom --tf "$tmp/slider-$s.iv" --size 384x384 --slices 768 -o "$out/phantom-slider-$s.png"
+  "$cli" render --phantom --phantom-size 256 --phantom-psf 2 --tf "$tmp/slider-$s.iv" --size 384x384 --slices 768 -o "$out/phantom-slider-$s.png"
 done
 if command -v montage > /dev/null; then
   montage "$out/phantom-slider-0.png" "$out/phantom-slider-0.5.png" "$out/phantom-slider-1.png" -tile 3x1 \

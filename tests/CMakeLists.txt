@@ -90,7 +90,8 @@ set_tests_properties("python: read_iv refuses 3D Studio and other non-Inventor f
 if(TARGET shapetf-view)
   find_program(SHAPETF_XVFB_RUN xvfb-run)
   if(SHAPETF_XVFB_RUN)
-    # Under the sanitizers the self-test runs on pca.iv with trilinear instead of cubic samples:
+    # Under the sanitizers the self-test runs on pca.iv with trilinear instead of cubic samples
+    # (and the 128^3 phantom):
     # the view is drawn by the CPU ray caster, whose cubic path (about five times the cost per
     # pixel under ASan) took most of this test's time there, and which the image and CLI tests
     # check under the sanitizers; the app's own code and the checks are the same.
@@ -100,6 +101,8 @@ if(TARGET shapetf-view)
       string(FIND "${shapetf_pca_network}" "interpolation CUBIC" shapetf_cubic_at)
       if(shapetf_cubic_at GREATER -1)
         string(REPLACE "interpolation CUBIC" "interpolation LINEAR" shapetf_pca_network "${shapetf_pca_network}")
+        # And the 128^3 phantom (its generation at 256^3 under ASan would be a large part of the test).
+        string(REPLACE "phantomSize 256 phantomPointSpread 2" "phantomSize 128" shapetf_pca_network "${shapetf_pca_network}")
         set(shapetf_app_network "${CMAKE_CURRENT_BINARY_DIR}/pca-linear.iv")
         file(WRITE "${shapetf_app_network}" "${shapetf_pca_network}")
         set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/iv/networks/pca.iv")

@@ -32,6 +32,16 @@ TEST_CASE("shapetf render writes a PNG of the phantom, the same bytes twice", "[
   args.insert(args.end(), {"-o", mip, "--mode", "mip"});
   REQUIRE(runShapetf(args).exitCode == 0);
   CHECK(shapetf::test::readTextFile(mip) != png);
+  // --phantom-psf: 1 is the default's phantom, 2 another one.
+  const std::string psf1 = dir + "/psf1.png", psf2 = dir + "/psf2.png";
+  args = common;
+  args.insert(args.end(), {"-o", psf1, "--phantom-psf", "1"});
+  REQUIRE(runShapetf(args).exitCode == 0);
+  CHECK(shapetf::test::readTextFile(psf1) == png);
+  args = common;
+  args.insert(args.end(), {"-o", psf2, "--phantom-psf", "2"});
+  REQUIRE(runShapetf(args).exitCode == 0);
+  CHECK(shapetf::test::readTextFile(psf2) != png);
 }
 
 TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[cli][render]") {
@@ -42,6 +52,9 @@ TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[c
       {"render", "--size", "64", "-o", out},
       {"render", "--view", "north", "-o", out},
       {"render", "--phantom-size", "2", "-o", out},
+      {"render", "--phantom-psf", "4.5", "-o", out},
+      {"render", "--phantom-psf", "nan", "-o", out},
+      {"render", "--phantom-psf", "2mm", "-o", out},
       {"render", "--volume", dir + "/missing.nrrd", "-o", out},
       {"render", "--tf", dir + "/missing.iv", "-o", out},
       {"render", "--phantom"},
@@ -52,6 +65,7 @@ TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[c
     INFO(args[1] << " -> " << r.err);
     CHECK(r.exitCode == 2);
     CHECK(!r.err.empty());
+    if (args[1] == "--phantom-psf") CHECK(r.err.find("--phantom-psf \"" + args[2] + "\" is not a FWHM in voxels in [0, 4]") != std::string::npos);
   }
   CHECK_FALSE(std::filesystem::exists(out));
 }

@@ -1,5 +1,6 @@
 #include "support/TestSupport.h"
 
+#include <cmath>
 #include <ShapeTF/core/Volume.h>
 #include <ShapeTF/elements/SoLoadedVolumeElement.h>
 #include <ShapeTF/nodes/IvFile.h>
@@ -14,6 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -70,7 +72,7 @@ TEST_CASE("SoLoadRaw: defaults match the documented file format block", "[SoLoad
   auto* doc = static_cast<SoLoadRaw*>(ShapeTF::findFirstNode(root, SoLoadRaw::getClassTypeId()));
   REQUIRE(doc);
   SoFieldList fields;
-  REQUIRE(fresh->getFields(fields) == 26);
+  REQUIRE(fresh->getFields(fields) == 27);
   for (int i = 0; i < fields.getLength(); ++i) {
     SbName name;
     fresh->getFieldName(fields[i], name);
@@ -197,9 +199,38 @@ TEST_CASE("SoLoadRaw: a failed load keeps the previous volume and says why", "[S
     CHECK(n->getVolume() == before);
     CHECK(messages.contains("size 4"));
   }
+  SECTION("phantom point spread out of range or NaN") {
+    n->phantomPointSpread = 4.5f;
+    CHECK(n->getVolume() == before);
+    CHECK(messages.contains("phantomPointSpread 4.5"));
+    CHECK(std::string(n->errorMessage.getValue().getString()).find("phantomPointSpread") != std::string::npos);
+  }
+  SECTION("phantom point spread NaN") {
+    n->phantomPointSpread = std::nanf("");
+    CHECK(n->getVolume() == before);
+    CHECK(messages.contains("phantomPointSpread nan"));
+  }
   CHECK(n->getRevision() == 1);
   CHECK(n->dataRange.getValue() == range);
   CHECK(n->loadedDimensions.getValue() == SbVec3i32(16, 16, 16));
+}
+
+TEST_CASE("SoLoadRaw: phantomPointSpread blurs the phantom and is part of what a load depends on", "[SoLoadRaw]") {
+  auto* n = new SoLoadRaw;
+  Ref keep(n);
+  n->phantomSize = 24;
+  const auto sharp = n->getVolume();
+  REQUIRE(sharp);
+  n->phantomPointSpread = 2.0f;
+  const auto blurred = n->getVolume();
+  REQUIRE(blurred);
+  CHECK(blurred != sharp);
+  CHECK(n->getRevision() == 2);
+  // A wider spread lowers the bone's peak (partial volume with the brain and scalp around it).
+  CHECK(blurred->maxValue < sharp->maxValue);
+  n->phantomPointSpread = 1.0f;
+  REQUIRE(n->getVolume());
+  CHECK(n->getVolume()->voxels == sharp->voxels);
 }
 
 TEST_CASE("SoLoadRaw: .iv round trip keeps enum names and writes no outputs", "[SoLoadRaw]") {

@@ -194,6 +194,7 @@ std::shared_ptr<const Volume> loadCommandVolume(const RenderOptions& o) {
     } else {
       HeadPhantomOptions phantom;
       phantom.size = o.phantomSize;
+      phantom.psfFwhmVoxels = o.phantomPsf;
       phantom.coverage = o.fullHead ? HeadPhantomCoverage::FULL_HEAD : HeadPhantomCoverage::CTA;
       return std::make_shared<const Volume>(makeHeadPhantom(phantom));
     }

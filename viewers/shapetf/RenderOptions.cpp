@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <sstream>
 #include <utility>
 
 namespace shapetf::cli {
@@ -15,7 +16,7 @@ const char* renderHelp() {
   return
     "usage: shapetf render [--volume FILE | --phantom] [--tf TF.iv | --network NET.iv] -o OUT.png\n"
     "                      [--size WxH] [--slices N] [--mode alpha|mip|aip] [--view AZIMUTH,ELEVATION]\n"
-    "                      [--texture 3d|2d] [--shading] [--phantom-size N] [--full-head]\n"
+    "                      [--texture 3d|2d] [--shading] [--phantom-size N] [--phantom-psf F] [--full-head]\n"
     "                      [--classification post|preintegrated]\n"
     "                      [--raw-dims XxYxZ --raw-type TYPE [--raw-spacing SX,SY,SZ]]\n"
     "                      [--renderer slices|raycast] [--sample-distance D] [--backend auto|gpu|cpu]\n"
@@ -28,6 +29,8 @@ const char* renderHelp() {
     "                    int32 or float32 (little endian); --raw-spacing in mm (default 1,1,1)\n"
     "  --phantom         the procedural CTA head phantom (the default without --volume)\n"
     "  --phantom-size N  phantom voxels per axis, 8..512 (default 128)\n"
+    "  --phantom-psf F   the phantom's point spread, FWHM in voxels, 0..4 (default 1; 256 with 2:\n"
+    "                    the same spread in mm, without 128^3's voxel-grid rings at the skull)\n"
     "  --full-head       the phantom with its skull cap (default: a CTA's scan range, open at the top)\n"
     "  --tf TF.iv        the first SoTFParams1D of the file, through SoLUT1D and SoLut (default:\n"
     "                    the thesis CTA_1, bone and vessels in HU); or its SoTFParams2D (value x\n"
@@ -80,6 +83,23 @@ int parseInt(const std::string& option, const std::string& text, int lo, int hi)
   return v;
 }
 
+// A number in [lo, hi] (NaN refused); `what` says its unit in the message.
+float parseFloat(const std::string& option, const std::string& text, float lo, float hi, const char* what) {
+  std::size_t used = 0;
+  float v = 0.0f;
+  try {
+    v = std::stof(text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != text.size() || !(v >= lo && v <= hi)) {
+    std::ostringstream m;
+    m << option << " \"" << text << "\" is not " << what << " in [" << lo << ", " << hi << "]";
+    throw UsageError{m.str()};
+  }
+  return v;
+}
+
 std::array<std::string, 3> splitThree(const std::string& option, const std::string& s, char sep) {
   const auto a = s.find(sep), b = a == std::string::npos ? a : s.find(sep, a + 1);
   if (a == std::string::npos || b == std::string::npos || s.find(sep, b + 1) != std::string::npos) {
@@ -102,6 +122,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
     else if (a == "--phantom") o.phantom = true;
     else if (a == "--full-head") o.fullHead = true;
     else if (a == "--phantom-size") o.phantomSize = parseInt(a, value(), kHeadPhantomMinSize, kHeadPhantomMaxSize);
+    else if (a == "--phantom-psf") o.phantomPsf = parseFloat(a, value(), 0.0f, 4.0f, "a FWHM in voxels");
     else if (a == "--tf") o.tf = value();
     else if (a == "--network") o.network = value();
     else if (a == "-o" || a == "--output") o.output = value();
@@ -123,15 +144,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
       o.backend = value();
       o.backendGiven = true;
     } else if (a == "--sample-distance") {
-      const std::string& text = value();
-      std::size_t used = 0;
-      try {
-        o.sampleDistance = std::stof(text, &used);
-      } catch (...) {
-        used = 0;
-      }
-      if (used != text.size() || !(o.sampleDistance >= 0.05f && o.sampleDistance <= 16.0f))
-        throw UsageError{"--sample-distance \"" + text + "\" is not a number of voxels in [0.05, 16]"};
+      o.sampleDistance = parseFloat(a, value(), 0.05f, 16.0f, "a number of voxels");
       o.sampleDistanceGiven = true;
     }
     else if (a == "--classification") {

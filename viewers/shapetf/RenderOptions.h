@@ -12,6 +12,7 @@ struct RenderOptions {
   std::string volume, tf, network, output;
   bool phantom = false;
   int phantomSize = 128;
+  float phantomPsf = 1.0f; // FWHM, voxels
   int width = 512, height = 512;
   int slices = 0;
   std::string mode = "alpha", texture = "3d";
