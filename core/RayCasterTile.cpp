@@ -124,17 +124,10 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
         return lo + (hi - lo) * raycast::splat(fy);
       };
-      // The slab of means m (slabMeans()), `r` reference thicknesses long, shaded at (qx, qy, qz),
-      // composited; true once the ray is opaque.
-      auto compositeMeans = [&](F4 m, float r, float qx, float qy, float qz) {
-        const float extinction = raycast::lane3(m);
-        if (!(extinction > 0.0f)) return false;
-        const float tau = extinction * r;
-        const float ac = raycast::opacityFromDepth(tau);
-        const float weight = tau > 1e-12f ? ac / extinction : r;
-        float slab[4];
-        raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
-        slab[3] = ac;
+      // The premultiplied slab (c a, a) in `slab`, shaded at (qx, qy, qz), composited; true once the
+      // ray is opaque.
+      auto compositeOpacity = [&](float* slab, float qx, float qy, float qz) {
+        const float ac = slab[3];
         if (shade) {
           float light = 1.0f, spec = 0.0f;
           if (lighting(qx, qy, qz, toEye, light, spec)) {
@@ -145,23 +138,26 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         A = raycast::lane3(acc);
         return A >= threshold;
       };
+      // The slab of means m (slabMeans()), `r` reference thicknesses long, likewise.
+      auto compositeMeans = [&](F4 m, float r, float qx, float qy, float qz) {
+        const float extinction = raycast::lane3(m);
+        if (!(extinction > 0.0f)) return false;
+        const float tau = extinction * r;
+        const float ac = raycast::opacityFromDepth(tau);
+        const float weight = tau > 1e-12f ? ac / extinction : r;
+        float slab[4];
+        raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
+        slab[3] = ac;
+        return compositeOpacity(slab, qx, qy, qz);
+      };
       // The folded slab m = (c a, a) of this ray's length, shaded and composited likewise.
       auto compositeFolded = [&](F4 m, float qx, float qy, float qz) {
-        const float ac = raycast::lane3(m);
         // Unshaded, a transparent slab adds (1 - A) 0 = 0 (the same bytes): no branch, which
         // mispredicts where transparent and visible samples alternate.
-        if (shade && !(ac > 0.0f)) return false;
+        if (shade && !(raycast::lane3(m) > 0.0f)) return false;
         float slab[4];
         raycast::store4(slab, m);
-        if (shade) {
-          float light = 1.0f, spec = 0.0f;
-          if (lighting(qx, qy, qz, toEye, light, spec)) {
-            for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
-          }
-        }
-        acc = acc + raycast::splat(1.0f - A) * raycast::load4(slab);
-        A = raycast::lane3(acc);
-        return A >= threshold;
+        return compositeOpacity(slab, qx, qy, qz);
       };
       // The whole step's entry `m` of slabTable, composited.
       auto compositeStep = [&](F4 m, float qx, float qy, float qz) {
