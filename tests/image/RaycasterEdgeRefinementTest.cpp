@@ -16,12 +16,10 @@
 #include <ShapeTF/render/OffscreenImageRenderer.h>
 
 #include <Inventor/SbViewVolume.h>
-#include <Inventor/actions/SoWriteAction.h>
 #include <Inventor/nodes/SoOrthographicCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 namespace {
@@ -75,14 +73,7 @@ TEST_CASE("edgeRefinement and edgeThreshold: defaults, names, .iv round trip", "
   CHECK(node->edgeThreshold.getValue() == Approx(0.02f));
   node->edgeRefinement = 5;
   node->edgeThreshold = 0.125f;
-  SoOutput out;
-  out.setBuffer(std::malloc(1024), 1024, std::realloc);
-  SoWriteAction write(&out);
-  write.apply(node);
-  void* buffer = nullptr;
-  std::size_t size = 0;
-  out.getBuffer(buffer, size);
-  const std::string text(static_cast<const char*>(buffer), size);
+  const std::string text = ShapeTF::writeIvString(node);
   INFO(text);
   CHECK(text.find("edgeRefinement 5") != std::string::npos);
   CHECK(text.find("edgeThreshold 0.125") != std::string::npos);
