@@ -4,7 +4,7 @@
 // Usage: bench_raycaster_core (--volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
 //          [--value-offset V] | --phantom N) --lut LUT.csv [--size N] [--frames N] [--threads N]
 //          [--shading] [--post] [--no-fold] [--cubic] [--jitter] [--quality Q] [--sample-distance D]
-//          [--view AZ,EL] [--refine K:T[,K:T...]] [--psnr] [--png FILE]
+//          [--view AZ,EL] [--refine K:T[,K:T...]] [--psnr] [--png FILE] [--tf-changes N]
 // LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
 // diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up; --view sets the
 // first frame's azimuth and the elevation). Prints per frame the wall and the process CPU
@@ -15,6 +15,10 @@
 // off): each frame renders every setting in turn at the same camera (alternating, so load
 // drifts hit all alike) and the medians are per setting; --psnr adds each setting's PSNR (frame
 // 0's view, over black) against the same caster at 1/8 the sample distance without refinement.
+// --tf-changes N then changes the table N times (its opacities scaled by 0.8 and back, as the
+// peer benchmark's --tf-change edits the TF) with a frame of the first --refine setting after
+// each, and prints per change what the table preparation, the pre-integrated build and the folded
+// table cost (wall ms) and the change-to-finished-frame time against a frame without a change.
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/HeadPhantom.h>
@@ -103,7 +107,7 @@ int main(int argc, char** argv) {
   try {
     shapetf::VolumeLoadOptions load;
     std::string lutPath, png;
-    int size = 512, frames = 5, threads = 0, phantom = 0;
+    int size = 512, frames = 5, threads = 0, phantom = 0, tfChanges = 0;
     bool shading = false, post = false, offsetGiven = false, fold = true, cubic = false, jitter = false, withPsnr = false;
     float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f, azimuth = 20.0f, elevation = 15.0f;
     struct Setting {
@@ -133,6 +137,7 @@ int main(int argc, char** argv) {
       else if (a == "--no-fold") fold = false;
       else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
       else if (a == "--png") png = value();
+      else if (a == "--tf-changes") tfChanges = std::atoi(value().c_str());
       else if (a == "--view") {
         if (std::sscanf(value().c_str(), "%f,%f", &azimuth, &elevation) != 2) throw shapetf::Error("--view: not AZ,EL");
       } else if (a == "--refine") {
@@ -231,6 +236,34 @@ int main(int argc, char** argv) {
                   caster.threadCount(), caster.statistics().preIntegratedSize, static_cast<unsigned long long>(samples[si]));
       if (withPsnr) std::printf(", PSNR %.1f dB against 8x", quality8[si]);
       std::printf("; frame 0 hash %016llx\n", static_cast<unsigned long long>(hash[si]));
+    }
+    if (tfChanges > 0) {
+      // A TF change as the node sees one: a new table revision, then the next frame.
+      const shapetf::Classification base = readLut(lutPath);
+      shapetf::Classification scaled = base;
+      for (std::size_t i = 3; i < scaled.rgba.size(); i += 4) scaled.rgba[i] *= 0.8f;
+      use(settings[0]);
+      view.ndcToObject = orbit(box, azimuth, elevation);
+      std::vector<double> still, change, table, pre, fold;
+      for (int c = 0; c < tfChanges; ++c) {
+        auto t0 = std::chrono::steady_clock::now();
+        caster.render(view, p, rgba);
+        still.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        t0 = std::chrono::steady_clock::now();
+        caster.setTable(std::make_shared<const shapetf::Classification>(c % 2 == 0 ? scaled : base), 2 + static_cast<std::uint64_t>(c));
+        caster.render(view, p, rgba);
+        change.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        const auto& st = caster.statistics();
+        table.push_back(1e3 * st.tableSeconds);
+        pre.push_back(1e3 * st.preIntegrationSeconds);
+        fold.push_back(1e3 * st.foldSeconds);
+        std::printf("tf change %d: frame %.1f ms, change to finished frame %.1f ms (table %.1f, pre-integrated %.1f, folded %.1f ms)\n",
+                    c, still.back(), change.back(), table.back(), pre.back(), fold.back());
+      }
+      std::printf("median tf change, refine %d:%g: frame %.1f ms, change to finished frame %.1f ms = %.2f frames "
+                  "(table %.1f, pre-integrated %.1f, folded %.1f ms)\n",
+                  settings[0].steps, static_cast<double>(settings[0].threshold), median(still), median(change),
+                  median(change) / median(still), median(table), median(pre), median(fold));
     }
     return 0;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace shapetf {
 
@@ -26,7 +27,9 @@ PositionRange storedValuePositions(const Classification& table, const Volume& vo
 }
 
 PreIntegratedTable::PreIntegratedTable(const Classification& table, double positionMin, double positionMax, int size,
-                                       ThreadPool* pool) {
+                                       ThreadPool* pool, std::vector<float> storage)
+    : grid_(std::move(storage)) {
+  grid_.clear();
   lutSize_ = table.size();
   if (lutSize_ == 0) return;
   if (!std::isfinite(positionMin) || !std::isfinite(positionMax)) {
@@ -95,6 +98,13 @@ PreIntegratedTable::PreIntegratedTable(const Classification& table, double posit
   } else {
     for (int j = 0; j < n; ++j) row(j);
   }
+}
+
+std::vector<float> PreIntegratedTable::releaseGrid() {
+  std::vector<float> grid = std::move(grid_);
+  grid_.clear();
+  size_ = 0;
+  return grid;
 }
 
 void PreIntegratedTable::valueAt(double x, double out[4]) const {

@@ -80,9 +80,14 @@ public:
   /// size). size is clamped to [kMinSize, kMaxSize]; an inverted range is swapped and an empty one
   /// widened to one entry; an empty LUT gives an empty table; non-finite positions give [0, 1].
   /// With a pool the grid's rows are computed on its threads (the same values: every entry is
-  /// computed alone).
+  /// computed alone). `storage` is memory to build the grid in (e.g. releaseGrid() of the table
+  /// this one replaces): its contents are overwritten; reusing it spares a TF change the page
+  /// faults of a fresh 4 MiB grid (512 points), which cost more than computing it.
   PreIntegratedTable(const Classification& table, double positionMin, double positionMax, int size,
-                     ThreadPool* pool = nullptr);
+                     ThreadPool* pool = nullptr, std::vector<float> storage = {});
+
+  /// Empties the table (size() 0) and hands its grid's memory over for the next table's storage.
+  std::vector<float> releaseGrid();
 
   /// Grid points per axis; 0 for an empty table.
   int size() const { return size_; }

@@ -114,10 +114,7 @@ void RayCaster::setTable(std::shared_ptr<const Classification> table, std::uint6
 
 void RayCaster::prepareTable() {
   ++occupancyGeneration_;
-  preReady_ = false;
-  pre_ = PreIntegratedTable();
-  quads_.clear();
-  folded_.clear();
+  dropTables();
   lut_.clear();
   occupied_.clear();
   distance_.clear();
@@ -152,15 +149,23 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
   const int size = PreIntegratedTable::chooseSize(range.max - range.min, quality);
   if (preReady_ && size == preSize_) return pre_;
   const auto start = Clock::now();
-  pre_ = PreIntegratedTable(*table_, range.min, range.max, size, &pool_);
-  quads_.clear(); // built by render() where a ray needs the unfolded grid
-  folded_.clear();
+  dropTables();
+  pre_ = PreIntegratedTable(*table_, range.min, range.max, size, &pool_, std::move(spareGrid_));
   preReady_ = true;
   preSize_ = size;
   statistics_.preIntegrationSeconds = since(start);
   statistics_.preIntegratedSize = pre_.size();
   ++statistics_.preIntegrations;
   return pre_;
+}
+
+void RayCaster::dropTables() {
+  preReady_ = false;
+  if (!pre_.empty()) spareGrid_ = pre_.releaseGrid();
+  pre_ = PreIntegratedTable();
+  quads_.clear(); // keeps its memory; built by render() where a ray needs the unfolded grid
+  for (FoldedSlabs& f : folded_) spareHalves_.push_back(std::move(f.halves));
+  folded_.clear();
 }
 
 void RayCaster::buildQuads() {
@@ -190,10 +195,18 @@ const RayCaster::FoldedSlabs* RayCaster::foldedSlabs(float ratio) {
   for (const FoldedSlabs& f : folded_)
     if (f.ratio == ratio) return &f;
   const auto start = Clock::now();
-  if (folded_.size() >= kFoldedKept) folded_.erase(folded_.begin());
+  std::vector<std::uint16_t> memory;
+  if (folded_.size() >= kFoldedKept) {
+    memory = std::move(folded_.front().halves);
+    folded_.erase(folded_.begin());
+  } else if (!spareHalves_.empty()) {
+    memory = std::move(spareHalves_.back());
+    spareHalves_.pop_back();
+  }
   folded_.emplace_back();
   FoldedSlabs& f = folded_.back();
   f.ratio = ratio;
+  f.halves = std::move(memory);
   const std::vector<float>& grid = pre_.grid();
   f.halves.assign(grid.size() + 16, 0);
   const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(f.halves.data()) / sizeof(std::uint16_t)) % 16;

@@ -194,6 +194,11 @@ private:
   };
   static constexpr std::size_t kFoldedKept = 3;
   std::vector<FoldedSlabs> folded_;
+  // Memory of dropped grids and folded tables, reused by the next ones: a TF change then writes
+  // into pages already mapped (fresh ones cost it more page faults than computing the tables).
+  std::vector<float> spareGrid_;
+  std::vector<std::vector<std::uint16_t>> spareHalves_;
+  void dropTables();
   bool fold_ = true;
   // The folded table of this frame's sampleDistance (render() sets it; null when not folding).
   const FoldedSlabs* frameFolded_ = nullptr;

@@ -47,7 +47,7 @@ const char* kHelp =
     "                         azimuth + i * azimuth-step (default 2)\n"
     "  --first-frame I        the first frame index of this block (default 0); --frames N (default 20)\n"
     "  --tf-change            after the frames: scale the first trapezoid's height by 0.8 and time\n"
-    "                         the change to the finished frame\n"
+    "                         the change to the finished frame, then that frame again (tf_changed_frame_ms)\n"
     "  --png FILE             the first timed frame as PNG (written after timing)\n"
     "  --export F --changed-tf C  write the loaded voxels (uint16, x fastest; F.json: dims, spacing,\n"
     "                         value offset and scale) and the TF after the --tf-change edit; no rendering\n";
@@ -201,13 +201,18 @@ void renderBlock(peers::PeerScene& scene, const Options& o) {
     samples.push_back(scene.samplesAlongView());
     if (i == 0) firstImage = std::move(pixels);
   }
-  double tfChange = -1.0;
+  double tfChange = -1.0, changedFrame = -1.0;
   if (o.tfChange) {
-    // The same view as the last frame, so that only the TF differs.
+    // The same view as the last frame, so that only the TF differs; then that frame once more,
+    // the cost of a frame of the changed TF (a lower opacity lengthens the rays), which the
+    // change is measured against.
     const auto c0 = Clock::now();
     scene.changeTf();
     renderer.render(scene.root());
     tfChange = ms(c0, Clock::now());
+    const auto c1 = Clock::now();
+    renderer.render(scene.root());
+    changedFrame = ms(c1, Clock::now());
   }
   if (!o.png.empty()) shapetf::writePng(o.png, o.width, o.height, 3, firstImage, true);
 
@@ -223,8 +228,9 @@ void renderBlock(peers::PeerScene& scene, const Options& o) {
     std::printf("%s\n    {\"index\": %d, \"azimuth\": %.6g, \"elevation\": %.6g, \"ms\": %.3f, \"samples\": %d}", i ? "," : "",
                 o.firstFrame + static_cast<int>(i), angle(o.firstFrame + static_cast<int>(i)), o.elevation, times[i], samples[i]);
   }
-  std::printf("\n  ],\n  \"tf_change_ms\": %s,\n  \"png\": %s\n}\n", tfChange < 0 ? "null" : std::to_string(tfChange).c_str(),
-              o.png.empty() ? "null" : jsonString(o.png).c_str());
+  std::printf("\n  ],\n  \"tf_change_ms\": %s,\n  \"tf_changed_frame_ms\": %s,\n  \"png\": %s\n}\n",
+              tfChange < 0 ? "null" : std::to_string(tfChange).c_str(),
+              changedFrame < 0 ? "null" : std::to_string(changedFrame).c_str(), o.png.empty() ? "null" : jsonString(o.png).c_str());
 }
 
 } // namespace

@@ -223,12 +223,16 @@ def main(argv):
                        "samples": scene.samples(angle(i), a.elevation)})
         if first is None:
             first = scene.image_array()
-    tf_change_ms = None
+    tf_change_ms = tf_changed_frame_ms = None
     if changed is not None:
         t = time.perf_counter()
         scene.set_lut(changed)
         scene.frame()
         tf_change_ms = (time.perf_counter() - t) * 1000.0
+        # The same frame again: what a frame of the changed TF costs, the change's yardstick.
+        t = time.perf_counter()
+        scene.frame()
+        tf_changed_frame_ms = (time.perf_counter() - t) * 1000.0
     if a.png:
         peers_common.write_png(a.png, first)
     mapper = scene.mapper.GetClassName()
@@ -236,7 +240,7 @@ def main(argv):
            "vtk_version": vtk.vtkVersion.GetVTKVersion(), "width": a.width, "height": a.height, "shading": a.shading,
            "sample_distance_voxels": a.sample_distance,
            "volume": {"dims": header["dims"], "spacing": header["spacing"]}, "load_ms": load_ms, "warmup_ms": warmup_ms,
-           "frames": frames, "tf_change_ms": tf_change_ms, "png": a.png}
+           "frames": frames, "tf_change_ms": tf_change_ms, "tf_changed_frame_ms": tf_changed_frame_ms, "png": a.png}
     if a.renderer == "vtk-cpu":
         out["threads"] = scene.mapper.GetNumberOfThreads()
     print(json.dumps(out, indent=2))

@@ -119,7 +119,13 @@ def summarize(blocks):
     stats = frame_stats([f["ms"] for f in frames])
     changes = [b["tf_change_ms"] for b in blocks if b.get("tf_change_ms") is not None]
     stats["tf_change_ms"] = statistics.median(changes) if changes else None
-    stats["tf_change_frames"] = stats["tf_change_ms"] / stats["median"] if changes else None
+    # In frames of the changed TF at the same view where the block timed one (a lower opacity
+    # lengthens the rays, so the changed TF's frame is not the timed frames' cost), else of the
+    # median frame.
+    changed = [b["tf_changed_frame_ms"] for b in blocks if b.get("tf_changed_frame_ms") is not None]
+    yardstick = statistics.median(changed) if changed and len(changed) == len(changes) else stats["median"]
+    stats["tf_changed_frame_ms"] = statistics.median(changed) if changed else None
+    stats["tf_change_frames"] = stats["tf_change_ms"] / yardstick if changes else None
     stats["samples"] = statistics.median(f["samples"] for f in frames)
     return stats
 

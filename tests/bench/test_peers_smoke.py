@@ -81,7 +81,7 @@ def shapetf_side(peer, cli, work):
         return
     out = json.loads(done.stdout)
     for field in ("side", "renderer", "node", "gl_renderer", "width", "height", "shading", "sample_distance_voxels", "volume",
-                  "load_ms", "warmup_ms", "frames", "tf_change_ms", "png"):
+                  "load_ms", "warmup_ms", "frames", "tf_change_ms", "tf_changed_frame_ms", "png"):
         check(field in out, f"the JSON has {field!r}")
     check(out["side"] == "shapetf" and out["renderer"] == "slicer" and out["node"] == "SoVolumeSlicer", "slicer is SoVolumeSlicer")
     check(bool(out["gl_renderer"]) and out["gl_renderer"] != "unknown", f"GL_RENDERER is named ({out['gl_renderer']})")
@@ -95,6 +95,7 @@ def shapetf_side(peer, cli, work):
     expected = [orbit_samples(dims, spacing, f["azimuth"], 15, 1.0) for f in frames]
     check([f["samples"] for f in frames] == expected, f"one slice per voxel along the view ({[f['samples'] for f in frames]} vs {expected})")
     check(out["tf_change_ms"] is not None and out["tf_change_ms"] > 0.0, "the TF change is timed")
+    check(out["tf_changed_frame_ms"] is not None and out["tf_changed_frame_ms"] > 0.0, "a frame of the changed TF is timed")
     width, height, pixels = png_pixels_stdlib(png)
     lit = sum(1 for i in range(0, len(pixels), 3) if max(pixels[i : i + 3]) > 16)
     check((width, height) == (64, 64) and 200 < lit < 64 * 64, f"the PNG is 64 x 64 with the skull in it ({lit} lit pixels)")
@@ -203,6 +204,13 @@ def driver_side(peer, cli, work):
     s = pc.summarize(blocks)
     check((s["median"], s["min"], s["max"], s["n"]) == (25.0, 10.0, 1000.0, 4), f"median/min/max of 4 frames ({s})")
     check(s["tf_change_ms"] == 30.0 and abs(s["tf_change_frames"] - 1.2) < 1e-12, "TF change: median ms and in frames")
+    # With a frame of the changed TF per block, the change is counted in those frames.
+    timed = [dict(b, tf_changed_frame_ms=m) for b, m in zip(blocks, (28.0, 22.0))]
+    s = pc.summarize(timed)
+    check(s["tf_changed_frame_ms"] == 25.0 and abs(s["tf_change_frames"] - 1.2) < 1e-12 and s["median"] == 25.0,
+          "TF change in frames of the changed TF")
+    timed = [dict(b, tf_changed_frame_ms=m) for b, m in zip(blocks, (40.0, 20.0))]
+    check(abs(pc.summarize(timed)["tf_change_frames"] - 1.0) < 1e-12, "the changed TF's frame is the yardstick (30 / 30)")
     try:
         pc.summarize(blocks + [blocks[0]])
         check(False, "a frame measured twice is refused")

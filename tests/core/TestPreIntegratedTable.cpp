@@ -304,3 +304,19 @@ TEST_CASE("the pre-integrated reference tiles each ray inside the box exactly", 
     }
   }
 }
+
+TEST_CASE("pre-integrated grid: built in given storage it is the same; releaseGrid empties the table", "[preintegration]") {
+  std::mt19937 rng(7);
+  const Classification t = randomTable(rng, 300);
+  const PreIntegratedTable fresh(t, 10.0, 280.0, 256);
+  PreIntegratedTable large(t, 0.0, 299.0, 512);
+  std::vector<float> storage = large.releaseGrid();
+  CHECK(large.empty());
+  CHECK(large.size() == 0);
+  CHECK(large.grid().empty());
+  REQUIRE(storage.size() == 4u * 512u * 512u);
+  std::fill(storage.begin(), storage.end(), -7.0f); // stale values must not survive
+  const PreIntegratedTable reused(t, 10.0, 280.0, 256, nullptr, std::move(storage));
+  CHECK(reused.size() == 256);
+  CHECK(reused.grid() == fresh.grid());
+}

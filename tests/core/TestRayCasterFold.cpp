@@ -245,3 +245,37 @@ TEST_CASE("folded slab length: perspective rays off the axis take the unfolded g
     differing += (folded[i] != unfolded[i] || folded[i + 1] != unfolded[i + 1] || folded[i + 2] != unfolded[i + 2]) ? 1 : 0;
   CHECK(differing <= 4);
 }
+
+TEST_CASE("a TF change builds its tables in the dropped tables' memory: the frames are a fresh caster's bytes", "[raycast]") {
+  const RayCastView view = orthoView(volumeBox(*phantom()), {0.3f, 1.0f, 0.2f}, 32, 32);
+  const RayCastView perspective = perspectiveView(volumeBox(*phantom()), {0.3f, 1.0f, 0.2f}, 32, 32);
+  RayCastParameters p;
+  p.classification = ClassificationMode::PreIntegrated;
+  p.edgeRefinement = 3; // the unfolded grid too, for the sub-steps
+  const auto first = std::make_shared<const Classification>(table(0.4f, 0.08f));
+  const auto second = std::make_shared<const Classification>(table(0.8f, 0.3f));
+  RayCaster caster(2);
+  caster.setVolume(phantom(), 1);
+  caster.setTable(first, 1);
+  // Fill every cache: two folded lengths, the unfolded grid, a larger grid.
+  p.preIntegrationQuality = 1.0f;
+  frame(caster, view, p);
+  p.sampleDistance = 2.0f;
+  frame(caster, perspective, p);
+  p.sampleDistance = 1.0f;
+  p.preIntegrationQuality = 0.5f;
+  const int sizeBefore = caster.statistics().preIntegratedSize;
+  for (int change = 0; change < 3; ++change) {
+    const auto& now = change % 2 == 0 ? second : first;
+    caster.setTable(now, 2 + static_cast<std::uint64_t>(change));
+    RayCaster fresh(2);
+    fresh.setVolume(phantom(), 1);
+    fresh.setTable(now, 1);
+    for (const RayCastView* v : {&view, &perspective}) {
+      const auto reused = frame(caster, *v, p), expected = frame(fresh, *v, p);
+      CHECK(lit(expected) > 50);
+      CHECK(maxDifference(reused, expected) == 0);
+    }
+  }
+  CHECK(caster.statistics().preIntegratedSize < sizeBefore); // the smaller grid in the larger one's memory
+}
