@@ -190,10 +190,15 @@ void RayCaster::buildQuads() {
   });
 }
 
-const RayCaster::FoldedSlabs* RayCaster::foldedSlabs(float ratio) {
-  if (!preReady_ || pre_.size() < 2 || !(ratio > 0.0f)) return nullptr;
+const RayCaster::FoldedSlabs* RayCaster::cachedFoldedSlabs(float ratio) const {
   for (const FoldedSlabs& f : folded_)
     if (f.ratio == ratio) return &f;
+  return nullptr;
+}
+
+const RayCaster::FoldedSlabs* RayCaster::foldedSlabs(float ratio) {
+  if (!preReady_ || pre_.size() < 2 || !(ratio > 0.0f)) return nullptr;
+  if (const FoldedSlabs* cached = cachedFoldedSlabs(ratio)) return cached;
   const auto start = Clock::now();
   std::vector<std::uint16_t> memory;
   if (folded_.size() >= kFoldedKept) {
@@ -267,20 +272,30 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
   rgba.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
   if (!tableReady_ || w == 0 || h == 0 || !(p.sampleDistance > 0.0f)) return;
   frameFolded_ = nullptr;
+  subStepFolded_ = nullptr;
   if (p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated) {
     preIntegratedTable(p.preIntegrationQuality);
     // Rays along the view axis step sampleDistance voxels: every ray of an orthographic view
-    // (core/RayCastView.cpp), the central ones of a perspective view.
-    if (fold_) frameFolded_ = foldedSlabs(p.sampleDistance);
+    // (core/RayCastView.cpp), the central ones of a perspective view. The linear loop's
+    // edge-refinement sub-steps are 1/K of that. (The cubic loop looks up pre_ itself.)
+    const int subSteps = p.interpolation != Interpolation::Cubic ? edgeRefinementSteps(p, table_->size()).steps : 1;
+    if (fold_) {
+      const float whole = p.sampleDistance, part = p.sampleDistance / static_cast<float>(subSteps);
+      foldedSlabs(whole);
+      if (subSteps > 1) {
+        foldedSlabs(part);
+        foldedSlabs(whole); // again: the part's build may have dropped it (kFoldedKept >= 2 keeps both now)
+      }
+      // Looked up only now: a build moves the cache's entries.
+      frameFolded_ = cachedFoldedSlabs(whole);
+      subStepFolded_ = subSteps > 1 ? cachedFoldedSlabs(part) : nullptr;
+    }
     // The unfolded grid only for rays of other lengths: not folding, or a perspective view (an
     // orthographic one is affine: all rays parallel, all of one length). So an orthographic TF
-    // change builds one half-float grid, as before the folding. The linear loop's edge-refinement
-    // sub-steps are shorter than the frame's length: they use this grid too. (The cubic loop
-    // looks up pre_ itself.)
+    // change builds one half-float grid per length in use (two with refinement).
     const auto& m = view.ndcToObject;
     const bool affine = m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f;
-    const bool subSteps = p.interpolation != Interpolation::Cubic && edgeRefinementSteps(p, table_->size()).steps > 1;
-    if (preReady_ && quads_.empty() && (!frameFolded_ || !affine || subSteps)) {
+    if (preReady_ && quads_.empty() && (!frameFolded_ || !affine)) {
       const auto quadStart = Clock::now();
       buildQuads();
       statistics_.preIntegrationSeconds += since(quadStart);

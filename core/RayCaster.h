@@ -136,6 +136,9 @@ public:
   void setFoldSlabLength(bool fold) { fold_ = fold; }
   /// Whether setFoldSlabLength is on.
   bool foldSlabLength() const { return fold_; }
+  /// With edge refinement on (RayCastParameters::edgeRefinement K > 1, the linear loop), the
+  /// sub-step length sampleDistance / K is folded likewise, so an orthographic view needs no
+  /// unfolded grid at all.
   /// Relative difference of a ray's slab length from the folded one that still uses the folded
   /// table: its opacity then differs by at most kFoldTolerance / e (about 4e-5) per slab.
   static constexpr float kFoldTolerance = 1e-4f;
@@ -200,9 +203,14 @@ private:
   std::vector<std::vector<std::uint16_t>> spareHalves_;
   void dropTables();
   bool fold_ = true;
-  // The folded table of this frame's sampleDistance (render() sets it; null when not folding).
+  // The folded table of this frame's sampleDistance (render() sets it; null when not folding),
+  // and of its edge-refinement sub-step (sampleDistance / K; null without refinement), so that a
+  // refined step's sub-steps are lookups too, without the exponential of the unfolded grid.
   const FoldedSlabs* frameFolded_ = nullptr;
+  const FoldedSlabs* subStepFolded_ = nullptr;
+  // The folded table of `ratio`, built where not cached (which may move the other entries).
   const FoldedSlabs* foldedSlabs(float ratio);
+  const FoldedSlabs* cachedFoldedSlabs(float ratio) const;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;
   // Shading's central differences per padded voxel, (x, y, z, 0) as 16-bit integers, built on the

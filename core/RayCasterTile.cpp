@@ -84,6 +84,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   // rays of that length.
   const std::uint16_t* foldedQuads = pre && frameFolded_ ? frameFolded_->halves.data() + frameFolded_->start : nullptr;
   const float foldedRatio = foldedQuads ? frameFolded_->ratio : 0.0f;
+  // And of the edge-refinement sub-step, for the sub-steps of those rays.
+  const std::uint16_t* subStepQuads = foldedQuads && subStepFolded_ ? subStepFolded_->halves.data() + subStepFolded_->start : nullptr;
 
   // Edge refinement (core/RayCastView.h): sub-steps and the position difference that triggers them.
   const EdgeRefinement edges = edgeRefinementSteps(p, table_->size());
@@ -104,6 +106,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       // only) every ray is of the folded length.
       const bool folded = foldedQuads && (!quads || std::fabs(ratio - foldedRatio) <= kFoldTolerance * foldedRatio);
       const std::uint16_t* slabTable = folded ? foldedQuads : quads;
+      const bool subStepsFolded = folded && subStepQuads;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C0 = 0, C1 = 0, C2 = 0, A = 0;
       F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
@@ -242,8 +245,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
               const float py = i == edges.steps ? qy : q0[1] + u * dq[1];
               const float pz = i == edges.steps ? qz : q0[2] + u * dq[2];
               const float b = i == edges.steps ? back : mapScale * fetch(px, py, pz) + mapOffset;
-              // Sub-steps are shorter than the folded length: the unfolded grid (render() builds it).
-              opaque = pre ? compositeMeans(slabMeans(quads, f, b), r, px, py, pz) : compositeSample(b, r, true, px, py, pz);
+              // A folded ray's sub-steps are of the folded sub-step length; other rays' sub-steps
+              // take the unfolded grid (render() builds it for them).
+              if (!pre) opaque = compositeSample(b, r, true, px, py, pz);
+              else if (subStepsFolded) opaque = compositeFolded(slabMeans(subStepQuads, f, b), px, py, pz);
+              else opaque = compositeMeans(slabMeans(quads, f, b), r, px, py, pz);
               f = b;
             }
             taken += static_cast<std::uint64_t>(edges.steps - 1);
