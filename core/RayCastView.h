@@ -30,7 +30,11 @@
 /// long: its premultiplied (c a, a) is the bilinear lookup of core/PreIntegratedTable.h for the two
 /// values at the ratio step / smallest spacing, the table spanning the values present in the volume
 /// at chooseSize(span, preIntegrationQuality); sample 0 has front = back. Shading multiplies the
-/// slab's colour at its back sample (core/Compositing.h). Compositing, front to back:
+/// slab's colour with the lighting at the slab's middle, t_k - step / 2 (sample 0: at the sample;
+/// the midpoint rule, whose error falls with the square of the step where the back sample's
+/// falls with the step: +0.4 to +1.1 dB against the 8x image on the peer benchmark's shaded
+/// volumes); a post-classified sample is shaded at itself (core/Compositing.h). Compositing,
+/// front to back:
 ///   - ALPHA: C += (1 - A) c a', A += (1 - A) a'; the fast caster stops once A >= terminationThreshold;
 ///   - MIP: per-channel maximum of (c a, a) (table alpha, as the slicer);
 ///   - AIP: sum of (c a, a) h / D, D the extent of the box along n (so, as for the slicer's
@@ -48,8 +52,8 @@
 /// t_(k-1) + i step / K, i = 1 .. K - 1, and each sub-step is classified as a whole step is, with
 /// the sub-step's length step / K: PreIntegrated, the slab from sub-sample i - 1 to i at the ratio
 /// (step / K) / smallest spacing; Post, sub-sample i (i = 1 .. K, sub-sample K being sample k)
-/// with its opacity corrected to step / K. Shading is evaluated at each sub-sample as at a
-/// sample. Sub-steps are composited front to back in order; a step not refined is exactly as
+/// with its opacity corrected to step / K. Shading is evaluated as for a whole step: at a
+/// sub-step's middle (PreIntegrated) or at its sub-sample (Post). Sub-steps are composited front to back in order; a step not refined is exactly as
 /// above, so K = 1 gives the unrefined image. A leap (the fast caster's) never refines
 /// across the samples it skips; the first sample after a leap refines against the sample before it
 /// like any other. MIP and AIP ignore the refinement.

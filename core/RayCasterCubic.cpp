@@ -159,14 +159,22 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
               const bool last = i == edges.steps;
               const float px = last ? qx : q0[0] + u * dq[0], py = last ? qy : q0[1] + u * dq[1], pz = last ? qz : q0[2] + u * dq[2];
               const double b = last ? back : mapScale * cubicPadded(vol, sy, sz, px, py, pz) + mapOffset;
-              opaque = pre ? compositeSlab(f, b, r, px, py, pz) : compositeSample(static_cast<float>(b), r, px, py, pz);
+              if (pre) {
+                // A slab is shaded at its middle (core/RayCastView.h).
+                const float um = u - 0.5f * subStep;
+                opaque = compositeSlab(f, b, r, q0[0] + um * dq[0], q0[1] + um * dq[1], q0[2] + um * dq[2]);
+              } else {
+                opaque = compositeSample(static_cast<float>(b), r, px, py, pz);
+              }
               f = b;
             }
             taken += static_cast<std::uint64_t>(edges.steps - 1);
             if (opaque) break;
             continue;
           }
-          if (pre ? compositeLookup(whole, qx, qy, qz) : compositeSample(static_cast<float>(back), ratio, qx, qy, qz)) break;
+          if (pre ? compositeLookup(whole, qx - 0.5f * dq[0], qy - 0.5f * dq[1], qz - 0.5f * dq[2])
+                  : compositeSample(static_cast<float>(back), ratio, qx, qy, qz))
+            break;
           continue;
         }
         if (pre) {
@@ -175,7 +183,9 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
           if (k > 0) front = previousK == k - 1 ? previous : mapScale * valueAt(static_cast<float>(k - 1)) + mapOffset;
           previousK = k;
           previous = back;
-          if (compositeSlab(front, back, ratio, qx, qy, qz)) break;
+          // Shaded at the slab's middle (sample 0's slab has no length: at the sample).
+          const float middle = k > 0 ? 0.5f : 0.0f;
+          if (compositeSlab(front, back, ratio, qx - middle * dq[0], qy - middle * dq[1], qz - middle * dq[2])) break;
           continue;
         }
         if (alpha) {

@@ -18,6 +18,15 @@ namespace {
 
 using raycast::F4;
 
+// The sample loop's helpers are lambdas called from several places. Whether GCC inlines them
+// changes with unrelated edits; where it does not, the ray's accumulated colour lives in memory
+// and every sample pays a call (measured: 7% of an unshaded CTA frame for compositeOpacity).
+#if defined(__GNUC__)
+#define SHAPETF_HOT_INLINE __attribute__((always_inline))
+#else
+#define SHAPETF_HOT_INLINE
+#endif
+
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
 
 } // namespace
@@ -45,11 +54,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
   // The sample fetch at padded voxel coordinates (the linear path: trilinear with GL's
   // conventions; another interpolation would branch here).
-  auto fetch = [&](float qx, float qy, float qz) { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
+  auto fetch = [&](float qx, float qy, float qz) SHAPETF_HOT_INLINE { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
   // Central differences one voxel apart: from the gradient volume where there is one (the same
   // value, one fetch), else six fetches of the volume.
   const std::int16_t* gradients = gradients_.empty() ? nullptr : gradients_.data();
-  auto gradient = [&](float qx, float qy, float qz, float* g) {
+  auto gradient = [&](float qx, float qy, float qz, float* g) SHAPETF_HOT_INLINE {
     if (gradients) {
       float d[4];
       raycast::store4(d, raycast::trilinearVector(gradients, sy, sz, qx, qy, qz));
@@ -61,7 +70,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
     g[2] = (fetch(qx, qy, qz + 1) - fetch(qx, qy, qz - 1)) * gradientScale[2];
   };
   // Headlight factors at a sample; false where the gradient defines no normal.
-  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) {
+  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) SHAPETF_HOT_INLINE {
     float d[3];
     gradient(qx, qy, qz, d);
     const float gx = d[0], gy = d[1], gz = d[2];
@@ -114,7 +123,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       float previous = 0.0f; // table position of sample previousK
       // The grid entry of `table` (quads: the means (E, S); foldedQuads: the slab's (c a, a)) for
       // the slab from table position front to back.
-      auto slabMeans = [&](const std::uint16_t* table, float front, float back) {
+      auto slabMeans = [&](const std::uint16_t* table, float front, float back) SHAPETF_HOT_INLINE {
         const float gx = std::clamp((front - gridMin) * gridScale, 0.0f, gridLast);
         const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
         const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
@@ -127,13 +136,14 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
         return lo + (hi - lo) * raycast::splat(fy);
       };
-      // The premultiplied slab (c a, a) in `slab`, shaded at (qx, qy, qz), composited; true once the
-      // ray is opaque.
-      auto compositeOpacity = [&](float* slab, float qx, float qy, float qz) {
+      // The premultiplied slab (c a, a) in `slab`, shaded at sample parameter u along the ray (a
+      // slab's middle; its position computed only where shading needs it), composited; true once
+      // the ray is opaque.
+      auto compositeOpacity = [&](float* slab, float u) SHAPETF_HOT_INLINE {
         const float ac = slab[3];
         if (shade) {
           float light = 1.0f, spec = 0.0f;
-          if (lighting(qx, qy, qz, toEye, light, spec)) {
+          if (lighting(q0[0] + u * dq[0], q0[1] + u * dq[1], q0[2] + u * dq[2], toEye, light, spec)) {
             for (int c = 0; c < 3; ++c) slab[c] = std::min(ac, slab[c] * light + spec * ac);
           }
         }
@@ -142,7 +152,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         return A >= threshold;
       };
       // The slab of means m (slabMeans()), `r` reference thicknesses long, likewise.
-      auto compositeMeans = [&](F4 m, float r, float qx, float qy, float qz) {
+      auto compositeMeans = [&](F4 m, float r, float u) SHAPETF_HOT_INLINE {
         const float extinction = raycast::lane3(m);
         if (!(extinction > 0.0f)) return false;
         const float tau = extinction * r;
@@ -151,25 +161,23 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         float slab[4];
         raycast::store4(slab, raycast::min4(m * raycast::splat(weight), raycast::splat(ac)));
         slab[3] = ac;
-        return compositeOpacity(slab, qx, qy, qz);
+        return compositeOpacity(slab, u);
       };
       // The folded slab m = (c a, a) of this ray's length, shaded and composited likewise.
-      auto compositeFolded = [&](F4 m, float qx, float qy, float qz) {
+      auto compositeFolded = [&](F4 m, float u) SHAPETF_HOT_INLINE {
         // Unshaded, a transparent slab adds (1 - A) 0 = 0 (the same bytes): no branch, which
         // mispredicts where transparent and visible samples alternate.
         if (shade && !(raycast::lane3(m) > 0.0f)) return false;
         float slab[4];
         raycast::store4(slab, m);
-        return compositeOpacity(slab, qx, qy, qz);
+        return compositeOpacity(slab, u);
       };
       // The whole step's entry `m` of slabTable, composited.
-      auto compositeStep = [&](F4 m, float qx, float qy, float qz) {
-        return folded ? compositeFolded(m, qx, qy, qz) : compositeMeans(m, ratio, qx, qy, qz);
-      };
+      auto compositeStep = [&](F4 m, float u) SHAPETF_HOT_INLINE { return folded ? compositeFolded(m, u) : compositeMeans(m, ratio, u); };
       // ALPHA post-classification of the sample at table position `position` standing for `r`
       // reference thicknesses (opacity corrected unless `corrected` is false), shaded at (qx, qy,
       // qz); true once the ray is opaque.
-      auto compositeSample = [&](float position, float r, bool corrected, float qx, float qy, float qz) {
+      auto compositeSample = [&](float position, float r, bool corrected, float qx, float qy, float qz) SHAPETF_HOT_INLINE {
         const float xl = std::clamp(position, 0.0f, lutLast);
         const int i = static_cast<int>(xl);
         const float f = xl - static_cast<float>(i);
@@ -247,16 +255,21 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
               const float b = i == edges.steps ? back : mapScale * fetch(px, py, pz) + mapOffset;
               // A folded ray's sub-steps are of the folded sub-step length; other rays' sub-steps
               // take the unfolded grid (render() builds it for them).
-              if (!pre) opaque = compositeSample(b, r, true, px, py, pz);
-              else if (subStepsFolded) opaque = compositeFolded(slabMeans(subStepQuads, f, b), px, py, pz);
-              else opaque = compositeMeans(slabMeans(quads, f, b), r, px, py, pz);
+              if (!pre) {
+                opaque = compositeSample(b, r, true, px, py, pz);
+              } else {
+                // A slab is shaded at its middle (core/RayCastView.h).
+                const float middle = u - 0.5f * subStep;
+                opaque = subStepsFolded ? compositeFolded(slabMeans(subStepQuads, f, b), middle)
+                                        : compositeMeans(slabMeans(quads, f, b), r, middle);
+              }
               f = b;
             }
             taken += static_cast<std::uint64_t>(edges.steps - 1);
             if (opaque) break;
             continue;
           }
-          if (pre ? compositeStep(whole, qx, qy, qz) : compositeSample(back, ratio, correct, qx, qy, qz)) break;
+          if (pre ? compositeStep(whole, kf - 0.5f) : compositeSample(back, ratio, correct, qx, qy, qz)) break;
           continue;
         }
         if (pre) {
@@ -270,7 +283,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           }
           previousK = k;
           previous = back;
-          if (compositeStep(slabMeans(slabTable, front, back), qx, qy, qz)) break;
+          // Shaded at the slab's middle (sample 0's slab has no length: at the sample).
+          if (compositeStep(slabMeans(slabTable, front, back), k > 0 ? kf - 0.5f : kf)) break;
           continue;
         }
         if (alpha) {

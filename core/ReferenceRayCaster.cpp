@@ -99,17 +99,23 @@ std::vector<std::uint8_t> rayCastReference(const Volume& volume, const Classific
           previous = position;
           // Pre-integrated, only a step whose slab is not transparent (core/RayCastView.h).
           const bool visible = !pre || integrals.lookup(front, position, s.opacityRatio).a > 0.0f;
+          // A pre-integrated slab is shaded at its middle, a post-classified sample at itself.
+          auto shadingPoint = [&](float from, float to, Vec3 at) {
+            return pre && to > from ? textureCoordinate(box, s.origin + s.direction * (s.first + 0.5f * (from + to) * s.step)) : at;
+          };
+          const float kb = static_cast<float>(k - 1), kf = static_cast<float>(k);
           if (k > 0 && edges.steps > 1 && std::fabs(position - front) > edges.span && visible) {
             const float subStep = 1.0f / static_cast<float>(edges.steps);
             double f = front;
             for (int i = 1; i <= edges.steps; ++i) {
               Vec3 sub = tc;
-              const double b = i == edges.steps ? position : sampleAt(static_cast<float>(k - 1) + static_cast<float>(i) * subStep, sub);
-              composite(f, b, s.opacityRatio * subStep, sub);
+              const float u = kb + static_cast<float>(i) * subStep;
+              const double b = i == edges.steps ? position : sampleAt(u, sub);
+              composite(f, b, s.opacityRatio * subStep, shadingPoint(u - subStep, u, sub));
               f = b;
             }
           } else {
-            composite(front, position, s.opacityRatio, tc);
+            composite(front, position, s.opacityRatio, k > 0 ? shadingPoint(kb, kf, tc) : tc);
           }
           continue;
         }

@@ -238,14 +238,17 @@ void main() {
         for (int i = 1; i <= edgeSteps && !opaque; ++i) {
           vec3 stc = i == edgeSteps ? tc : clamp(q0 + (float(k - 1) + float(i) * sub) * dq, vec3(0.0), dims) * invDims;
           float s = i == edgeSteps ? back : valueScale * value(stc) + valueOffset;
-          opaque = preIntegrated ? compositeSlab(preMeans(f, s), ratio * sub, stc, dir, C)
+          // A pre-integrated slab is shaded at its middle (core/RayCastView.h).
+          vec3 mtc = clamp(q0 + (float(k - 1) + (float(i) - 0.5) * sub) * dq, vec3(0.0), dims) * invDims;
+          opaque = preIntegrated ? compositeSlab(preMeans(f, s), ratio * sub, mtc, dir, C)
                                  : compositeSample(classifyPosition(s), ratio * sub, stc, dir, C);
           f = s;
         }
         if (opaque) break;
         continue;
       }
-      if (preIntegrated ? compositeSlab(m, ratio, tc, dir, C) : compositeSample(classifyPosition(back), ratio, tc, dir, C)) break;
+      vec3 middle = k > 0 ? clamp(q0 + (float(k) - 0.5) * dq, vec3(0.0), dims) * invDims : tc;
+      if (preIntegrated ? compositeSlab(m, ratio, middle, dir, C) : compositeSample(classifyPosition(back), ratio, tc, dir, C)) break;
       continue;
     }
     vec4 c = classify(value(tc));

@@ -101,9 +101,12 @@ RayCaster& casterFor(const std::shared_ptr<const Volume>& volume) {
 
 TEST_CASE("edge refinement off gives the image of the caster before it existed, byte for byte", "[raycast][edges]") {
   // The 40^3 phantom, 64 x 64, along (0.5, 0.8, -0.3); the hashes are those of the caster of
-  // commit cebc455 (before edge refinement) for the same scenes. That caster had no folded slab
-  // length; its unfolded slabs are what setFoldSlabLength(false) gives (the folded ones are
-  // bounded against them in TestRayCasterFold.cpp).
+  // commit cebc455 (before edge refinement) for the same scenes, but for the two shaded
+  // pre-integrated ones, which are of the caster that shades a slab at its middle instead of its
+  // back sample (since the change after 5bc1d0e; bounded against the reference in the tests below).
+  // The cebc455 caster had no folded slab length; its unfolded slabs are what
+  // setFoldSlabLength(false) gives (the folded ones are bounded against them in
+  // TestRayCasterFold.cpp).
   RayCaster& caster = casterFor(phantom());
   caster.setFoldSlabLength(false);
   const RayCastView view = orthoView(volumeBox(*phantom()), {0.5f, 0.8f, -0.3f}, 64);
@@ -116,9 +119,9 @@ TEST_CASE("edge refinement off gives the image of the caster before it existed, 
   };
   const Scene scenes[] = {
       {"pre-integrated", ClassificationMode::PreIntegrated, Interpolation::Linear, false, false, 0xd45da158d2087a8cull},
-      {"pre-integrated, shaded, jittered", ClassificationMode::PreIntegrated, Interpolation::Linear, true, true, 0xe7a1607d2d126123ull},
+      {"pre-integrated, shaded, jittered", ClassificationMode::PreIntegrated, Interpolation::Linear, true, true, 0xac3803e9b07a2bf9ull},
       {"post, shaded", ClassificationMode::Post, Interpolation::Linear, true, false, 0xb69581c5b3437222ull},
-      {"pre-integrated cubic, shaded, jittered", ClassificationMode::PreIntegrated, Interpolation::Cubic, true, true, 0x5ecfad9173831b6bull},
+      {"pre-integrated cubic, shaded, jittered", ClassificationMode::PreIntegrated, Interpolation::Cubic, true, true, 0xf83e5e44f380db69ull},
       {"post cubic", ClassificationMode::Post, Interpolation::Cubic, false, false, 0x6c4da02615ad2236ull},
   };
   for (const Scene& s : scenes) {
@@ -161,9 +164,14 @@ TEST_CASE("edge refinement brings a voxel-sharp edge closer to the 8x-sampled im
       INFO((interpolation == Interpolation::Cubic ? "cubic" : "linear")
            << (classification == ClassificationMode::Post ? " post" : " pre-integrated") << ": off " << dbOff << " dB, on "
            << dbOn << " dB against 8x; samples " << samplesOff << " -> " << samplesOn);
-      // Measured: pre-integrated +3.6 dB (linear) and +3.5 dB (cubic), post +1.9 and +3.1 dB
+      // Measured: pre-integrated +4.2 dB (linear) and +2.9 dB (cubic), post +1.9 and +3.1 dB
       // (post still point-samples the band at the sub-steps).
-      CHECK(dbOn >= dbOff + (classification == ClassificationMode::Post ? 1.5 : 3.0));
+      CHECK(dbOn >= dbOff + (classification == ClassificationMode::Post ? 1.5 : 2.5));
+      if (classification == ClassificationMode::PreIntegrated) {
+        // Slabs shaded at their middle (core/RayCastView.h): measured 41.8 dB (linear) and 44.8 dB
+        // (cubic); shading them at their back sample, as before, gave 39.6 and 42.0 dB.
+        CHECK(dbOn >= (interpolation == Interpolation::Cubic ? 44.0 : 41.0));
+      }
       // Only the steps across the ball's surface are refined: a few extra samples, not 4x.
       CHECK(samplesOn > samplesOff);
       CHECK(samplesOn < samplesOff + samplesOff / 2);
