@@ -1,9 +1,10 @@
 // The ray-casting definition (core/RayCastView.h), its CPU reference and the fast multi-threaded
 // caster (core/RayCaster.h): the fast one must give the reference's image on every mode, and its
 // shortcuts (early termination, empty-space leaping) must save work without changing the image.
+#include "core/RayCasterFixture.h"
+
 #include <catch2/catch.hpp>
 
-#include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/RayCaster.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/ReferenceRayCaster.h>
@@ -15,70 +16,21 @@
 #include <memory>
 
 using namespace shapetf;
+using namespace shapetf::test;
 
 namespace {
 
 constexpr int kSize = 96;
 
-const std::shared_ptr<const Volume>& phantom() {
-  static const auto v = std::make_shared<const Volume>(makeHeadPhantom(40));
-  return v;
-}
-
-// Vessels red, bone a faint white ramp, the rest transparent (12-bit CT, entry i = HU -1024 + i).
-Classification table(float vesselAlpha = 0.4f, float boneAlpha = 0.08f) {
-  std::vector<Rgb> colors(4096);
-  std::vector<float> alpha(4096, 0.0f);
-  for (int i = 0; i < 4096; ++i) {
-    const float hu = -1024.0f + static_cast<float>(i);
-    if (hu >= 150.0f && hu <= 500.0f) {
-      colors[static_cast<std::size_t>(i)] = {1.0f, 0.2f + (hu - 150.0f) / 700.0f, 0.1f};
-      alpha[static_cast<std::size_t>(i)] = vesselAlpha;
-    } else if (hu > 900.0f) {
-      colors[static_cast<std::size_t>(i)] = {0.9f, 0.9f, 0.8f};
-      alpha[static_cast<std::size_t>(i)] = std::min(boneAlpha, (hu - 900.0f) / 3000.0f);
-    }
-  }
-  return makeClassification(colors, alpha, -1024.0f, 3072.0f);
-}
-
-// An orthographic view of `box` along `dir` (row-vector layout, as Coin's inverse MVP).
-RayCastView orthoView(const Box& box, Vec3 dir, int w, int h) {
-  dir = normalize(dir);
-  Vec3 up{0, 0, 1};
-  if (std::fabs(dir.z) > 0.99f) up = {0, 1, 0};
-  const Vec3 right = normalize(cross(dir, up));
-  const Vec3 trueUp = cross(right, dir);
-  const float half = 0.5f * length(box.size());
-  const Vec3 c = box.center();
-  RayCastView v;
-  v.width = w;
-  v.height = h;
-  const float aspect = static_cast<float>(w) / static_cast<float>(h);
-  const Vec3 rows[3] = {right * (half * aspect), trueUp * half, dir * (2.0f * half)};
-  for (std::size_t r = 0; r < 3; ++r) v.ndcToObject[r] = {{rows[r].x, rows[r].y, rows[r].z, 0.0f}};
-  v.ndcToObject[3] = {{c.x, c.y, c.z, 1.0f}};
-  return v;
-}
-
-int lit(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
-}
-
-std::vector<std::uint8_t> fast(RayCaster& caster, const RayCastView& view, const RayCastParameters& p) {
-  std::vector<std::uint8_t> rgba;
-  caster.render(view, p, rgba);
-  return overBackground(rgba, {0, 0, 0});
-}
+// Vessels red, bone a faint white ramp, the rest transparent.
+Classification table(float vesselAlpha = 0.4f, float boneAlpha = 0.08f) { return vesselBoneTable(vesselAlpha, boneAlpha, 3000.0f); }
 
 double compare(const RayCastView& view, const RayCastParameters& p, const Classification& t, const char* what) {
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(t), 1);
-  const auto a = fast(caster, view, p);
-  const auto ref = rayCastReference(*phantom(), t, p, view, {0, 0, 0});
+  const auto a = frame(caster, view, p);
+  const auto ref = rayCastReference(*rayCastPhantom(), t, p, view, {0, 0, 0});
   const double db = psnr(a, ref);
   INFO(what << ": " << db << " dB, " << lit(ref) << " pixels lit");
   CHECK(lit(ref) > kSize * kSize / 20);
@@ -174,7 +126,7 @@ TEST_CASE("matrix inverse and product", "[raycast]") {
 }
 
 TEST_CASE("the fast caster matches the reference for ALPHA, MIP and AIP", "[raycast]") {
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   RayCastParameters p;
   p.terminationThreshold = 1.0f; // the reference never stops early
   compare(orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize), p, table(), "alpha");
@@ -185,7 +137,7 @@ TEST_CASE("the fast caster matches the reference for ALPHA, MIP and AIP", "[rayc
 }
 
 TEST_CASE("the fast caster matches the reference with shading, jitter, half steps and early termination", "[raycast]") {
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
   RayCastParameters p;
   p.shading.enabled = true;
@@ -200,7 +152,7 @@ TEST_CASE("the fast caster matches the reference with shading, jitter, half step
 }
 
 TEST_CASE("the fast caster matches the reference with clip planes and opaque geometry", "[raycast]") {
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   RayCastView view = orthoView(box, {0.3f, 1.0f, -0.2f}, kSize, kSize);
   view.clipPlanes.push_back({1.0f, 0.2f, 0.0f, 2.0f});
   view.depth.assign(static_cast<std::size_t>(kSize) * kSize, 1.0f);
@@ -210,47 +162,47 @@ TEST_CASE("the fast caster matches the reference with clip planes and opaque geo
   const double db = compare(view, p, table(), "clip + depth");
   // Both really cut: each image differs from the uncut one.
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(table()), 1);
-  const auto cut = fast(caster, view, p);
+  const auto cut = frame(caster, view, p);
   RayCastView plain = view;
   plain.clipPlanes.clear();
-  CHECK(fast(caster, plain, p) != cut);
+  CHECK(frame(caster, plain, p) != cut);
   plain = view;
   plain.depth.clear();
-  CHECK(fast(caster, plain, p) != cut);
+  CHECK(frame(caster, plain, p) != cut);
   CHECK(db > 40.0);
 }
 
 TEST_CASE("empty-space leaping and early termination save samples, not image", "[raycast]") {
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(table(0.4f, 0.0f)), 1);
   RayCastParameters p;
   p.skipEmptySpace = false;
   p.terminationThreshold = 1.0f;
-  const auto full = fast(caster, view, p);
+  const auto full = frame(caster, view, p);
   const auto fullSamples = caster.statistics().samples;
   p.skipEmptySpace = true;
-  const auto skipped = fast(caster, view, p);
+  const auto skipped = frame(caster, view, p);
   const auto skippedSamples = caster.statistics().samples;
   CHECK(skipped == full); // leaping takes the same samples or only transparent ones
   CHECK(skippedSamples * 10 < fullSamples * 9); // 8^3 cells on a 40^3 phantom: coarse
   CHECK(caster.statistics().occupiedCells < caster.statistics().cells);
   caster.setTable(std::make_shared<const Classification>(table(0.5f, 0.0f)), 2);
-  const auto opaque = fast(caster, view, p);
+  const auto opaque = frame(caster, view, p);
   const auto opaqueSamples = caster.statistics().samples;
   p.terminationThreshold = 0.9f;
-  const auto terminated = fast(caster, view, p);
+  const auto terminated = frame(caster, view, p);
   CHECK(caster.statistics().samples < opaqueSamples);
   CHECK(psnr(terminated, opaque) >= 35.0);
 }
 
 TEST_CASE("a table change re-prepares only the table, an empty table draws nothing", "[raycast]") {
   RayCaster caster(2);
-  const auto volume = phantom();
+  const auto volume = rayCastPhantom();
   caster.setVolume(volume, 7);
   auto t = std::make_shared<const Classification>(table());
   caster.setTable(t, 1);
@@ -308,7 +260,7 @@ TEST_CASE("cell distances are chessboard distances to the nearest visible cell",
 }
 
 TEST_CASE("pre-integrated ALPHA: the fast caster matches the reference, with leaping, shading and jitter", "[raycast]") {
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
   RayCastParameters p;
   p.classification = ClassificationMode::PreIntegrated;
@@ -324,27 +276,27 @@ TEST_CASE("pre-integrated ALPHA: the fast caster matches the reference, with lea
   // The slab into a visible cell after a leap has a transparent front sample but is not
   // transparent: leaping must not change the image.
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(table(0.4f, 0.0f)), 1);
   p = RayCastParameters{};
   p.classification = ClassificationMode::PreIntegrated;
   p.terminationThreshold = 1.0f;
   p.skipEmptySpace = false;
-  const auto full = fast(caster, view, p);
+  const auto full = frame(caster, view, p);
   const auto fullSamples = caster.statistics().samples;
   p.skipEmptySpace = true;
-  CHECK(psnr(fast(caster, view, p), full) >= 50.0);
+  CHECK(psnr(frame(caster, view, p), full) >= 50.0);
   CHECK(caster.statistics().samples < fullSamples);
   // Pre-integration differs from post at the same samples (the slabs see the TF between them).
   p.classification = ClassificationMode::Post;
-  CHECK(fast(caster, view, p) != full);
+  CHECK(frame(caster, view, p) != full);
 }
 
 TEST_CASE("pre-integrated table: built once per table or quality, not per frame or volume pass", "[raycast]") {
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(table()), 1);
-  const RayCastView view = orthoView(volumeBox(*phantom()), {0, 1, 0}, 16, 16);
+  const RayCastView view = orthoView(volumeBox(*rayCastPhantom()), {0, 1, 0}, 16, 16);
   RayCastParameters p;
   std::vector<std::uint8_t> rgba;
   caster.render(view, p, rgba);

@@ -3,9 +3,10 @@
 // (byte hashes recorded from the caster of commit cebc455); on, a step across a voxel-sharp edge
 // is split into sub-steps, which brings the image closer to the same caster's 8x-sampled one; the
 // fast caster and the reference agree with it on; bad values are clamped as documented.
+#include "core/RayCasterFixture.h"
+
 #include <catch2/catch.hpp>
 
-#include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/RayCaster.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/ReferenceRayCaster.h>
@@ -16,6 +17,7 @@
 #include <memory>
 
 using namespace shapetf;
+using namespace shapetf::test;
 
 namespace {
 
@@ -58,26 +60,6 @@ std::shared_ptr<const Volume> steepBall() {
   return v;
 }
 
-const std::shared_ptr<const Volume>& phantom() {
-  static const auto v = std::make_shared<const Volume>(makeHeadPhantom(40));
-  return v;
-}
-
-// An orthographic view of `box` along `dir` (row-vector layout, as Coin's inverse MVP).
-RayCastView orthoView(const Box& box, Vec3 dir, int w) {
-  dir = normalize(dir);
-  const Vec3 right = normalize(cross(dir, Vec3{0, 0, 1}));
-  const Vec3 up = cross(right, dir);
-  const float half = 0.5f * length(box.size());
-  const Vec3 c = box.center();
-  RayCastView v;
-  v.width = v.height = w;
-  const Vec3 rows[3] = {right * half, up * half, dir * (2.0f * half)};
-  for (std::size_t r = 0; r < 3; ++r) v.ndcToObject[r] = {{rows[r].x, rows[r].y, rows[r].z, 0.0f}};
-  v.ndcToObject[3] = {{c.x, c.y, c.z, 1.0f}};
-  return v;
-}
-
 std::vector<std::uint8_t> render(RayCaster& caster, const RayCastView& view, const RayCastParameters& p) {
   std::vector<std::uint8_t> rgba;
   caster.render(view, p, rgba);
@@ -104,9 +86,9 @@ TEST_CASE("edge refinement off gives the image of the caster before it existed, 
   // commit cebc455 (before edge refinement) for the same scenes. That caster had no folded slab
   // length; its unfolded slabs are what setFoldSlabLength(false) gives (the folded ones are
   // bounded against them in TestRayCasterFold.cpp).
-  RayCaster& caster = casterFor(phantom());
+  RayCaster& caster = casterFor(rayCastPhantom());
   caster.setFoldSlabLength(false);
-  const RayCastView view = orthoView(volumeBox(*phantom()), {0.5f, 0.8f, -0.3f}, 64);
+  const RayCastView view = orthoView(volumeBox(*rayCastPhantom()), {0.5f, 0.8f, -0.3f}, 64, 64);
   struct Scene {
     const char* name;
     ClassificationMode classification;
@@ -141,7 +123,7 @@ TEST_CASE("edge refinement off gives the image of the caster before it existed, 
 
 TEST_CASE("edge refinement brings a voxel-sharp edge closer to the 8x-sampled image", "[raycast][edges]") {
   RayCaster& caster = casterFor(steepBall());
-  const RayCastView view = orthoView(volumeBox(*steepBall()), {0.45f, 0.8f, -0.35f}, 64);
+  const RayCastView view = orthoView(volumeBox(*steepBall()), {0.45f, 0.8f, -0.35f}, 64, 64);
   for (Interpolation interpolation : {Interpolation::Linear, Interpolation::Cubic}) {
     for (ClassificationMode classification : {ClassificationMode::PreIntegrated, ClassificationMode::Post}) {
       RayCastParameters p;
@@ -149,13 +131,13 @@ TEST_CASE("edge refinement brings a voxel-sharp edge closer to the 8x-sampled im
       p.interpolation = interpolation;
       p.shading.enabled = true;
       p.sampleDistance = 0.125f;
-      const auto reference = overBackground(render(caster, view, p), {0, 0, 0});
+      const auto reference = frame(caster, view, p);
       p.sampleDistance = 1.0f;
-      const auto off = overBackground(render(caster, view, p), {0, 0, 0});
+      const auto off = frame(caster, view, p);
       const auto samplesOff = caster.statistics().samples;
       p.edgeRefinement = 4;
       p.edgeThreshold = 0.05f;
-      const auto on = overBackground(render(caster, view, p), {0, 0, 0});
+      const auto on = frame(caster, view, p);
       const auto samplesOn = caster.statistics().samples;
       const double dbOff = psnr(off, reference), dbOn = psnr(on, reference);
       INFO((interpolation == Interpolation::Cubic ? "cubic" : "linear")
@@ -174,7 +156,7 @@ TEST_CASE("edge refinement brings a voxel-sharp edge closer to the 8x-sampled im
 TEST_CASE("edge refinement: the fast caster matches the reference", "[raycast][edges]") {
   const Classification table = steepTable();
   RayCaster& caster = casterFor(steepBall());
-  const RayCastView view = orthoView(volumeBox(*steepBall()), {0.45f, 0.8f, -0.35f}, 48);
+  const RayCastView view = orthoView(volumeBox(*steepBall()), {0.45f, 0.8f, -0.35f}, 48, 48);
   for (Interpolation interpolation : {Interpolation::Linear, Interpolation::Cubic}) {
     for (ClassificationMode classification : {ClassificationMode::PreIntegrated, ClassificationMode::Post}) {
       RayCastParameters p;
@@ -185,7 +167,7 @@ TEST_CASE("edge refinement: the fast caster matches the reference", "[raycast][e
       p.terminationThreshold = 1.0f;
       p.edgeRefinement = 3;
       p.edgeThreshold = 0.1f;
-      const auto fast = overBackground(render(caster, view, p), {0, 0, 0});
+      const auto fast = frame(caster, view, p);
       const auto reference = rayCastReference(*steepBall(), table, p, view, {0, 0, 0});
       p.edgeRefinement = 1;
       const auto unrefined = rayCastReference(*steepBall(), table, p, view, {0, 0, 0});
@@ -221,7 +203,7 @@ TEST_CASE("edge refinement: sub-steps and threshold are clamped as documented, M
   CHECK(edgeRefinementSteps(p, 4096).steps == 1);
   // The casters clamp alike: 1000 sub-steps draw the image of kMaxEdgeRefinement.
   RayCaster& caster = casterFor(steepBall());
-  const RayCastView view = orthoView(volumeBox(*steepBall()), {0.45f, 0.8f, -0.35f}, 32);
+  const RayCastView view = orthoView(volumeBox(*steepBall()), {0.45f, 0.8f, -0.35f}, 32, 32);
   p = RayCastParameters{};
   p.classification = ClassificationMode::PreIntegrated;
   p.edgeRefinement = 1000;

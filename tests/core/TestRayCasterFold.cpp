@@ -2,9 +2,10 @@
 // rays of the frame's sample distance look up opacity-corrected (c a, a) interpolated between grid
 // points instead of interpolating the mean extinction and emission and applying the length per
 // sample. What that changes is bounded here, per slab and per image; and when the tables are built.
+#include "core/RayCasterFixture.h"
+
 #include <catch2/catch.hpp>
 
-#include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/PreIntegratedTable.h>
 #include <ShapeTF/core/RayCaster.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
@@ -18,49 +19,15 @@
 #include <random>
 
 using namespace shapetf;
+using namespace shapetf::test;
 
 namespace {
 
 constexpr int kSize = 96;
 
-const std::shared_ptr<const Volume>& phantom() {
-  static const auto v = std::make_shared<const Volume>(makeHeadPhantom(40));
-  return v;
-}
-
-// A red vessel band and a bone ramp up to boneAlpha (12-bit CT, entry i = HU -1024 + i); steep
-// edges, where interpolating opacity and interpolating extinction differ most.
-Classification table(float vesselAlpha, float boneAlpha) {
-  std::vector<Rgb> colors(4096);
-  std::vector<float> alpha(4096, 0.0f);
-  for (int i = 0; i < 4096; ++i) {
-    const float hu = -1024.0f + static_cast<float>(i);
-    if (hu >= 150.0f && hu <= 500.0f) {
-      colors[static_cast<std::size_t>(i)] = {1.0f, 0.2f + (hu - 150.0f) / 700.0f, 0.1f};
-      alpha[static_cast<std::size_t>(i)] = vesselAlpha;
-    } else if (hu > 900.0f) {
-      colors[static_cast<std::size_t>(i)] = {0.9f, 0.9f, 0.8f};
-      alpha[static_cast<std::size_t>(i)] = std::min(boneAlpha, (hu - 900.0f) / 300.0f);
-    }
-  }
-  return makeClassification(colors, alpha, -1024.0f, 3072.0f);
-}
-
-RayCastView orthoView(const Box& box, Vec3 dir, int w, int h) {
-  dir = normalize(dir);
-  const Vec3 up{0, 0, 1};
-  const Vec3 right = normalize(cross(dir, up));
-  const Vec3 trueUp = cross(right, dir);
-  const float half = 0.5f * length(box.size());
-  const Vec3 c = box.center();
-  RayCastView v;
-  v.width = w;
-  v.height = h;
-  const Vec3 rows[3] = {right * half, trueUp * half, dir * (2.0f * half)};
-  for (std::size_t r = 0; r < 3; ++r) v.ndcToObject[r] = {{rows[r].x, rows[r].y, rows[r].z, 0.0f}};
-  v.ndcToObject[3] = {{c.x, c.y, c.z, 1.0f}};
-  return v;
-}
+// A red vessel band and a steep bone ramp (opacity 1 per 300 HU) up to boneAlpha; steep edges,
+// where interpolating opacity and interpolating extinction differ most.
+Classification table(float vesselAlpha, float boneAlpha) { return vesselBoneTable(vesselAlpha, boneAlpha, 300.0f); }
 
 // A perspective view of `box` along `dir` from twice its diagonal, the box filling the image.
 RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
@@ -83,18 +50,6 @@ RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
   v.height = h;
   REQUIRE(invertMatrix(m, v.ndcToObject));
   return v;
-}
-
-std::vector<std::uint8_t> frame(RayCaster& caster, const RayCastView& view, const RayCastParameters& p) {
-  std::vector<std::uint8_t> rgba;
-  caster.render(view, p, rgba);
-  return overBackground(rgba, {0, 0, 0});
-}
-
-int lit(const std::vector<std::uint8_t>& rgb) {
-  int n = 0;
-  for (std::size_t i = 0; i < rgb.size(); i += 3) n += (rgb[i] | rgb[i + 1] | rgb[i + 2]) ? 1 : 0;
-  return n;
 }
 
 int maxDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
@@ -155,7 +110,7 @@ TEST_CASE("folded slab length: per slab as close to the exact slab as interpolat
 }
 
 TEST_CASE("folded slab length: images within 4 grey levels and 65 dB of the unfolded ones, the reference within 40 dB", "[raycast]") {
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
   struct Setting {
     const char* what;
@@ -167,7 +122,7 @@ TEST_CASE("folded slab length: images within 4 grey levels and 65 dB of the unfo
                            Setting{"opaque, half steps", 0.9f, 0.6f, 0.5f, false, false}}) {
     const Classification t = table(s.vessel, s.bone);
     RayCaster caster(2);
-    caster.setVolume(phantom(), 1);
+    caster.setVolume(rayCastPhantom(), 1);
     caster.setTable(std::make_shared<const Classification>(t), 1);
     RayCastParameters p;
     p.classification = ClassificationMode::PreIntegrated;
@@ -178,7 +133,7 @@ TEST_CASE("folded slab length: images within 4 grey levels and 65 dB of the unfo
     const auto folded = frame(caster, view, p);
     caster.setFoldSlabLength(false);
     const auto unfolded = frame(caster, view, p);
-    const auto ref = rayCastReference(*phantom(), t, p, view, {0, 0, 0});
+    const auto ref = rayCastReference(*rayCastPhantom(), t, p, view, {0, 0, 0});
     const double db = psnr(folded, unfolded);
     INFO(s.what << ": folded/unfolded " << db << " dB, at most " << maxDifference(folded, unfolded) << " grey levels; "
                 << "folded/reference " << psnr(folded, ref) << " dB, unfolded/reference " << psnr(unfolded, ref) << " dB");
@@ -190,11 +145,11 @@ TEST_CASE("folded slab length: images within 4 grey levels and 65 dB of the unfo
   }
 }
 
-TEST_CASE("folded slab length: a table per length in use, kept across frames, dropped with the LUT; not for POST or MIP", "[raycast]") {
+TEST_CASE("folded slab length: a table per length in use, kept across frames, dropped with the LUT, not for POST or MIP", "[raycast]") {
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(table(0.4f, 0.08f)), 1);
-  const RayCastView view = orthoView(volumeBox(*phantom()), {0.3f, 1.0f, 0.2f}, 24, 24);
+  const RayCastView view = orthoView(volumeBox(*rayCastPhantom()), {0.3f, 1.0f, 0.2f}, 24, 24);
   RayCastParameters p;
   std::vector<std::uint8_t> rgba;
   caster.render(view, p, rgba); // POST
@@ -225,17 +180,17 @@ TEST_CASE("folded slab length: a table per length in use, kept across frames, dr
 TEST_CASE("folded slab length: perspective rays off the axis take the unfolded grid, built for them", "[raycast]") {
   const Classification t = table(0.9f, 0.6f);
   RayCaster caster(2);
-  caster.setVolume(phantom(), 1);
+  caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(t), 1);
   RayCastParameters p;
   p.classification = ClassificationMode::PreIntegrated;
-  const Box box = volumeBox(*phantom());
+  const Box box = volumeBox(*rayCastPhantom());
   frame(caster, orthoView(box, {0.5f, 0.8f, -0.3f}, 16, 16), p); // orthographic first: folded only
   const RayCastView view = perspectiveView(box, {0.5f, 0.8f, -0.3f}, kSize, kSize);
   const auto folded = frame(caster, view, p);
   caster.setFoldSlabLength(false);
   const auto unfolded = frame(caster, view, p);
-  const auto ref = rayCastReference(*phantom(), t, p, view, {0, 0, 0});
+  const auto ref = rayCastReference(*rayCastPhantom(), t, p, view, {0, 0, 0});
   INFO("folded/unfolded " << psnr(folded, unfolded) << " dB; folded/reference " << psnr(folded, ref) << " dB");
   CHECK(lit(ref) > kSize * kSize / 20);
   CHECK(psnr(folded, ref) >= 40.0);

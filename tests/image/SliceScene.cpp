@@ -1,5 +1,7 @@
 #include "SliceScene.h"
 
+#include "core/RayCasterFixture.h"
+
 #include <ShapeTF/core/HeadPhantom.h>
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
@@ -33,22 +35,8 @@ void setVolume(void* data, SoAction* action) {
 
 std::shared_ptr<const Volume> phantom(int size) { return std::make_shared<const Volume>(makeHeadPhantom(size)); }
 
-Classification phantomTable(float vesselAlpha) {
-  // 12-bit CT: entry i is HU -1024 + i.
-  std::vector<Rgb> colors(4096);
-  std::vector<float> alpha(4096, 0.0f);
-  for (int i = 0; i < 4096; ++i) {
-    const float hu = -1024.0f + static_cast<float>(i);
-    if (hu >= 150.0f && hu <= 500.0f) {
-      colors[static_cast<std::size_t>(i)] = {1.0f, 0.2f + (hu - 150.0f) / 700.0f, 0.1f};
-      alpha[static_cast<std::size_t>(i)] = vesselAlpha;
-    } else if (hu > 900.0f) {
-      colors[static_cast<std::size_t>(i)] = {0.9f, 0.9f, 0.8f};
-      alpha[static_cast<std::size_t>(i)] = std::min(0.08f, (hu - 900.0f) / 6000.0f);
-    }
-  }
-  return makeClassification(colors, alpha, -1024.0f, 3072.0f);
-}
+// The core ray caster tests' table, its bone ramp shallower (opacity 0.08 from 1380 HU on).
+Classification phantomTable(float vesselAlpha) { return vesselBoneTable(vesselAlpha, 0.08f, 6000.0f); }
 
 SliceScene::SliceScene(std::shared_ptr<const Volume> v, float azimuth, float elevation, int w, int h)
     : volume(std::move(v)), width(w), height(h) {
