@@ -1,6 +1,7 @@
 // `shapetf render`: a PNG of the phantom, repeatable bytes, and bad input refused with exit 2.
 #include <catch2/catch.hpp>
 
+#include "support/ShapetfRunner.h"
 #include "support/TestSupport.h"
 
 #include <ShapeTF/core/AtomicFile.h>
@@ -11,37 +12,18 @@ using shapetf::test::runShapetf;
 
 TEST_CASE("shapetf render writes a PNG of the phantom, the same bytes twice", "[cli][render]") {
   const std::string dir = shapetf::test::makeTempDir("render");
-  const std::string a = dir + "/a.png", b = dir + "/b.png", mip = dir + "/mip.png";
-  const std::vector<std::string> common = {"render", "--phantom", "--phantom-size", "32", "--size", "64x48",
-                                           "--view", "30,20", "--slices", "40"};
-  auto args = common;
-  args.insert(args.end(), {"-o", a});
-  const auto r = runShapetf(args);
-  INFO(r.err);
-  REQUIRE(r.exitCode == 0);
-  args = common;
-  args.insert(args.end(), {"-o", b});
-  REQUIRE(runShapetf(args).exitCode == 0);
-  const std::string png = shapetf::test::readTextFile(a);
+  const shapetf::test::ShapetfRunner run({"render", "--phantom", "--phantom-size", "32", "--size", "64x48", "--view", "30,20",
+                                          "--slices", "40"});
+  const std::string png = run({}, dir + "/a.png");
   REQUIRE(png.size() > 33);
   CHECK(png.substr(1, 3) == "PNG");
   CHECK(static_cast<unsigned char>(png[19]) == 64); // width
   CHECK(static_cast<unsigned char>(png[23]) == 48); // height
-  CHECK(png == shapetf::test::readTextFile(b));
-  args = common;
-  args.insert(args.end(), {"-o", mip, "--mode", "mip"});
-  REQUIRE(runShapetf(args).exitCode == 0);
-  CHECK(shapetf::test::readTextFile(mip) != png);
+  CHECK(png == run({}, dir + "/b.png"));
+  CHECK(run({"--mode", "mip"}, dir + "/mip.png") != png);
   // --phantom-psf: 1 is the default's phantom, 2 another one.
-  const std::string psf1 = dir + "/psf1.png", psf2 = dir + "/psf2.png";
-  args = common;
-  args.insert(args.end(), {"-o", psf1, "--phantom-psf", "1"});
-  REQUIRE(runShapetf(args).exitCode == 0);
-  CHECK(shapetf::test::readTextFile(psf1) == png);
-  args = common;
-  args.insert(args.end(), {"-o", psf2, "--phantom-psf", "2"});
-  REQUIRE(runShapetf(args).exitCode == 0);
-  CHECK(shapetf::test::readTextFile(psf2) != png);
+  CHECK(run({"--phantom-psf", "1"}, dir + "/psf1.png") == png);
+  CHECK(run({"--phantom-psf", "2"}, dir + "/psf2.png") != png);
 }
 
 TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[cli][render]") {
@@ -73,11 +55,9 @@ TEST_CASE("shapetf render refuses bad input with exit 2 and writes nothing", "[c
 TEST_CASE("shapetf render --network renders the network's own loader and TF", "[cli][render]") {
   const std::string dir = shapetf::test::makeTempDir("render-network");
   const std::string out = dir + "/net.png";
-  const auto r = runShapetf({"render", "--network", shapetf::test::sourcePath("iv/networks/phantom_slicer.iv"), "--size",
-                             "48x48", "--slices", "32", "-o", out});
-  INFO(r.err);
-  REQUIRE(r.exitCode == 0);
-  CHECK(shapetf::test::readTextFile(out).substr(1, 3) == "PNG");
+  const shapetf::test::ShapetfRunner run(
+      {"render", "--network", shapetf::test::sourcePath("iv/networks/phantom_slicer.iv"), "--size", "48x48", "--slices", "32"});
+  CHECK(run({}, out).substr(1, 3) == "PNG");
   // A network without a volume renderer is refused.
   const std::string empty = dir + "/empty.iv";
   shapetf::writeFileAtomically(empty, "#Inventor V2.1 ascii\nSeparator { }\n");
