@@ -4,6 +4,8 @@
 // (scripts/make-editor-image.sh) iv/tf/2d/cta_01_2d.iv is also rendered at 960 x 720 over the joint
 // histogram of the 256^3 head phantom (core/HeadPhantom.h, gradients of core/GradientVolume.h)
 // and written there as a PNG.
+#include "EditorImageScene.h"
+
 #include <support/TestSupport.h>
 
 #include <ShapeTF/core/Editor2DLayout.h>
@@ -14,10 +16,6 @@
 #include <ShapeTF/nodes/IvFile.h>
 #include <ShapeTF/nodes/SoTFParams2D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
-#include <ShapeTF/render/OffscreenImageRenderer.h>
-
-#include <Inventor/nodes/SoOrthographicCamera.h>
-#include <Inventor/nodes/SoSeparator.h>
 
 #include <catch2/catch.hpp>
 
@@ -57,14 +55,12 @@ bool anyNear(const std::vector<std::array<int, 3>>& pixels, int r, int g, int b,
   return false;
 }
 
-Frame render(SoSeparator* root, SoTransferEditor* editor, int w, int h) {
-  ShapeTF::OffscreenImageRenderer renderer(w, h);
-  renderer.setBackground(0.09f, 0.1f, 0.12f);
+Frame render(test::EditorImageScene& scene, int w, int h) {
   Frame f;
-  f.rgb = renderer.render(root);
+  f.rgb = scene.render(w, h);
   f.width = w;
   f.height = h;
-  f.volume = editor->getCamera()->getViewVolume(float(w) / h);
+  f.volume = scene.viewVolume(w, h);
   return f;
 }
 
@@ -89,11 +85,8 @@ TEST_CASE("the editor's 2D plane: histogram grey and footprint outlines where ex
   tf.primitives = {a, b};
   auto* params = new SoTFParams2D;
   params->setFromModel(tf);
-  auto* editor = new SoTransferEditor;
-  auto* root = new SoSeparator;
-  root->ref();
-  root->addChild(editor);
-  editor->params = params;
+  test::EditorImageScene scene(params);
+  SoTransferEditor* editor = scene.editor();
   // 8 x 4 bins over the whole plane: one full bin at value bin 0, gradient bin 3 (top left),
   // everything else empty.
   std::vector<float> counts(32, 0.0f);
@@ -101,7 +94,7 @@ TEST_CASE("the editor's 2D plane: histogram grey and footprint outlines where ex
   editor->jointHistogram.setValues(0, 32, counts.data());
   editor->jointSize.setValue(8, 4);
   editor->selected = 0;
-  const Frame f = render(root, editor, 256, 192);
+  const Frame f = render(scene, 256, 192);
   REQUIRE(f.rgb.size() == 256u * 192u * 3u);
   auto y = [](float q) { return layout::planeY(q); };
   // The selected footprint's inner top edge (amber, 2 px) and outer left edge (amber, 1 px).
@@ -135,9 +128,8 @@ TEST_CASE("the editor's 2D plane: histogram grey and footprint outlines where ex
     editor->zoom = 2.5f;
     editor->scroll = 0.2f;
     editor->selected = 1;
-    const Frame big = render(root, editor, 960, 720);
+    const Frame big = render(scene, 960, 720);
     writePng(out, big.width, big.height, 3, big.rgb, true);
     writePng(std::string(out) + ".small.png", f.width, f.height, 3, f.rgb, true);
   }
-  root->unref();
 }

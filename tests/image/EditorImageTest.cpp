@@ -1,6 +1,8 @@
 // SoTransferEditor rendered offscreen (EGL) for a known CT transfer function: the colourbars have
 // the expected colours under known positions. With SHAPETF_EDITOR_IMAGE set (scripts/
 // make-editor-image.sh) the frame is also written there as a binary PPM.
+#include "EditorImageScene.h"
+
 #include <support/TestSupport.h>
 
 #include <ShapeTF/core/AtomicFile.h>
@@ -9,10 +11,6 @@
 #include <ShapeTF/core/TrapezoidEditing.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
-#include <ShapeTF/render/OffscreenImageRenderer.h>
-
-#include <Inventor/nodes/SoOrthographicCamera.h>
-#include <Inventor/nodes/SoSeparator.h>
 
 #include <catch2/catch.hpp>
 
@@ -86,25 +84,20 @@ Rgb scaled(const Rgb& c, float a) { return {c.r * a, c.g * a, c.b * a}; }
 
 TEST_CASE("the editor's colourbars show the description's colours", "[image][editor]") {
   const int width = 1200, height = 760;
-  ShapeTF::OffscreenImageRenderer renderer(width, height);
-  renderer.setBackground(0.09f, 0.1f, 0.12f);
   const TransferFunction tf = ctTransferFunction();
   auto* params = new SoTFParams1D;
   params->setFromModel(tf);
-  auto* editor = new SoTransferEditor;
-  auto* root = new SoSeparator;
-  root->ref();
-  root->addChild(editor);
-  editor->params = params;
+  test::EditorImageScene scene(params);
+  SoTransferEditor* editor = scene.editor();
   const std::vector<float> histogram = ctHistogram();
   editor->histogram.setValues(0, static_cast<int>(histogram.size()), histogram.data());
   editor->histogramRange.setValue(-1024, 3072);
   editor->logHistogram = TRUE;
   editor->selected = 0;
-  const std::vector<std::uint8_t> image = renderer.render(root);
+  const std::vector<std::uint8_t> image = scene.render(width, height);
   REQUIRE(image.size() == std::size_t(width) * height * 3);
 
-  const SbViewVolume vv = editor->getCamera()->getViewVolume(float(width) / height);
+  const SbViewVolume vv = scene.viewVolume(width, height);
   auto pixel = [&](float p, float y) {
     SbVec3f screen;
     vv.projectToScreen(SbVec3f(p, y, 0), screen); // zoom 1: view x == normalized position
@@ -127,7 +120,7 @@ TEST_CASE("the editor's colourbars show the description's colours", "[image][edi
 
   // Modulation off: bar B shows the plain colour.
   editor->modulateLutByAlpha = FALSE;
-  const std::vector<std::uint8_t> plain = renderer.render(root);
+  const std::vector<std::uint8_t> plain = scene.render(width, height);
   {
     SbVec3f screen;
     vv.projectToScreen(SbVec3f(tf.toPosition(50), barB, 0), screen);
@@ -141,7 +134,7 @@ TEST_CASE("the editor's colourbars show the description's colours", "[image][edi
   editor->zoom = 4.0f;
   editor->scroll = 0.3f;
   editor->selected = 1;
-  const std::vector<std::uint8_t> zoomed = renderer.render(root);
+  const std::vector<std::uint8_t> zoomed = scene.render(width, height);
   EditorView view;
   view.zoom = 4.0f;
   view.scroll = 0.3f;
@@ -166,5 +159,4 @@ TEST_CASE("the editor's colourbars show the description's colours", "[image][edi
       writeFileAtomically(names[f], ppm);
     }
   }
-  root->unref();
 }

@@ -1,16 +1,16 @@
 // The editor's tissue labels rendered offscreen (EGL): the name of a named primitive appears as
 // light text just above its plateau, and disappears when the name is cleared. With
 // SHAPETF_TISSUE_LABEL_IMAGE set, the frame is also written there as a PNG.
+#include "EditorImageScene.h"
+
 #include <ShapeTF/core/EditorLayout.h>
 #include <ShapeTF/core/PngWriter.h>
 #include <ShapeTF/core/TrapezoidEditing.h>
 #include <ShapeTF/nodes/SoTFParams1D.h>
 #include <ShapeTF/nodes/SoTrapezoid.h>
 #include <ShapeTF/nodes/SoTransferEditor.h>
-#include <ShapeTF/render/OffscreenImageRenderer.h>
 
 #include <Inventor/nodes/SoOrthographicCamera.h>
-#include <Inventor/nodes/SoSeparator.h>
 
 #include <catch2/catch.hpp>
 
@@ -62,20 +62,14 @@ int lightPixels(const std::vector<std::uint8_t>& image, int width, int height, c
 
 TEST_CASE("the editor draws each primitive's tissue name over it", "[image][editor][tissue]") {
   const int width = 640, height = 400;
-  ShapeTF::OffscreenImageRenderer renderer(width, height);
-  renderer.setBackground(0.09f, 0.1f, 0.12f);
   const TransferFunction tf = cta();
   auto* params = new SoTFParams1D;
   params->setFromModel(tf);
-  auto* editor = new SoTransferEditor;
-  auto* root = new SoSeparator;
-  root->ref();
-  root->addChild(editor);
-  editor->params = params;
-  const std::vector<std::uint8_t> named = renderer.render(root);
+  test::EditorImageScene scene(params);
+  const std::vector<std::uint8_t> named = scene.render(width, height);
   REQUIRE(named.size() == std::size_t(width) * height * 3);
-  const SbViewVolume vv = editor->getCamera()->getViewVolume(float(width) / height);
-  const float ppu = height / editor->getCamera()->height.getValue();
+  const SbViewVolume vv = scene.viewVolume(width, height);
+  const float ppu = height / scene.editor()->getCamera()->height.getValue();
   const float top = 0.45f * layout::kCurveHeight;
   // A band a line high over the vessels' plateau, above its corner draggers (half size 0.015).
   const float bandLow = top + 0.016f + 1.0f / ppu, bandHigh = top + 0.016f + 14.0f / ppu;
@@ -91,12 +85,11 @@ TEST_CASE("the editor draws each primitive's tissue name over it", "[image][edit
   CHECK(withName >= 12);
   CHECK(emptyBand(named) == 0);
   params->getTrapezoid(0)->tissue = "";
-  const std::vector<std::uint8_t> unnamed = renderer.render(root);
+  const std::vector<std::uint8_t> unnamed = scene.render(width, height);
   CHECK(vesselLabel(unnamed) == 0);
   // Above the bone ramp's plateau (height 0.85): its label too.
   const float boneTop = 0.85f * layout::kCurveHeight;
   CHECK(lightPixels(unnamed, width, height, vv, tf.trapezoids[1].upperLeft + 0.02f, 0.98f, boneTop + 0.016f + 1.0f / ppu,
                     boneTop + 0.016f + 14.0f / ppu) >= 12);
   if (const char* out = std::getenv("SHAPETF_TISSUE_LABEL_IMAGE")) writePng(out, width, height, 3, named, true);
-  root->unref();
 }
