@@ -38,7 +38,9 @@ function(shapetf_test_layer layer)
   if(TARGET shapetf)
     add_dependencies(${target} shapetf)
   endif()
-  catch_discover_tests(${target} TEST_PREFIX "${layer}: "
+  # -w NoTests: a ctest entry that matches no test case fails. (catch_discover_tests splits names
+  # at ';', so a TEST_CASE named with one became two entries that matched nothing and passed.)
+  catch_discover_tests(${target} TEST_PREFIX "${layer}: " EXTRA_ARGS -w NoTests
     PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "SHAPETF_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT ${SHAPETF_TEST_TIMEOUT})
 endfunction()
 

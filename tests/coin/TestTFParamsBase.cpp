@@ -97,7 +97,7 @@ std::string writeFile(const std::string& dir, const std::string& name, const std
 
 } // namespace
 
-TEST_CASE("SoTFParams is an abstract Coin node type; both descriptions derive from it", "[coin][params-base]") {
+TEST_CASE("SoTFParams is an abstract Coin node type, both descriptions derive from it", "[coin][params-base]") {
   const SoType base = SoTFParams::getClassTypeId();
   CHECK(SoType::fromName("SoTFParams") == base);
   CHECK(base.isDerivedFrom(SoNode::getClassTypeId()));

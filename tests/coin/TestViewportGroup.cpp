@@ -59,7 +59,7 @@ void send(SoNode* root, const SbViewportRegion& vp, SoEvent& event, short x, sho
 
 } // namespace
 
-TEST_CASE("SoTFViewportGroup: default regions are equal columns; explicit ones scale with the viewport",
+TEST_CASE("SoTFViewportGroup: default regions are equal columns, explicit ones scale with the viewport",
           "[viewport]") {
   SoTFViewportGroup* group = new SoTFViewportGroup;
   group->ref();

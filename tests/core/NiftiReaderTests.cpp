@@ -147,7 +147,7 @@ TEST_CASE("nifti: bad files are refused with the field named", "[nifti][errors]"
   CHECK_THROWS_WITH(readNiftiVolume(dir + "/none.nii"), Catch::Contains("none.nii") && Catch::Contains("no such file"));
 }
 
-TEST_CASE("nifti: the sform, else the qform, gives the LPS orientation; a degenerate one is refused", "[nifti]") {
+TEST_CASE("nifti: the sform, else the qform, gives the LPS orientation, a degenerate one is refused", "[nifti]") {
   const std::string dir = test::makeTempDir("nifti-orientation");
   const std::string data = bytesOf(kValues);
   // sform: i towards the patient's right (RAS +x), j towards superior, k towards posterior; its

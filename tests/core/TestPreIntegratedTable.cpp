@@ -305,7 +305,7 @@ TEST_CASE("the pre-integrated reference tiles each ray inside the box exactly", 
   }
 }
 
-TEST_CASE("pre-integrated grid: built in given storage it is the same; releaseGrid empties the table", "[preintegration]") {
+TEST_CASE("pre-integrated grid: built in given storage it is the same, releaseGrid empties the table", "[preintegration]") {
   std::mt19937 rng(7);
   const Classification t = randomTable(rng, 300);
   const PreIntegratedTable fresh(t, 10.0, 280.0, 256);

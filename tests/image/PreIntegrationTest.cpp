@@ -140,7 +140,7 @@ TEST_CASE("pre-integration removes slice rings: few slices agree with many", "[i
   }
 }
 
-TEST_CASE("a TF change uploads the tables, never the volume; a new view uploads nothing", "[image][slicer][preintegration]") {
+TEST_CASE("a TF change uploads the tables, never the volume, a new view uploads nothing", "[image][slicer][preintegration]") {
   SliceScene scene(smallPhantom(), 30.0f, 20.0f, 64, 64);
   scene.setTable(shapetf::test::phantomTable());
   scene.slicer->numSlices = 40;

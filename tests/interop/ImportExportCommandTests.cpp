@@ -57,7 +57,7 @@ TEST_CASE("shapetf import --name writes one TF file with the shading mapped", "[
   CHECK_THAT(lut.out, Contains("2,0,0.5,0.5,0.5,0.5"));
 }
 
-TEST_CASE("shapetf import --all writes one file per preset; --list names them", "[interop][cli]") {
+TEST_CASE("shapetf import --all writes one file per preset, --list names them", "[interop][cli]") {
   const std::string dir = shapetf::test::makeTempDir("import-all");
   const std::string in = writeFile(dir, "two.xml", kTwoPresets);
   const auto list = runShapetf({"import", "slicer", in, "--list"});
