@@ -58,7 +58,7 @@ const char* const kTf = "#Inventor V2.1 ascii\nSeparator { SoTFParams1D { bitsUs
 
 } // namespace
 
-TEST_CASE("the 3 bytes MM\\x02 are refused as a 3D Studio file, from a file and from memory", "[fuzz][formats]") {
+TEST_CASE("the 3 bytes 4D 4D 02 (MM and 2) are refused as a 3D Studio file, from a file and from memory", "[fuzz][formats]") {
   requireRefused(regression("3ds-magic-mm02.3ds"), "a 3D Studio (.3ds) file, not an Inventor file");
   std::string error;
   CHECK(ShapeTF::readIvString(std::string("MM\x02", 3), "upload.bin", &error) == nullptr);
