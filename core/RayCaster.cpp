@@ -186,7 +186,7 @@ void RayCaster::buildQuads() {
   const std::size_t rowLength = 4 * static_cast<std::size_t>(n);
   pool_.run(n, [&](int j) {
     const std::size_t from = static_cast<std::size_t>(j) * rowLength;
-    for (std::size_t i = from; i < from + rowLength; ++i) q[i] = raycast::toHalf(grid[i]);
+    for (std::size_t i = from; i < from + rowLength; i += 4) raycast::storeHalves(q + i, raycast::load4(&grid[i]));
   });
 }
 
@@ -196,45 +196,78 @@ const RayCaster::FoldedSlabs* RayCaster::cachedFoldedSlabs(float ratio) const {
   return nullptr;
 }
 
-const RayCaster::FoldedSlabs* RayCaster::foldedSlabs(float ratio) {
-  if (!preReady_ || pre_.size() < 2 || !(ratio > 0.0f)) return nullptr;
-  if (const FoldedSlabs* cached = cachedFoldedSlabs(ratio)) return cached;
+void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
+  if (!preReady_ || pre_.size() < 2) return;
+  auto requested = [&](float r) { return std::find(ratios, ratios + count, r) != ratios + count; };
+  std::vector<float> missing;
+  for (int i = 0; i < count; ++i)
+    if (ratios[i] > 0.0f && !cachedFoldedSlabs(ratios[i]) && std::find(missing.begin(), missing.end(), ratios[i]) == missing.end())
+      missing.push_back(ratios[i]);
+  if (missing.empty()) return;
   const auto start = Clock::now();
-  std::vector<std::uint16_t> memory;
-  if (folded_.size() >= kFoldedKept) {
-    memory = std::move(folded_.front().halves);
-    folded_.erase(folded_.begin());
-  } else if (!spareHalves_.empty()) {
-    memory = std::move(spareHalves_.back());
-    spareHalves_.pop_back();
-  }
-  folded_.emplace_back();
-  FoldedSlabs& f = folded_.back();
-  f.ratio = ratio;
-  f.halves = std::move(memory);
   const std::vector<float>& grid = pre_.grid();
-  f.halves.assign(grid.size() + 16, 0);
-  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(f.halves.data()) / sizeof(std::uint16_t)) % 16;
-  f.start = misalign ? 16 - misalign : 0;
-  std::uint16_t* q = f.halves.data() + f.start;
+  for (float ratio : missing) {
+    // Memory of the oldest table this frame does not use, else of a dropped one.
+    std::vector<std::uint16_t> memory;
+    if (folded_.size() >= kFoldedKept) {
+      const auto old = std::find_if(folded_.begin(), folded_.end(), [&](const FoldedSlabs& f) { return !requested(f.ratio); });
+      memory = std::move(old->halves);
+      folded_.erase(old);
+    } else if (!spareHalves_.empty()) {
+      memory = std::move(spareHalves_.back());
+      spareHalves_.pop_back();
+    }
+    folded_.emplace_back();
+    FoldedSlabs& f = folded_.back();
+    f.ratio = ratio;
+    f.halves = std::move(memory);
+    f.halves.resize(grid.size() + 16); // every point is written below
+    const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(f.halves.data()) / sizeof(std::uint16_t)) % 16;
+    f.start = misalign ? 16 - misalign : 0;
+  }
+  // All lengths in one pass over the grid, a row per job: each grid point is read once (the
+  // loads of the 4 MiB float grid were most of a build's time), and transparent points write
+  // their zeros here instead of in a fill before.
+  constexpr std::size_t kMax = kFoldedKept;
+  float lengths[kMax];
+  std::uint16_t* outputs[kMax];
+  const std::size_t tables = missing.size();
+  for (std::size_t t = 0; t < tables; ++t) {
+    const FoldedSlabs* f = cachedFoldedSlabs(missing[t]);
+    lengths[t] = f->ratio;
+    outputs[t] = const_cast<std::uint16_t*>(f->halves.data()) + f->start;
+  }
+  const float* g = grid.data();
   const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size());
   // The unfolded loop's float formula at the grid points (so a sample on a grid point gets the
-  // same slab either way, up to the halves), a row per job.
-  pool_.run(pre_.size(), [&](int j) {
+  // same slab either way, up to the halves).
+  pool_.run(pre_.size(), [&, g, tables](int j) {
+    float r[kMax];
+    std::uint16_t* q[kMax];
+    std::copy(lengths, lengths + tables, r);
+    std::copy(outputs, outputs + tables, q);
     const std::size_t from = static_cast<std::size_t>(j) * rowLength;
     for (std::size_t i = from; i < from + rowLength; i += 4) {
-      const float extinction = grid[i + 3];
-      if (!(extinction > 0.0f)) continue; // transparent: zeros
-      const float tau = extinction * ratio;
-      const float ac = raycast::opacityFromDepth(tau);
-      const float weight = tau > 1e-12f ? ac / extinction : ratio;
-      for (std::size_t c = 0; c < 3; ++c) q[i + c] = raycast::toHalf(std::min(grid[i + c] * weight, ac));
-      q[i + 3] = raycast::toHalf(ac);
+      const float extinction = g[i + 3];
+      if (!(extinction > 0.0f)) {
+        for (std::size_t t = 0; t < tables; ++t) std::fill(q[t] + i, q[t] + i + 4, std::uint16_t{0});
+        continue;
+      }
+      const raycast::F4 e = raycast::load4(g + i);
+      for (std::size_t t = 0; t < tables; ++t) {
+        const float tau = extinction * r[t];
+        const float ac = raycast::opacityFromDepth(tau);
+        const float weight = tau > 1e-12f ? ac / extinction : r[t];
+        // (min(E weight, ac) per colour, ac), as halves.
+        float slab[4];
+        raycast::store4(slab, raycast::min4(e * raycast::splat(weight), raycast::splat(ac)));
+        slab[3] = ac;
+        raycast::storeHalves(q[t] + i, raycast::load4(slab));
+      }
     }
   });
   statistics_.foldSeconds = since(start);
-  ++statistics_.foldBuilds;
-  return &f;
+  statistics_.foldBuilds += tables;
 }
 
 void RayCaster::buildGradients() {
@@ -281,11 +314,8 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
     const int subSteps = p.interpolation != Interpolation::Cubic ? edgeRefinementSteps(p, table_->size()).steps : 1;
     if (fold_) {
       const float whole = p.sampleDistance, part = p.sampleDistance / static_cast<float>(subSteps);
-      foldedSlabs(whole);
-      if (subSteps > 1) {
-        foldedSlabs(part);
-        foldedSlabs(whole); // again: the part's build may have dropped it (kFoldedKept >= 2 keeps both now)
-      }
+      const float lengths[2] = {whole, part};
+      buildFoldedSlabs(lengths, subSteps > 1 ? 2 : 1);
       // Looked up only now: a build moves the cache's entries.
       frameFolded_ = cachedFoldedSlabs(whole);
       subStepFolded_ = subSteps > 1 ? cachedFoldedSlabs(part) : nullptr;

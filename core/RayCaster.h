@@ -195,7 +195,7 @@ private:
     std::vector<std::uint16_t> halves;
     std::size_t start = 0;
   };
-  static constexpr std::size_t kFoldedKept = 3;
+  static constexpr std::size_t kFoldedKept = 3; // > the 2 lengths one frame uses
   std::vector<FoldedSlabs> folded_;
   // Memory of dropped grids and folded tables, reused by the next ones: a TF change then writes
   // into pages already mapped (fresh ones cost it more page faults than computing the tables).
@@ -208,8 +208,9 @@ private:
   // refined step's sub-steps are lookups too, without the exponential of the unfolded grid.
   const FoldedSlabs* frameFolded_ = nullptr;
   const FoldedSlabs* subStepFolded_ = nullptr;
-  // The folded table of `ratio`, built where not cached (which may move the other entries).
-  const FoldedSlabs* foldedSlabs(float ratio);
+  // Builds the folded tables of the `count` (<= 2) lengths that are not cached, in one pass over
+  // the grid; moves the cache's entries (look them up afterwards), never drops a requested one.
+  void buildFoldedSlabs(const float* ratios, int count);
   const FoldedSlabs* cachedFoldedSlabs(float ratio) const;
   RayCasterStatistics statistics_;
   std::uint64_t occupancyGeneration_ = 0;

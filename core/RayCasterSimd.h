@@ -121,6 +121,31 @@ inline std::uint16_t toHalf(float x) {
   return static_cast<std::uint16_t>(((b >> 13) - (112u << 10)) + ((b >> 12) & 1u));
 }
 
+/// The four lanes of x as toHalf() bit patterns at out[0..3], the same bits lane by lane, without
+/// its branches (the table builds of a TF change convert 2 x 10^6 values; where the values
+/// alternate between the subnormal, normal and zero cases the branches mispredict).
+inline void storeHalves(std::uint16_t* out, F4 x) {
+#if defined(__SSE2__)
+  const __m128 v = x.v;
+  const __m128i bits = _mm_castps_si128(v);
+  const __m128i normal = _mm_add_epi32(_mm_sub_epi32(_mm_srli_epi32(bits, 13), _mm_set1_epi32(112 << 10)),
+                                       _mm_and_si128(_mm_srli_epi32(bits, 12), _mm_set1_epi32(1)));
+  // Clamped to the subnormal range first, so that the conversion stays within int for every lane.
+  const __m128 smallest = _mm_set1_ps(6.103515625e-05f);
+  const __m128i subnormal =
+      _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(_mm_min_ps(v, smallest), _mm_set1_ps(16777216.0f)), _mm_set1_ps(0.5f)));
+  const __m128i isSubnormal = _mm_castps_si128(_mm_cmplt_ps(v, smallest));
+  const __m128i isLargest = _mm_castps_si128(_mm_cmpge_ps(v, _mm_set1_ps(65504.0f)));
+  const __m128i isPositive = _mm_castps_si128(_mm_cmpgt_ps(v, _mm_setzero_ps())); // false for NaN
+  __m128i h = _mm_or_si128(_mm_and_si128(isSubnormal, subnormal), _mm_andnot_si128(isSubnormal, normal));
+  h = _mm_or_si128(_mm_and_si128(isLargest, _mm_set1_epi32(0x7bff)), _mm_andnot_si128(isLargest, h));
+  h = _mm_and_si128(isPositive, h);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packs_epi32(h, h)); // all within 0 .. 0x7bff
+#else
+  for (int i = 0; i < 4; ++i) out[i] = toHalf(x.v[i]);
+#endif
+}
+
 /// The eight non-negative halves at p (16 bytes) as two F4s: p[0..3] and p[4..7]. A half's bits
 /// shifted into a float's place are that value times 2^-112, exactly (subnormals included).
 inline void loadHalves(const std::uint16_t* p, F4& first, F4& second) {
