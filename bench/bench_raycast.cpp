@@ -113,7 +113,7 @@ void bench(const char* name, std::shared_ptr<const shapetf::Volume> volume, cons
     const double first = frameMs();
     std::printf("  first frame %-12s %8.1f ms\n", names[r], first);
   }
-  std::printf("  caster: volume preparation %.1f ms, occupancy %d of %d cells (8^3) after %.2f ms, %d threads, GL %s\n",
+  std::printf("  caster: volume preparation %.1f ms, occupancy %d of %d cells (4^3) after %.2f ms, %d threads, GL %s\n",
               cpu->getCasterStatistics().volumeSeconds * 1e3, cpu->getCasterStatistics().occupiedCells,
               cpu->getCasterStatistics().cells, cpu->getCasterStatistics().tableSeconds * 1e3,
               static_cast<int>(std::thread::hardware_concurrency()), cpu->getLastRendererName().c_str());
