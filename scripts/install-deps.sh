@@ -4,7 +4,7 @@
 # unversioned names, which only the -dev packages provide, so those are named here too.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache
   libcoin-dev libsoqt520-dev libeigen3-dev catch2
   libsimage-dev libglu1-mesa-dev zlib1g-dev libfreetype-dev libfontconfig-dev
   libgdcm-dev libnifti-dev

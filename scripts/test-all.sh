@@ -18,6 +18,16 @@ jobs=$(nproc)
 build_flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
              -DSHAPETF_PRECOMPILE_TEST_HEADERS=ON)
 
+# Both builds through ccache where it is installed (scripts/install-deps.sh installs it): the
+# library's, tools' and app's objects come from the cache when an earlier run compiled the same
+# sources, in any clone (paths count relative to the clone's parent folder); the test sources,
+# built against the precompiled Catch2 header, always compile.
+parent="$(cd .. && pwd)"
+if command -v ccache > /dev/null && [ "$parent" != "/" ]; then
+  export CCACHE_BASEDIR="$parent" CCACHE_NOHASHDIR=1
+  build_flags+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
 echo "== stage 1: build and test"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo "${build_flags[@]}"
 cmake --build build -j"$jobs"
