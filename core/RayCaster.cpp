@@ -225,9 +225,9 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
     const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(f.halves.data()) / sizeof(std::uint16_t)) % 16;
     f.start = misalign ? 16 - misalign : 0;
   }
-  // All lengths in one pass over the grid, a row per job: each grid point is read once (the
-  // loads of the 4 MiB float grid were most of a build's time), and transparent points write
-  // their zeros here instead of in a fill before.
+  // All lengths in one pass over the grid, a row per job: each grid point is read once, and
+  // transparent points write their zeros here instead of in a fill before. (What a build costs
+  // now is the exponential and the division per point: 2.2 ms a table on headsq.)
   constexpr std::size_t kMax = kFoldedKept;
   float lengths[kMax];
   std::uint16_t* outputs[kMax];
