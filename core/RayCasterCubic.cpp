@@ -6,6 +6,7 @@
 #include <ShapeTF/core/RayCaster.h>
 
 #include <ShapeTF/core/CubicSampling.h>
+#include <ShapeTF/core/RayCasterSimd.h>
 #include <ShapeTF/core/RayCasterTileRays.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
@@ -77,7 +78,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
       const float ratio = s.opacityRatio;
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C[4] = {0, 0, 0, 0};
-      int nextCheck = 0, previousK = -2;
+      int previousK = -2;
       double previous = 0.0;
       // The looked-up slab q (premultiplied), shaded at (qx, qy, qz), composited; true once the
       // ray is opaque. compositeSlab: the slab between two table positions, `r` reference
@@ -116,27 +117,27 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
       for (int k = 0; k < s.count; ++k) {
         const float kf = static_cast<float>(k);
         const float qx = q0[0] + kf * dq[0], qy = q0[1] + kf * dq[1], qz = q0[2] + kf * dq[2];
-        if (skip && k >= nextCheck) {
+        if (skip) {
+          // Every sample looks up its cell (core/RayCasterTile.cpp says why).
           const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
           int c[3];
           for (int a = 0; a < 3; ++a)
-            c[a] = std::clamp(static_cast<int>(b[a] * invCell), 0, counts[static_cast<std::size_t>(a)] - 1);
+            c[a] = std::min(static_cast<int>(b[a] * invCell), counts[static_cast<std::size_t>(a)] - 1);
           // A cubic sample reads one voxel further than the cells' ranges hold (two instead of
           // one), so a cell is empty for it only when its neighbours are too: distance d - 1.
           const int d = distance_[static_cast<std::size_t>((static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0])];
-          const int empty = d > 1 ? d - 1 : 0;
-          const int below = empty ? empty - 1 : 0, above = empty ? empty : 1;
-          float steps = 1e30f;
-          for (int a = 0; a < 3; ++a) {
-            if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + above) * kCellSize) - b[a]) / dq[a]);
-            else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - below) * kCellSize) - b[a]) / dq[a]);
-          }
-          const int jump = static_cast<int>(std::min(std::ceil(steps), 1e9f));
-          if (empty) {
-            if (jump > 1) k += jump - 1;
+          if (d > 1) {
+            // The block of cells [c - (e - 1), c + e), e = d - 1, is empty for it: leave it.
+            const int empty = d - 1;
+            float steps = 1e30f;
+            for (int a = 0; a < 3; ++a) {
+              if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + empty) * kCellSize) - b[a]) / dq[a]);
+              else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - empty + 1) * kCellSize) - b[a]) / dq[a]);
+            }
+            const int jump = raycast::ceilToInt(std::min(steps, 1e9f));
+            k += std::max(jump, 1) - 1;
             continue;
           }
-          nextCheck = k + std::max(jump, 1);
         }
         ++taken;
         const float value = cubicPadded(vol, sy, sz, qx, qy, qz);

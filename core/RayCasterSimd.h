@@ -66,6 +66,13 @@ inline float lane3(F4 a) { return a.v[3]; }
 inline void store4(float* p, F4 a) { std::memcpy(p, a.v, sizeof a.v); }
 #endif
 
+/// ceil(x) for |x| < 2^31 (truncation is ceil below 0, and one more above a non-integer x >= 0):
+/// SSE2 has no rounding instruction, and its std::ceil is a dozen instructions.
+inline int ceilToInt(float x) {
+  const int i = static_cast<int>(x);
+  return i + (static_cast<float>(i) < x ? 1 : 0);
+}
+
 /// Trilinear at padded voxel coordinate (qx, qy, qz) >= 0 (truncation is floor): the eight
 /// voxels from x + y sy + z sz on, interpolated along x, then y, then z.
 template <typename T>

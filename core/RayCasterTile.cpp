@@ -54,11 +54,11 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float gradientScale[3] = {inv[0] / (2.0f * 65535.0f), inv[1] / (2.0f * 65535.0f), inv[2] / (2.0f * 65535.0f)};
   // The sample fetch at padded voxel coordinates (the linear path: trilinear with GL's
   // conventions; another interpolation would branch here).
-  auto fetch = [&](float qx, float qy, float qz) SHAPETF_HOT_INLINE { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
+  auto fetch = [=](float qx, float qy, float qz) SHAPETF_HOT_INLINE { return raycast::trilinear(vol, sy, sz, qx, qy, qz); };
   // Central differences one voxel apart: from the gradient volume where there is one (the same
   // value, one fetch), else six fetches of the volume.
   const std::int16_t* gradients = gradients_.empty() ? nullptr : gradients_.data();
-  auto gradient = [&](float qx, float qy, float qz, float* g) SHAPETF_HOT_INLINE {
+  auto gradient = [=](float qx, float qy, float qz, float* g) SHAPETF_HOT_INLINE {
     if (gradients) {
       float d[4];
       raycast::store4(d, raycast::trilinearVector(gradients, sy, sz, qx, qy, qz));
@@ -70,7 +70,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
     g[2] = (fetch(qx, qy, qz + 1) - fetch(qx, qy, qz - 1)) * gradientScale[2];
   };
   // Headlight factors at a sample; false where the gradient defines no normal.
-  auto lighting = [&](float qx, float qy, float qz, const float* toEye, float& light, float& spec) SHAPETF_HOT_INLINE {
+  auto lighting = [=](float qx, float qy, float qz, const float* toEye, float& light, float& spec) SHAPETF_HOT_INLINE {
     float d[3];
     gradient(qx, qy, qz, d);
     const float gx = d[0], gy = d[1], gz = d[2];
@@ -102,13 +102,15 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
   const float subStep = 1.0f / static_cast<float>(edges.steps);
 
   std::uint64_t taken = 0;
-  raycast::forEachTileRay(view, p, box, voxel, inv, kPad, kTile, tile, rgba, [&](const raycast::TileRay& ray) {
+  raycast::forEachTileRay(view, p, box, voxel, inv, kPad, kTile, tile, rgba, [=, &taken](const raycast::TileRay& ray) SHAPETF_HOT_INLINE {
       const RaySegment& s = ray.segment;
       const float* q0 = ray.q0;
       const float* dq = ray.dq;
       const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
                             dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
-      int nextCheck = 0;
+      // Counted in a local: the frame's counter is a std::uint64_t, which may alias the strides
+      // (std::ptrdiff_t), so each increment through it made every sample reload them.
+      int rayTaken = 0;
       const float ratio = s.opacityRatio;
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       // Without the unfolded grid (render() builds it for perspective views and edge refinement
@@ -206,30 +208,30 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         const float qx = q0[0] + kf * dq[0];
         const float qy = q0[1] + kf * dq[1];
         const float qz = q0[2] + kf * dq[2];
-        if (skip && k >= nextCheck) {
-          // Box coordinates in voxels, then the cell.
+        if (skip) {
+          // Every sample looks up its cell: cheaper than computing where a visible cell ends and
+          // branching there, a branch that mispredicted at nearly every cell (docs/raycasting.md,
+          // sixth pass). Box coordinates in voxels, then the cell (b > -1 on the lattice, so
+          // truncation is >= 0; the far face b = dims is clamped into the last cell).
           const float b[3] = {qx - qmin, qy - qmin, qz - qmin};
           int c[3];
           for (int a = 0; a < 3; ++a)
-            c[a] = std::clamp(static_cast<int>(b[a] * invCell), 0, counts[static_cast<std::size_t>(a)] - 1);
+            c[a] = std::min(static_cast<int>(b[a] * invCell), counts[static_cast<std::size_t>(a)] - 1);
           const int empty = distance[(static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0]];
-          // An empty cell: the block of cells [c - (d - 1), c + d) is empty, leave it. A visible
-          // cell: sample it without further look-ups up to its far face. Either way the steps to
-          // that face along the ray give the next sample to look at.
-          const int below = empty ? empty - 1 : 0, above = empty ? empty : 1;
-          float steps = 1e30f;
-          for (int a = 0; a < 3; ++a) {
-            if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + above) * kCellSize) - b[a]) * idq[a]);
-            else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - below) * kCellSize) - b[a]) * idq[a]);
-          }
-          const int jump = static_cast<int>(std::min(std::ceil(steps), 1e9f));
           if (empty) {
-            if (jump > 1) k += jump - 1;
+            // The block of cells [c - (d - 1), c + d) is empty: leave it, to the first sample
+            // beyond its face along the ray.
+            float steps = 1e30f;
+            for (int a = 0; a < 3; ++a) {
+              if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + empty) * kCellSize) - b[a]) * idq[a]);
+              else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - empty + 1) * kCellSize) - b[a]) * idq[a]);
+            }
+            const int jump = raycast::ceilToInt(std::min(steps, 1e9f));
+            k += std::max(jump, 1) - 1;
             continue;
           }
-          nextCheck = k + std::max(jump, 1);
         }
-        ++taken;
+        ++rayTaken;
         const float value = fetch(qx, qy, qz);
         if (refine && k > 0) {
           // Edge refinement (core/RayCastView.h): a step across a steep edge is split into
@@ -265,7 +267,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
               }
               f = b;
             }
-            taken += static_cast<std::uint64_t>(edges.steps - 1);
+            rayTaken += edges.steps - 1;
             if (opaque) break;
             continue;
           }
@@ -314,6 +316,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         raycast::store4(c, acc);
         C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
       }
+      taken += static_cast<std::uint64_t>(rayTaken);
       std::uint8_t* o = ray.pixel;
       o[0] = toByte(C0);
       o[1] = toByte(C1);
