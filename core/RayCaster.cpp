@@ -57,6 +57,13 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
 
 inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
 
+// The halves to skip in a buffer of 16 spare ones so that the table starts on 32 bytes: a
+// 16-byte lookup then never straddles a cache line.
+std::size_t alignedStart(const std::uint16_t* data) {
+  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(data) / sizeof(std::uint16_t)) % 16;
+  return misalign ? 16 - misalign : 0;
+}
+
 } // namespace
 
 RayCaster::RayCaster(int threads) : pool_(threads) {}
@@ -180,8 +187,7 @@ void RayCaster::buildQuads() {
   // are in cache.
   const std::vector<float>& grid = pre_.grid();
   quads_.assign(grid.size() + 16, 0);
-  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(quads_.data()) / sizeof(std::uint16_t)) % 16;
-  quadStart_ = misalign ? 16 - misalign : 0;
+  quadStart_ = alignedStart(quads_.data());
   std::uint16_t* q = quads_.data() + quadStart_;
   const std::size_t rowLength = 4 * static_cast<std::size_t>(n);
   pool_.run(n, [&](int j) {
@@ -222,8 +228,7 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
     f.ratio = ratio;
     f.halves = std::move(memory);
     f.halves.resize(grid.size() + 16); // every point is written below
-    const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(f.halves.data()) / sizeof(std::uint16_t)) % 16;
-    f.start = misalign ? 16 - misalign : 0;
+    f.start = alignedStart(f.halves.data());
   }
   // All lengths in one pass over the grid, a row per job: each grid point is read once, and
   // transparent points write their zeros here instead of in a fill before. (What a build costs
@@ -233,9 +238,9 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
   std::uint16_t* outputs[kMax];
   const std::size_t tables = missing.size();
   for (std::size_t t = 0; t < tables; ++t) {
-    const FoldedSlabs* f = cachedFoldedSlabs(missing[t]);
-    lengths[t] = f->ratio;
-    outputs[t] = const_cast<std::uint16_t*>(f->halves.data()) + f->start;
+    FoldedSlabs& f = *std::find_if(folded_.begin(), folded_.end(), [&](const FoldedSlabs& e) { return e.ratio == missing[t]; });
+    lengths[t] = f.ratio;
+    outputs[t] = f.halves.data() + f.start;
   }
   const float* g = grid.data();
   const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size());

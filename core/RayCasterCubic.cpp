@@ -72,6 +72,8 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
       const RaySegment& s = ray.segment;
       const float* q0 = ray.q0;
       const float* dq = ray.dq;
+      const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
+                            dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
       auto valueAt = [&](float k) {
         return cubicPadded(vol, sy, sz, q0[0] + k * dq[0], q0[1] + k * dq[1], q0[2] + k * dq[2]);
       };
@@ -127,15 +129,8 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
           // one), so a cell is empty for it only when its neighbours are too: distance d - 1.
           const int d = distance_[static_cast<std::size_t>((static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0])];
           if (d > 1) {
-            // The block of cells [c - (e - 1), c + e), e = d - 1, is empty for it: leave it.
-            const int empty = d - 1;
-            float steps = 1e30f;
-            for (int a = 0; a < 3; ++a) {
-              if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + empty) * kCellSize) - b[a]) / dq[a]);
-              else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - empty + 1) * kCellSize) - b[a]) / dq[a]);
-            }
-            const int jump = raycast::ceilToInt(std::min(steps, 1e9f));
-            k += std::max(jump, 1) - 1;
+            // The block of cells of radius d - 1 around it is empty for it: leave it.
+            k += raycast::samplesToLeaveBlock(b, c, d - 1, kCellSize, dq, idq) - 1;
             continue;
           }
         }

@@ -221,13 +221,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           if (empty) {
             // The block of cells [c - (d - 1), c + d) is empty: leave it, to the first sample
             // beyond its face along the ray.
-            float steps = 1e30f;
-            for (int a = 0; a < 3; ++a) {
-              if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + empty) * kCellSize) - b[a]) * idq[a]);
-              else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - empty + 1) * kCellSize) - b[a]) * idq[a]);
-            }
-            const int jump = raycast::ceilToInt(std::min(steps, 1e9f));
-            k += std::max(jump, 1) - 1;
+            k += raycast::samplesToLeaveBlock(b, c, empty, kCellSize, dq, idq) - 1;
             continue;
           }
         }

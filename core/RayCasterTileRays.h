@@ -5,6 +5,7 @@
 /// its first sample and step in padded voxel coordinates. Internal to core/RayCaster.
 
 #include <ShapeTF/core/RayCastView.h>
+#include <ShapeTF/core/RayCasterSimd.h>
 #include <ShapeTF/core/VolumeGeometry.h>
 
 #include <algorithm>
@@ -45,6 +46,18 @@ void forEachTileRay(const RayCastView& view, const RayCastParameters& p, const B
       f(r);
     }
   }
+}
+
+/// The samples from one at box voxel coordinates b (in cell c of cellSize^3 voxels) to the first
+/// beyond the block of cells [c - (d - 1), c + d) along a ray of step dq (idq: 1 / dq per axis,
+/// 0 where dq is 0), at least 1: how far a ray leaps out of an empty block of chessboard radius d.
+inline int samplesToLeaveBlock(const float b[3], const int c[3], int d, int cellSize, const float dq[3], const float idq[3]) {
+  float steps = 1e30f;
+  for (int a = 0; a < 3; ++a) {
+    if (dq[a] > 0.0f) steps = std::min(steps, (static_cast<float>((c[a] + d) * cellSize) - b[a]) * idq[a]);
+    else if (dq[a] < 0.0f) steps = std::min(steps, (static_cast<float>((c[a] - d + 1) * cellSize) - b[a]) * idq[a]);
+  }
+  return std::max(ceilToInt(std::min(steps, 1e9f)), 1);
 }
 
 } // namespace shapetf::raycast

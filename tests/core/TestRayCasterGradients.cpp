@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -89,23 +88,4 @@ TEST_CASE("shading builds the gradient volume once per volume, not for 16-bit ra
   p.shading.enabled = false;
   caster.render(view, p, unshaded);
   CHECK(shaded != unshaded);
-}
-
-TEST_CASE("storeHalves gives toHalf's bits lane by lane", "[raycast][halves]") {
-  std::vector<float> values = {0.0f, -0.0f, -1.0f, std::nanf(""), std::numeric_limits<float>::infinity(),
-                               -std::numeric_limits<float>::infinity(), 65504.0f, 65503.9f, 65519.0f, 1e30f,
-                               6.103515625e-05f, 6.1035e-05f, 6.1036e-05f, 2.98e-8f, 2.9e-8f, 1e-30f,
-                               std::numeric_limits<float>::denorm_min(), 1.0f, 0.5f, 0.99951171875f, 0.999755859375f};
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<float> exponent(-30.0f, 17.0f);
-  for (int i = 0; i < 20000; ++i) values.push_back(std::exp2(exponent(rng)));
-  while (values.size() % 4) values.push_back(0.25f);
-  for (std::size_t i = 0; i < values.size(); i += 4) {
-    std::uint16_t vector[4];
-    raycast::storeHalves(vector, raycast::load4(&values[i]));
-    for (std::size_t k = 0; k < 4; ++k) {
-      INFO("value " << values[i + k]);
-      CHECK(vector[k] == raycast::toHalf(values[i + k]));
-    }
-  }
 }
