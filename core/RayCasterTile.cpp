@@ -123,6 +123,8 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
       F4 acc = raycast::splat(0.0f); // pre-integrated ALPHA: (C, A)
       int previousK = -2;
       float previous = 0.0f; // table position of sample previousK
+      int nextK = -1;
+      float nextValue = 0.0f; // value of sample nextK
       // The grid entry of `table` (quads: the means (E, S); foldedQuads: the slab's (c a, a)) for
       // the slab from table position front to back.
       auto slabMeans = [&](const std::uint16_t* table, float front, float back) SHAPETF_HOT_INLINE {
@@ -226,7 +228,15 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           }
         }
         ++rayTaken;
-        const float value = fetch(qx, qy, qz);
+        const float value = nextK == k ? nextValue : fetch(qx, qy, qz);
+        // The next sample's value, fetched before this one is classified: its loads then overlap
+        // this sample's table lookup and compositing instead of waiting for them (docs/raycasting.md,
+        // sixth pass). Wasted where the next sample is leapt over or the ray ends.
+        if (k + 1 < s.count) {
+          const float kn = kf + 1.0f;
+          nextValue = fetch(q0[0] + kn * dq[0], q0[1] + kn * dq[1], q0[2] + kn * dq[2]);
+          nextK = k + 1;
+        }
         if (refine && k > 0) {
           // Edge refinement (core/RayCastView.h): a step across a steep edge is split into
           // edges.steps sub-steps, each sampled and classified on its own.
