@@ -81,6 +81,8 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
       const float toEye[3] = {-s.direction.x, -s.direction.y, -s.direction.z};
       float C[4] = {0, 0, 0, 0};
       int previousK = -2;
+      int nextK = -1;
+      float nextValue = 0.0f; // value of sample nextK
       double previous = 0.0;
       // The looked-up slab q (premultiplied), shaded at (qx, qy, qz), composited; true once the
       // ray is opaque. compositeSlab: the slab between two table positions, `r` reference
@@ -135,7 +137,12 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
           }
         }
         ++taken;
-        const float value = cubicPadded(vol, sy, sz, qx, qy, qz);
+        const float value = nextK == k ? nextValue : cubicPadded(vol, sy, sz, qx, qy, qz);
+        // The next sample's value first, as the linear loop does (core/RayCasterTile.cpp).
+        if (k + 1 < s.count) {
+          nextValue = valueAt(kf + 1.0f);
+          nextK = k + 1;
+        }
         if (refine && k > 0) {
           // Edge refinement (core/RayCastView.h): a step across a steep edge in edges.steps
           // sub-steps, each sampled and classified on its own.
