@@ -17,32 +17,50 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // weights 1): forward with the 13 neighbours already visited, then backward with the other 13.
 // On a copy with one cell of 255 around it, so that no neighbour needs a bounds check (the 4^3
 // cells of a 256^3 volume are 262 k; this is most of a TF change's occupancy update).
-void chessboardDistance(const std::vector<char>& occupied, const std::array<int, 3>& n, std::vector<std::uint8_t>& d) {
+// `g` is the bordered copy's memory, kept by the caller: a fresh one per TF change cost more in
+// page faults than the sweeps (262 k cells of the aneurism).
+void chessboardDistance(const std::vector<char>& occupied, const std::array<int, 3>& n, std::vector<std::uint8_t>& d,
+                        std::vector<std::uint8_t>& g) {
   const std::ptrdiff_t sx = 1, sy = n[0] + 2, sz = static_cast<std::ptrdiff_t>(n[0] + 2) * (n[1] + 2);
-  std::vector<std::uint8_t> g(static_cast<std::size_t>(sz) * static_cast<std::size_t>(n[2] + 2), 255);
+  g.assign(static_cast<std::size_t>(sz) * static_cast<std::size_t>(n[2] + 2), 255);
   auto at = [&](int x, int y, int z) { return (z + 1) * sz + (y + 1) * sy + (x + 1) * sx; };
   std::size_t i = 0;
   for (int z = 0; z < n[2]; ++z)
     for (int y = 0; y < n[1]; ++y)
       for (int x = 0; x < n[0]; ++x, ++i)
         if (occupied[i]) g[static_cast<std::size_t>(at(x, y, z))] = 0;
-  // The 13 neighbours before a cell in x-fastest order.
-  std::ptrdiff_t before[13];
-  int k = 0;
-  for (int dz = -1; dz <= 0; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) before[k++] = dz * sz + dy * sy + dx * sx;
+  // A sweep gives each cell the minimum of itself and of its 13 neighbours before it (in the
+  // sweep's order) plus 1. Twelve of them lie in four rows already swept (three cells each of
+  // the rows y - 1, y, y + 1 of the previous slice and of the previous row): their minimum is
+  // taken for the whole row at once (loops without dependencies, which the compiler vectorizes);
+  // the thirteenth, the previous cell of the same row, follows in a scan along the row. The same
+  // distances as cell by cell, about 4x sooner.
+  std::vector<std::uint8_t> lanes(static_cast<std::size_t>(n[0]) + 2), window(static_cast<std::size_t>(n[0]));
   auto sweep = [&](int dir) {
     for (int zz = 0; zz < n[2]; ++zz)
       for (int yy = 0; yy < n[1]; ++yy) {
         const int z = dir > 0 ? zz : n[2] - 1 - zz, y = dir > 0 ? yy : n[1] - 1 - yy;
-        std::uint8_t* row = g.data() + at(dir > 0 ? 0 : n[0] - 1, y, z);
-        for (int xx = 0; xx < n[0]; ++xx, row += dir) {
-          int best = *row;
-          if (best == 0) continue;
-          for (std::ptrdiff_t o : before) best = std::min(best, row[dir * o] + 1);
-          *row = static_cast<std::uint8_t>(std::min(best, 255));
+        // Rows from cell x = -1 on (the border), n[0] + 2 cells.
+        std::uint8_t* row = g.data() + at(-1, y, z);
+        const std::uint8_t* __restrict r0 = row - dir * sz - sy;
+        const std::uint8_t* __restrict r1 = row - dir * sz;
+        const std::uint8_t* __restrict r2 = row - dir * sz + sy;
+        const std::uint8_t* __restrict r3 = row - dir * sy;
+        std::uint8_t* __restrict l = lanes.data();
+        const int width = n[0] + 2;
+        for (int x = 0; x < width; ++x) l[x] = std::min(std::min(r0[x], r1[x]), std::min(r2[x], r3[x]));
+        std::uint8_t* __restrict w = window.data();
+        for (int x = 0; x < n[0]; ++x) {
+          const std::uint8_t m = std::min(std::min(l[x], l[x + 1]), l[x + 2]);
+          w[x] = static_cast<std::uint8_t>(m + (m < 255 ? 1 : 0));
+        }
+        std::uint8_t* cells = row + 1;
+        for (int x = 0; x < n[0]; ++x) cells[x] = std::min(cells[x], w[x]);
+        // The previous cell along the sweep (a zero stays zero; 255 + 1 saturates).
+        if (dir > 0) {
+          for (int x = 1; x < n[0]; ++x) cells[x] = std::min<int>(cells[x], std::min(cells[x - 1] + 1, 255));
+        } else {
+          for (int x = n[0] - 2; x >= 0; --x) cells[x] = std::min<int>(cells[x], std::min(cells[x + 1] + 1, 255));
         }
       }
   };
@@ -132,7 +150,7 @@ void RayCaster::prepareTable() {
   lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
   map_ = lutIndexMap(*table_, *volume_);
   cells_.visibility(*table_, *volume_, occupied_);
-  chessboardDistance(occupied_, cells_.counts(), distance_);
+  chessboardDistance(occupied_, cells_.counts(), distance_, distanceScratch_);
   statistics_.occupiedCells = static_cast<int>(std::count(occupied_.begin(), occupied_.end(), 1));
   statistics_.tableSeconds = since(start);
   ++statistics_.tablePreparations;

@@ -176,6 +176,7 @@ private:
   BrickGrid cells_;
   std::vector<char> occupied_;
   std::vector<std::uint8_t> distance_;
+  std::vector<std::uint8_t> distanceScratch_; // the distance transform's bordered copy, kept between TF changes
   // (n + 1) entries of r, g, b, a: the last repeated so that entry i + 1 always exists.
   std::vector<float> lut_;
   LutIndexMap map_;

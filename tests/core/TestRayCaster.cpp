@@ -11,9 +11,11 @@
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/core/ThreadPool.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <random>
 
 using namespace shapetf;
 using namespace shapetf::test;
@@ -257,6 +259,39 @@ TEST_CASE("cell distances are chessboard distances to the nearest visible cell",
         CHECK(d[static_cast<std::size_t>((z * n + y) * n + x)] == expected);
       }
   CHECK(caster.statistics().occupiedCells == 1);
+}
+
+TEST_CASE("cell distances with several visible cells on an uneven grid are chessboard distances", "[raycast]") {
+  // Cells 10 x 8 x 6 (each axis different, so a swapped stride shows), seven visible cells
+  // scattered at random, each from one bright voxel off its cell's margins.
+  constexpr int s = RayCaster::kCellSize, inside = s / 2 - 1;
+  const int n[3] = {10, 8, 6};
+  auto v = std::make_shared<Volume>();
+  v->dims = {{n[0] * s, n[1] * s, n[2] * s}};
+  v->voxels.assign(static_cast<std::size_t>(v->dims[0]) * v->dims[1] * v->dims[2], 0);
+  std::mt19937 rng(21);
+  std::vector<std::array<int, 3>> seeds;
+  for (int i = 0; i < 7; ++i) {
+    const std::array<int, 3> c = {static_cast<int>(rng() % 10), static_cast<int>(rng() % 8), static_cast<int>(rng() % 6)};
+    seeds.push_back(c);
+    const std::size_t at = (static_cast<std::size_t>(c[2] * s + inside) * v->dims[1] + (c[1] * s + inside)) * v->dims[0] + (c[0] * s + inside);
+    v->voxels[at] = 1000;
+  }
+  RayCaster caster(2);
+  caster.setVolume(v, 1);
+  caster.setTable(std::make_shared<const Classification>(
+                      makeClassification({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {0.0f, 0.0f, 0.0f, 1.0f}, 0.0f, 2000.0f)),
+                  1);
+  const auto& d = caster.cellDistance();
+  REQUIRE(d.size() == static_cast<std::size_t>(n[0] * n[1] * n[2]));
+  for (int z = 0; z < n[2]; ++z)
+    for (int y = 0; y < n[1]; ++y)
+      for (int x = 0; x < n[0]; ++x) {
+        int expected = 1000;
+        for (const auto& c : seeds) expected = std::min(expected, std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}));
+        INFO(x << " " << y << " " << z);
+        CHECK(d[static_cast<std::size_t>((z * n[1] + y) * n[0] + x)] == expected);
+      }
 }
 
 TEST_CASE("pre-integrated ALPHA: the fast caster matches the reference, with leaping, shading and jitter", "[raycast]") {
