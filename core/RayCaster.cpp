@@ -34,7 +34,7 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
   // the rows y - 1, y, y + 1 of the previous slice and of the previous row): their minimum is
   // taken for the whole row at once (loops without dependencies, which the compiler vectorizes);
   // the thirteenth, the previous cell of the same row, follows in a scan along the row. The same
-  // distances as cell by cell, about 4x sooner.
+  // distances as cell by cell, about 3x sooner (the aneurism's 262 k cells: about 3.3 -> 1.2 ms).
   std::vector<std::uint8_t> lanes(static_cast<std::size_t>(n[0]) + 2), window(static_cast<std::size_t>(n[0]));
   auto sweep = [&](int dir) {
     for (int zz = 0; zz < n[2]; ++zz)

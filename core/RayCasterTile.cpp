@@ -110,7 +110,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
                             dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
       // Counted in a local: the frame's counter is a std::uint64_t, which may alias the strides
       // (std::ptrdiff_t), so each increment through it made every sample reload them.
-      int rayTaken = 0;
+      std::uint64_t rayTaken = 0;
       const float ratio = s.opacityRatio;
       const bool correct = std::fabs(ratio - 1.0f) > 1e-6f;
       // Without the unfolded grid (render() builds it for perspective views and edge refinement
@@ -271,7 +271,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
               }
               f = b;
             }
-            rayTaken += edges.steps - 1;
+            rayTaken += static_cast<std::uint64_t>(edges.steps - 1);
             if (opaque) break;
             continue;
           }
@@ -320,7 +320,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
         raycast::store4(c, acc);
         C0 = c[0], C1 = c[1], C2 = c[2], A = c[3];
       }
-      taken += static_cast<std::uint64_t>(rayTaken);
+      taken += rayTaken;
       std::uint8_t* o = ray.pixel;
       o[0] = toByte(C0);
       o[1] = toByte(C1);
