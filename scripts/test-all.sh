@@ -37,7 +37,14 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 echo "== stage 2: the suite under AddressSanitizer, UBSan and LeakSanitizer"
 # Set before building too: test discovery runs the sanitized test executables.
 export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer || echo /usr/lib/llvm-14/bin/llvm-symbolizer)"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+# intercept_tls_get_addr=0: LeakSanitizer's tracking of dynamic TLS (the __tls_get_addr
+# interceptor) guesses glibc's TLS block layout from an address and, where the guess is wrong,
+# scans a garbage range and dies ("Tracer caught signal 11" in ScanRangeForPointers; "DTLS 10 at
+# 0x2d74-0x1800003e76" with verbosity=1), depending only on where things happen to lie in memory:
+# `shapetf render` with llvmpipe loaded hit it whenever the TF's path was long enough
+# (google/sanitizers#1322). Without the interceptor dynamic TLS is not scanned; leaks are still
+# found everywhere else.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 CC=clang CXX=clang++ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "${build_flags[@]}" \
