@@ -204,13 +204,14 @@ void RayCaster::buildQuads() {
   // stay near the diagonal (consecutive samples have similar values), so the rows they touch
   // are in cache.
   const std::vector<float>& grid = pre_.grid();
-  quads_.assign(grid.size() + 16, 0);
+  const std::size_t rowLength = 4 * static_cast<std::size_t>(n), row = halfTableRow(n);
+  quads_.assign(row * static_cast<std::size_t>(n) + 16, 0);
   quadStart_ = alignedStart(quads_.data());
   std::uint16_t* q = quads_.data() + quadStart_;
-  const std::size_t rowLength = 4 * static_cast<std::size_t>(n);
   pool_.run(n, [&](int j) {
     const std::size_t from = static_cast<std::size_t>(j) * rowLength;
-    for (std::size_t i = from; i < from + rowLength; i += 4) raycast::storeHalves(q + i, raycast::load4(&grid[i]));
+    std::uint16_t* out = q + static_cast<std::size_t>(j) * row;
+    for (std::size_t i = 0; i < rowLength; i += 4) raycast::storeHalves(out + i, raycast::load4(&grid[from + i]));
   });
 }
 
@@ -245,7 +246,7 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
     FoldedSlabs& f = folded_.back();
     f.ratio = ratio;
     f.halves = std::move(memory);
-    f.halves.resize(grid.size() + 16); // every point is written below
+    f.halves.resize(halfTableRow(pre_.size()) * static_cast<std::size_t>(pre_.size()) + 16); // every point is written below
     f.start = alignedStart(f.halves.data());
   }
   // All lengths in one pass over the grid, a row per job: each grid point is read once, and
@@ -261,7 +262,7 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
     outputs[t] = f.halves.data() + f.start;
   }
   const float* g = grid.data();
-  const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size());
+  const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size()), row = halfTableRow(pre_.size());
   // The unfolded loop's float formula at the grid points (so a sample on a grid point gets the
   // same slab either way, up to the halves).
   pool_.run(pre_.size(), [&, g, tables](int j) {
@@ -269,14 +270,15 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
     std::uint16_t* q[kMax];
     std::copy(lengths, lengths + tables, r);
     std::copy(outputs, outputs + tables, q);
-    const std::size_t from = static_cast<std::size_t>(j) * rowLength;
-    for (std::size_t i = from; i < from + rowLength; i += 4) {
-      const float extinction = g[i + 3];
+    const float* points = g + static_cast<std::size_t>(j) * rowLength;
+    for (std::size_t t = 0; t < tables; ++t) q[t] += static_cast<std::size_t>(j) * row;
+    for (std::size_t i = 0; i < rowLength; i += 4) {
+      const float extinction = points[i + 3];
       if (!(extinction > 0.0f)) {
         for (std::size_t t = 0; t < tables; ++t) std::fill(q[t] + i, q[t] + i + 4, std::uint16_t{0});
         continue;
       }
-      const raycast::F4 e = raycast::load4(g + i);
+      const raycast::F4 e = raycast::load4(points + i);
       for (std::size_t t = 0; t < tables; ++t) {
         const float tau = extinction * r[t];
         const float ac = raycast::opacityFromDepth(tau);

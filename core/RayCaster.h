@@ -149,6 +149,12 @@ private:
   static constexpr int kTile = 16;
   static constexpr int kPad = 2;
 
+  // Halves from one row of a halves table (quads_, FoldedSlabs) of `points` x `points` grid points
+  // to the next: the row's 4 points halves and one cache line more. Rows of a power-of-two length
+  // (2, 4, 8 KiB) all start in the same set of the first-level cache, so the two rows a lookup
+  // reads, and the rows of a ray's neighbouring lookups, evicted each other (docs/raycasting.md,
+  // seventh pass).
+  static std::size_t halfTableRow(int points) { return 4 * static_cast<std::size_t>(points) + 32; }
   void prepareTable();
   void buildQuads();
   // The sample loop over one tile (core/RayCasterTile.cpp), for 8- and 16-bit copies.

@@ -74,6 +74,8 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
       const float* dq = ray.dq;
       const float idq[3] = {dq[0] != 0.0f ? 1.0f / dq[0] : 0.0f, dq[1] != 0.0f ? 1.0f / dq[1] : 0.0f,
                             dq[2] != 0.0f ? 1.0f / dq[2] : 0.0f};
+      // Counted in a local, as the linear loop: the frame's std::uint64_t may alias the strides.
+      std::uint64_t rayTaken = 0;
       auto valueAt = [&](float k) {
         return cubicPadded(vol, sy, sz, q0[0] + k * dq[0], q0[1] + k * dq[1], q0[2] + k * dq[2]);
       };
@@ -136,7 +138,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
             continue;
           }
         }
-        ++taken;
+        ++rayTaken;
         const float value = nextK == k ? nextValue : cubicPadded(vol, sy, sz, qx, qy, qz);
         // The next sample's value first, as the linear loop does (core/RayCasterTile.cpp).
         if (k + 1 < s.count) {
@@ -171,7 +173,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
               }
               f = b;
             }
-            taken += static_cast<std::uint64_t>(edges.steps - 1);
+            rayTaken += static_cast<std::uint64_t>(edges.steps - 1);
             if (opaque) break;
             continue;
           }
@@ -209,6 +211,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
           C[3] += a * s.aipWeight;
         }
       }
+      taken += rayTaken;
       for (int c = 0; c < 4; ++c) ray.pixel[c] = toByte(C[c]);
   });
   samples = taken;
