@@ -98,6 +98,7 @@ set_source_files_properties(core/LutSampler2D.cpp PROPERTIES COMPILE_OPTIONS "-O
 # The CPU ray caster's sample loop is the frame time of machines without a GPU.
 set_source_files_properties(core/RayCaster.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(core/RayCasterTile.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(core/RayCasterPackets.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 set_source_files_properties(core/RayCasterCubic.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(ShapeTF::ShapeTF ALIAS ShapeTF)
 generate_export_header(ShapeTF BASE_NAME SHAPETF

@@ -100,7 +100,8 @@ RaySegment raySegment(const RayCastView& view, const Box& box, float voxel, cons
   const float planeOfEntry = dot(nearPoint, axis) + t0 * cosine; // distance along n of the entry point
   const float m = std::ceil((planeOfEntry - nearest) / h - 0.5f - j);
   s.first = (nearest + (m + 0.5f + j) * h - dot(nearPoint, axis)) / cosine;
-  if (s.first < t0) s.first += s.step; // rounding
+  s.plane = static_cast<int>(std::clamp(m, -1e9f, 1e9f));
+  if (s.first < t0) s.first += s.step, ++s.plane; // rounding
   if (s.first > t1) return s;
   const double n = std::floor(static_cast<double>(t1 - s.first) / static_cast<double>(s.step)) + 1.0;
   s.count = static_cast<int>(std::min(n, static_cast<double>(std::numeric_limits<int>::max() / 2)));

@@ -141,6 +141,7 @@ struct RaySegment {
   float step = 0.0f;  ///< along the ray: h / cos theta
   float opacityRatio = 1.0f; ///< step / smallest spacing
   int count = 0;      ///< samples; 0 when the ray misses
+  int plane = 0;      ///< the lattice plane of sample 0 (j above): a ray's sample k lies on plane + k
   float aipWeight = 0.0f; ///< h / D
 };
 

@@ -44,6 +44,11 @@
 
 namespace shapetf {
 
+namespace raycast {
+template <typename T>
+struct TileContext; // core/RayCasterTileContext.h
+} // namespace raycast
+
 /// What the last preparations and frames of a RayCaster cost and did (RayCaster::statistics()).
 struct RayCasterStatistics {
   /// Wall time of the last volume preparation (padded copy + cell min/max), seconds.
@@ -161,6 +166,14 @@ private:
   template <typename T>
   void renderTile(const RayCastView& view, const RayCastParameters& p, int tile, const T* volume, std::uint8_t* rgba,
                   std::uint64_t& samples) const;
+  // The frame's constants as the linear sample loops read them (core/RayCasterTileContext.h).
+  template <typename T>
+  raycast::TileContext<T> tileContext(const RayCastParameters& p, const T* volume) const;
+  // Pre-integrated ALPHA over one tile, in packets of 2 x 2 rays (core/RayCasterPackets.cpp): the
+  // samples taken.
+  template <typename T>
+  std::uint64_t renderTilePackets(const RayCastView& view, const RayCastParameters& p, const raycast::TileContext<T>& context,
+                                  int tile, std::uint8_t* rgba) const;
   // The cubic B-spline path (core/RayCasterCubic.cpp).
   void renderCubicTiles(const RayCastView& view, const RayCastParameters& p, int tiles, std::uint8_t* rgba,
                         std::vector<std::uint64_t>& samples);

@@ -39,6 +39,10 @@ inline F4 min4(F4 a, F4 b) { return {_mm_min_ps(b.v, a.v)}; }
 inline float lane3(F4 a) { return _mm_cvtss_f32(_mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(3, 3, 3, 3))); }
 /// Writes the four lanes to p (no alignment needed).
 inline void store4(float* p, F4 a) { _mm_storeu_ps(p, a.v); }
+/// The lanes (a, b, c, d).
+inline F4 set4(float a, float b, float c, float d) { return {_mm_setr_ps(a, b, c, d)}; }
+/// The four lanes truncated toward zero (each within int's range), written to p.
+inline void truncate4(F4 a, std::int32_t* p) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(a.v)); }
 #else
 /// Four floats, lane-wise arithmetic.
 struct F4 {
@@ -64,6 +68,12 @@ inline F4 min4(F4 a, F4 b) {
 inline float lane3(F4 a) { return a.v[3]; }
 /// Writes the four lanes to p.
 inline void store4(float* p, F4 a) { std::memcpy(p, a.v, sizeof a.v); }
+/// The lanes (a, b, c, d).
+inline F4 set4(float a, float b, float c, float d) { return {{a, b, c, d}}; }
+/// The four lanes truncated toward zero (each within int's range), written to p.
+inline void truncate4(F4 a, std::int32_t* p) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::int32_t>(a.v[i]);
+}
 #endif
 
 /// ceil(x) for |x| < 2^31 (truncation is ceil below 0, and one more above a non-integer x >= 0):
@@ -112,6 +122,52 @@ inline float trilinear(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, fl
   const float c01 = v001 + (v101 - v001) * fx, c11 = v011 + (v111 - v011) * fx;
   const float c0 = c00 + (c10 - c00) * fy, c1 = c01 + (c11 - c01) * fy;
   return c0 + (c1 - c0) * fz;
+#endif
+}
+
+/// trilinear() at four points at once, lane i at (qx, qy, qz) lane i: the same operations lane
+/// by lane, so the same values (the ray caster's packets of four rays).
+template <typename T>
+inline F4 trilinear4(const T* volume, std::ptrdiff_t sy, std::ptrdiff_t sz, F4 qx, F4 qy, F4 qz) {
+#if defined(__SSE2__)
+  const __m128i ix = _mm_cvttps_epi32(qx.v), iy = _mm_cvttps_epi32(qy.v), iz = _mm_cvttps_epi32(qz.v);
+  const __m128 fx = _mm_sub_ps(qx.v, _mm_cvtepi32_ps(ix)), fy = _mm_sub_ps(qy.v, _mm_cvtepi32_ps(iy)),
+               fz = _mm_sub_ps(qz.v, _mm_cvtepi32_ps(iz));
+  alignas(16) std::int32_t x[4], y[4], z[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(x), ix);
+  _mm_store_si128(reinterpret_cast<__m128i*>(y), iy);
+  _mm_store_si128(reinterpret_cast<__m128i*>(z), iz);
+  // Per lane the four x-neighbour pairs as 32-bit words (as trilinear()), gathered into one
+  // vector per pair (built in registers: four narrow stores read back as one vector would stall).
+  std::uint32_t w[4][4]; // [lane][pair]
+  for (int i = 0; i < 4; ++i) {
+    const T* b = volume + x[i] + y[i] * sy + z[i] * sz;
+    const T* rows[4] = {b, b + sy, b + sz, b + sz + sy};
+    for (int r = 0; r < 4; ++r) {
+      if constexpr (sizeof(T) == 2) {
+        std::memcpy(&w[i][r], rows[r], 4);
+      } else {
+        w[i][r] = static_cast<std::uint32_t>(rows[r][0]) | (static_cast<std::uint32_t>(rows[r][1]) << 16);
+      }
+    }
+  }
+  const __m128i low = _mm_set1_epi32(0xffff);
+  __m128 v0[4], v1[4]; // pair r: its first and its second voxel, all lanes
+  for (int r = 0; r < 4; ++r) {
+    const __m128i words = _mm_set_epi32(static_cast<int>(w[3][r]), static_cast<int>(w[2][r]), static_cast<int>(w[1][r]),
+                                        static_cast<int>(w[0][r]));
+    v0[r] = _mm_cvtepi32_ps(_mm_and_si128(words, low));
+    v1[r] = _mm_cvtepi32_ps(_mm_srli_epi32(words, 16));
+  }
+  __m128 c[4]; // c00 c10 c01 c11
+  for (int r = 0; r < 4; ++r) c[r] = _mm_add_ps(v0[r], _mm_mul_ps(_mm_sub_ps(v1[r], v0[r]), fx));
+  const __m128 c0 = _mm_add_ps(c[0], _mm_mul_ps(_mm_sub_ps(c[1], c[0]), fy));
+  const __m128 c1 = _mm_add_ps(c[2], _mm_mul_ps(_mm_sub_ps(c[3], c[2]), fy));
+  return {_mm_add_ps(c0, _mm_mul_ps(_mm_sub_ps(c1, c0), fz))};
+#else
+  F4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = trilinear(volume, sy, sz, qx.v[i], qy.v[i], qz.v[i]);
+  return r;
 #endif
 }
 

@@ -48,6 +48,39 @@ void forEachTileRay(const RayCastView& view, const RayCastParameters& p, const B
   }
 }
 
+/// Calls f(rays) for each 2 x 2 block of pixels of tile `tile` of which at least one ray meets the
+/// box: rays[0 .. 4) row by row as forEachTileRay() sets them up; count 0 for a pixel whose ray
+/// misses the box or that lies outside the image.
+template <typename F>
+void forEachTilePacket(const RayCastView& view, const RayCastParameters& p, const Box& box, float voxel, const float inv[3],
+                       int pad, int tileSize, int tile, std::uint8_t* rgba, F&& f) {
+  const int tilesX = (view.width + tileSize - 1) / tileSize;
+  const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
+  const int x1 = std::min(view.width, x0 + tileSize), y1 = std::min(view.height, y0 + tileSize);
+  TileRay rays[4];
+  for (int by = y0; by < y1; by += 2) {
+    for (int bx = x0; bx < x1; bx += 2) {
+      bool any = false;
+      for (int i = 0; i < 4; ++i) {
+        const int x = bx + (i & 1), y = by + (i >> 1);
+        TileRay& r = rays[i];
+        r = TileRay{};
+        if (x >= x1 || y >= y1) continue;
+        r.segment = raySegment(view, box, voxel, p, x, y);
+        if (r.segment.count == 0) continue;
+        const RaySegment& s = r.segment;
+        for (int a = 0; a < 3; ++a) {
+          r.q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (static_cast<float>(pad) - 0.5f);
+          r.dq[a] = s.direction[a] * s.step * inv[a];
+        }
+        r.pixel = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+        any = true;
+      }
+      if (any) f(rays);
+    }
+  }
+}
+
 /// The samples from one at box voxel coordinates b (in cell c of cellSize^3 voxels) to the first
 /// beyond the block of cells [c - (d - 1), c + d) along a ray of step dq (idq: 1 / dq per axis,
 /// 0 where dq is 0), at least 1: how far a ray leaps out of an empty block of chessboard radius d.

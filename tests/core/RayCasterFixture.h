@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 namespace shapetf::test {
@@ -56,6 +57,29 @@ inline RayCastView orthoView(const Box& box, Vec3 dir, int w, int h) {
   const Vec3 rows[3] = {right * (half * aspect), trueUp * half, dir * (2.0f * half)};
   for (std::size_t r = 0; r < 3; ++r) v.ndcToObject[r] = {{rows[r].x, rows[r].y, rows[r].z, 0.0f}};
   v.ndcToObject[3] = {{c.x, c.y, c.z, 1.0f}};
+  return v;
+}
+
+/// A perspective view of `box` along `dir` from twice its diagonal, the box filling the image.
+inline RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
+  dir = normalize(dir);
+  const Vec3 right = normalize(cross(dir, Vec3{0, 0, 1}));
+  const Vec3 up = cross(right, dir);
+  const float diagonal = length(box.size()), distance = 2.0f * diagonal;
+  const Vec3 eye = box.center() - dir * distance;
+  const float f = distance / (0.55f * diagonal), n = distance - diagonal, far = distance + diagonal;
+  const float a = (far + n) / (far - n), b = -2.0f * far * n / (far - n);
+  // Row vectors: ndc (x, y, z, w) = (f x_c, f y_c, a z_c + b, z_c), camera coordinates from the eye.
+  Matrix4 m{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int k = static_cast<int>(i);
+    m[i] = {{right[k] * f, up[k] * f, dir[k] * a, dir[k]}};
+  }
+  m[3] = {{-dot(eye, right) * f, -dot(eye, up) * f, -dot(eye, dir) * a + b, -dot(eye, dir)}};
+  RayCastView v;
+  v.width = w;
+  v.height = h;
+  if (!invertMatrix(m, v.ndcToObject)) throw std::logic_error("perspectiveView: singular projection");
   return v;
 }
 

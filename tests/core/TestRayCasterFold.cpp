@@ -29,29 +29,6 @@ constexpr int kSize = 96;
 // where interpolating opacity and interpolating extinction differ most.
 Classification table(float vesselAlpha, float boneAlpha) { return vesselBoneTable(vesselAlpha, boneAlpha, 300.0f); }
 
-// A perspective view of `box` along `dir` from twice its diagonal, the box filling the image.
-RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
-  dir = normalize(dir);
-  const Vec3 right = normalize(cross(dir, Vec3{0, 0, 1}));
-  const Vec3 up = cross(right, dir);
-  const float diagonal = length(box.size()), distance = 2.0f * diagonal;
-  const Vec3 eye = box.center() - dir * distance;
-  const float f = distance / (0.55f * diagonal), n = distance - diagonal, far = distance + diagonal;
-  const float a = (far + n) / (far - n), b = -2.0f * far * n / (far - n);
-  // Row vectors: ndc (x, y, z, w) = (f x_c, f y_c, a z_c + b, z_c), camera coordinates from the eye.
-  Matrix4 m{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    const int k = static_cast<int>(i);
-    m[i] = {{right[k] * f, up[k] * f, dir[k] * a, dir[k]}};
-  }
-  m[3] = {{-dot(eye, right) * f, -dot(eye, up) * f, -dot(eye, dir) * a + b, -dot(eye, dir)}};
-  RayCastView v;
-  v.width = w;
-  v.height = h;
-  REQUIRE(invertMatrix(m, v.ndcToObject));
-  return v;
-}
-
 int maxDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
   int d = 0;
   for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(int(a[i]) - int(b[i])));

@@ -1,0 +1,124 @@
+// The CPU ray caster's packets of 2 x 2 rays (core/RayCasterPackets.cpp), which draw every
+// pre-integrated ALPHA frame: a pixel does not depend on the rays it is marched with, and the
+// frames are the bytes of the one-ray loop the packets replaced.
+
+#include "core/RayCasterFixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <ShapeTF/core/RayCaster.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace shapetf;
+using namespace shapetf::test;
+
+namespace {
+
+// Odd sizes: the last column and row of packets are partial.
+constexpr int kWidth = 45, kHeight = 31;
+
+struct Setting {
+  const char* name;
+  bool perspective, fold, shading, jitter;
+  int refinement;
+};
+
+// Orthographic and perspective, folded and unfolded tables, shading, jitter (neighbouring rays
+// then start on different planes) and edge refinement.
+const Setting kSettings[] = {
+    {"orthographic", false, true, false, false, 1},
+    {"orthographic, refined, shaded, jittered", false, true, true, true, 3},
+    {"orthographic, unfolded, jittered", false, false, false, true, 1},
+    {"perspective, refined", true, true, false, false, 3},
+    {"perspective, shaded, jittered", true, true, true, true, 1},
+};
+
+RayCaster& packetCaster() {
+  static RayCaster caster(2);
+  static const bool ready = [] {
+    caster.setVolume(rayCastPhantom(), 1);
+    caster.setTable(std::make_shared<const Classification>(vesselBoneTable(0.3f, 0.8f, 300.0f)), 1);
+    return true;
+  }();
+  (void)ready;
+  return caster;
+}
+
+std::vector<std::uint8_t> render(const Setting& s, const RayCastView& view) {
+  RayCaster& caster = packetCaster();
+  caster.setFoldSlabLength(s.fold);
+  RayCastParameters p;
+  p.classification = ClassificationMode::PreIntegrated;
+  p.shading.enabled = s.shading;
+  p.jitter = s.jitter;
+  p.edgeRefinement = s.refinement;
+  std::vector<std::uint8_t> rgba;
+  caster.render(view, p, rgba);
+  caster.setFoldSlabLength(true);
+  return rgba;
+}
+
+RayCastView viewOf(const Setting& s) {
+  const Box box = volumeBox(*rayCastPhantom());
+  const Vec3 direction{0.5f, 0.8f, -0.3f};
+  return s.perspective ? perspectiveView(box, direction, kWidth, kHeight) : orthoView(box, direction, kWidth, kHeight);
+}
+
+std::uint64_t fnv(const std::vector<std::uint8_t>& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+  return h;
+}
+
+} // namespace
+
+TEST_CASE("packets: a pixel is the same whatever the other rays of its packet do", "[raycast][packets]") {
+  // Opaque geometry in front of some pixels: at the near plane (their rays take no sample) or
+  // half-way (their rays end early), in a pattern that gives most packets one or two such lanes.
+  for (const Setting& s : kSettings) {
+    const RayCastView view = viewOf(s);
+    const std::vector<std::uint8_t> free = render(s, view);
+    RayCastView blocked = view;
+    blocked.depth.assign(static_cast<std::size_t>(kWidth * kHeight), 1.0f);
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        float& z = blocked.depth[static_cast<std::size_t>(y * kWidth + x)];
+        if ((7 * x + 3 * y) % 4 == 0) z = 0.0f;
+        else if ((x + 2 * y) % 5 == 1) z = 0.5f;
+      }
+    const std::vector<std::uint8_t> partnered = render(s, blocked);
+    int same = 0, different = 0, changedBlocked = 0;
+    for (std::size_t i = 0; i < blocked.depth.size(); ++i) {
+      const bool equal = std::equal(free.begin() + 4 * i, free.begin() + 4 * i + 4, partnered.begin() + 4 * i);
+      if (blocked.depth[i] < 1.0f) {
+        changedBlocked += equal ? 0 : 1;
+        continue;
+      }
+      (equal ? same : different) += 1;
+    }
+    INFO(s.name << ": " << same << " free pixels the same, " << different << " different; " << changedBlocked
+                << " blocked pixels changed");
+    CHECK(different == 0);
+    CHECK(same > 0);
+    CHECK(changedBlocked > 30); // the geometry did cut rays short (measured: 42-56 pixels)
+  }
+}
+
+TEST_CASE("packets: the frames are the one-ray loop's, byte for byte", "[raycast][packets]") {
+  // Hashes of the frames of the loop that drew pre-integrated ALPHA one ray at a time (commits
+  // 9aeccfb to f02bcde) for the same scenes, recorded with it.
+  const std::uint64_t hashes[] = {0xa17ae0e7e99da202ull, 0xeb3270eeaed384beull, 0x4b28e89ec4b80c4cull, 0x29e4512a12963ca1ull,
+                                  0xe20d59ced91cdb93ull};
+  for (std::size_t i = 0; i < std::size(kSettings); ++i) {
+    const Setting& s = kSettings[i];
+    const std::uint64_t h = fnv(render(s, viewOf(s)));
+    INFO(s.name << ": hash 0x" << std::hex << h);
+    CHECK(h == hashes[i]);
+  }
+}
