@@ -45,8 +45,9 @@
 namespace shapetf {
 
 namespace raycast {
+/// One frame's constants as the sample loops read them (core/RayCasterTileContext.h, internal).
 template <typename T>
-struct TileContext; // core/RayCasterTileContext.h
+struct TileContext;
 } // namespace raycast
 
 /// What the last preparations and frames of a RayCaster cost and did (RayCaster::statistics()).

@@ -27,10 +27,12 @@
 
 namespace shapetf::raycast {
 
+/// One frame's constants as a sample loop over `T` voxels reads them (RayCaster::tileContext).
 template <typename T>
 struct TileContext {
   const T* volume = nullptr;  ///< the padded copy
-  std::ptrdiff_t sy = 0, sz = 0; ///< its strides in voxels
+  std::ptrdiff_t sy = 0;      ///< its y stride in voxels
+  std::ptrdiff_t sz = 0;      ///< its z stride in voxels
   Box box;                    ///< the volume's box, object space
   float voxel = 1.0f;         ///< the smallest spacing
   float inv[3] = {1.0f, 1.0f, 1.0f}; ///< 1 / spacing per axis
@@ -41,19 +43,24 @@ struct TileContext {
   bool skip = false;          ///< leap over empty cells
   const float* lut = nullptr; ///< (n + 1) RGBA entries
   float lutLast = 0.0f;       ///< n - 1
-  float mapScale = 1.0f, mapOffset = 0.0f; ///< stored value -> table position
-  bool alpha = true, mip = false, shade = false;
+  float mapScale = 1.0f;      ///< stored value -> table position: the factor
+  float mapOffset = 0.0f;     ///< and the offset
+  bool alpha = true;          ///< ALPHA compositing
+  bool mip = false;           ///< MIP (neither: AIP)
+  bool shade = false;         ///< ALPHA with shading
   float threshold = 1.0f;     ///< early ray termination
-  ShadingParameters shading;
+  ShadingParameters shading;  ///< the headlight
   float gradientScale[3] = {0.0f, 0.0f, 0.0f}; ///< central difference -> gradient per axis
   const std::int16_t* gradients = nullptr;     ///< the gradient volume, or null
   bool pre = false;           ///< pre-integrated ALPHA
   int gridSize = 0;           ///< pre-integrated grid points per axis
   const std::uint16_t* quads = nullptr; ///< the unfolded grid as halves, or null
   std::ptrdiff_t quadRow = 0; ///< halves from one grid row to the next
-  float gridLast = 0.0f, gridMin = 0.0f, gridScale = 0.0f;
+  float gridLast = 0.0f;      ///< gridSize - 1
+  float gridMin = 0.0f;       ///< table position of grid point 0
+  float gridScale = 0.0f;     ///< grid points per table position
   const std::uint16_t* foldedQuads = nullptr;  ///< the frame's folded slab length, or null
-  float foldedRatio = 0.0f;
+  float foldedRatio = 0.0f;   ///< that slab length, reference thicknesses
   const std::uint16_t* subStepQuads = nullptr; ///< the refinement sub-step's, or null
   EdgeRefinement edges;       ///< core/RayCastView.h
   float subStep = 1.0f;       ///< 1 / edges.steps
