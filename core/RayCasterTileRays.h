@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The per-tile ray set-up that the CPU ray caster's sample loops share (core/RayCasterTile.cpp,
-/// core/RayCasterCubic.cpp): a tile's pixel bounds, each pixel's segment (core/RayCastView.h) and
-/// its first sample and step in padded voxel coordinates. Internal to core/RayCaster.
+/// core/RayCasterCubic.cpp one ray at a time, core/RayCasterPackets.cpp in 2 x 2 packets): a
+/// tile's pixel bounds, each pixel's segment (core/RayCastView.h) and its first sample and step in
+/// padded voxel coordinates, and the leap out of an empty block. Internal to core/RayCaster.
 
 #include <ShapeTF/core/RayCastView.h>
 #include <ShapeTF/core/RayCasterSimd.h>
