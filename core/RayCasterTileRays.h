@@ -24,58 +24,60 @@ struct TileRay {
   std::uint8_t* pixel; ///< its premultiplied RGBA bytes
 };
 
-/// Calls f(ray) for every pixel of tile `tile` (tiles of tileSize^2 pixels, row-major over the
-/// image) whose ray meets the box; `pad` is the padded copy's margin in voxels (a voxel centre i
-/// of the volume is at padded coordinate i + pad).
+/// Pixel (x, y)'s ray in r (its segment, first sample and step, pixel); false where it misses
+/// the box. `pad` is the padded copy's margin in voxels (a voxel centre i of the volume is at
+/// padded coordinate i + pad).
+inline bool setUpTileRay(const RayCastView& view, const RayCastParameters& p, const Box& box, float voxel, const float inv[3],
+                         int pad, std::uint8_t* rgba, int x, int y, TileRay& r) {
+  r.segment = raySegment(view, box, voxel, p, x, y);
+  if (r.segment.count == 0) return false;
+  const RaySegment& s = r.segment;
+  for (int a = 0; a < 3; ++a) {
+    r.q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (static_cast<float>(pad) - 0.5f);
+    r.dq[a] = s.direction[a] * s.step * inv[a];
+  }
+  r.pixel = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+  return true;
+}
+
+/// Pixel bounds [x0, x1) x [y0, y1) of tile `tile` (tiles of tileSize^2 pixels, row-major over
+/// the image).
+inline void tileBounds(const RayCastView& view, int tileSize, int tile, int& x0, int& y0, int& x1, int& y1) {
+  const int tilesX = (view.width + tileSize - 1) / tileSize;
+  x0 = (tile % tilesX) * tileSize;
+  y0 = (tile / tilesX) * tileSize;
+  x1 = std::min(view.width, x0 + tileSize);
+  y1 = std::min(view.height, y0 + tileSize);
+}
+
+/// Calls f(ray) for every pixel of tile `tile` whose ray meets the box (setUpTileRay()).
 template <typename F>
 void forEachTileRay(const RayCastView& view, const RayCastParameters& p, const Box& box, float voxel, const float inv[3],
                     int pad, int tileSize, int tile, std::uint8_t* rgba, F&& f) {
-  const int tilesX = (view.width + tileSize - 1) / tileSize;
-  const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
-  const int x1 = std::min(view.width, x0 + tileSize), y1 = std::min(view.height, y0 + tileSize);
+  int x0, y0, x1, y1;
+  tileBounds(view, tileSize, tile, x0, y0, x1, y1);
   TileRay r{};
-  for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      r.segment = raySegment(view, box, voxel, p, x, y);
-      if (r.segment.count == 0) continue;
-      const RaySegment& s = r.segment;
-      for (int a = 0; a < 3; ++a) {
-        r.q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (static_cast<float>(pad) - 0.5f);
-        r.dq[a] = s.direction[a] * s.step * inv[a];
-      }
-      r.pixel = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
-      f(r);
-    }
-  }
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (setUpTileRay(view, p, box, voxel, inv, pad, rgba, x, y, r)) f(r);
 }
 
 /// Calls f(rays) for each 2 x 2 block of pixels of tile `tile` of which at least one ray meets the
-/// box: rays[0 .. 4) row by row as forEachTileRay() sets them up; count 0 for a pixel whose ray
+/// box: rays[0 .. 4) row by row as setUpTileRay() sets them up; count 0 for a pixel whose ray
 /// misses the box or that lies outside the image.
 template <typename F>
 void forEachTilePacket(const RayCastView& view, const RayCastParameters& p, const Box& box, float voxel, const float inv[3],
                        int pad, int tileSize, int tile, std::uint8_t* rgba, F&& f) {
-  const int tilesX = (view.width + tileSize - 1) / tileSize;
-  const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
-  const int x1 = std::min(view.width, x0 + tileSize), y1 = std::min(view.height, y0 + tileSize);
+  int x0, y0, x1, y1;
+  tileBounds(view, tileSize, tile, x0, y0, x1, y1);
   TileRay rays[4];
   for (int by = y0; by < y1; by += 2) {
     for (int bx = x0; bx < x1; bx += 2) {
       bool any = false;
       for (int i = 0; i < 4; ++i) {
         const int x = bx + (i & 1), y = by + (i >> 1);
-        TileRay& r = rays[i];
-        r = TileRay{};
-        if (x >= x1 || y >= y1) continue;
-        r.segment = raySegment(view, box, voxel, p, x, y);
-        if (r.segment.count == 0) continue;
-        const RaySegment& s = r.segment;
-        for (int a = 0; a < 3; ++a) {
-          r.q0[a] = (s.origin[a] + s.direction[a] * s.first - box.min[a]) * inv[a] + (static_cast<float>(pad) - 0.5f);
-          r.dq[a] = s.direction[a] * s.step * inv[a];
-        }
-        r.pixel = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
-        any = true;
+        rays[i] = TileRay{};
+        any = (x < x1 && y < y1 && setUpTileRay(view, p, box, voxel, inv, pad, rgba, x, y, rays[i])) || any;
       }
       if (any) f(rays);
     }
