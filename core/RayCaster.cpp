@@ -73,8 +73,6 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
       for (int x = 0; x < n[0]; ++x, ++i) d[i] = g[static_cast<std::size_t>(at(x, y, z))];
 }
 
-inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
-
 // The halves to skip in a buffer of 16 spare ones so that the table starts on 32 bytes: a
 // 16-byte lookup then never straddles a cache line.
 std::size_t alignedStart(const std::uint16_t* data) {
@@ -380,7 +378,7 @@ std::vector<std::uint8_t> overBackground(const std::vector<std::uint8_t>& rgba, 
     const float rest = 1.0f - static_cast<float>(rgba[4 * i + 3]) / 255.0f;
     for (int c = 0; c < 3; ++c) {
       const float v = static_cast<float>(rgba[4 * i + static_cast<std::size_t>(c)]) / 255.0f + rest * bg[c];
-      rgb[3 * i + static_cast<std::size_t>(c)] = toByte(std::max(v, 0.0f));
+      rgb[3 * i + static_cast<std::size_t>(c)] = raycast::toByte(v);
     }
   }
   return rgb;

@@ -156,7 +156,7 @@ private:
   static constexpr int kPad = 2;
 
   // Halves from one row of a halves table (quads_, FoldedSlabs) of `points` x `points` grid points
-  // to the next: the row's 4 points halves and one cache line more. Rows of a power-of-two length
+  // to the next: 4 halves per point and one cache line (32 halves) more. Rows of a power-of-two length
   // (2, 4, 8 KiB) all start in the same set of the first-level cache, so the two rows a lookup
   // reads, and the rows of a ray's neighbouring lookups, evicted each other (docs/raycasting.md,
   // seventh pass).
@@ -203,9 +203,10 @@ private:
   PreIntegratedTable pre_;
   bool preReady_ = false;
   int preSize_ = 0;
-  // The pre-integrated grid once more, by cells, as halves: a bilinear lookup reads 32 bytes in one
-  // cache line instead of two rows' floats (the table's misses were the largest cost of a frame,
-  // docs/raycasting.md); 8 MiB for the default quality's largest grid (512).
+  // The pre-integrated grid once more as halves, row-major with rows halfTableRow() apart: a
+  // bilinear lookup reads 16 bytes from each of two rows (a quarter of the floats' bytes; 2 MiB
+  // for the default quality's largest grid, 512). Built only for rays the folded tables do not
+  // serve (folding off, or a perspective view, whose rays differ in length).
   std::vector<std::uint16_t> quads_;
   std::size_t quadStart_ = 0;
   // The grid with a slab length folded in (setFoldSlabLength): per grid point the premultiplied

@@ -14,11 +14,6 @@
 #include <cmath>
 
 namespace shapetf {
-namespace {
-
-inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), 1.0f) * 255.0f + 0.5f); }
-
-} // namespace
 
 void RayCaster::renderCubicTiles(const RayCastView& view, const RayCastParameters& p, int tiles, std::uint8_t* rgba,
                                  std::vector<std::uint64_t>& samples) {
@@ -212,7 +207,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
         }
       }
       taken += rayTaken;
-      for (int c = 0; c < 4; ++c) ray.pixel[c] = toByte(C[c]);
+      for (int c = 0; c < 4; ++c) ray.pixel[c] = raycast::toByte(C[c]);
   });
   samples = taken;
 }

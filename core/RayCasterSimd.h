@@ -6,6 +6,7 @@
 /// the very float operations of the scalar formulas in the same order (SSE2 has no fused
 /// multiply-add), so the image does not depend on which variant is compiled.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -75,6 +76,9 @@ inline void truncate4(F4 a, std::int32_t* p) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<std::int32_t>(a.v[i]);
 }
 #endif
+
+/// A colour or opacity as a byte: [0, 1] to 0 .. 255, rounded; below 0 counts as 0, above 1 as 1.
+inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), 1.0f) * 255.0f + 0.5f); }
 
 /// ceil(x) for |x| < 2^31 (truncation is ceil below 0, and one more above a non-integer x >= 0):
 /// SSE2 has no rounding instruction, and its std::ceil is a dozen instructions.

@@ -112,9 +112,6 @@ struct TileContext {
   }
 };
 
-/// A colour or opacity in [0, 1] (above 1 counts as 1) as a byte.
-inline std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::min(v, 1.0f) * 255.0f + 0.5f); }
-
 } // namespace shapetf::raycast
 
 namespace shapetf {

@@ -40,6 +40,14 @@ double compare(const RayCastView& view, const RayCastParameters& p, const Classi
   return db;
 }
 
+// White, transparent but for its last entry, over values [0, 2000]: in the cell-distance tests a
+// cell is visible only where it holds one of their bright voxels (1000) and empty (value 0)
+// elsewhere.
+std::shared_ptr<const Classification> brightVoxelTable() {
+  return std::make_shared<const Classification>(
+      makeClassification({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {0.0f, 0.0f, 0.0f, 1.0f}, 0.0f, 2000.0f));
+}
+
 } // namespace
 
 TEST_CASE("ray segments: box entry, sample lattice, clip planes, depth and jitter", "[raycast]") {
@@ -246,9 +254,7 @@ TEST_CASE("cell distances are chessboard distances to the nearest visible cell",
   v->voxels[(static_cast<std::size_t>(4 * s + inside) * 40 + (1 * s + inside)) * 40 + (2 * s + inside)] = 1000;
   RayCaster caster(1);
   caster.setVolume(v, 1);
-  caster.setTable(std::make_shared<const Classification>(
-                      makeClassification({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {0.0f, 0.0f, 0.0f, 1.0f}, 0.0f, 2000.0f)),
-                  1);
+  caster.setTable(brightVoxelTable(), 1);
   const auto& d = caster.cellDistance();
   REQUIRE(d.size() == static_cast<std::size_t>(n * n * n));
   for (int z = 0; z < n; ++z)
@@ -279,9 +285,7 @@ TEST_CASE("cell distances with several visible cells on an uneven grid are chess
   }
   RayCaster caster(2);
   caster.setVolume(v, 1);
-  caster.setTable(std::make_shared<const Classification>(
-                      makeClassification({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {0.0f, 0.0f, 0.0f, 1.0f}, 0.0f, 2000.0f)),
-                  1);
+  caster.setTable(brightVoxelTable(), 1);
   const auto& d = caster.cellDistance();
   REQUIRE(d.size() == static_cast<std::size_t>(n[0] * n[1] * n[2]));
   for (int z = 0; z < n[2]; ++z)

@@ -49,7 +49,7 @@ TEST_CASE("ceilToInt is std::ceil for the leap distances, negative, integral and
   }
 }
 
-TEST_CASE("the trilinear fetch is the scalar formula bit for bit, 8- and 16-bit", "[raycast]") {
+TEST_CASE("the trilinear fetch is the scalar formula bit for bit, 8- and 16-bit, one point or four", "[raycast]") {
   const int n = 6;
   const std::ptrdiff_t sy = n, sz = n * n;
   std::mt19937 rng(7);
@@ -77,6 +77,21 @@ TEST_CASE("the trilinear fetch is the scalar formula bit for bit, 8- and 16-bit"
     INFO("at " << x << ", " << y << ", " << z);
     CHECK(raycast::trilinear(wide.data(), sy, sz, x, y, z) == plain(wide.data(), x, y, z));
     CHECK(raycast::trilinear(narrow.data(), sy, sz, x, y, z) == plain(narrow.data(), x, y, z));
+  }
+  // trilinear4 (the packets of four rays) gives each lane trilinear()'s bits.
+  for (int i = 0; i < 2000; ++i) {
+    float q[3][4];
+    for (auto& axis : q)
+      for (float& v : axis) v = position(rng);
+    const raycast::F4 qx = raycast::load4(q[0]), qy = raycast::load4(q[1]), qz = raycast::load4(q[2]);
+    float wideLanes[4], narrowLanes[4];
+    raycast::store4(wideLanes, raycast::trilinear4(wide.data(), sy, sz, qx, qy, qz));
+    raycast::store4(narrowLanes, raycast::trilinear4(narrow.data(), sy, sz, qx, qy, qz));
+    for (int k = 0; k < 4; ++k) {
+      INFO("lane " << k << " at " << q[0][k] << ", " << q[1][k] << ", " << q[2][k]);
+      CHECK(wideLanes[k] == raycast::trilinear(wide.data(), sy, sz, q[0][k], q[1][k], q[2][k]));
+      CHECK(narrowLanes[k] == raycast::trilinear(narrow.data(), sy, sz, q[0][k], q[1][k], q[2][k]));
+    }
   }
 }
 
