@@ -3,7 +3,8 @@
 //
 // Usage: bench_raycaster_core (--volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
 //          [--value-offset V] | --phantom N) --lut LUT.csv [--size N] [--frames N] [--threads N]
-//          [--shading] [--post] [--no-fold] [--cubic] [--jitter] [--quality Q] [--sample-distance D]
+//          [--shading] [--post] [--no-fold] [--no-bounds] [--cubic] [--jitter] [--quality Q]
+//          [--sample-distance D]
 //          [--view AZ,EL] [--refine K:T[,K:T...]] [--psnr] [--png FILE] [--tf-changes N]
 // LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
 // diagonal as bench/peers does (azimuth 20 + 2 i degrees, elevation 15, +z up; --view sets the
@@ -11,6 +12,7 @@
 // milliseconds (CPU time is what another process's load disturbs least) and the samples taken,
 // then the medians and an FNV-1a hash of frame 0's bytes (equal hashes: the same image).
 // --phantom N renders core/HeadPhantom.h's default phantom of N^3 voxels instead of a file.
+// --no-fold and --no-bounds turn RayCaster::setFoldSlabLength and setVisibleDepthBounds off.
 // --refine lists edge-refinement settings (sub-steps K, threshold T; core/RayCastView.h; 1:0 is
 // off): each frame renders every setting in turn at the same camera (alternating, so load
 // drifts hit all alike) and the medians are per setting; --psnr adds each setting's PSNR (frame
@@ -108,7 +110,7 @@ int main(int argc, char** argv) {
     shapetf::VolumeLoadOptions load;
     std::string lutPath, png;
     int size = 512, frames = 5, threads = 0, phantom = 0, tfChanges = 0;
-    bool shading = false, post = false, offsetGiven = false, fold = true, cubic = false, jitter = false, withPsnr = false;
+    bool shading = false, post = false, offsetGiven = false, fold = true, bounds = true, cubic = false, jitter = false, withPsnr = false;
     float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f, azimuth = 20.0f, elevation = 15.0f;
     struct Setting {
       int steps = 1;
@@ -135,6 +137,7 @@ int main(int argc, char** argv) {
       else if (a == "--jitter") jitter = true;
       else if (a == "--psnr") withPsnr = true;
       else if (a == "--no-fold") fold = false;
+      else if (a == "--no-bounds") bounds = false;
       else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
       else if (a == "--png") png = value();
       else if (a == "--tf-changes") tfChanges = std::atoi(value().c_str());
@@ -168,6 +171,7 @@ int main(int argc, char** argv) {
     if (offsetGiven) volume->valueOffset = offset;
     shapetf::RayCaster caster(threads);
     caster.setFoldSlabLength(fold);
+    caster.setVisibleDepthBounds(bounds);
     caster.setVolume(volume, 1);
     caster.setTable(std::make_shared<const shapetf::Classification>(readLut(lutPath)), 1);
     shapetf::RayCastParameters p;
@@ -214,9 +218,9 @@ int main(int argc, char** argv) {
         const double c = 1e3 * (cpuSeconds() - c0);
         wall[si].push_back(w);
         cpu[si].push_back(c);
-        std::printf("frame %d, refine %d:%g: %.1f ms wall, %.1f ms CPU, %llu samples\n", f, settings[si].steps,
-                    static_cast<double>(settings[si].threshold), w, c,
-                    static_cast<unsigned long long>(caster.statistics().samples));
+        std::printf("frame %d, refine %d:%g: %.1f ms wall, %.1f ms CPU, %llu samples, visible-depth bounds %.2f ms\n", f,
+                    settings[si].steps, static_cast<double>(settings[si].threshold), w, c,
+                    static_cast<unsigned long long>(caster.statistics().samples), 1e3 * caster.statistics().boundsSeconds);
         if (f == 0) {
           for (std::uint8_t b : rgba) hash[si] = (hash[si] ^ b) * 1099511628211ull;
           samples[si] = caster.statistics().samples;

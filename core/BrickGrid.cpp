@@ -45,14 +45,25 @@ BrickGrid::BrickGrid(const Volume& volume, int brickSize) : brickSize_(std::max(
   }
 }
 
-void BrickGrid::visibility(const Classification& table, const Volume& volume, std::vector<char>& visible) const {
+void BrickGrid::visibility(const Classification& table, const Volume& volume, std::vector<char>& visible, ThreadPool* pool) const {
   visible.assign(bricks_.size(), 0);
   if (table.empty()) return;
   const OpacityRangeQuery query(table);
   const LutIndexMap map = lutIndexMap(table, volume);
-  for (std::size_t b = 0; b < bricks_.size(); ++b) {
-    visible[b] = query.anyOpaqueForValues(map, bricks_[b].minValue, bricks_[b].maxValue) ? 1 : 0;
+  auto test = [&](std::size_t first, std::size_t last) {
+    for (std::size_t b = first; b < last; ++b) visible[b] = query.anyOpaqueForValues(map, bricks_[b].minValue, bricks_[b].maxValue) ? 1 : 0;
+  };
+  // Chunks of 16 k bricks: a 256^3 volume's 262 k cells of 4^3 split over the threads.
+  constexpr std::size_t kChunk = 16384;
+  if (!pool || bricks_.size() <= kChunk) {
+    test(0, bricks_.size());
+    return;
   }
+  const int chunks = static_cast<int>((bricks_.size() + kChunk - 1) / kChunk);
+  pool->run(chunks, [&](int c) {
+    const std::size_t first = static_cast<std::size_t>(c) * kChunk;
+    test(first, std::min(bricks_.size(), first + kChunk));
+  });
 }
 
 } // namespace shapetf

@@ -12,6 +12,7 @@
 
 #include <ShapeTF/ShapeTFExport.h>
 #include <ShapeTF/core/Classification.h>
+#include <ShapeTF/core/ThreadPool.h>
 #include <ShapeTF/core/Vec3.h>
 #include <ShapeTF/core/Volume.h>
 
@@ -62,7 +63,8 @@ public:
   /// reads, so the test is conservative (never hides a visible sample). `volume` must be the one
   /// the grid was built from (only its value mapping is read). An empty table makes every brick
   /// invisible.
-  void visibility(const Classification& table, const Volume& volume, std::vector<char>& visible) const;
+  /// With `pool`, the bricks are tested on its threads (the same result).
+  void visibility(const Classification& table, const Volume& volume, std::vector<char>& visible, ThreadPool* pool = nullptr) const;
 
 private:
   std::vector<Brick> bricks_;

@@ -73,13 +73,6 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
       for (int x = 0; x < n[0]; ++x, ++i) d[i] = g[static_cast<std::size_t>(at(x, y, z))];
 }
 
-// The halves to skip in a buffer of 16 spare ones so that the table starts on 32 bytes: a
-// 16-byte lookup then never straddles a cache line.
-std::size_t alignedStart(const std::uint16_t* data) {
-  const std::size_t misalign = (reinterpret_cast<std::uintptr_t>(data) / sizeof(std::uint16_t)) % 16;
-  return misalign ? 16 - misalign : 0;
-}
-
 } // namespace
 
 RayCaster::RayCaster(int threads) : pool_(threads) {}
@@ -94,6 +87,7 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
   padded8_.clear();
   paddedDims_ = {{0, 0, 0}};
   cells_ = BrickGrid();
+  storedMin_ = storedMax_ = 0.0;
   tableReady_ = false;
   gradients_.clear();
   gradients_.shrink_to_fit();
@@ -115,6 +109,13 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
       }
     }
     cells_ = BrickGrid(*volume_, kCellSize);
+    // The values present, from the cells' ranges, for the pre-integrated table's span.
+    storedMin_ = 65535.0, storedMax_ = 0.0;
+    for (const Brick& b : cells_.bricks()) {
+      storedMin_ = std::min<double>(storedMin_, b.minValue);
+      storedMax_ = std::max<double>(storedMax_, b.maxValue);
+    }
+    if (storedMin_ > storedMax_) storedMin_ = storedMax_ = 0.0;
     if (*std::max_element(volume_->voxels.begin(), volume_->voxels.end()) <= 255) {
       padded8_.assign(padded_.begin(), padded_.end());
       padded_.clear();
@@ -147,8 +148,9 @@ void RayCaster::prepareTable() {
   lut_.assign(table_->rgba.begin(), table_->rgba.end());
   lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
   map_ = lutIndexMap(*table_, *volume_);
-  cells_.visibility(*table_, *volume_, occupied_);
+  cells_.visibility(*table_, *volume_, occupied_, &pool_);
   chessboardDistance(occupied_, cells_.counts(), distance_, distanceScratch_);
+  bounds_.setOccupancy(cells_.counts(), distance_, kCellSize, volumeBox(*volume_), Vec3{volume_->spacing[0], volume_->spacing[1], volume_->spacing[2]});
   statistics_.occupiedCells = static_cast<int>(std::count(occupied_.begin(), occupied_.end(), 1));
   statistics_.tableSeconds = since(start);
   ++statistics_.tablePreparations;
@@ -161,14 +163,7 @@ const PreIntegratedTable& RayCaster::preIntegratedTable(float quality) {
     preReady_ = false;
     return pre_;
   }
-  // The values present, from the cells' ranges (computed once per volume for the leaping).
-  double lo = 65535.0, hi = 0.0;
-  for (const Brick& b : cells_.bricks()) {
-    lo = std::min<double>(lo, b.minValue);
-    hi = std::max<double>(hi, b.maxValue);
-  }
-  if (lo > hi) lo = hi = 0.0;
-  const PositionRange range = storedValuePositions(*table_, *volume_, lo, hi);
+  const PositionRange range = storedValuePositions(*table_, *volume_, storedMin_, storedMax_);
   const int size = PreIntegratedTable::chooseSize(range.max - range.min, quality);
   if (preReady_ && size == preSize_) return pre_;
   const auto start = Clock::now();
@@ -189,108 +184,6 @@ void RayCaster::dropTables() {
   quads_.clear(); // keeps its memory; built by render() where a ray needs the unfolded grid
   for (FoldedSlabs& f : folded_) spareHalves_.push_back(std::move(f.halves));
   folded_.clear();
-}
-
-void RayCaster::buildQuads() {
-  quads_.clear();
-  const int n = pre_.size();
-  if (n < 2) return;
-  // The grid as halves, row-major as grid(): a bilinear lookup reads two 16-byte pieces, points
-  // (i, j), (i + 1, j) and the same of row j + 1. A quarter of the floats' bytes, and a quarter of
-  // a copy with each cell's four corners together (which needed one cache line per lookup but
-  // held every point four times: 8 MiB at 512 points, past the caches); the lookups of a ray
-  // stay near the diagonal (consecutive samples have similar values), so the rows they touch
-  // are in cache.
-  const std::vector<float>& grid = pre_.grid();
-  const std::size_t rowLength = 4 * static_cast<std::size_t>(n), row = halfTableRow(n);
-  quads_.assign(row * static_cast<std::size_t>(n) + 16, 0);
-  quadStart_ = alignedStart(quads_.data());
-  std::uint16_t* q = quads_.data() + quadStart_;
-  pool_.run(n, [&](int j) {
-    const std::size_t from = static_cast<std::size_t>(j) * rowLength;
-    std::uint16_t* out = q + static_cast<std::size_t>(j) * row;
-    for (std::size_t i = 0; i < rowLength; i += 4) raycast::storeHalves(out + i, raycast::load4(&grid[from + i]));
-  });
-}
-
-const RayCaster::FoldedSlabs* RayCaster::cachedFoldedSlabs(float ratio) const {
-  for (const FoldedSlabs& f : folded_)
-    if (f.ratio == ratio) return &f;
-  return nullptr;
-}
-
-void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
-  if (!preReady_ || pre_.size() < 2) return;
-  auto requested = [&](float r) { return std::find(ratios, ratios + count, r) != ratios + count; };
-  std::vector<float> missing;
-  for (int i = 0; i < count; ++i)
-    if (ratios[i] > 0.0f && !cachedFoldedSlabs(ratios[i]) && std::find(missing.begin(), missing.end(), ratios[i]) == missing.end())
-      missing.push_back(ratios[i]);
-  if (missing.empty()) return;
-  const auto start = Clock::now();
-  const std::vector<float>& grid = pre_.grid();
-  for (float ratio : missing) {
-    // Memory of the oldest table this frame does not use, else of a dropped one.
-    std::vector<std::uint16_t> memory;
-    if (folded_.size() >= kFoldedKept) {
-      const auto old = std::find_if(folded_.begin(), folded_.end(), [&](const FoldedSlabs& f) { return !requested(f.ratio); });
-      memory = std::move(old->halves);
-      folded_.erase(old);
-    } else if (!spareHalves_.empty()) {
-      memory = std::move(spareHalves_.back());
-      spareHalves_.pop_back();
-    }
-    folded_.emplace_back();
-    FoldedSlabs& f = folded_.back();
-    f.ratio = ratio;
-    f.halves = std::move(memory);
-    f.halves.resize(halfTableRow(pre_.size()) * static_cast<std::size_t>(pre_.size()) + 16); // every point is written below
-    f.start = alignedStart(f.halves.data());
-  }
-  // All lengths in one pass over the grid, a row per job: each grid point is read once, and
-  // transparent points write their zeros here instead of in a fill before. (What a build costs
-  // now is the exponential and the division per point: 2.2 ms a table on headsq.)
-  constexpr std::size_t kMax = kFoldedKept;
-  float lengths[kMax];
-  std::uint16_t* outputs[kMax];
-  const std::size_t tables = missing.size();
-  for (std::size_t t = 0; t < tables; ++t) {
-    FoldedSlabs& f = *std::find_if(folded_.begin(), folded_.end(), [&](const FoldedSlabs& e) { return e.ratio == missing[t]; });
-    lengths[t] = f.ratio;
-    outputs[t] = f.halves.data() + f.start;
-  }
-  const float* g = grid.data();
-  const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size()), row = halfTableRow(pre_.size());
-  // The unfolded loop's float formula at the grid points (so a sample on a grid point gets the
-  // same slab either way, up to the halves).
-  pool_.run(pre_.size(), [&, g, tables](int j) {
-    float r[kMax];
-    std::uint16_t* q[kMax];
-    std::copy(lengths, lengths + tables, r);
-    std::copy(outputs, outputs + tables, q);
-    const float* points = g + static_cast<std::size_t>(j) * rowLength;
-    for (std::size_t t = 0; t < tables; ++t) q[t] += static_cast<std::size_t>(j) * row;
-    for (std::size_t i = 0; i < rowLength; i += 4) {
-      const float extinction = points[i + 3];
-      if (!(extinction > 0.0f)) {
-        for (std::size_t t = 0; t < tables; ++t) std::fill(q[t] + i, q[t] + i + 4, std::uint16_t{0});
-        continue;
-      }
-      const raycast::F4 e = raycast::load4(points + i);
-      for (std::size_t t = 0; t < tables; ++t) {
-        const float tau = extinction * r[t];
-        const float ac = raycast::opacityFromDepth(tau);
-        const float weight = tau > 1e-12f ? ac / extinction : r[t];
-        // (min(E weight, ac) per colour, ac), as halves.
-        float slab[4];
-        raycast::store4(slab, raycast::min4(e * raycast::splat(weight), raycast::splat(ac)));
-        slab[3] = ac;
-        raycast::storeHalves(q[t] + i, raycast::load4(slab));
-      }
-    }
-  });
-  statistics_.foldSeconds = since(start);
-  statistics_.foldBuilds += tables;
 }
 
 void RayCaster::buildGradients() {
@@ -355,6 +248,16 @@ void RayCaster::render(const RayCastView& view, const RayCastParameters& p, std:
     }
   }
   if (p.mode == CompositingMode::Alpha && p.shading.enabled && !gradientsTried_) buildGradients();
+  // The packets' first and last planes per block of pixels (core/RayCasterPackets.cpp).
+  boundsReady_ = false;
+  statistics_.boundsSeconds = 0.0;
+  if (useBounds_ && p.mode == CompositingMode::Alpha && p.classification == ClassificationMode::PreIntegrated && preReady_ &&
+      p.skipEmptySpace && p.interpolation != Interpolation::Cubic) {
+    const auto boundsStart = Clock::now();
+    const float voxel = std::min(volume_->spacing[0], std::min(volume_->spacing[1], volume_->spacing[2]));
+    boundsReady_ = bounds_.project(view, volumeBox(*volume_), p.sampleDistance * voxel);
+    statistics_.boundsSeconds = since(boundsStart);
+  }
   const int tiles = ((w + kTile - 1) / kTile) * ((h + kTile - 1) / kTile);
   std::vector<std::uint64_t> samples(static_cast<std::size_t>(tiles), 0);
   std::uint8_t* out = rgba.data();

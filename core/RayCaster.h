@@ -12,7 +12,10 @@
 ///     it, to its first sample beyond. Samples stay on the lattice
 ///     t0 + (k + j) h, so leaping changes no sample that is taken (the image is the same); with
 ///     pre-integration the first sample after a leap also takes the one before it as its slab's
-///     front (the slab into a visible cell is not transparent even though its front sample is).
+///     front (the slab into a visible cell is not transparent even though its front sample is);
+///   - image-space skipping (pre-integrated ALPHA with leaping): per block of 8 x 8 pixels, the
+///     sampling planes between which the visible cells project (core/VisibleDepthBounds.h); a ray
+///     starts and ends there, a block without any casts no ray (the same samples are taken).
 /// The volume is kept as a copy with two replicated voxels around it (clamp-to-edge without
 /// per-sample clamping, gradients and the cubic B-spline's 4^3 voxels included), 8-bit when every
 /// value fits; it is rebuilt only when the volume or its revision changes. Shading adds, from its
@@ -35,6 +38,7 @@
 #include <ShapeTF/core/RayCastView.h>
 #include <ShapeTF/core/Rgb.h>
 #include <ShapeTF/core/ThreadPool.h>
+#include <ShapeTF/core/VisibleDepthBounds.h>
 #include <ShapeTF/core/Volume.h>
 
 #include <array>
@@ -85,6 +89,9 @@ struct RayCasterStatistics {
   double gradientSeconds = 0.0;
   /// Gradient volumes built (once per volume, where its value range fits 16-bit differences).
   std::uint64_t gradientBuilds = 0;
+  /// Wall time of the last frame's projection of the visible cells onto the image
+  /// (core/VisibleDepthBounds.h; pre-integrated ALPHA with leaping only, else 0), seconds.
+  double boundsSeconds = 0.0;
 };
 
 /// The fast CPU ray caster; see the file description. One render() at a time per caster.
@@ -142,6 +149,13 @@ public:
   void setFoldSlabLength(bool fold) { fold_ = fold; }
   /// Whether setFoldSlabLength is on.
   bool foldSlabLength() const { return fold_; }
+  /// Pre-integrated ALPHA with leaping starts and ends each ray at the first and last sampling
+  /// plane of its block of pixels that a visible cell can reach (core/VisibleDepthBounds.h), and
+  /// casts no ray where no visible cell projects: the same samples and image, without the leaps
+  /// from the box's faces. On by default; off for A/B comparisons and tests.
+  void setVisibleDepthBounds(bool on) { useBounds_ = on; }
+  /// Whether setVisibleDepthBounds is on.
+  bool visibleDepthBounds() const { return useBounds_; }
   /// With edge refinement on (RayCastParameters::edgeRefinement K > 1, the linear loop), the
   /// sub-step length sampleDistance / K is folded likewise, so an orthographic view needs no
   /// unfolded grid at all.
@@ -194,9 +208,15 @@ private:
   std::vector<std::uint8_t> padded8_;
   std::array<int, 3> paddedDims_{{0, 0, 0}};
   BrickGrid cells_;
+  double storedMin_ = 0.0, storedMax_ = 0.0; // the stored values the cells hold
   std::vector<char> occupied_;
   std::vector<std::uint8_t> distance_;
   std::vector<std::uint8_t> distanceScratch_; // the distance transform's bordered copy, kept between TF changes
+  // The visible cells' super-blocks, projected per pre-integrated ALPHA frame: each screen block's
+  // planes (core/VisibleDepthBounds.h).
+  VisibleDepthBounds bounds_;
+  bool boundsReady_ = false;
+  bool useBounds_ = true;
   // (n + 1) entries of r, g, b, a: the last repeated so that entry i + 1 always exists.
   std::vector<float> lut_;
   LutIndexMap map_;

@@ -41,6 +41,7 @@ struct TileContext {
   float invCell = 1.0f;       ///< 1 / cell size in voxels
   const std::uint8_t* distance = nullptr; ///< chessboard distance to a visible cell, 0: visible
   bool skip = false;          ///< leap over empty cells
+  const VisibleDepthBounds* bounds = nullptr; ///< each screen block's planes, or null
   const float* lut = nullptr; ///< (n + 1) RGBA entries
   float lutLast = 0.0f;       ///< n - 1
   float mapScale = 1.0f;      ///< stored value -> table position: the factor
@@ -97,13 +98,17 @@ struct TileContext {
     const float gy = std::clamp((back - gridMin) * gridScale, 0.0f, gridLast);
     const int ix = std::min(static_cast<int>(gx), gridSize - 2), iy = std::min(static_cast<int>(gy), gridSize - 2);
     const float fx = gx - static_cast<float>(ix), fy = gy - static_cast<float>(iy);
+    return slabAt(table, ix, iy, splat(fx), splat(fy));
+  }
+
+  /// slabMeans() from its grid cell (ix, iy) and the fractions fx, fy within it (in every lane).
+  SHAPETF_HOT_INLINE F4 slabAt(const std::uint16_t* table, int ix, int iy, F4 fx, F4 fy) const {
     const std::uint16_t* cell = table + quadRow * iy + 4 * ix;
     F4 a0, a1, b0, b1;
     loadHalves(cell, a0, a1);
     loadHalves(cell + quadRow, b0, b1);
-    const F4 vfx = splat(fx);
-    const F4 lo = a0 + (a1 - a0) * vfx, hi = b0 + (b1 - b0) * vfx;
-    return lo + (hi - lo) * splat(fy);
+    const F4 lo = a0 + (a1 - a0) * fx, hi = b0 + (b1 - b0) * fx;
+    return lo + (hi - lo) * fy;
   }
 
   /// Whether a ray of slab length `ratio` (reference thicknesses) takes the folded table.
@@ -134,6 +139,7 @@ raycast::TileContext<T> RayCaster::tileContext(const RayCastParameters& p, const
   c.invCell = 1.0f / static_cast<float>(kCellSize);
   c.distance = distance_.data();
   c.skip = p.skipEmptySpace && !distance_.empty();
+  c.bounds = c.skip && boundsReady_ ? &bounds_ : nullptr;
   c.lut = lut_.data();
   c.lutLast = static_cast<float>(table_->size() - 1);
   c.mapScale = static_cast<float>(map_.scale);

@@ -7,6 +7,7 @@
 
 #include <ShapeTF/core/RayCastView.h>
 #include <ShapeTF/core/RayCasterSimd.h>
+#include <ShapeTF/core/VisibleDepthBounds.h>
 #include <ShapeTF/core/VolumeGeometry.h>
 
 #include <algorithm>
@@ -19,6 +20,8 @@ namespace shapetf::raycast {
 /// where its four RGBA bytes go.
 struct TileRay {
   RaySegment segment; ///< core/RayCastView.h
+  int begin = 0;      ///< the first sample that may be visible
+  int end = 0;        ///< one past the last (at most segment.count)
   float q0[3];        ///< sample 0, padded voxel coordinates
   float dq[3];        ///< one step, padded voxel coordinates
   std::uint8_t* pixel; ///< its premultiplied RGBA bytes
@@ -37,6 +40,8 @@ inline bool setUpTileRay(const RayCastView& view, const RayCastParameters& p, co
     r.dq[a] = s.direction[a] * s.step * inv[a];
   }
   r.pixel = rgba + (static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)) * 4;
+  r.begin = 0;
+  r.end = s.count;
   return true;
 }
 
@@ -63,21 +68,32 @@ void forEachTileRay(const RayCastView& view, const RayCastParameters& p, const B
 }
 
 /// Calls f(rays) for each 2 x 2 block of pixels of tile `tile` of which at least one ray meets the
-/// box: rays[0 .. 4) row by row as setUpTileRay() sets them up; count 0 for a pixel whose ray
-/// misses the box or that lies outside the image.
+/// box: rays[0 .. 4) row by row as setUpTileRay() sets them up; end 0 for a pixel whose ray
+/// misses the box or that lies outside the image. With `bounds` (non-null), each ray's samples
+/// [begin, end) are cut to its block's planes, and a packet whose block has none is skipped.
 template <typename F>
 void forEachTilePacket(const RayCastView& view, const RayCastParameters& p, const Box& box, float voxel, const float inv[3],
-                       int pad, int tileSize, int tile, std::uint8_t* rgba, F&& f) {
+                       int pad, int tileSize, int tile, std::uint8_t* rgba, const VisibleDepthBounds* bounds, F&& f) {
   int x0, y0, x1, y1;
   tileBounds(view, tileSize, tile, x0, y0, x1, y1);
   TileRay rays[4];
   for (int by = y0; by < y1; by += 2) {
     for (int bx = x0; bx < x1; bx += 2) {
+      int first = 0, last = 0;
+      if (bounds && !bounds->planes(bx, by, first, last)) continue;
       bool any = false;
       for (int i = 0; i < 4; ++i) {
         const int x = bx + (i & 1), y = by + (i >> 1);
-        rays[i] = TileRay{};
-        any = (x < x1 && y < y1 && setUpTileRay(view, p, box, voxel, inv, pad, rgba, x, y, rays[i])) || any;
+        TileRay& r = rays[i];
+        r = TileRay{};
+        if (!(x < x1 && y < y1 && setUpTileRay(view, p, box, voxel, inv, pad, rgba, x, y, r))) continue;
+        if (bounds) {
+          const std::int64_t plane = r.segment.plane;
+          r.begin = static_cast<int>(std::max<std::int64_t>(0, first - plane));
+          r.end = static_cast<int>(std::min<std::int64_t>(r.end, static_cast<std::int64_t>(last) - plane + 1));
+          if (r.begin >= r.end) r.begin = r.end = 0;
+        }
+        any = any || r.end > 0;
       }
       if (any) f(rays);
     }

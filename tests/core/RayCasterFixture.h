@@ -60,14 +60,12 @@ inline RayCastView orthoView(const Box& box, Vec3 dir, int w, int h) {
   return v;
 }
 
-/// A perspective view of `box` along `dir` from twice its diagonal, the box filling the image.
-inline RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
+/// A perspective w x h view from `eye` along `dir` (z up unless `dir` is nearly along z), focal
+/// factor f, near and far planes at distances n and far.
+inline RayCastView perspectiveFrom(Vec3 eye, Vec3 dir, float f, float n, float far, int w, int h) {
   dir = normalize(dir);
-  const Vec3 right = normalize(cross(dir, Vec3{0, 0, 1}));
+  const Vec3 right = normalize(cross(dir, std::fabs(dir.z) > 0.99f ? Vec3{0, 1, 0} : Vec3{0, 0, 1}));
   const Vec3 up = cross(right, dir);
-  const float diagonal = length(box.size()), distance = 2.0f * diagonal;
-  const Vec3 eye = box.center() - dir * distance;
-  const float f = distance / (0.55f * diagonal), n = distance - diagonal, far = distance + diagonal;
   const float a = (far + n) / (far - n), b = -2.0f * far * n / (far - n);
   // Row vectors: ndc (x, y, z, w) = (f x_c, f y_c, a z_c + b, z_c), camera coordinates from the eye.
   Matrix4 m{};
@@ -79,8 +77,15 @@ inline RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
   RayCastView v;
   v.width = w;
   v.height = h;
-  if (!invertMatrix(m, v.ndcToObject)) throw std::logic_error("perspectiveView: singular projection");
+  if (!invertMatrix(m, v.ndcToObject)) throw std::logic_error("perspectiveFrom: singular projection");
   return v;
+}
+
+/// A perspective view of `box` along `dir` from twice its diagonal, the box filling the image.
+inline RayCastView perspectiveView(const Box& box, Vec3 dir, int w, int h) {
+  const float diagonal = length(box.size()), distance = 2.0f * diagonal;
+  return perspectiveFrom(box.center() - normalize(dir) * distance, dir, distance / (0.55f * diagonal), distance - diagonal,
+                         distance + diagonal, w, h);
 }
 
 /// The pixels of an RGB image that are not black.

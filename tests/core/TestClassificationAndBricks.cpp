@@ -9,7 +9,9 @@
 #include <ShapeTF/core/ReferenceCompositor.h>
 #include <ShapeTF/core/SliceGeometry.h>
 #include <ShapeTF/core/TextureBrickLayout.h>
+#include <ShapeTF/core/ThreadPool.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -105,6 +107,24 @@ TEST_CASE("brick ranges include a one-voxel margin and visibility follows the ta
   g2.visibility(Classification{}, far, visible);
   CHECK(visible[0] == 0);
   CHECK(g2.bricks()[7].box.max == volumeBox(far).max);
+}
+
+TEST_CASE("brick visibility on a thread pool is the serial one", "[bricks]") {
+  // 35 x 33 x 31 bricks of 2 voxels (more than one 16 k chunk), values a ramp along x and z.
+  Volume v = cube(70, 0);
+  v.dims = {{70, 66, 62}};
+  v.voxels.assign(static_cast<std::size_t>(70 * 66 * 62), 0);
+  for (std::size_t i = 0; i < v.voxels.size(); ++i) v.voxels[i] = static_cast<std::uint16_t>((i % 70) / 7 + (i / (70 * 66)) / 9);
+  const BrickGrid grid(v, 2);
+  REQUIRE(grid.bricks().size() > 16384);
+  const Classification t = makeClassification({{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {0, 0, 1, 0}, 0, 16);
+  std::vector<char> serial, parallel;
+  grid.visibility(t, v, serial);
+  ThreadPool pool(2);
+  grid.visibility(t, v, parallel, &pool);
+  CHECK(parallel == serial);
+  CHECK(std::count(serial.begin(), serial.end(), 1) > 0);
+  CHECK(std::count(serial.begin(), serial.end(), 0) > 0);
 }
 
 TEST_CASE("texture brick layout: one brick when it fits, aligned bricks with borders otherwise", "[bricks]") {

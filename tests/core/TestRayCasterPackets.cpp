@@ -1,6 +1,8 @@
-// The CPU ray caster's packets of 2 x 2 rays (core/RayCasterPackets.cpp), which draw every
-// pre-integrated ALPHA frame: a pixel does not depend on the rays it is marched with, and the
-// frames are the bytes of the one-ray loop the packets replaced.
+// The CPU ray caster's packets of 2 x 2 rays (core/RayCasterPackets.cpp,
+// core/RayCasterPacketMarch.h), which draw every pre-integrated ALPHA frame: a pixel does not
+// depend on the rays it is marched with, the frames are the bytes of the one-ray loop the packets
+// replaced, the visible depth bounds (core/VisibleDepthBounds.h) change no byte and no sample
+// count, and rays of more than 2^24 samples end.
 
 #include "core/RayCasterFixture.h"
 
@@ -50,9 +52,10 @@ RayCaster& packetCaster() {
   return caster;
 }
 
-std::vector<std::uint8_t> render(const Setting& s, const RayCastView& view) {
+std::vector<std::uint8_t> render(const Setting& s, const RayCastView& view, bool bounds = true) {
   RayCaster& caster = packetCaster();
   caster.setFoldSlabLength(s.fold);
+  caster.setVisibleDepthBounds(bounds);
   RayCastParameters p;
   p.classification = ClassificationMode::PreIntegrated;
   p.shading.enabled = s.shading;
@@ -61,6 +64,7 @@ std::vector<std::uint8_t> render(const Setting& s, const RayCastView& view) {
   std::vector<std::uint8_t> rgba;
   caster.render(view, p, rgba);
   caster.setFoldSlabLength(true);
+  caster.setVisibleDepthBounds(true);
   return rgba;
 }
 
@@ -121,4 +125,45 @@ TEST_CASE("packets: the frames are the one-ray loop's, byte for byte", "[raycast
     INFO(s.name << ": hash 0x" << std::hex << h);
     CHECK(h == hashes[i]);
   }
+}
+
+TEST_CASE("packets: the visible depth bounds change no byte and no sample count", "[raycast][packets][bounds]") {
+  const Box box = volumeBox(*rayCastPhantom());
+  for (const Setting& s : kSettings) {
+    for (const Vec3& direction : {Vec3{0.5f, 0.8f, -0.3f}, Vec3{0.0f, 1.0f, 0.0f}}) {
+      const RayCastView view = s.perspective ? perspectiveView(box, direction, kWidth, kHeight) : orthoView(box, direction, kWidth, kHeight);
+      const auto with = render(s, view, true);
+      const auto samplesWith = packetCaster().statistics().samples;
+      const auto without = render(s, view, false);
+      const auto samplesWithout = packetCaster().statistics().samples;
+      INFO(s.name);
+      CHECK(with == without);
+      CHECK(samplesWith == samplesWithout);
+      CHECK(samplesWith > 0);
+    }
+  }
+}
+
+TEST_CASE("packets: a ray of more than 2^24 samples takes every one and ends", "[raycast][packets]") {
+  // One pixel through the phantom's centre at 1/500000 of a voxel per sample: sample indices pass
+  // 2^24, where a float counter would stop counting.
+  RayCaster caster(1);
+  caster.setVolume(rayCastPhantom(), 1);
+  // Opaque enough that a slab of 2e-6 voxels keeps a non-zero opacity in the halves of the folded
+  // table (below 2^-25 they are 0).
+  caster.setTable(std::make_shared<const Classification>(vesselBoneTable(0.9f, 0.9f, 1.0f)), 1);
+  const Box box = volumeBox(*rayCastPhantom());
+  const RayCastView view = orthoView(box, {0.0f, 0.0f, 1.0f}, 1, 1);
+  RayCastParameters p;
+  p.classification = ClassificationMode::PreIntegrated;
+  p.sampleDistance = 2e-6f;
+  p.skipEmptySpace = false;
+  p.terminationThreshold = 2.0f;
+  const float voxel = rayCastPhantom()->spacing[0];
+  const RaySegment segment = raySegment(view, box, voxel, p, 0, 0);
+  REQUIRE(segment.count > (1 << 24));
+  std::vector<std::uint8_t> rgba;
+  caster.render(view, p, rgba);
+  CHECK(caster.statistics().samples == static_cast<std::uint64_t>(segment.count));
+  CHECK(rgba[3] > 0); // the slabs of bone and vessels add up
 }

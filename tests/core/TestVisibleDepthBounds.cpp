@@ -1,0 +1,166 @@
+// Image-space empty-space skipping (core/VisibleDepthBounds.h): every sample in a visible cell lies
+// in its block's planes (checked sample by sample against the sample loops' cell lookup), blocks
+// onto which no visible cell projects are empty, and views that cannot be projected say so.
+#include "core/RayCasterFixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <ShapeTF/core/RayCaster.h>
+#include <ShapeTF/core/VisibleDepthBounds.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+using namespace shapetf;
+using namespace shapetf::test;
+
+namespace {
+
+// A perspective view from inside `box` (its centre) along `dir`: super-blocks behind the eye.
+RayCastView insideView(const Box& box, Vec3 dir, int w, int h) {
+  const float diagonal = length(box.size());
+  return perspectiveFrom(box.center(), dir, 1.2f, 0.02f * diagonal, diagonal, w, h);
+}
+
+struct Occupancy {
+  std::array<int, 3> counts;
+  std::vector<std::uint8_t> distance;
+};
+
+// The caster's occupancy of the phantom under the vessel and bone table.
+Occupancy phantomOccupancy(float vesselAlpha, float boneAlpha) {
+  RayCaster caster(1);
+  caster.setVolume(rayCastPhantom(), 1);
+  caster.setTable(std::make_shared<const Classification>(vesselBoneTable(vesselAlpha, boneAlpha, 300.0f)), 1);
+  return {caster.cells().counts(), caster.cellDistance()};
+}
+
+// Checks every sample of every pixel's ray (core/RayCastView.h) that stands in a visible cell
+// (the sample loops' lookup) against its block's planes; the samples checked.
+long checkView(const RayCastView& view, const Occupancy& o, bool jitter) {
+  const Volume& v = *rayCastPhantom();
+  const Box box = volumeBox(v);
+  const Vec3 spacing{v.spacing[0], v.spacing[1], v.spacing[2]};
+  const float voxel = std::min(spacing.x, std::min(spacing.y, spacing.z));
+  RayCastParameters p;
+  p.jitter = jitter;
+  VisibleDepthBounds bounds;
+  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, box, spacing);
+  REQUIRE(bounds.blockCount() > 0);
+  REQUIRE(bounds.project(view, box, p.sampleDistance * voxel));
+  long visible = 0;
+  for (int y = 0; y < view.height; ++y)
+    for (int x = 0; x < view.width; ++x) {
+      const RaySegment s = raySegment(view, box, voxel, p, x, y);
+      int first = 0, last = 0;
+      const bool any = bounds.planes(x, y, first, last);
+      for (int k = 0; k < s.count; ++k) {
+        const Vec3 at = s.origin + s.direction * (s.first + static_cast<float>(k) * s.step);
+        const float b[3] = {(at.x - box.min.x) / spacing.x, (at.y - box.min.y) / spacing.y, (at.z - box.min.z) / spacing.z};
+        int cell[3];
+        for (int a = 0; a < 3; ++a)
+          cell[a] = std::min(static_cast<int>(b[a] / static_cast<float>(RayCaster::kCellSize)), o.counts[static_cast<std::size_t>(a)] - 1);
+        const std::size_t i = (static_cast<std::size_t>(cell[2]) * static_cast<std::size_t>(o.counts[1]) + static_cast<std::size_t>(cell[1])) *
+                                  static_cast<std::size_t>(o.counts[0]) +
+                              static_cast<std::size_t>(cell[0]);
+        if (o.distance[i] != 0) continue;
+        ++visible;
+        INFO("pixel " << x << ", " << y << ", sample " << k << " on plane " << s.plane + k);
+        REQUIRE(any);
+        REQUIRE(s.plane + k >= first);
+        REQUIRE(s.plane + k <= last);
+      }
+    }
+  return visible;
+}
+
+// Blocks of the view with no visible super-block.
+int emptyBlocks(const RayCastView& view, const Occupancy& o) {
+  const Volume& v = *rayCastPhantom();
+  VisibleDepthBounds bounds;
+  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, volumeBox(v), {v.spacing[0], v.spacing[1], v.spacing[2]});
+  REQUIRE(bounds.project(view, volumeBox(v), std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]))));
+  int empty = 0, first = 0, last = 0;
+  for (int y = 0; y < view.height; y += VisibleDepthBounds::kBlockPixels)
+    for (int x = 0; x < view.width; x += VisibleDepthBounds::kBlockPixels) empty += bounds.planes(x, y, first, last) ? 0 : 1;
+  return empty;
+}
+
+} // namespace
+
+TEST_CASE("visible depth bounds hold every visible sample, orthographic, perspective and from inside", "[raycast][bounds]") {
+  const Box box = volumeBox(*rayCastPhantom());
+  const Occupancy vessels = phantomOccupancy(0.3f, 0.0f);
+  const Vec3 directions[] = {{0.5f, 0.8f, -0.3f}, {0.05f, 0.1f, -1.0f}, {-1.0f, 0.2f, 0.05f}};
+  for (const Vec3& d : directions) {
+    for (bool jitter : {false, true}) {
+      CHECK(checkView(orthoView(box, d, 53, 37), vessels, jitter) > 100);
+      CHECK(checkView(perspectiveView(box, d, 53, 37), vessels, jitter) > 100);
+      CHECK(checkView(insideView(box, d, 41, 29), vessels, jitter) > 20);
+    }
+  }
+  // One visible cell at the near corner of its super-block, seen corner-on: its first samples lie
+  // at the super-block's near face, where the bounds' margin is thinnest.
+  Occupancy single = vessels;
+  std::fill(single.distance.begin(), single.distance.end(), std::uint8_t{1});
+  single.distance[(2u * static_cast<std::size_t>(single.counts[1]) + 2u) * static_cast<std::size_t>(single.counts[0]) + 2u] = 0;
+  for (bool jitter : {false, true}) {
+    CHECK(checkView(orthoView(box, {1.0f, 1.0f, 1.0f}, 61, 61), single, jitter) > 10);
+    CHECK(checkView(perspectiveView(box, {1.0f, 1.1f, 0.9f}, 61, 61), single, jitter) > 10);
+  }
+  // Blocks outside the box's image cast no ray, and so do blocks of the box's image that a thin
+  // vessel tree leaves empty.
+  const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, 96, 96);
+  Occupancy everything = vessels;
+  std::fill(everything.distance.begin(), everything.distance.end(), std::uint8_t{0});
+  const int outside = emptyBlocks(view, everything);
+  INFO("empty blocks: " << outside << " with every cell visible, " << emptyBlocks(view, vessels) << " with the vessels");
+  CHECK(outside > 0);
+  CHECK(emptyBlocks(view, vessels) > outside + 20);
+}
+
+TEST_CASE("visible depth bounds: no visible cell, a singular view, sizes and super-blocks", "[raycast][bounds]") {
+  const Volume& v = *rayCastPhantom();
+  const Box box = volumeBox(v);
+  const Vec3 spacing{v.spacing[0], v.spacing[1], v.spacing[2]};
+  Occupancy o = phantomOccupancy(0.3f, 0.8f);
+  VisibleDepthBounds bounds;
+  int first = 0, last = 0;
+  CHECK_FALSE(bounds.planes(0, 0, first, last)); // nothing projected yet
+
+  std::fill(o.distance.begin(), o.distance.end(), std::uint8_t{255});
+  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, box, spacing);
+  CHECK(bounds.blockCount() == 0);
+  REQUIRE(bounds.project(orthoView(box, {1, 0, 0}, 20, 20), box, 1.0f));
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) CHECK_FALSE(bounds.planes(x, y, first, last));
+
+  o.distance[0] = 0; // one visible cell, in a corner of the volume
+  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, box, spacing);
+  CHECK(bounds.blockCount() == 1);
+  CHECK(bounds.superBlockCells() == 2);
+  REQUIRE(bounds.project(orthoView(box, {1, 0, 0}, 64, 64), box, 1.0f));
+  int nonEmpty = 0;
+  for (int y = 0; y < 64; y += VisibleDepthBounds::kBlockPixels)
+    for (int x = 0; x < 64; x += VisibleDepthBounds::kBlockPixels) nonEmpty += bounds.planes(x, y, first, last) ? 1 : 0;
+  CHECK(nonEmpty >= 1);
+  CHECK(nonEmpty <= 4);
+  CHECK_FALSE(bounds.planes(-1, 0, first, last)); // outside the image
+  CHECK_FALSE(bounds.planes(0, 64, first, last));
+
+  RayCastView singular = orthoView(box, {1, 0, 0}, 16, 16);
+  singular.ndcToObject = Matrix4{};
+  CHECK_FALSE(bounds.project(singular, box, 1.0f));
+  CHECK_FALSE(bounds.project(orthoView(box, {1, 0, 0}, 16, 16), box, 0.0f)); // no plane spacing
+
+  // A grid of 96^3 cells is cut into super-blocks of 4 cells (24^3 <= 32768 < 48^3).
+  const std::array<int, 3> counts{{96, 96, 96}};
+  std::vector<std::uint8_t> dense(static_cast<std::size_t>(96 * 96 * 96), std::uint8_t{0});
+  bounds.setOccupancy(counts, dense, RayCaster::kCellSize, box, spacing);
+  CHECK(bounds.superBlockCells() == 4);
+  CHECK(bounds.blockCount() == 24u * 24u * 24u);
+  bounds.setOccupancy(counts, std::vector<std::uint8_t>(7, 0), RayCaster::kCellSize, box, spacing); // mismatched size
+  CHECK(bounds.blockCount() == 0);
+}
