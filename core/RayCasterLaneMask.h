@@ -26,8 +26,6 @@ inline M4 lessThan(F4 a, F4 b) { return {_mm_cmplt_ps(a.v, b.v)}; }
 inline M4 greaterThan(F4 a, F4 b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
 /// Lane-wise a >= b.
 inline M4 greaterEqual(F4 a, F4 b) { return {_mm_cmpge_ps(a.v, b.v)}; }
-/// Lane-wise a == b.
-inline M4 equal(F4 a, F4 b) { return {_mm_cmpeq_ps(a.v, b.v)}; }
 /// Lane-wise: a is NaN.
 inline M4 unordered(F4 a) { return {_mm_cmpunord_ps(a.v, a.v)}; }
 /// Lane-wise -a (the sign flipped, as the scalar unary minus).
@@ -108,8 +106,6 @@ inline M4 lessThan(F4 a, F4 b) { return {{a.v[0] < b.v[0], a.v[1] < b.v[1], a.v[
 inline M4 greaterThan(F4 a, F4 b) { return lessThan(b, a); }
 /// Lane-wise a >= b.
 inline M4 greaterEqual(F4 a, F4 b) { return {{a.v[0] >= b.v[0], a.v[1] >= b.v[1], a.v[2] >= b.v[2], a.v[3] >= b.v[3]}}; }
-/// Lane-wise a == b.
-inline M4 equal(F4 a, F4 b) { return {{a.v[0] == b.v[0], a.v[1] == b.v[1], a.v[2] == b.v[2], a.v[3] == b.v[3]}}; }
 /// Lane-wise: a is NaN.
 inline M4 unordered(F4 a) { return {{std::isnan(a.v[0]), std::isnan(a.v[1]), std::isnan(a.v[2]), std::isnan(a.v[3])}}; }
 /// Lane-wise -a (the sign flipped, as the scalar unary minus).

@@ -26,7 +26,6 @@ struct PacketLane {
   int end = 0;                       ///< one past its last sample; 0: no ray
   F4 acc{};                          ///< (C, A), premultiplied
   std::uint64_t taken = 0;           ///< samples classified
-  float idq[3] = {0.0f, 0.0f, 0.0f}; ///< 1 / dq per axis, 0 where dq is 0
   float ratio = 1.0f;                ///< slab length in reference thicknesses
   bool folded = false;               ///< looks its slabs up in the folded table
   const std::uint16_t* slabTable = nullptr; ///< the folded or the unfolded grid
@@ -81,15 +80,16 @@ struct PacketLeap {
   F4 idq[3];     ///< 1 / dq per axis and lane (0 where dq is 0)
   F4 cellSize;   ///< in voxels
 
-  /// For the lanes' rays' steps dq[axis][lane] (inverse: 1 / dq, 0 where dq is 0) and the cells'
-  /// edge, voxels.
-  void set(const float (&dq)[3][4], const float (&inverse)[3][4], int cell) {
+  /// For the lanes' rays' steps dq[axis][lane] and the cells' edge, voxels.
+  void set(const float (&dq)[3][4], int cell) {
     cellSize = splat(static_cast<float>(cell));
     for (int a = 0; a < 3; ++a) {
       const F4 step = load4(dq[a]);
       rising[a] = greaterThan(step, splat(0.0f));
       falling[a] = lessThan(step, splat(0.0f));
-      idq[a] = load4(inverse[a]);
+      alignas(16) float inverse[4];
+      for (int i = 0; i < 4; ++i) inverse[i] = dq[a][i] != 0.0f ? 1.0f / dq[a][i] : 0.0f;
+      idq[a] = load4(inverse);
     }
   }
   /// Samples from box voxel coordinates (bx, by, bz) in cell (cx, cy, cz) out of the empty block of

@@ -31,7 +31,7 @@ struct Packet {
   raycast::PacketLeap leap;
 
   Packet(const raycast::TileContext<T>& c, const raycast::TileRay* tileRays, int pad, int cellSize) {
-    alignas(16) float q0[3][4], dq[3][4], idq[3][4];
+    alignas(16) float q0[3][4], dq[3][4];
     for (int i = 0; i < 4; ++i) {
       const raycast::TileRay& r = tileRays[i];
       PacketLane& l = lane[i];
@@ -44,7 +44,6 @@ struct Packet {
         // A lane without samples fetches at a padded voxel (and composites nothing).
         q0[a][i] = samples ? r.q0[a] : static_cast<float>(pad);
         dq[a][i] = samples ? r.dq[a] : 0.0f;
-        idq[a][i] = l.idq[a] = samples && r.dq[a] != 0.0f ? 1.0f / r.dq[a] : 0.0f;
       }
       // Such a lane looks its (dropped) slabs up in a table too.
       l.folded = samples ? c.folded(r.segment.opacityRatio) : c.foldedQuads != nullptr;
@@ -56,7 +55,7 @@ struct Packet {
     }
     rays = {raycast::load4(q0[0]), raycast::load4(q0[1]), raycast::load4(q0[2]),
             raycast::load4(dq[0]), raycast::load4(dq[1]), raycast::load4(dq[2])};
-    leap.set(dq, idq, cellSize);
+    leap.set(dq, cellSize);
   }
 
   // Writes the lanes' pixels; the samples taken.

@@ -86,7 +86,6 @@ TEST_CASE("masks, selection, transpose and the integer lanes behave lane by lane
   CHECK(bits(lessThan(set4(1, 2, 3, 4), splat(2.5f))) == 0b0011);
   CHECK(bits(greaterEqual(set4(1, 2, 3, 4), splat(3.0f))) == 0b1100);
   CHECK(bits(greaterThan(set4(1, 2, 3, 4), splat(3.0f))) == 0b1000);
-  CHECK(bits(equal(set4(1, 2, 3, 4), splat(2.0f))) == 0b0010);
   CHECK(bits(lessThan(splat(std::nanf("")), splat(1.0f)) | greaterEqual(splat(std::nanf("")), splat(1.0f))) == 0);
   CHECK(lanes(broadcast<2>(set4(1, 2, 3, 4))) == std::vector<float>{3, 3, 3, 3});
   CHECK(lanes(withLane3(set4(1, 2, 3, 4), splat(9.0f))) == std::vector<float>{1, 2, 3, 9});
@@ -152,7 +151,7 @@ TEST_CASE("the packet leap is samplesToLeaveBlock lane by lane, axes without mot
       d[i] = static_cast<float>(radius(rng));
     }
     PacketLeap leap;
-    leap.set(dq, idq, cellSize);
+    leap.set(dq, cellSize);
     const auto n = lanes(leap.samples(load4(b[0]), load4(b[1]), load4(b[2]), load4(cellF[0]), load4(cellF[1]), load4(cellF[2]), load4(d)));
     for (int i = 0; i < 4; ++i) {
       const float bi[3] = {b[0][i], b[1][i], b[2][i]}, dqi[3] = {dq[0][i], dq[1][i], dq[2][i]}, idqi[3] = {idq[0][i], idq[1][i], idq[2][i]};
