@@ -5,6 +5,18 @@
 #include <algorithm>
 
 namespace shapetf {
+namespace {
+
+// out[b] = 1 where from[the low end of ranges[b] - low] <= to[its high end - low]. The arrays
+// come in as parameters: a char written through a pointer held in a vector or a closure would
+// make the compiler load that pointer again for every brick (a char may alias anything).
+void testRanges(const std::array<std::uint16_t, 2>* ranges, std::size_t count, const int* from, const int* to, int low,
+                std::size_t lowEnd, char* out) {
+  const std::size_t highEnd = 1 - lowEnd;
+  for (std::size_t b = 0; b < count; ++b) out[b] = from[ranges[b][lowEnd] - low] <= to[ranges[b][highEnd] - low] ? 1 : 0;
+}
+
+} // namespace
 
 BrickGrid::BrickGrid(const Volume& volume, int brickSize) : brickSize_(std::max(1, brickSize)) {
   if (volume.empty()) return;
@@ -43,18 +55,39 @@ BrickGrid::BrickGrid(const Volume& volume, int brickSize) : brickSize_(std::max(
       }
     }
   }
+  ranges_.reserve(bricks_.size());
+  lowestValue_ = 0xffff;
+  highestValue_ = 0;
+  for (const Brick& b : bricks_) {
+    ranges_.push_back({{b.minValue, b.maxValue}});
+    lowestValue_ = std::min(lowestValue_, b.minValue);
+    highestValue_ = std::max(highestValue_, b.maxValue);
+  }
+  if (bricks_.empty()) lowestValue_ = 0;
 }
 
 void BrickGrid::visibility(const Classification& table, const Volume& volume, std::vector<char>& visible, ThreadPool* pool) const {
   visible.assign(bricks_.size(), 0);
-  if (table.empty()) return;
+  if (table.empty() || bricks_.empty()) return;
   const OpacityRangeQuery query(table);
   const LutIndexMap map = lutIndexMap(table, volume);
+  // Per stored value v: from[v] = the first visible entry that a range starting at v can reach,
+  // to[v] = the last entry a range ending at v reaches; a brick is visible when from[its lower
+  // end] <= to[its upper end] (OpacityRangeQuery::nextOpaque), which is anyOpaqueForValues'
+  // answer. A decreasing map (a negative value scale) turns the range around.
+  const int low = lowestValue_, values = highestValue_ - lowestValue_ + 1;
+  std::vector<int> from(static_cast<std::size_t>(values)), to(static_cast<std::size_t>(values));
+  for (int v = 0; v < values; ++v) {
+    const double x = map(static_cast<double>(low + v));
+    from[static_cast<std::size_t>(v)] = query.nextOpaque(query.firstEntryAt(x));
+    to[static_cast<std::size_t>(v)] = query.lastEntryAt(x);
+  }
+  const std::size_t lowEnd = map.scale < 0.0 ? 1 : 0;
   auto test = [&](std::size_t first, std::size_t last) {
-    for (std::size_t b = first; b < last; ++b) visible[b] = query.anyOpaqueForValues(map, bricks_[b].minValue, bricks_[b].maxValue) ? 1 : 0;
+    testRanges(ranges_.data() + first, last - first, from.data(), to.data(), low, lowEnd, visible.data() + first);
   };
-  // Chunks of 16 k bricks: a 256^3 volume's 262 k cells of 4^3 split over the threads.
-  constexpr std::size_t kChunk = 16384;
+  // Chunks of 64 k bricks: a 256^3 volume's 262 k cells of 4^3 split over the threads.
+  constexpr std::size_t kChunk = 65536;
   if (!pool || bricks_.size() <= kChunk) {
     test(0, bricks_.size());
     return;

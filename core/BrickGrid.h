@@ -63,11 +63,17 @@ public:
   /// reads, so the test is conservative (never hides a visible sample). `volume` must be the one
   /// the grid was built from (only its value mapping is read). An empty table makes every brick
   /// invisible.
-  /// With `pool`, the bricks are tested on its threads (the same result).
+  /// With `pool`, the bricks are tested on its threads (the same result). The entries are found
+  /// once per stored value between the smallest minValue and the largest maxValue (at most 65536),
+  /// so each brick costs two lookups: O(values + bricks).
   void visibility(const Classification& table, const Volume& volume, std::vector<char>& visible, ThreadPool* pool = nullptr) const;
 
 private:
   std::vector<Brick> bricks_;
+  // Each brick's (minValue, maxValue), packed, for visibility(): a 256^3 volume's 262 k bricks
+  // are 14 MB of Brick but 1 MB of these.
+  std::vector<std::array<std::uint16_t, 2>> ranges_;
+  std::uint16_t lowestValue_ = 0, highestValue_ = 0;
   std::array<int, 3> counts_{{0, 0, 0}};
   int brickSize_ = 0;
 };

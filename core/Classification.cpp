@@ -55,6 +55,11 @@ OpacityRangeQuery::OpacityRangeQuery(const Classification& table) {
   for (int i = 0; i < n; ++i) {
     prefix_[static_cast<std::size_t>(i) + 1] = prefix_[static_cast<std::size_t>(i)] + (table.rgba[4 * static_cast<std::size_t>(i) + 3] > 0.0f ? 1 : 0);
   }
+  next_.assign(static_cast<std::size_t>(n), n);
+  for (int i = n - 1; i >= 0; --i) {
+    const bool opaque = table.rgba[4 * static_cast<std::size_t>(i) + 3] > 0.0f;
+    next_[static_cast<std::size_t>(i)] = opaque ? i : (i + 1 < n ? next_[static_cast<std::size_t>(i) + 1] : n);
+  }
 }
 
 bool OpacityRangeQuery::anyOpaque(int first, int last) const {
@@ -66,14 +71,32 @@ bool OpacityRangeQuery::anyOpaque(int first, int last) const {
   return prefix_[static_cast<std::size_t>(last) + 1] - prefix_[static_cast<std::size_t>(first)] > 0;
 }
 
+int OpacityRangeQuery::firstEntryAt(double x) const {
+  const int n = static_cast<int>(prefix_.size()) - 1;
+  if (n <= 0 || !(x > 0.0)) return 0;
+  return x >= n - 1 ? n - 1 : static_cast<int>(std::floor(x));
+}
+
+int OpacityRangeQuery::lastEntryAt(double x) const {
+  const int n = static_cast<int>(prefix_.size()) - 1;
+  if (n <= 0) return 0;
+  if (std::isnan(x)) return n - 1;
+  if (!(x >= 0.0)) return 0;
+  return x >= n - 1 ? n - 1 : static_cast<int>(std::floor(x)) + 1;
+}
+
+int OpacityRangeQuery::nextOpaque(int first) const {
+  const int n = static_cast<int>(next_.size());
+  if (n == 0) return 0;
+  return next_[static_cast<std::size_t>(std::clamp(first, 0, n - 1))];
+}
+
 bool OpacityRangeQuery::anyOpaqueForValues(const LutIndexMap& map, double smin, double smax) const {
   double x0 = map(smin), x1 = map(smax);
   if (x0 > x1) std::swap(x0, x1);
   // Positions clamp to the table exactly as classify() does; floor(x1) + 1 is the upper
   // interpolation partner.
-  const auto lo = static_cast<long long>(std::floor(std::max(x0, -1.0)));
-  const auto hi = static_cast<long long>(std::floor(std::min(x1, 1e9))) + 1;
-  return anyOpaque(static_cast<int>(std::max(lo, 0LL)), static_cast<int>(std::min(hi, 1LL << 30)));
+  return anyOpaque(firstEntryAt(x0), lastEntryAt(x1));
 }
 
 } // namespace shapetf

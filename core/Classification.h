@@ -83,11 +83,23 @@ public:
   /// Entries first..last inclusive, clamped to the table (empty range: false).
   bool anyOpaque(int first, int last) const;
   /// The same for the stored values smin..smax of a volume through `map`, including the entries
-  /// that linear interpolation between them touches.
+  /// that linear interpolation between them touches: anyOpaque(firstEntryAt(x0),
+  /// lastEntryAt(x1)) for the two values' positions x0 <= x1.
   bool anyOpaqueForValues(const LutIndexMap& map, double smin, double smax) const;
+
+  /// The lowest entry that classify()'s interpolation reads at table position x or above it:
+  /// floor(x) clamped to [0, N - 1]; 0 for NaN. 0 for an empty table.
+  int firstEntryAt(double x) const;
+  /// The highest entry it reads at x or below it: floor(x) + 1 clamped to [0, N - 1]; N - 1 for
+  /// NaN (so a NaN position never hides an entry). 0 for an empty table.
+  int lastEntryAt(double x) const;
+  /// The first entry >= `first` (clamped to [0, N - 1]) with alpha > 0; N when there is none.
+  /// So anyOpaque(first, last) == (nextOpaque(first) <= last) for first, last in [0, N - 1].
+  int nextOpaque(int first) const;
 
 private:
   std::vector<int> prefix_; // prefix_[i] = entries with alpha > 0 among 0..i-1
+  std::vector<int> next_;   // next_[i] = nextOpaque(i)
 };
 
 } // namespace shapetf

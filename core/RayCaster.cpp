@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 namespace shapetf {
 namespace {
@@ -21,14 +22,22 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // page faults than the sweeps (262 k cells of the aneurism).
 void chessboardDistance(const std::vector<char>& occupied, const std::array<int, 3>& n, std::vector<std::uint8_t>& d,
                         std::vector<std::uint8_t>& g) {
+  if (n[0] <= 0 || n[1] <= 0 || n[2] <= 0) {
+    d.clear();
+    return;
+  }
   const std::ptrdiff_t sx = 1, sy = n[0] + 2, sz = static_cast<std::ptrdiff_t>(n[0] + 2) * (n[1] + 2);
   g.assign(static_cast<std::size_t>(sz) * static_cast<std::size_t>(n[2] + 2), 255);
   auto at = [&](int x, int y, int z) { return (z + 1) * sz + (y + 1) * sy + (x + 1) * sx; };
+  // Row by row without a branch per cell (the occupancy is patchy: a branch mispredicted often).
+  const std::size_t rowCells = static_cast<std::size_t>(n[0]);
   std::size_t i = 0;
   for (int z = 0; z < n[2]; ++z)
-    for (int y = 0; y < n[1]; ++y)
-      for (int x = 0; x < n[0]; ++x, ++i)
-        if (occupied[i]) g[static_cast<std::size_t>(at(x, y, z))] = 0;
+    for (int y = 0; y < n[1]; ++y, i += rowCells) {
+      const char* __restrict in = occupied.data() + i;
+      std::uint8_t* __restrict out = g.data() + at(0, y, z);
+      for (std::size_t x = 0; x < rowCells; ++x) out[x] = in[x] ? 0 : 255;
+    }
   // A sweep gives each cell the minimum of itself and of its 13 neighbours before it (in the
   // sweep's order) plus 1. Twelve of them lie in four rows already swept (three cells each of
   // the rows y - 1, y, y + 1 of the previous slice and of the previous row): their minimum is
@@ -56,11 +65,22 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
         }
         std::uint8_t* cells = row + 1;
         for (int x = 0; x < n[0]; ++x) cells[x] = std::min(cells[x], w[x]);
-        // The previous cell along the sweep (a zero stays zero; 255 + 1 saturates).
+        // The previous cell along the sweep (a zero stays zero; a cell is at most 255, so the
+        // minimum never exceeds it), carried in a register: a load of the cell just stored would
+        // wait for the store, and a compare-and-branch per cell mispredicted.
+        int previous = dir > 0 ? cells[0] : cells[n[0] - 1];
         if (dir > 0) {
-          for (int x = 1; x < n[0]; ++x) cells[x] = std::min<int>(cells[x], std::min(cells[x - 1] + 1, 255));
+          for (int x = 1; x < n[0]; ++x) {
+            const int candidate = previous + 1, cell = cells[x];
+            previous = cell < candidate ? cell : candidate;
+            cells[x] = static_cast<std::uint8_t>(previous);
+          }
         } else {
-          for (int x = n[0] - 2; x >= 0; --x) cells[x] = std::min<int>(cells[x], std::min(cells[x + 1] + 1, 255));
+          for (int x = n[0] - 2; x >= 0; --x) {
+            const int candidate = previous + 1, cell = cells[x];
+            previous = cell < candidate ? cell : candidate;
+            cells[x] = static_cast<std::uint8_t>(previous);
+          }
         }
       }
   };
@@ -69,8 +89,7 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
   d.resize(occupied.size());
   i = 0;
   for (int z = 0; z < n[2]; ++z)
-    for (int y = 0; y < n[1]; ++y)
-      for (int x = 0; x < n[0]; ++x, ++i) d[i] = g[static_cast<std::size_t>(at(x, y, z))];
+    for (int y = 0; y < n[1]; ++y, i += rowCells) std::copy_n(g.data() + at(0, y, z), rowCells, d.data() + i);
 }
 
 } // namespace
@@ -149,8 +168,23 @@ void RayCaster::prepareTable() {
   lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
   map_ = lutIndexMap(*table_, *volume_);
   cells_.visibility(*table_, *volume_, occupied_, &pool_);
-  chessboardDistance(occupied_, cells_.counts(), distance_, distanceScratch_);
-  bounds_.setOccupancy(cells_.counts(), distance_, kCellSize, volumeBox(*volume_), Vec3{volume_->spacing[0], volume_->spacing[1], volume_->spacing[2]});
+  // The distance transform and the super-blocks side by side: both read only the visibility.
+  // A job must not throw (ThreadPool::run), so an exception (bad_alloc) is carried out of it.
+  std::exception_ptr failure[2];
+  const Box box = volumeBox(*volume_);
+  const Vec3 spacing{volume_->spacing[0], volume_->spacing[1], volume_->spacing[2]};
+  pool_.run(2, [&](int job) {
+    try {
+      if (job == 0)
+        chessboardDistance(occupied_, cells_.counts(), distance_, distanceScratch_);
+      else
+        bounds_.setOccupancy(cells_.counts(), occupied_, kCellSize, box, spacing);
+    } catch (...) {
+      failure[job] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& f : failure)
+    if (f) std::rethrow_exception(f);
   statistics_.occupiedCells = static_cast<int>(std::count(occupied_.begin(), occupied_.end(), 1));
   statistics_.tableSeconds = since(start);
   ++statistics_.tablePreparations;

@@ -15,11 +15,21 @@ int clampedPlane(double plane) { return static_cast<int>(std::clamp(plane, -1e9,
 
 void VisibleDepthBounds::setOccupancy(const std::array<int, 3>& counts, const std::vector<std::uint8_t>& distance, int cellSize,
                                       const Box& box, const Vec3& spacing) {
+  setCells(counts, distance.data(), distance.size(), true, cellSize, box, spacing);
+}
+
+void VisibleDepthBounds::setOccupancy(const std::array<int, 3>& counts, const std::vector<char>& visible, int cellSize,
+                                      const Box& box, const Vec3& spacing) {
+  setCells(counts, reinterpret_cast<const std::uint8_t*>(visible.data()), visible.size(), false, cellSize, box, spacing);
+}
+
+void VisibleDepthBounds::setCells(const std::array<int, 3>& counts, const std::uint8_t* cellData, std::size_t size,
+                                  bool visibleWhenZero, int cellSize, const Box& box, const Vec3& spacing) {
   blocks_.clear();
   blockCells_ = 0;
   const std::size_t cells = static_cast<std::size_t>(std::max(counts[0], 0)) * static_cast<std::size_t>(std::max(counts[1], 0)) *
                             static_cast<std::size_t>(std::max(counts[2], 0));
-  if (cells == 0 || distance.size() != cells) return;
+  if (cells == 0 || size != cells) return;
   int edgeCells = 2, supers[3];
   for (;;) {
     for (int a = 0; a < 3; ++a) supers[a] = (counts[static_cast<std::size_t>(a)] + edgeCells - 1) / edgeCells;
@@ -33,20 +43,28 @@ void VisibleDepthBounds::setOccupancy(const std::array<int, 3>& counts, const st
   const float lower[3] = {box.min.x, box.min.y, box.min.z};
   const float upper[3] = {box.max.x, box.max.y, box.max.z};
   const float voxel[3] = {spacing.x, spacing.y, spacing.z};
+  // Which super-blocks hold a visible cell, in one pass over the cells in memory order.
+  int shift = 0;
+  while ((1 << shift) < edgeCells) ++shift;
+  const std::size_t superRow = static_cast<std::size_t>(supers[0]), superSlice = superRow * static_cast<std::size_t>(supers[1]);
+  std::vector<std::uint8_t> holds(superSlice * static_cast<std::size_t>(supers[2]), 0);
+  const std::uint8_t* cell = cellData;
+  for (int cz = 0; cz < counts[2]; ++cz)
+    for (int cy = 0; cy < counts[1]; ++cy) {
+      std::uint8_t* row = holds.data() + static_cast<std::size_t>(cz >> shift) * superSlice + static_cast<std::size_t>(cy >> shift) * superRow;
+      for (int sx = 0; sx < supers[0]; ++sx) {
+        const int run = std::min(edgeCells, counts[0] - sx * edgeCells);
+        std::uint8_t any = 0;
+        for (int c = 0; c < run; ++c) any |= (cell[c] == 0) == visibleWhenZero ? 1 : 0;
+        row[sx] |= any;
+        cell += run;
+      }
+    }
   int s[3];
   for (s[2] = 0; s[2] < supers[2]; ++s[2])
     for (s[1] = 0; s[1] < supers[1]; ++s[1])
       for (s[0] = 0; s[0] < supers[0]; ++s[0]) {
-        bool visible = false;
-        const int cz1 = std::min(counts[2], (s[2] + 1) * edgeCells), cy1 = std::min(counts[1], (s[1] + 1) * edgeCells),
-                  cx1 = std::min(counts[0], (s[0] + 1) * edgeCells);
-        for (int cz = s[2] * edgeCells; cz < cz1 && !visible; ++cz)
-          for (int cy = s[1] * edgeCells; cy < cy1 && !visible; ++cy) {
-            const std::size_t row = (static_cast<std::size_t>(cz) * static_cast<std::size_t>(counts[1]) + static_cast<std::size_t>(cy)) *
-                                    static_cast<std::size_t>(counts[0]);
-            for (int cx = s[0] * edgeCells; cx < cx1 && !visible; ++cx) visible = distance[row + static_cast<std::size_t>(cx)] == 0;
-          }
-        if (!visible) continue;
+        if (!holds[static_cast<std::size_t>(s[2]) * superSlice + static_cast<std::size_t>(s[1]) * superRow + static_cast<std::size_t>(s[0])]) continue;
         float lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
           // A tenth of a voxel more on each side; the first and last super-blocks also take what the

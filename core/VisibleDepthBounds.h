@@ -43,6 +43,10 @@ public:
   /// beyond box.max. No visible cell: no super-block, and every block is empty.
   void setOccupancy(const std::array<int, 3>& counts, const std::vector<std::uint8_t>& distance, int cellSize, const Box& box,
                     const Vec3& spacing);
+  /// The same from the cells' visibility itself, `visible` nonzero for a visible cell
+  /// (BrickGrid::visibility()), so that it can run beside the distance transform.
+  void setOccupancy(const std::array<int, 3>& counts, const std::vector<char>& visible, int cellSize, const Box& box,
+                    const Vec3& spacing);
 
   /// Projects the super-blocks for one frame: `view`'s image in blocks, planes h apart
   /// perpendicular to viewAxis(view), numbered from the box's nearest corner as raySegment() does
@@ -60,6 +64,10 @@ public:
   int superBlockCells() const { return blockCells_; }
 
 private:
+  // Both setOccupancy()s: `cells` (`size` of them) visible where (cell == 0) == visibleWhenZero.
+  void setCells(const std::array<int, 3>& counts, const std::uint8_t* cells, std::size_t size, bool visibleWhenZero, int cellSize,
+                const Box& box, const Vec3& spacing);
+
   std::vector<Box> blocks_;
   int blockCells_ = 0;
   int blocksX_ = 0;

@@ -87,6 +87,35 @@ TEST_CASE("opacity range query answers over table entries, including the interpo
   CHECK_FALSE(q.anyOpaqueForValues(identity, 3.0, 99.0));
 }
 
+TEST_CASE("opacity range query: the entries a position reaches, and the next visible entry", "[classification]") {
+  const Classification t = makeClassification({{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {0, 0.5f, 0, 0, 0.5f}, 0, 5);
+  const OpacityRangeQuery q(t);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  CHECK(q.firstEntryAt(-7.0) == 0);
+  CHECK(q.firstEntryAt(2.5) == 2);
+  CHECK(q.firstEntryAt(4.0) == 4);
+  CHECK(q.firstEntryAt(inf) == 4);
+  CHECK(q.firstEntryAt(nan) == 0);
+  CHECK(q.lastEntryAt(-7.0) == 0);
+  CHECK(q.lastEntryAt(-0.5) == 0);
+  CHECK(q.lastEntryAt(2.5) == 3); // the interpolation partner
+  CHECK(q.lastEntryAt(3.0) == 4);
+  CHECK(q.lastEntryAt(inf) == 4);
+  CHECK(q.lastEntryAt(nan) == 4);
+  CHECK(q.nextOpaque(0) == 1);
+  CHECK(q.nextOpaque(1) == 1);
+  CHECK(q.nextOpaque(2) == 4);
+  CHECK(q.nextOpaque(99) == 4);
+  const OpacityRangeQuery clear(makeClassification({{0, 0, 0}, {0, 0, 0}}, {0, 0}, 0, 2));
+  CHECK(clear.nextOpaque(0) == 2); // none: N
+  const OpacityRangeQuery empty{Classification{}};
+  CHECK(empty.firstEntryAt(1.0) == 0);
+  CHECK(empty.lastEntryAt(1.0) == 0);
+  CHECK_FALSE(empty.anyOpaqueForValues(LutIndexMap{1.0, 0.0}, 0.0, 9.0));
+  // A NaN position hides nothing: the whole table is reachable.
+  CHECK(q.anyOpaqueForValues(LutIndexMap{nan, 0.0}, 0.0, 1.0));
+}
+
 TEST_CASE("brick ranges include a one-voxel margin and visibility follows the table", "[bricks]") {
   Volume v = cube(8, 0);
   v.voxels[(static_cast<std::size_t>(3) * 8 + 3) * 8 + 3] = 3; // voxel (3,3,3), last of brick 0
@@ -109,14 +138,63 @@ TEST_CASE("brick ranges include a one-voxel margin and visibility follows the ta
   CHECK(g2.bricks()[7].box.max == volumeBox(far).max);
 }
 
+TEST_CASE("brick visibility is each brick's opacity range query", "[bricks]") {
+  // Random 16-bit values around an offset, tables with a few visible entries, both signs of the
+  // value scale (a decreasing map turns each brick's range around) and a table narrower and
+  // wider than the values.
+  std::uint32_t state = 12345;
+  auto next = [&]() { return state = state * 1664525u + 1013904223u; };
+  std::size_t hidden = 0, seen = 0;
+  for (int round = 0; round < 12; ++round) {
+    Volume v = cube(12, 0);
+    v.dims = {{12, 10, 9}};
+    v.voxels.resize(12 * 10 * 9);
+    const std::uint16_t base = static_cast<std::uint16_t>(next() % 60000);
+    const std::uint32_t spread = 1 + next() % 3000;
+    // A ramp along x and y with noise, so that the bricks' ranges differ.
+    for (std::size_t i = 0; i < v.voxels.size(); ++i) {
+      const std::uint32_t ramp = static_cast<std::uint32_t>((i % 12) * 8 + (i / 12) % 10) * spread / 200;
+      v.voxels[i] = static_cast<std::uint16_t>(base + ramp + next() % (spread / 20 + 1));
+    }
+    v.valueScale = round % 3 == 2 ? -0.75f : 1.0f + static_cast<float>(round);
+    v.valueOffset = -static_cast<float>(base) * v.valueScale;
+    const int entries = 4 + static_cast<int>(next() % 300);
+    std::vector<Rgb> colors(static_cast<std::size_t>(entries), Rgb{1, 1, 1});
+    std::vector<float> alpha(static_cast<std::size_t>(entries), 0.0f);
+    for (int k = 0; k < 3; ++k) alpha[next() % static_cast<std::uint32_t>(entries)] = 0.5f;
+    const float span = static_cast<float>(spread) * std::fabs(v.valueScale);
+    const Classification t = makeClassification(colors, alpha, round % 3 == 2 ? -span : 0.0f, round % 2 ? span : 0.3f * span);
+    const BrickGrid grid(v, 1 + round % 3);
+    std::vector<char> visible;
+    grid.visibility(t, v, visible);
+    REQUIRE(visible.size() == grid.bricks().size());
+    const OpacityRangeQuery query(t);
+    const LutIndexMap map = lutIndexMap(t, v);
+    std::size_t mismatches = 0, shown = 0;
+    for (std::size_t b = 0; b < visible.size(); ++b) {
+      const Brick& brick = grid.bricks()[b];
+      const bool expected = query.anyOpaqueForValues(map, brick.minValue, brick.maxValue);
+      mismatches += (visible[b] == 1) != expected ? 1 : 0;
+      shown += expected ? 1 : 0;
+    }
+    INFO("round " << round << ", " << shown << " of " << visible.size() << " bricks visible");
+    CHECK(mismatches == 0);
+    hidden += visible.size() - shown;
+    seen += shown;
+  }
+  // Both answers occur often, so the comparison means something.
+  CHECK(hidden > 200);
+  CHECK(seen > 200);
+}
+
 TEST_CASE("brick visibility on a thread pool is the serial one", "[bricks]") {
-  // 35 x 33 x 31 bricks of 2 voxels (more than one 16 k chunk), values a ramp along x and z.
+  // 70 x 66 x 62 bricks of 1 voxel (more than one 64 k chunk), values a ramp along x and z.
   Volume v = cube(70, 0);
   v.dims = {{70, 66, 62}};
   v.voxels.assign(static_cast<std::size_t>(70 * 66 * 62), 0);
   for (std::size_t i = 0; i < v.voxels.size(); ++i) v.voxels[i] = static_cast<std::uint16_t>((i % 70) / 7 + (i / (70 * 66)) / 9);
-  const BrickGrid grid(v, 2);
-  REQUIRE(grid.bricks().size() > 16384);
+  const BrickGrid grid(v, 1);
+  REQUIRE(grid.bricks().size() > 65536);
   const Classification t = makeClassification({{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {0, 0, 1, 0}, 0, 16);
   std::vector<char> serial, parallel;
   grid.visibility(t, v, serial);

@@ -164,3 +164,40 @@ TEST_CASE("visible depth bounds: no visible cell, a singular view, sizes and sup
   bounds.setOccupancy(counts, std::vector<std::uint8_t>(7, 0), RayCaster::kCellSize, box, spacing); // mismatched size
   CHECK(bounds.blockCount() == 0);
 }
+
+TEST_CASE("visible depth bounds from the cells' visibility equal those from their distances", "[raycast][bounds]") {
+  const Volume& v = *rayCastPhantom();
+  const Box box = volumeBox(v);
+  const Vec3 spacing{v.spacing[0], v.spacing[1], v.spacing[2]};
+  // The phantom's occupancy, and a grid whose edge is no multiple of its super-blocks (97 cells,
+  // blocks of 4: a last block of 1 cell per axis) with a few visible cells in such blocks.
+  Occupancy phantom = phantomOccupancy(0.4f, 0.8f);
+  Occupancy odd{{{97, 97, 97}}, std::vector<std::uint8_t>(static_cast<std::size_t>(97 * 97 * 97), std::uint8_t{5})};
+  for (const std::size_t cell : {std::size_t{96}, std::size_t{97 * 97 * 97 - 1}, std::size_t{(50 * 97 + 96) * 97 + 3}})
+    odd.distance[cell] = 0;
+  for (const Occupancy* o : {&phantom, &odd}) {
+    std::vector<char> visible(o->distance.size());
+    for (std::size_t i = 0; i < visible.size(); ++i) visible[i] = o->distance[i] == 0 ? 1 : 0;
+    VisibleDepthBounds fromDistance, fromVisible;
+    fromDistance.setOccupancy(o->counts, o->distance, RayCaster::kCellSize, box, spacing);
+    fromVisible.setOccupancy(o->counts, visible, RayCaster::kCellSize, box, spacing);
+    REQUIRE(fromDistance.blockCount() > 0);
+    CHECK(fromVisible.blockCount() == fromDistance.blockCount());
+    CHECK(fromVisible.superBlockCells() == fromDistance.superBlockCells());
+    if (o == &odd) CHECK(fromVisible.blockCount() == 3); // three cells in three blocks, two of them partial
+    const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, 64, 64);
+    REQUIRE(fromDistance.project(view, box, 1.0f));
+    REQUIRE(fromVisible.project(view, box, 1.0f));
+    int differing = 0;
+    for (int y = 0; y < 64; y += 8)
+      for (int x = 0; x < 64; x += 8) {
+        int f0 = 0, l0 = 0, f1 = 0, l1 = 0;
+        const bool a = fromDistance.planes(x, y, f0, l0), b = fromVisible.planes(x, y, f1, l1);
+        differing += a != b || (a && (f0 != f1 || l0 != l1)) ? 1 : 0;
+      }
+    CHECK(differing == 0);
+  }
+  VisibleDepthBounds none;
+  none.setOccupancy(odd.counts, std::vector<char>(7, 1), RayCaster::kCellSize, box, spacing); // mismatched size
+  CHECK(none.blockCount() == 0);
+}
