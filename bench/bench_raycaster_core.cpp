@@ -3,7 +3,7 @@
 //
 // Usage: bench_raycaster_core (--volume FILE [--raw-dims XxYxZ --raw-type uint8|uint16]
 //          [--value-offset V] | --phantom N) --lut LUT.csv [--size N] [--frames N] [--threads N]
-//          [--shading] [--post] [--no-fold] [--no-bounds] [--cubic] [--jitter] [--quality Q]
+//          [--shading] [--post] [--no-fold] [--no-bounds] [--cell-size N] [--cubic] [--jitter] [--quality Q]
 //          [--sample-distance D]
 //          [--view AZ,EL] [--refine K:T[,K:T...]] [--psnr] [--png FILE] [--tf-changes N]
 // LUT.csv is what `shapetf lut TF.iv` prints. The camera is orthographic and frames the box
@@ -12,7 +12,9 @@
 // milliseconds (CPU time is what another process's load disturbs least) and the samples taken,
 // then the medians and an FNV-1a hash of frame 0's bytes (equal hashes: the same image).
 // --phantom N renders core/HeadPhantom.h's default phantom of N^3 voxels instead of a file.
-// --no-fold and --no-bounds turn RayCaster::setFoldSlabLength and setVisibleDepthBounds off.
+// --no-fold and --no-bounds turn RayCaster::setFoldSlabLength and setVisibleDepthBounds off;
+// --cell-size N sets RayCaster::setCellSize (occupancy cells of N^3 voxels; 0, the default: the
+// caster's choice for the volume).
 // --refine lists edge-refinement settings (sub-steps K, threshold T; core/RayCastView.h; 1:0 is
 // off): each frame renders every setting in turn at the same camera (alternating, so load
 // drifts hit all alike) and the medians are per setting; --psnr adds each setting's PSNR (frame
@@ -109,7 +111,7 @@ int main(int argc, char** argv) {
   try {
     shapetf::VolumeLoadOptions load;
     std::string lutPath, png;
-    int size = 512, frames = 5, threads = 0, phantom = 0, tfChanges = 0;
+    int size = 512, frames = 5, threads = 0, phantom = 0, tfChanges = 0, cellSize = 0;
     bool shading = false, post = false, offsetGiven = false, fold = true, bounds = true, cubic = false, jitter = false, withPsnr = false;
     float offset = 0.0f, sampleDistance = 1.0f, quality = 0.5f, azimuth = 20.0f, elevation = 15.0f;
     struct Setting {
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
       else if (a == "--psnr") withPsnr = true;
       else if (a == "--no-fold") fold = false;
       else if (a == "--no-bounds") bounds = false;
+      else if (a == "--cell-size") cellSize = std::atoi(value().c_str());
       else if (a == "--quality") quality = std::strtof(value().c_str(), nullptr);
       else if (a == "--png") png = value();
       else if (a == "--tf-changes") tfChanges = std::atoi(value().c_str());
@@ -172,6 +175,7 @@ int main(int argc, char** argv) {
     shapetf::RayCaster caster(threads);
     caster.setFoldSlabLength(fold);
     caster.setVisibleDepthBounds(bounds);
+    caster.setCellSize(cellSize);
     caster.setVolume(volume, 1);
     caster.setTable(std::make_shared<const shapetf::Classification>(readLut(lutPath)), 1);
     shapetf::RayCastParameters p;
@@ -191,9 +195,9 @@ int main(int argc, char** argv) {
     std::vector<std::uint8_t> rgba;
     view.ndcToObject = orbit(box, azimuth, elevation);
     caster.render(view, p, rgba); // warm-up: the pre-integrated table
-    std::printf("preparation: volume %.1f ms, table (occupancy of %d cells) %.1f ms, pre-integrated table %.1f ms, "
+    std::printf("preparation: volume %.1f ms, table (occupancy of %d cells of %d^3 voxels) %.1f ms, pre-integrated table %.1f ms, "
                 "folded slab length %.1f ms\n",
-                1e3 * caster.statistics().volumeSeconds, caster.statistics().cells, 1e3 * caster.statistics().tableSeconds,
+                1e3 * caster.statistics().volumeSeconds, caster.statistics().cells, caster.cellSize(), 1e3 * caster.statistics().tableSeconds,
                 1e3 * caster.statistics().preIntegrationSeconds, 1e3 * caster.statistics().foldSeconds);
     std::vector<std::uint8_t> referenceImage;
     if (withPsnr) {

@@ -1,5 +1,6 @@
 #include <ShapeTF/core/RayCaster.h>
 
+#include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/RayCasterSimd.h>
 #include <ShapeTF/core/SliceGeometry.h>
 
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <string>
 
 namespace shapetf {
 namespace {
@@ -95,6 +97,22 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
 } // namespace
 
 RayCaster::RayCaster(int threads) : pool_(threads) {}
+
+void RayCaster::setCellSize(int edge) {
+  if (edge < 0 || edge > 16) throw Error("RayCaster cell size " + std::to_string(edge) + ": expected 0 (automatic) or 1 to 16 voxels");
+  if (edge == cellSizeSetting_) return;
+  cellSizeSetting_ = edge;
+  if (!volume_) return;
+  std::shared_ptr<const Volume> volume = std::move(volume_);
+  volume_.reset();
+  setVolume(volume, volumeRevision_);
+}
+
+int RayCaster::cellSizeFor(const std::array<int, 3>& dims) {
+  std::size_t fine = 1;
+  for (const int d : dims) fine *= static_cast<std::size_t>((std::max(d, 0) + kFineCellSize - 1) / kFineCellSize);
+  return fine <= kMaxFineCells ? kFineCellSize : kCellSize;
+}
 RayCaster::~RayCaster() = default;
 
 void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t revision) {
@@ -106,6 +124,7 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
   padded8_.clear();
   paddedDims_ = {{0, 0, 0}};
   cells_ = BrickGrid();
+  cellSize_ = kCellSize;
   storedMin_ = storedMax_ = 0.0;
   tableReady_ = false;
   gradients_.clear();
@@ -127,7 +146,8 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
         for (int x = 0; x < kPad; ++x) padded_[o++] = row[d[0] - 1];
       }
     }
-    cells_ = BrickGrid(*volume_, kCellSize);
+    cellSize_ = cellSizeSetting_ > 0 ? cellSizeSetting_ : cellSizeFor(volume_->dims);
+    cells_ = BrickGrid(*volume_, cellSize_);
     // The values present, from the cells' ranges, for the pre-integrated table's span.
     storedMin_ = 65535.0, storedMax_ = 0.0;
     for (const Brick& b : cells_.bricks()) {
@@ -161,12 +181,16 @@ void RayCaster::prepareTable() {
   lut_.clear();
   occupied_.clear();
   distance_.clear();
+  nextVisible_.clear();
   statistics_.occupiedCells = 0;
   if (!table_ || table_->empty() || !volume_ || volume_->empty()) return;
   const auto start = Clock::now();
   lut_.assign(table_->rgba.begin(), table_->rgba.end());
   lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
   map_ = lutIndexMap(*table_, *volume_);
+  const OpacityRangeQuery query(*table_);
+  nextVisible_.resize(static_cast<std::size_t>(table_->size()));
+  for (int e = 0; e < table_->size(); ++e) nextVisible_[static_cast<std::size_t>(e)] = query.nextOpaque(e);
   cells_.visibility(*table_, *volume_, occupied_, &pool_);
   // The distance transform and the super-blocks side by side: both read only the visibility.
   // A job must not throw (ThreadPool::run), so an exception (bad_alloc) is carried out of it.
@@ -178,7 +202,7 @@ void RayCaster::prepareTable() {
       if (job == 0)
         chessboardDistance(occupied_, cells_.counts(), distance_, distanceScratch_);
       else
-        bounds_.setOccupancy(cells_.counts(), occupied_, kCellSize, box, spacing);
+        bounds_.setOccupancy(cells_.counts(), occupied_, cellSize_, box, spacing);
     } catch (...) {
       failure[job] = std::current_exception();
     }

@@ -4,7 +4,7 @@
 /// thread pool over 16 x 16 pixel tiles. Its shortcuts against the definition (and the CPU
 /// reference, core/ReferenceRayCaster.h):
 ///   - early ray termination (ALPHA): a ray stops once its opacity reaches terminationThreshold;
-///   - empty-space leaping: the volume is cut into cells of kCellSize^3 voxels with the min/max of
+///   - empty-space leaping: the volume is cut into cells of cellSize()^3 voxels with the min/max of
 ///     the voxels their samples can read (core/BrickGrid.h, one voxel of margin); after a table
 ///     change one O(cells) pass marks the cells the table leaves fully transparent, and a chamfer
 ///     pass gives each transparent cell its chessboard distance d (in cells) to the nearest
@@ -81,7 +81,7 @@ struct RayCasterStatistics {
   std::uint64_t frames = 0;
   /// Samples classified in the last frame.
   std::uint64_t samples = 0;
-  /// Occupancy cells of the volume (kCellSize^3 voxels each).
+  /// Occupancy cells of the volume (RayCaster::cellSize()^3 voxels each).
   int cells = 0;
   /// Cells the current table leaves visible.
   int occupiedCells = 0;
@@ -97,8 +97,19 @@ struct RayCasterStatistics {
 /// The fast CPU ray caster; see the file description. One render() at a time per caster.
 class SHAPETF_EXPORT RayCaster {
 public:
-  /// Edge of an occupancy cell, voxels.
+  /// Edge of an occupancy cell, voxels, for volumes whose cells of kFineCellSize would be more
+  /// than kMaxFineCells (cellSizeFor()).
   static constexpr int kCellSize = 4;
+  /// Edge of an occupancy cell of a smaller volume, voxels: a 2^3 cell's value range (4^3 voxels
+  /// with the margin) hides more of a noisy CT's transparent tissue than a 4^3 cell's (6^3), so
+  /// fewer samples are taken (headsq 2.59 -> 1.90 M a frame, the CTA 6.9 -> 5.1 M).
+  static constexpr int kFineCellSize = 2;
+  /// Most cells of kFineCellSize: each TF change tests them and transforms their distances
+  /// (about 6 ns a cell on two cores here), so a 256^3 volume (2 M such cells) keeps kCellSize.
+  static constexpr std::size_t kMaxFineCells = std::size_t{1} << 20;
+  /// The occupancy cell edge for a volume of `dims` voxels: kFineCellSize when ceil(dims / 2)
+  /// has at most kMaxFineCells cells, else kCellSize.
+  static int cellSizeFor(const std::array<int, 3>& dims);
 
   /// A caster rendering on `threads` threads, the caller's included; threads <= 0:
   /// std::thread::hardware_concurrency().
@@ -121,10 +132,13 @@ public:
 
   /// Costs and counts of the preparations and the last frame.
   const RayCasterStatistics& statistics() const { return statistics_; }
-  /// The occupancy cells (kCellSize^3 voxels, x fastest) and which of them the current table
+  /// The occupancy cells (cellSize()^3 voxels, x fastest) and which of them the current table
   /// leaves visible (empty without a volume or table), e.g. for a GPU occupancy texture;
   /// occupancyGeneration() changes whenever they do.
   const BrickGrid& cells() const { return cells_; }
+  /// The current volume's occupancy cell edge, voxels (cellSizeFor() its dims; kCellSize without
+  /// a volume).
+  int cellSize() const { return cellSize_; }
   /// Per cell (the order of cells()): 1 when the current table leaves it visible, else 0.
   const std::vector<char>& occupancy() const { return occupied_; }
   /// Per cell: 0 when visible, else the chessboard distance to the nearest visible cell (at most
@@ -156,6 +170,13 @@ public:
   void setVisibleDepthBounds(bool on) { useBounds_ = on; }
   /// Whether setVisibleDepthBounds is on.
   bool visibleDepthBounds() const { return useBounds_; }
+  /// The occupancy cell edge in voxels, 1 to 16, for this and later volumes; 0 (the default):
+  /// cellSizeFor() each volume. A change prepares the current volume again (its cells, the
+  /// occupancy). Other values throw shapetf::Error naming the value. For A/B comparisons and
+  /// tests: the image does not depend on it but for the slabs noted in docs/raycasting.md.
+  void setCellSize(int edge);
+  /// What setCellSize() was given (0: automatic).
+  int cellSizeSetting() const { return cellSizeSetting_; }
   /// With edge refinement on (RayCastParameters::edgeRefinement K > 1, the linear loop), the
   /// sub-step length sampleDistance / K is folded likewise, so an orthographic view needs no
   /// unfolded grid at all.
@@ -208,9 +229,12 @@ private:
   std::vector<std::uint8_t> padded8_;
   std::array<int, 3> paddedDims_{{0, 0, 0}};
   BrickGrid cells_;
+  int cellSize_ = kCellSize;
+  int cellSizeSetting_ = 0;
   double storedMin_ = 0.0, storedMax_ = 0.0; // the stored values the cells hold
   std::vector<char> occupied_;
   std::vector<std::uint8_t> distance_;
+  std::vector<int> nextVisible_; // per table entry: OpacityRangeQuery::nextOpaque()
   std::vector<std::uint8_t> distanceScratch_; // the distance transform's bordered copy, kept between TF changes
   // The visible cells' super-blocks, projected per pre-integrated ALPHA frame: each screen block's
   // planes (core/VisibleDepthBounds.h).

@@ -34,7 +34,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
   const std::ptrdiff_t sy = paddedDims_[0], sz = static_cast<std::ptrdiff_t>(paddedDims_[0]) * paddedDims_[1];
   const float qmin = kPad - 0.5f;
   const auto counts = cells_.counts();
-  const float invCell = 1.0f / static_cast<float>(kCellSize);
+  const float invCell = 1.0f / static_cast<float>(cellSize_);
   const bool skip = p.skipEmptySpace && !distance_.empty();
   const float lutLast = static_cast<float>(table_->size() - 1);
   const float mapScale = static_cast<float>(map_.scale), mapOffset = static_cast<float>(map_.offset);
@@ -129,7 +129,7 @@ void RayCaster::renderTileCubic(const RayCastView& view, const RayCastParameters
           const int d = distance_[static_cast<std::size_t>((static_cast<std::ptrdiff_t>(c[2]) * counts[1] + c[1]) * counts[0] + c[0])];
           if (d > 1) {
             // The block of cells of radius d - 1 around it is empty for it: leave it.
-            k += raycast::samplesToLeaveBlock(b, c, d - 1, kCellSize, dq, idq) - 1;
+            k += raycast::samplesToLeaveBlock(b, c, d - 1, cellSize_, dq, idq) - 1;
             continue;
           }
         }

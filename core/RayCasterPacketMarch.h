@@ -15,6 +15,7 @@
 #include <ShapeTF/core/RayCasterTileContext.h>
 #include <ShapeTF/core/RayCasterTileRays.h>
 
+#include <algorithm>
 #include <cstdint>
 
 namespace shapetf::raycast {
@@ -138,7 +139,7 @@ public:
     const F4 kf = toFloat(k); // as a lone ray converts its sample index
     F4 qx, qy, qz;
     rays.positions(kf, qx, qy, qz);
-    int sampling = alive;
+    int sampling = alive, visibleCells = alive;
     if (c.skip) {
       // Each lane's cell, clamped to the last cell before the truncation (the same cell for
       // coordinates > -1); a lane in an empty one leaps out of its empty block instead of sampling.
@@ -155,7 +156,28 @@ public:
         empty[i] = c.distance[(static_cast<std::ptrdiff_t>(cell[2][i]) * c.counts[1] + cell[1][i]) * c.counts[0] + cell[0][i]];
       const F4 d = set4(static_cast<float>(empty[0]), static_cast<float>(empty[1]), static_cast<float>(empty[2]),
                         static_cast<float>(empty[3]));
-      const int leaping = alive & bits(greaterThan(d, zero));
+      const int emptyCells = alive & bits(greaterThan(d, zero));
+      int leaping = emptyCells;
+      // A lane that took sample k - 1 in a visible cell and now stands in an empty one: the slab
+      // from k - 1 to k carries k - 1's value, which the empty cell's range need not hold (a
+      // value read one voxel beyond it). That slab is taken where its values reach a visible
+      // table entry (one entry more on each side, for the float positions).
+      const int trailing = emptyCells & fromVisible;
+      if (trailing) {
+        alignas(16) float fronts[4], backs[4];
+        store4(fronts, previous);
+        store4(backs, mapScale * ahead + mapOffset); // sample k, fetched a step ahead
+        for (int i = 0; i < 4; ++i) {
+          if (!(trailing >> i & 1)) continue;
+          const float lo = std::min(fronts[i], backs[i]), hi = std::max(fronts[i], backs[i]);
+          const int last = c.lutEntries - 1;
+          const int first = !(lo > 1.0f) ? 0 : (lo >= static_cast<float>(last) ? last : static_cast<int>(lo) - 1);
+          const int reach = !(hi < static_cast<float>(last - 2)) ? last : (hi < 0.0f ? 1 : static_cast<int>(hi) + 2);
+          if (!(aheadValid >> i & 1) || c.nextVisible[first] <= reach) leaping &= ~(1 << i);
+        }
+      }
+      visibleCells = alive & ~emptyCells;
+      fromVisible &= ~leaping;
       if (leaping) {
         const I4 to = k + toInt(leap.samples(bx, by, bz, cx, cy, cz, d));
         const int out = leaping & ~bits(lessThan(to, end));
@@ -255,6 +277,7 @@ public:
     taken = taken + select(took, oneI, zeroI);
     previous = select(took, back, previous);
     hasPrevious |= sampling;
+    fromVisible = sampling & visibleCells;
     // A lane done (opaque, or out of samples) stays at its last sample, so that its positions stay
     // in the volume.
     alive &= ~(sampling & (bits(greaterEqual(a, splat(c.threshold))) | ~bits(more)));
@@ -283,6 +306,7 @@ private:
   int alive;         // lanes with samples left, not opaque
   F4 previous = splat(0.0f); // table position of sample k - 1 where the lane took it
   int hasPrevious = 0;       // lanes whose last sample was k - 1
+  int fromVisible = 0;       // lanes that took sample k - 1 in a visible cell
   F4 r = splat(0.0f), g = splat(0.0f), b = splat(0.0f), a = splat(0.0f); // (C, A) per channel
   I4 taken = splat4i(0);     // samples per lane
   int aheadValid = 0;        // lanes whose sample k was fetched one step ahead

@@ -153,10 +153,10 @@ std::uint64_t RayCaster::renderTilePackets(const RayCastView& view, const RayCas
                                    waiting = true;
                                    return;
                                  }
-                                 taken += marchPackets<T, shade, refine>(context, pending, rays, kPad, kCellSize);
+                                 taken += marchPackets<T, shade, refine>(context, pending, rays, kPad, cellSize_);
                                  waiting = false;
                                });
-    if (waiting) taken += marchPackets<T, shade, refine>(context, pending, nullptr, kPad, kCellSize);
+    if (waiting) taken += marchPackets<T, shade, refine>(context, pending, nullptr, kPad, cellSize_);
   };
   const bool refine = context.edges.steps > 1;
   if (context.shade) {

@@ -96,7 +96,7 @@ void RayCaster::renderTile(const RayCastView& view, const RayCastParameters& p, 
           if (empty) {
             // The block of cells [c - (d - 1), c + d) is empty: leave it, to the first sample
             // beyond its face along the ray.
-            k += raycast::samplesToLeaveBlock(b, cell, empty, kCellSize, dq, idq) - 1;
+            k += raycast::samplesToLeaveBlock(b, cell, empty, cellSize_, dq, idq) - 1;
             continue;
           }
         }

@@ -233,7 +233,7 @@ bool RaycastRenderer::renderGpu(const RaycastRequest& r, std::string& error) {
     glUniform1i(p.occupancy, 2);
     const auto counts = r.caster->cells().counts();
     glUniform3i(p.cellCounts, counts[0], counts[1], counts[2]);
-    glUniform1f(p.cellSize, static_cast<float>(RayCaster::kCellSize));
+    glUniform1f(p.cellSize, static_cast<float>(r.caster->cellSize()));
     const int clips = static_cast<int>(std::min<std::size_t>(view.clipPlanes.size(), 6));
     glUniform1i(p.clipCount, clips);
     if (clips > 0) glUniform4fv(p.clip, clips, &view.clipPlanes[0].a);

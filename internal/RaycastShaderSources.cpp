@@ -193,6 +193,7 @@ void main() {
   vec3 invDims = 1.0 / dims;
   vec4 C = vec4(0.0);
   int nextCheck = 0;
+  int lastVisibleK = -2; // the last sample taken in a visible cell
   int previousK = -2;
   float previous = 0.0;
   for (int k = 0; k < count; ++k) {
@@ -212,11 +213,17 @@ void main() {
         else if (dq[a] < 0.0) steps = min(steps, (lo[a] - b[a]) / dq[a]);
       }
       int jump = int(min(ceil(steps), 1e9));
-      if (empty > 0) {
+      if (empty > 0 && lastVisibleK != k - 1) {
         if (jump > 1) k += jump - 1;
         continue;
       }
-      nextCheck = k + max(jump, 1);
+      // After a sample in a visible cell the next one is taken even in an empty cell: their slab
+      // carries the visible sample's value, which the empty cell's range need not hold. (The CPU
+      // loop takes it only where the slab's values reach a visible entry.)
+      nextCheck = empty > 0 ? k + 1 : k + max(jump, 1);
+      if (empty == 0) lastVisibleK = k;
+    } else {
+      lastVisibleK = k;
     }
     vec3 tc = b * invDims;
     if (mode == 0) {

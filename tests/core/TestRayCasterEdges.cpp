@@ -154,9 +154,11 @@ TEST_CASE("edge refinement brings a voxel-sharp edge closer to the 8x-sampled im
         // (cubic); shading them at their back sample, as before, gave 39.6 and 42.0 dB.
         CHECK(dbOn >= (interpolation == Interpolation::Cubic ? 44.0 : 41.0));
       }
-      // Only the steps across the ball's surface are refined: a few extra samples, not 4x.
+      // Only the steps across the ball's surface are refined: a few extra samples, not 4x
+      // (measured 1.5x with 4^3 occupancy cells, 1.6x with this volume's 2^3 ones, which leave
+      // fewer unrefined samples around the ball).
       CHECK(samplesOn > samplesOff);
-      CHECK(samplesOn < samplesOff + samplesOff / 2);
+      CHECK(samplesOn < 2 * samplesOff);
     }
   }
 }

@@ -167,3 +167,54 @@ TEST_CASE("packets: a ray of more than 2^24 samples takes every one and ends", "
   CHECK(caster.statistics().samples == static_cast<std::uint64_t>(segment.count));
   CHECK(rgba[3] > 0); // the slabs of bone and vessels add up
 }
+
+TEST_CASE("packets: leaping drops no slab that leaves a visible cell, whatever the cells' size", "[raycast][packets]") {
+  // A bright wall of voxels one voxel past the range of the cells beside it: cells of s voxels
+  // along x cover [c s - 0.5, (c + 1) s - 0.5) and read voxels c s - 1 .. (c + 1) s. A wall at
+  // x = 9 is (c + 1) s + 1 for s = 1, 2 and 4: a ray towards -x whose sample k - 1 lies in
+  // [(c + 1) s, (c + 1) s + 0.5) reads the wall there, and its sample k stands in cell c, whose
+  // range does not hold the wall. A wall at x = 6 is (c + 1) s - 2, the same for rays towards +x.
+  // The slab from k - 1 to k carries the wall's value, so it must be taken though its back sample
+  // stands in an empty cell. Jittered, slightly oblique rays put k - 1 at every phase. Every frame
+  // must be the one without leaping, byte for byte. (Before that slab was taken, 303-332 bytes of
+  // these frames differed, by up to 13.)
+  const Classification band = vesselBoneTable(0.2f, 0.0f, 300.0f);
+  struct Wall {
+    std::size_t x;
+    Vec3 direction;
+  };
+  for (const Wall& w : {Wall{9, {-1.0f, 0.13f, 0.07f}}, Wall{6, {1.0f, -0.11f, 0.05f}}}) {
+    auto wall = std::make_shared<Volume>();
+    wall->dims = {{24, 24, 24}};
+    wall->valueOffset = -1024.0f; // stored 1024 + HU
+    wall->voxels.assign(24u * 24u * 24u, std::uint16_t{1024});
+    for (std::size_t zy = 0; zy < 24u * 24u; ++zy) wall->voxels[zy * 24u + w.x] = 1024 + 450; // in the vessel band
+    const RayCastView view = orthoView(volumeBox(*wall), w.direction, 40, 40);
+    for (const int cells : {4, 2, 1}) {
+      RayCaster caster(2);
+      caster.setCellSize(cells);
+      caster.setVolume(wall, 1);
+      caster.setTable(std::make_shared<const Classification>(band), 1);
+      RayCastParameters p;
+      p.classification = ClassificationMode::PreIntegrated;
+      p.jitter = true;
+      std::vector<std::uint8_t> leaping, every;
+      caster.render(view, p, leaping);
+      const auto samples = caster.statistics().samples;
+      p.skipEmptySpace = false;
+      caster.render(view, p, every);
+      int worst = 0, differing = 0, lit = 0;
+      for (std::size_t i = 0; i < every.size(); ++i) {
+        const int d = std::abs(static_cast<int>(every[i]) - static_cast<int>(leaping[i]));
+        worst = std::max(worst, d);
+        differing += d > 0 ? 1 : 0;
+        lit += i % 4 == 3 && every[i] > 0 ? 1 : 0;
+      }
+      INFO("wall at x = " << w.x << ", cells of " << cells << ": " << lit << " pixels lit; " << samples << " samples leaping, "
+                          << caster.statistics().samples << " without; " << differing << " bytes differ, by up to " << worst);
+      CHECK(lit > 500);
+      CHECK(samples < caster.statistics().samples / 4);
+      CHECK(worst == 0);
+    }
+  }
+}

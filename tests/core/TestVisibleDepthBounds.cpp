@@ -27,14 +27,17 @@ RayCastView insideView(const Box& box, Vec3 dir, int w, int h) {
 struct Occupancy {
   std::array<int, 3> counts;
   std::vector<std::uint8_t> distance;
+  int cellSize = RayCaster::kCellSize;
 };
 
-// The caster's occupancy of the phantom under the vessel and bone table.
-Occupancy phantomOccupancy(float vesselAlpha, float boneAlpha) {
+// The caster's occupancy of the phantom under the vessel and bone table, in cells of `cellSize`
+// (0: the caster's choice).
+Occupancy phantomOccupancy(float vesselAlpha, float boneAlpha, int cellSize = 0) {
   RayCaster caster(1);
+  caster.setCellSize(cellSize);
   caster.setVolume(rayCastPhantom(), 1);
   caster.setTable(std::make_shared<const Classification>(vesselBoneTable(vesselAlpha, boneAlpha, 300.0f)), 1);
-  return {caster.cells().counts(), caster.cellDistance()};
+  return {caster.cells().counts(), caster.cellDistance(), caster.cellSize()};
 }
 
 // Checks every sample of every pixel's ray (core/RayCastView.h) that stands in a visible cell
@@ -47,7 +50,7 @@ long checkView(const RayCastView& view, const Occupancy& o, bool jitter) {
   RayCastParameters p;
   p.jitter = jitter;
   VisibleDepthBounds bounds;
-  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, box, spacing);
+  bounds.setOccupancy(o.counts, o.distance, o.cellSize, box, spacing);
   REQUIRE(bounds.blockCount() > 0);
   REQUIRE(bounds.project(view, box, p.sampleDistance * voxel));
   long visible = 0;
@@ -61,7 +64,7 @@ long checkView(const RayCastView& view, const Occupancy& o, bool jitter) {
         const float b[3] = {(at.x - box.min.x) / spacing.x, (at.y - box.min.y) / spacing.y, (at.z - box.min.z) / spacing.z};
         int cell[3];
         for (int a = 0; a < 3; ++a)
-          cell[a] = std::min(static_cast<int>(b[a] / static_cast<float>(RayCaster::kCellSize)), o.counts[static_cast<std::size_t>(a)] - 1);
+          cell[a] = std::min(static_cast<int>(b[a] / static_cast<float>(o.cellSize)), o.counts[static_cast<std::size_t>(a)] - 1);
         const std::size_t i = (static_cast<std::size_t>(cell[2]) * static_cast<std::size_t>(o.counts[1]) + static_cast<std::size_t>(cell[1])) *
                                   static_cast<std::size_t>(o.counts[0]) +
                               static_cast<std::size_t>(cell[0]);
@@ -80,7 +83,7 @@ long checkView(const RayCastView& view, const Occupancy& o, bool jitter) {
 int emptyBlocks(const RayCastView& view, const Occupancy& o) {
   const Volume& v = *rayCastPhantom();
   VisibleDepthBounds bounds;
-  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, volumeBox(v), {v.spacing[0], v.spacing[1], v.spacing[2]});
+  bounds.setOccupancy(o.counts, o.distance, o.cellSize, volumeBox(v), {v.spacing[0], v.spacing[1], v.spacing[2]});
   REQUIRE(bounds.project(view, volumeBox(v), std::min(v.spacing[0], std::min(v.spacing[1], v.spacing[2]))));
   int empty = 0, first = 0, last = 0;
   for (int y = 0; y < view.height; y += VisibleDepthBounds::kBlockPixels)
@@ -92,24 +95,31 @@ int emptyBlocks(const RayCastView& view, const Occupancy& o) {
 
 TEST_CASE("visible depth bounds hold every visible sample, orthographic, perspective and from inside", "[raycast][bounds]") {
   const Box box = volumeBox(*rayCastPhantom());
-  const Occupancy vessels = phantomOccupancy(0.3f, 0.0f);
-  const Vec3 directions[] = {{0.5f, 0.8f, -0.3f}, {0.05f, 0.1f, -1.0f}, {-1.0f, 0.2f, 0.05f}};
-  for (const Vec3& d : directions) {
+  for (const int cellSize : {RayCaster::kFineCellSize, RayCaster::kCellSize}) {
+    INFO("cells of " << cellSize);
+    const Occupancy cells = phantomOccupancy(0.3f, 0.0f, cellSize);
+    REQUIRE(cells.cellSize == cellSize);
+    const Vec3 directions[] = {{0.5f, 0.8f, -0.3f}, {0.05f, 0.1f, -1.0f}, {-1.0f, 0.2f, 0.05f}};
+    for (const Vec3& d : directions) {
+      for (bool jitter : {false, true}) {
+        CHECK(checkView(orthoView(box, d, 53, 37), cells, jitter) > 100);
+        CHECK(checkView(perspectiveView(box, d, 53, 37), cells, jitter) > 100);
+        CHECK(checkView(insideView(box, d, 41, 29), cells, jitter) > 20);
+      }
+    }
+    // One visible cell at the near corner of its super-block, seen corner-on: its first samples
+    // lie at the super-block's near face, where the bounds' margin is thinnest. (A 2^3 cell holds
+    // fewer samples than a 4^3 one.)
+    Occupancy single = cells;
+    std::fill(single.distance.begin(), single.distance.end(), std::uint8_t{1});
+    single.distance[(2u * static_cast<std::size_t>(single.counts[1]) + 2u) * static_cast<std::size_t>(single.counts[0]) + 2u] = 0;
+    const long fewest = cellSize == RayCaster::kCellSize ? 10 : 4;
     for (bool jitter : {false, true}) {
-      CHECK(checkView(orthoView(box, d, 53, 37), vessels, jitter) > 100);
-      CHECK(checkView(perspectiveView(box, d, 53, 37), vessels, jitter) > 100);
-      CHECK(checkView(insideView(box, d, 41, 29), vessels, jitter) > 20);
+      CHECK(checkView(orthoView(box, {1.0f, 1.0f, 1.0f}, 61, 61), single, jitter) > fewest);
+      CHECK(checkView(perspectiveView(box, {1.0f, 1.1f, 0.9f}, 61, 61), single, jitter) > fewest);
     }
   }
-  // One visible cell at the near corner of its super-block, seen corner-on: its first samples lie
-  // at the super-block's near face, where the bounds' margin is thinnest.
-  Occupancy single = vessels;
-  std::fill(single.distance.begin(), single.distance.end(), std::uint8_t{1});
-  single.distance[(2u * static_cast<std::size_t>(single.counts[1]) + 2u) * static_cast<std::size_t>(single.counts[0]) + 2u] = 0;
-  for (bool jitter : {false, true}) {
-    CHECK(checkView(orthoView(box, {1.0f, 1.0f, 1.0f}, 61, 61), single, jitter) > 10);
-    CHECK(checkView(perspectiveView(box, {1.0f, 1.1f, 0.9f}, 61, 61), single, jitter) > 10);
-  }
+  const Occupancy vessels = phantomOccupancy(0.3f, 0.0f);
   // Blocks outside the box's image cast no ray, and so do blocks of the box's image that a thin
   // vessel tree leaves empty.
   const RayCastView view = orthoView(box, {0.5f, 0.8f, -0.3f}, 96, 96);
@@ -131,14 +141,14 @@ TEST_CASE("visible depth bounds: no visible cell, a singular view, sizes and sup
   CHECK_FALSE(bounds.planes(0, 0, first, last)); // nothing projected yet
 
   std::fill(o.distance.begin(), o.distance.end(), std::uint8_t{255});
-  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, box, spacing);
+  bounds.setOccupancy(o.counts, o.distance, o.cellSize, box, spacing);
   CHECK(bounds.blockCount() == 0);
   REQUIRE(bounds.project(orthoView(box, {1, 0, 0}, 20, 20), box, 1.0f));
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 20; ++x) CHECK_FALSE(bounds.planes(x, y, first, last));
 
   o.distance[0] = 0; // one visible cell, in a corner of the volume
-  bounds.setOccupancy(o.counts, o.distance, RayCaster::kCellSize, box, spacing);
+  bounds.setOccupancy(o.counts, o.distance, o.cellSize, box, spacing);
   CHECK(bounds.blockCount() == 1);
   CHECK(bounds.superBlockCells() == 2);
   REQUIRE(bounds.project(orthoView(box, {1, 0, 0}, 64, 64), box, 1.0f));
@@ -179,8 +189,8 @@ TEST_CASE("visible depth bounds from the cells' visibility equal those from thei
     std::vector<char> visible(o->distance.size());
     for (std::size_t i = 0; i < visible.size(); ++i) visible[i] = o->distance[i] == 0 ? 1 : 0;
     VisibleDepthBounds fromDistance, fromVisible;
-    fromDistance.setOccupancy(o->counts, o->distance, RayCaster::kCellSize, box, spacing);
-    fromVisible.setOccupancy(o->counts, visible, RayCaster::kCellSize, box, spacing);
+    fromDistance.setOccupancy(o->counts, o->distance, o->cellSize, box, spacing);
+    fromVisible.setOccupancy(o->counts, visible, o->cellSize, box, spacing);
     REQUIRE(fromDistance.blockCount() > 0);
     CHECK(fromVisible.blockCount() == fromDistance.blockCount());
     CHECK(fromVisible.superBlockCells() == fromDistance.superBlockCells());
