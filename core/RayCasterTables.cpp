@@ -96,59 +96,68 @@ void RayCaster::buildFoldedSlabs(const float* ratios, int count) {
     outputs[t] = f.halves.data() + f.start;
   }
   const float* g = grid.data();
-  const std::size_t rowLength = 4 * static_cast<std::size_t>(pre_.size()), row = halfTableRow(pre_.size());
-  // The unfolded loop's float formula at the grid points (so a sample on a grid point gets the
-  // same slab either way, up to the halves).
-  pool_.run(pre_.size(), [&, g, tables](int j) {
-    float r[kMax];
-    std::uint16_t* q[kMax];
-    std::copy(lengths, lengths + tables, r);
-    std::copy(outputs, outputs + tables, q);
-    const float* points = g + static_cast<std::size_t>(j) * rowLength;
-    for (std::size_t t = 0; t < tables; ++t) q[t] += static_cast<std::size_t>(j) * row;
-    // Four grid points at a time (opacityFromDepth4 and the lane operations give the scalar
-    // formula's bits), the row's last points one by one.
-    std::size_t i = 0;
-    for (; i + 16 <= rowLength; i += 16) {
-      raycast::F4 er = raycast::load4(points + i), eg = raycast::load4(points + i + 4), eb = raycast::load4(points + i + 8),
-                  extinction = raycast::load4(points + i + 12);
-      raycast::transpose4(er, eg, eb, extinction);
-      const raycast::M4 transparent = raycast::greaterEqual(raycast::splat(0.0f), extinction) | raycast::unordered(extinction);
-      for (std::size_t t = 0; t < tables; ++t) {
-        const raycast::F4 length = raycast::splat(r[t]);
-        const raycast::F4 tau = extinction * length;
-        const raycast::F4 ac = raycast::opacityFromDepth4(tau);
-        const raycast::F4 weight = raycast::select(raycast::greaterThan(tau, raycast::splat(1e-12f)), ac / extinction, length);
-        // (min(E weight, ac) per colour, ac), as halves; 0 where the grid point is transparent.
-        raycast::F4 cr = raycast::clearWhere(transparent, raycast::min4(er * weight, ac));
-        raycast::F4 cg = raycast::clearWhere(transparent, raycast::min4(eg * weight, ac));
-        raycast::F4 cb = raycast::clearWhere(transparent, raycast::min4(eb * weight, ac));
-        raycast::F4 ca = raycast::clearWhere(transparent, ac);
-        raycast::transpose4(cr, cg, cb, ca);
-        raycast::storeHalves(q[t] + i, cr);
-        raycast::storeHalves(q[t] + i + 4, cg);
-        raycast::storeHalves(q[t] + i + 8, cb);
-        raycast::storeHalves(q[t] + i + 12, ca);
+  const int n = pre_.size();
+  const std::size_t rowLength = 4 * static_cast<std::size_t>(n), row = halfTableRow(n);
+  // The grid is symmetric to the bit (core/PreIntegratedTable.cpp) and a folded point is a
+  // function of its grid point alone, so each pair of points (i, j), (j, i) is folded once and
+  // stored twice, tile pair by tile pair. The unfolded loop's float formula at the grid points
+  // (so a sample on a grid point gets the same slab either way, up to the halves).
+  constexpr int kTile = 16;
+  const int tiles = (n + kTile - 1) / kTile;
+  auto pair = [&, g, tables](int t) {
+    int tileJ = 0;
+    while ((tileJ + 1) * (tileJ + 2) / 2 <= t) ++tileJ;
+    const int tileI = t - tileJ * (tileJ + 1) / 2;
+    const bool mirror = tileI != tileJ;
+    const int i0 = tileI * kTile, i1 = std::min(n, i0 + kTile), j1 = std::min(n, (tileJ + 1) * kTile);
+    auto at = [&](std::size_t table, int i, int j) {
+      return outputs[table] + static_cast<std::size_t>(j) * row + 4 * static_cast<std::size_t>(i);
+    };
+    for (int j = tileJ * kTile; j < j1; ++j) {
+      const float* points = g + static_cast<std::size_t>(j) * rowLength;
+      int i = i0;
+      for (; i + 4 <= i1; i += 4) {
+        const float* p4 = points + 4 * static_cast<std::size_t>(i);
+        raycast::F4 er = raycast::load4(p4), eg = raycast::load4(p4 + 4), eb = raycast::load4(p4 + 8), extinction = raycast::load4(p4 + 12);
+        raycast::transpose4(er, eg, eb, extinction);
+        const raycast::M4 transparent = raycast::greaterEqual(raycast::splat(0.0f), extinction) | raycast::unordered(extinction);
+        for (std::size_t t2 = 0; t2 < tables; ++t2) {
+          const raycast::F4 length = raycast::splat(lengths[t2]);
+          const raycast::F4 tau = extinction * length;
+          const raycast::F4 ac = raycast::opacityFromDepth4(tau);
+          const raycast::F4 weight = raycast::select(raycast::greaterThan(tau, raycast::splat(1e-12f)), ac / extinction, length);
+          raycast::F4 slab[4] = {raycast::clearWhere(transparent, raycast::min4(er * weight, ac)),
+                                 raycast::clearWhere(transparent, raycast::min4(eg * weight, ac)),
+                                 raycast::clearWhere(transparent, raycast::min4(eb * weight, ac)), raycast::clearWhere(transparent, ac)};
+          raycast::transpose4(slab[0], slab[1], slab[2], slab[3]);
+          for (int k = 0; k < 4; ++k) {
+            raycast::storeHalves(at(t2, i + k, j), slab[k]);
+            if (mirror) raycast::storeHalves(at(t2, j, i + k), slab[k]);
+          }
+        }
+      }
+      for (; i < i1; ++i) {
+        const float* point = points + 4 * static_cast<std::size_t>(i);
+        const float extinction = point[3];
+        const raycast::F4 e = raycast::load4(point);
+        for (std::size_t t2 = 0; t2 < tables; ++t2) {
+          raycast::F4 slab = raycast::splat(0.0f);
+          if (extinction > 0.0f) {
+            const float tau = extinction * lengths[t2];
+            const float ac = raycast::opacityFromDepth(tau);
+            const float weight = tau > 1e-12f ? ac / extinction : lengths[t2];
+            float s4[4];
+            raycast::store4(s4, raycast::min4(e * raycast::splat(weight), raycast::splat(ac)));
+            s4[3] = ac;
+            slab = raycast::load4(s4);
+          }
+          raycast::storeHalves(at(t2, i, j), slab);
+          if (mirror) raycast::storeHalves(at(t2, j, i), slab);
+        }
       }
     }
-    for (; i < rowLength; i += 4) {
-      const float extinction = points[i + 3];
-      if (!(extinction > 0.0f)) {
-        for (std::size_t t = 0; t < tables; ++t) std::fill(q[t] + i, q[t] + i + 4, std::uint16_t{0});
-        continue;
-      }
-      const raycast::F4 e = raycast::load4(points + i);
-      for (std::size_t t = 0; t < tables; ++t) {
-        const float tau = extinction * r[t];
-        const float ac = raycast::opacityFromDepth(tau);
-        const float weight = tau > 1e-12f ? ac / extinction : r[t];
-        float slab[4];
-        raycast::store4(slab, raycast::min4(e * raycast::splat(weight), raycast::splat(ac)));
-        slab[3] = ac;
-        raycast::storeHalves(q[t] + i, raycast::load4(slab));
-      }
-    }
-  });
+  };
+  pool_.run(tiles * (tiles + 1) / 2, pair);
   statistics_.foldSeconds = since(start);
   statistics_.foldBuilds += tables;
 }
