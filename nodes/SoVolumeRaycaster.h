@@ -13,8 +13,8 @@
 /// consecutive samples, core/PreIntegratedTable.h; a 2D table rebuilt on the CPU at a LUT change,
 /// so steep TFs give fewer sampling rings), or post-classified (core/Classification.h, the opacity
 /// corrected for the real step); it composites front to back, stops early once opaque, and
-/// leaps over cells of 4^3 voxels (RayCaster::kCellSize) that the LUT makes transparent (rebuilt
-/// on a LUT change). The
+/// leaps over cells of 2^3 or 4^3 voxels (RayCaster::cellSizeFor) that the LUT makes transparent
+/// (rebuilt on a LUT change). The
 /// active SoClipPlane nodes cut the rays in object space, and opaque geometry drawn before the
 /// node ends them (its depth is read back; with every transparency type but SORTED_LAYERS_BLEND the
 /// node is drawn after the scene's opaque geometry wherever it stands, SoTFVolumeShape), so the volume shows in front of and behind other
