@@ -97,6 +97,7 @@ void chessboardDistance(const std::vector<char>& occupied, const std::array<int,
 } // namespace
 
 RayCaster::RayCaster(int threads) : pool_(threads) {}
+RayCaster::~RayCaster() = default;
 
 void RayCaster::setCellSize(int edge) {
   if (edge < 0 || edge > 16) throw Error("RayCaster cell size " + std::to_string(edge) + ": expected 0 (automatic) or 1 to 16 voxels");
@@ -113,7 +114,6 @@ int RayCaster::cellSizeFor(const std::array<int, 3>& dims) {
   for (const int d : dims) fine *= static_cast<std::size_t>((std::max(d, 0) + kFineCellSize - 1) / kFineCellSize);
   return fine <= kMaxFineCells ? kFineCellSize : kCellSize;
 }
-RayCaster::~RayCaster() = default;
 
 void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t revision) {
   if (volume == volume_ && revision == volumeRevision_) return;
