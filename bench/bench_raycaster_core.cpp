@@ -22,7 +22,8 @@
 // --tf-changes N then changes the table N times (its opacities scaled by 0.8 and back, as the
 // peer benchmark's --tf-change edits the TF) with a frame of the first --refine setting after
 // each, and prints per change what the table preparation, the pre-integrated build and the folded
-// table cost (wall ms) and the change-to-finished-frame time against a frame without a change.
+// table cost (wall ms) and the change-to-finished-frame time in frames of the changed TF (its
+// next frame, drawn again without a change, as the peer benchmark counts).
 
 #include <ShapeTF/core/Error.h>
 #include <ShapeTF/core/HeadPhantom.h>
@@ -252,12 +253,10 @@ int main(int argc, char** argv) {
       for (std::size_t i = 3; i < scaled.rgba.size(); i += 4) scaled.rgba[i] *= 0.8f;
       use(settings[0]);
       view.ndcToObject = orbit(box, azimuth, elevation);
-      std::vector<double> still, change, table, pre, fold;
+      std::vector<double> still, change, ratio, table, pre, fold;
+      caster.render(view, p, rgba); // the first setting's tables, not a change
       for (int c = 0; c < tfChanges; ++c) {
         auto t0 = std::chrono::steady_clock::now();
-        caster.render(view, p, rgba);
-        still.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        t0 = std::chrono::steady_clock::now();
         caster.setTable(std::make_shared<const shapetf::Classification>(c % 2 == 0 ? scaled : base), 2 + static_cast<std::uint64_t>(c));
         caster.render(view, p, rgba);
         change.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -265,13 +264,20 @@ int main(int argc, char** argv) {
         table.push_back(1e3 * st.tableSeconds);
         pre.push_back(1e3 * st.preIntegrationSeconds);
         fold.push_back(1e3 * st.foldSeconds);
-        std::printf("tf change %d: frame %.1f ms, change to finished frame %.1f ms (table %.1f, pre-integrated %.1f, folded %.1f ms)\n",
-                    c, still.back(), change.back(), table.back(), pre.back(), fold.back());
+        // The changed TF's own frame, drawn again: its opacities differ, so its frames take
+        // another time than the previous TF's (0.8x opacity: deeper rays).
+        t0 = std::chrono::steady_clock::now();
+        caster.render(view, p, rgba);
+        still.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        ratio.push_back(change.back() / still.back());
+        std::printf("tf change %d: change to finished frame %.1f ms, the changed TF's next frame %.1f ms = %.2f frames "
+                    "(table %.1f, pre-integrated %.1f, folded %.1f ms)\n",
+                    c, change.back(), still.back(), ratio.back(), table.back(), pre.back(), fold.back());
       }
       std::printf("median tf change, refine %d:%g: frame %.1f ms, change to finished frame %.1f ms = %.2f frames "
-                  "(table %.1f, pre-integrated %.1f, folded %.1f ms)\n",
+                  "(median of the changes' ratios; table %.1f, pre-integrated %.1f, folded %.1f ms)\n",
                   settings[0].steps, static_cast<double>(settings[0].threshold), median(still), median(change),
-                  median(change) / median(still), median(table), median(pre), median(fold));
+                  median(ratio), median(table), median(pre), median(fold));
     }
     return 0;
   } catch (const std::exception& e) {
