@@ -55,6 +55,10 @@ public:
   int brickSize() const { return brickSize_; }
   /// Bricks along x, y, z: ceil(dims / brickSize).
   std::array<int, 3> counts() const { return counts_; }
+  /// The smallest minValue of the bricks (0 without bricks).
+  std::uint16_t lowestValue() const { return lowestValue_; }
+  /// The largest maxValue of the bricks (0 without bricks).
+  std::uint16_t highestValue() const { return highestValue_; }
 
   /// Resizes `visible` to bricks().size() and sets visible[b] = 1 when a table entry that a value
   /// in brick b's [minValue, maxValue] can reach has alpha > 0, else 0. The entries tested are

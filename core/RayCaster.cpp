@@ -149,12 +149,8 @@ void RayCaster::setVolume(std::shared_ptr<const Volume> volume, std::uint64_t re
     cellSize_ = cellSizeSetting_ > 0 ? cellSizeSetting_ : cellSizeFor(volume_->dims);
     cells_ = BrickGrid(*volume_, cellSize_);
     // The values present, from the cells' ranges, for the pre-integrated table's span.
-    storedMin_ = 65535.0, storedMax_ = 0.0;
-    for (const Brick& b : cells_.bricks()) {
-      storedMin_ = std::min<double>(storedMin_, b.minValue);
-      storedMax_ = std::max<double>(storedMax_, b.maxValue);
-    }
-    if (storedMin_ > storedMax_) storedMin_ = storedMax_ = 0.0;
+    storedMin_ = cells_.lowestValue();
+    storedMax_ = cells_.highestValue();
     if (*std::max_element(volume_->voxels.begin(), volume_->voxels.end()) <= 255) {
       padded8_.assign(padded_.begin(), padded_.end());
       padded_.clear();
@@ -181,16 +177,14 @@ void RayCaster::prepareTable() {
   lut_.clear();
   occupied_.clear();
   distance_.clear();
-  nextVisible_.clear();
+  entries_ = OpacityRangeQuery(Classification{});
   statistics_.occupiedCells = 0;
   if (!table_ || table_->empty() || !volume_ || volume_->empty()) return;
   const auto start = Clock::now();
   lut_.assign(table_->rgba.begin(), table_->rgba.end());
   lut_.insert(lut_.end(), table_->rgba.end() - 4, table_->rgba.end());
   map_ = lutIndexMap(*table_, *volume_);
-  const OpacityRangeQuery query(*table_);
-  nextVisible_.resize(static_cast<std::size_t>(table_->size()));
-  for (int e = 0; e < table_->size(); ++e) nextVisible_[static_cast<std::size_t>(e)] = query.nextOpaque(e);
+  entries_ = OpacityRangeQuery(*table_);
   cells_.visibility(*table_, *volume_, occupied_, &pool_);
   // The distance transform and the super-blocks side by side: both read only the visibility.
   // A job must not throw (ThreadPool::run), so an exception (bad_alloc) is carried out of it.

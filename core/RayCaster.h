@@ -173,7 +173,8 @@ public:
   /// The occupancy cell edge in voxels, 1 to 16, for this and later volumes; 0 (the default):
   /// cellSizeFor() each volume. A change prepares the current volume again (its cells, the
   /// occupancy). Other values throw shapetf::Error naming the value. For A/B comparisons and
-  /// tests: the image does not depend on it but for the slabs noted in docs/raycasting.md.
+  /// tests: the image does not depend on it, up to the pre-integrated grid's interpolation between
+  /// points several table entries apart (docs/raycasting.md, "ninth pass").
   void setCellSize(int edge);
   /// What setCellSize() was given (0: automatic).
   int cellSizeSetting() const { return cellSizeSetting_; }
@@ -234,7 +235,7 @@ private:
   double storedMin_ = 0.0, storedMax_ = 0.0; // the stored values the cells hold
   std::vector<char> occupied_;
   std::vector<std::uint8_t> distance_;
-  std::vector<int> nextVisible_; // per table entry: OpacityRangeQuery::nextOpaque()
+  OpacityRangeQuery entries_{Classification{}}; // the table's visible entries (the packets' trailing slabs)
   std::vector<std::uint8_t> distanceScratch_; // the distance transform's bordered copy, kept between TF changes
   // The visible cells' super-blocks, projected per pre-integrated ALPHA frame: each screen block's
   // planes (core/VisibleDepthBounds.h).

@@ -169,11 +169,9 @@ public:
         store4(backs, mapScale * ahead + mapOffset); // sample k, fetched a step ahead
         for (int i = 0; i < 4; ++i) {
           if (!(trailing >> i & 1)) continue;
-          const float lo = std::min(fronts[i], backs[i]), hi = std::max(fronts[i], backs[i]);
-          const int last = c.lutEntries - 1;
-          const int first = !(lo > 1.0f) ? 0 : (lo >= static_cast<float>(last) ? last : static_cast<int>(lo) - 1);
-          const int reach = !(hi < static_cast<float>(last - 2)) ? last : (hi < 0.0f ? 1 : static_cast<int>(hi) + 2);
-          if (!(aheadValid >> i & 1) || c.nextVisible[first] <= reach) leaping &= ~(1 << i);
+          const double lo = std::min(fronts[i], backs[i]), hi = std::max(fronts[i], backs[i]);
+          const OpacityRangeQuery& e = *c.entries;
+          if (!(aheadValid >> i & 1) || e.nextOpaque(e.firstEntryAt(lo - 1.0)) <= e.lastEntryAt(hi + 1.0)) leaping &= ~(1 << i);
         }
       }
       visibleCells = alive & ~emptyCells;

@@ -41,8 +41,7 @@ struct TileContext {
   float invCell = 1.0f;       ///< 1 / cell size in voxels
   const std::uint8_t* distance = nullptr; ///< chessboard distance to a visible cell, 0: visible
   bool skip = false;          ///< leap over empty cells
-  const int* nextVisible = nullptr; ///< per table entry e: the first entry >= e with alpha > 0 (lutEntries: none)
-  int lutEntries = 0;         ///< table entries n
+  const OpacityRangeQuery* entries = nullptr; ///< the table's visible entries
   const VisibleDepthBounds* bounds = nullptr; ///< each screen block's planes, or null
   const float* lut = nullptr; ///< (n + 1) RGBA entries
   float lutLast = 0.0f;       ///< n - 1
@@ -141,8 +140,7 @@ raycast::TileContext<T> RayCaster::tileContext(const RayCastParameters& p, const
   c.invCell = 1.0f / static_cast<float>(cellSize_);
   c.distance = distance_.data();
   c.skip = p.skipEmptySpace && !distance_.empty();
-  c.nextVisible = nextVisible_.data();
-  c.lutEntries = static_cast<int>(nextVisible_.size());
+  c.entries = &entries_;
   c.bounds = c.skip && boundsReady_ ? &bounds_ : nullptr;
   c.lut = lut_.data();
   c.lutLast = static_cast<float>(table_->size() - 1);

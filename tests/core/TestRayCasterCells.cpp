@@ -26,6 +26,15 @@ std::shared_ptr<const Classification> brightVoxelTable() {
       makeClassification({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {0.0f, 0.0f, 0.0f, 1.0f}, 0.0f, 2000.0f));
 }
 
+// A volume of zeros of `dims` with the value 1000 at each of `bright`.
+std::shared_ptr<Volume> brightVoxels(const std::array<int, 3>& dims, const std::vector<std::array<int, 3>>& bright) {
+  auto v = std::make_shared<Volume>();
+  v->dims = dims;
+  v->voxels.assign(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2], 0);
+  for (const auto& b : bright) v->voxels[(static_cast<std::size_t>(b[2]) * dims[1] + b[1]) * dims[0] + b[0]] = 1000;
+  return v;
+}
+
 // The cells along one axis (edge s voxels, n of them) whose value range holds voxel v: cell j
 // reads voxels j s - 1 .. (j + 1) s (core/BrickGrid.h's one-voxel margin).
 std::vector<int> cellsReading(int v, int s, int n) {
@@ -72,11 +81,8 @@ TEST_CASE("cell distances are chessboard distances to the nearest visible cell",
   // of cells (every voxel is in a neighbour's margin there).
   for (const int s : {RayCaster::kCellSize, RayCaster::kFineCellSize}) {
     const int cells = 40 / s, n[3] = {cells, cells, cells}, inside = s / 2 - 1;
-    auto v = std::make_shared<Volume>();
-    v->dims = {{40, 40, 40}};
-    v->voxels.assign(40u * 40u * 40u, 0);
     const std::array<int, 3> bright{{2 * s + inside, 1 * s + inside, 4 * s + inside}};
-    v->voxels[(static_cast<std::size_t>(bright[2]) * 40 + bright[1]) * 40 + bright[0]] = 1000;
+    const auto v = brightVoxels({{40, 40, 40}}, {bright});
     RayCaster caster(1);
     caster.setCellSize(s);
     caster.setVolume(v, 1);
@@ -96,16 +102,13 @@ TEST_CASE("cell distances with several visible cells on an uneven grid are chess
   for (const int setting : {0, RayCaster::kCellSize, RayCaster::kFineCellSize}) {
     const int s = setting == 0 ? RayCaster::kFineCellSize : setting, inside = s / 2 - 1;
     const int n[3] = {10, 8, 6};
-    auto v = std::make_shared<Volume>();
-    v->dims = {{n[0] * s, n[1] * s, n[2] * s}};
-    v->voxels.assign(static_cast<std::size_t>(v->dims[0]) * v->dims[1] * v->dims[2], 0);
     std::mt19937 rng(21);
     std::vector<std::array<int, 3>> bright;
     for (int i = 0; i < 7; ++i) {
       const std::array<int, 3> c = {static_cast<int>(rng() % 10), static_cast<int>(rng() % 8), static_cast<int>(rng() % 6)};
       bright.push_back({{c[0] * s + inside, c[1] * s + inside, c[2] * s + inside}});
-      v->voxels[(static_cast<std::size_t>(bright.back()[2]) * v->dims[1] + bright.back()[1]) * v->dims[0] + bright.back()[0]] = 1000;
     }
+    const auto v = brightVoxels({{n[0] * s, n[1] * s, n[2] * s}}, bright);
     RayCaster caster(2);
     caster.setCellSize(setting);
     caster.setVolume(v, 1);
